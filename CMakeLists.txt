@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.20)
+project(defvol VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(DEFVOL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DEFVOL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(DEFVOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Third-party packages, all from Debian 12 (tools/install-deps.sh). Imported targets carry their
+# include directories as SYSTEM, so their warnings stay out of ours.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(spectra REQUIRED CONFIG PATHS /usr/share/spectra/cmake)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Every project target links this: warnings on, and the sanitizers when asked.
+add_library(defvol_options INTERFACE)
+target_compile_options(defvol_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                -Wnon-virtual-dtor -Wcast-align)
+if(DEFVOL_SANITIZE)
+  target_compile_options(defvol_options INTERFACE -fsanitize=address,undefined
+                                                  -fno-sanitize-recover=undefined
+                                                  -fno-omit-frame-pointer)
+  target_link_options(defvol_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(sim)
+add_subdirectory(app)
+
+if(DEFVOL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

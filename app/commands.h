@@ -1,0 +1,19 @@
+#pragma once
+// The CLI verbs. Each registers its subcommand and returns the process exit code when run:
+// 0 success, 1 a well-formed request whose answer is "no" (not converged, invalid shape), 2 bad
+// input.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace defvol::app {
+
+using Runner = std::function<int()>;
+
+Runner addMinimizeCommand(CLI::App& parent);
+Runner addBenchMinimizeCommand(CLI::App& bench);
+
+/// One line on stderr, "defvol: error: ...", and the exit code for bad input.
+int badInput(const std::string& message);
+
+}  // namespace defvol::app

@@ -1,0 +1,14 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sim/result.h"
+
+namespace defvol::app {
+
+/// Writes j to path whole: into a temporary file beside it, then renamed over it, so a reader
+/// never sees a partial file and a failure leaves no file behind.
+Status writeJsonFile(const std::string& path, const nlohmann::json& j);
+
+}  // namespace defvol::app

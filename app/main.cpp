@@ -1,0 +1,48 @@
+// defvol: quasi-static path planning for deformable volumes. The CLI is a thin layer over the
+// libraries; each verb lives in its own file.
+
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.h"
+
+namespace defvol::app {
+
+int badInput(const std::string& message) {
+  fmt::print(stderr, "defvol: error: {}\n", message);
+  return 2;
+}
+
+}  // namespace defvol::app
+
+int main(int argc, char** argv) {
+  using namespace defvol::app;
+  CLI::App app{"defvol: plans quasi-static paths for deformable volumes (pipes, cables, plates)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "defvol 0.1.0");
+
+  std::vector<std::pair<CLI::App*, Runner>> verbs;
+  const Runner minimize = addMinimizeCommand(app);
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks, measured in one run");
+  bench->require_subcommand(1);
+  const Runner bench_minimize = addBenchMinimizeCommand(*bench);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string msg = e.what();
+    return badInput(msg + " (run with --help for usage)");
+  }
+  if (app.got_subcommand("minimize"))
+    return minimize();
+  if (bench->got_subcommand("minimize"))
+    return bench_minimize();
+  return badInput("no command given (run with --help)");
+}

@@ -1,0 +1,135 @@
+// `defvol minimize`: one minimum-energy shape of a pipe under a five-parameter constraint.
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/json_file.h"
+#include "app/pipe_options.h"
+#include "sim/equilibrium_check.h"
+#include "sim/initial_guess.h"
+
+namespace defvol::app {
+
+namespace {
+
+struct MinimizeOptions {
+  PipeOptions pipe;
+  // A bend of about 90° in the x–y plane with a little lift: the default demonstration.
+  std::string constraint = "0.6,0.6,0.1,90,10";
+  std::string json;
+};
+
+nlohmann::json positionsJson(const Positions& X) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < X.rows(); ++i)
+    a.push_back({X(i, 0), X(i, 1), X(i, 2)});
+  return a;
+}
+
+int runMinimize(const MinimizeOptions& o) {
+  auto settings = o.pipe.latticeSettings();
+  if (!settings)
+    return badInput(settings.error().message);
+  auto lattice_result = Lattice::create(settings.value());
+  if (!lattice_result)
+    return badInput(lattice_result.error().message);
+  const Lattice& lattice = lattice_result.value();
+  auto solver_settings = o.pipe.solverSettings();
+  if (!solver_settings)
+    return badInput(solver_settings.error().message);
+  auto limits = o.pipe.limits();
+  if (!limits)
+    return badInput(limits.error().message);
+  auto constraint_result = parseConstraintDegrees(o.constraint);
+  if (!constraint_result)
+    return badInput(constraint_result.error().message);
+  const PipeConstraint& c = constraint_result.value();
+  if (auto ok = c.validate(lattice); !ok)
+    return badInput("--constraint: " + ok.error().message);
+
+  const FixedMasses fixed = c.fixedMasses(lattice);
+  const SolveResult r = minimize(lattice, fixed, hermiteGuess(lattice, c), solver_settings.value());
+  const EquilibriumReport check =
+      checkEquilibrium(lattice, fixed, r.positions, limits.value(), true);
+
+  const auto& s = lattice.settings();
+  const auto& sp = lattice.spacing();
+  const double deg = 180.0 / M_PI;
+  fmt::print(
+      "defvol minimize: {}x{}x{} lattice, spacing {:g} x {:g} x {:g} m, lambda {:.4g} Pa, mu "
+      "{:.4g} Pa, zeta {:g}\n",
+      s.dims[0], s.dims[1], s.dims[2], sp[0], sp[1], sp[2], s.material.lambda, s.material.mu,
+      s.zeta);
+  fmt::print("constraint: B at ({:g}, {:g}, {:g}) m, theta {:g} deg, phi {:g} deg\n", c.x, c.y, c.z,
+             c.theta * deg, c.phi * deg);
+  fmt::print(
+      "solver {}: {} after {} iterations{} in {:.2f} ms; energy {:.6g} J, max force {:.3g} N "
+      "(tolerance {:.3g} N)\n",
+      toString(solver_settings.value().kind), toString(r.status), r.iterations,
+      r.saddle_escapes ? fmt::format(" and {} saddle escapes", r.saddle_escapes) : "",
+      r.seconds * 1e3, r.energy, r.grad_norm,
+      solver_settings.value().tolerance * lattice.forceScale());
+  fmt::print(
+      "shape: strain {:.4g} (limit {:g}), curvature {:.4g} 1/m (limit {:g}), inverted cells {}, "
+      "self-intersecting {}, min eigenvalue {:.4g} N/m ({})\n",
+      check.shape.strain_max, limits.value().strain, check.shape.curvature_max,
+      limits.value().curvature, check.shape.inverted_cells,
+      check.shape.self_intersecting ? "yes" : "no", check.min_eigenvalue,
+      check.stable ? "stable" : "unstable");
+  fmt::print("valid: {}\n", check.valid ? "yes" : "no");
+
+  if (!o.json.empty()) {
+    nlohmann::json j;
+    j["lattice"] = {s.dims[0], s.dims[1], s.dims[2]};
+    j["spacing"] = {sp[0], sp[1], sp[2]};
+    j["material"] = {{"lambda", s.material.lambda}, {"mu", s.material.mu}, {"zeta", s.zeta}};
+    j["constraint"] = {{"x", c.x}, {"y", c.y}, {"z", c.z}, {"theta", c.theta}, {"phi", c.phi}};
+    j["solver"] = toString(solver_settings.value().kind);
+    j["tolerance"] = solver_settings.value().tolerance;
+    j["force_scale"] = lattice.forceScale();
+    j["status"] = toString(r.status);
+    j["iterations"] = r.iterations;
+    j["saddle_escapes"] = r.saddle_escapes;
+    j["seconds"] = r.seconds;
+    j["energy"] = r.energy;
+    j["grad_norm"] = r.grad_norm;
+    j["positions"] = positionsJson(r.positions);
+    j["fixed"] = fixed.indices;
+    j["strain_max"] = check.shape.strain_max;
+    j["curvature_max"] = check.shape.curvature_max;
+    j["min_eigenvalue"] = check.min_eigenvalue;
+    j["stable"] = check.stable;
+    j["inverted_cells"] = check.shape.inverted_cells;
+    j["self_intersecting"] = check.shape.self_intersecting;
+    j["within_limits"] = check.within_limits;
+    j["valid"] = check.valid;
+    if (auto ok = writeJsonFile(o.json, j); !ok)
+      return badInput(ok.error().message);
+    fmt::print("wrote {}\n", o.json);
+  }
+  return r.converged() && check.valid ? 0 : 1;
+}
+
+}  // namespace
+
+Runner addMinimizeCommand(CLI::App& parent) {
+  auto opts = std::make_shared<MinimizeOptions>();
+  CLI::App* cmd = parent.add_subcommand(
+      "minimize",
+      "Minimum-energy shape of a pipe whose end B is held at x,y,z,theta,phi relative to end A. "
+      "Exit 0 when it converges to a valid shape, 1 when not, 2 for bad input.");
+  opts->pipe.add(*cmd);
+  cmd->add_option("--constraint", opts->constraint,
+                  "face B: x,y,z [m] of its centre in face A's frame, theta,phi [deg] of its axis")
+      ->capture_default_str();
+  cmd->add_option("--json", opts->json, "write the result (positions and checks) to this file");
+  return [cmd, opts]() -> int {
+    (void)cmd;
+    return runMinimize(*opts);
+  };
+}
+
+}  // namespace defvol::app

@@ -1,0 +1,63 @@
+#include "sim/energy.h"
+
+#include "sim/reduced_hessian.h"
+#include "sim/spring_terms.h"
+
+namespace defvol {
+
+using Eigen::Vector3d;
+
+double energy(const Lattice& lattice, const Positions& X) {
+  assert(X.rows() == lattice.massCount());
+  double e = 0.0;
+  for (const auto& s : lattice.straightSprings()) {
+    const Vector3d d = X.row(s.q) - X.row(s.p);
+    e += detail::straightTerm(d, s.rest, s.k, nullptr, nullptr, false);
+  }
+  const double zeta = lattice.zeta();
+  for (const auto& s : lattice.angularSprings()) {
+    const Vector3d u = X.row(s.a) - X.row(s.p);
+    const Vector3d v = X.row(s.b) - X.row(s.p);
+    e += detail::angularTerm(u, v, s.k, zeta, nullptr, nullptr, false);
+  }
+  return e;
+}
+
+double energyAndGradient(const Lattice& lattice, const Positions& X, Positions& G) {
+  assert(X.rows() == lattice.massCount());
+  G.setZero(X.rows(), 3);
+  double e = 0.0;
+  Vector3d g;
+  for (const auto& s : lattice.straightSprings()) {
+    const Vector3d d = X.row(s.q) - X.row(s.p);
+    const double t = detail::straightTerm(d, s.rest, s.k, &g, nullptr, false);
+    if (!std::isfinite(t))
+      return detail::kInf;
+    e += t;
+    G.row(s.q) += g;
+    G.row(s.p) -= g;
+  }
+  const double zeta = lattice.zeta();
+  detail::Vector6d g6;
+  for (const auto& s : lattice.angularSprings()) {
+    const Vector3d u = X.row(s.a) - X.row(s.p);
+    const Vector3d v = X.row(s.b) - X.row(s.p);
+    const double t = detail::angularTerm(u, v, s.k, zeta, &g6, nullptr, false);
+    if (!std::isfinite(t))
+      return detail::kInf;
+    e += t;
+    G.row(s.a) += g6.head<3>();
+    G.row(s.b) += g6.tail<3>();
+    G.row(s.p) -= g6.head<3>() + g6.tail<3>();
+  }
+  return e;
+}
+
+Eigen::SparseMatrix<double> hessian(const Lattice& lattice, const Positions& X, bool project_psd) {
+  ReducedHessian h(lattice, std::vector<bool>(lattice.massCount(), false));
+  Eigen::SparseMatrix<double> out = h.pattern();
+  h.assemble(lattice, X, project_psd, out);
+  return out;
+}
+
+}  // namespace defvol

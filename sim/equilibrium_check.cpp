@@ -1,0 +1,24 @@
+#include "sim/equilibrium_check.h"
+
+#include "sim/reduced_hessian.h"
+#include "sim/stability.h"
+
+namespace defvol {
+
+EquilibriumReport checkEquilibrium(const Lattice& lattice, const FixedMasses& fixed,
+                                   const Positions& X, const ShapeLimits& limits,
+                                   bool compute_min_eigenvalue) {
+  EquilibriumReport r;
+  r.shape = checkShape(lattice, X);
+  const ReducedHessian reduced(lattice, fixed.mask(lattice.massCount()));
+  Eigen::SparseMatrix<double> H = reduced.pattern();
+  reduced.assemble(lattice, X, /*project_psd=*/false, H);
+  const StabilityReport s = analyzeStability(H, compute_min_eigenvalue);
+  r.stable = s.stable;
+  r.min_eigenvalue = s.min_eigenvalue;
+  r.within_limits = r.shape.withinLimits(limits);
+  r.valid = r.shape.valid(limits) && r.stable;
+  return r;
+}
+
+}  // namespace defvol

@@ -1,0 +1,53 @@
+#include "sim/pipe_constraint.h"
+
+#include <cmath>
+#include <string>
+
+namespace defvol {
+
+Eigen::Matrix3d PipeConstraint::rotation() const {
+  return (Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(-phi, Eigen::Vector3d::UnitY()))
+      .toRotationMatrix();
+}
+
+Status PipeConstraint::validate(const Lattice& lattice) const {
+  const double v[5] = {x, y, z, theta, phi};
+  const char* names[5] = {"x", "y", "z", "theta", "phi"};
+  for (int i = 0; i < 5; ++i) {
+    if (!std::isfinite(v[i])) {
+      return Error{std::string("pipe constraint ") + names[i] + " must be finite, got " +
+                   std::to_string(v[i])};
+    }
+  }
+  const double min_distance = 1e-3 * lattice.length();
+  if (centre().norm() < min_distance) {
+    return Error{"pipe constraint puts face B's centre on face A's (distance " +
+                 std::to_string(centre().norm()) + " m); move it at least " +
+                 std::to_string(min_distance) + " m away"};
+  }
+  return Ok{};
+}
+
+FixedMasses PipeConstraint::fixedMasses(const Lattice& lattice) const {
+  const std::vector<int> a = lattice.face(0);
+  const std::vector<int> b = lattice.face(lattice.nx() - 1);
+  FixedMasses out;
+  out.indices = a;
+  out.indices.insert(out.indices.end(), b.begin(), b.end());
+  out.targets.resize(out.indices.size(), 3);
+  const Positions& rest = lattice.rest();
+  for (size_t r = 0; r < a.size(); ++r)
+    out.targets.row(r) = rest.row(a[r]);
+  const Eigen::Matrix3d R = rotation();
+  const Eigen::Vector3d c = centre();
+  const double xb = lattice.length();
+  for (size_t r = 0; r < b.size(); ++r) {
+    Eigen::Vector3d offset = rest.row(b[r]).transpose();
+    offset.x() -= xb;
+    out.targets.row(a.size() + r) = (c + R * offset).transpose();
+  }
+  return out;
+}
+
+}  // namespace defvol

@@ -1,0 +1,151 @@
+#include "sim/reduced_hessian.h"
+
+#include <algorithm>
+#include <cassert>
+
+#include "sim/spring_terms.h"
+
+namespace defvol {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+ReducedHessian::ReducedHessian(const Lattice& lattice, const std::vector<bool>& fixed)
+    : fixed_(fixed), free_index_(lattice.massCount(), -1) {
+  assert(static_cast<int>(fixed.size()) == lattice.massCount());
+  for (int m = 0; m < lattice.massCount(); ++m) {
+    if (fixed[m])
+      continue;
+    free_index_[m] = static_cast<int>(free_masses_.size());
+    free_masses_.push_back(m);
+  }
+
+  // Block structure: a 3×3 block for every pair of free masses that share a spring.
+  std::vector<Eigen::Triplet<double>> triplets;
+  auto couple = [&](int p, int q) {
+    const int I = free_index_[p], J = free_index_[q];
+    if (I < 0 || J < 0)
+      return;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        triplets.emplace_back(3 * I + r, 3 * J + c, 0.0);
+  };
+  for (const auto& s : lattice.straightSprings()) {
+    couple(s.p, s.p), couple(s.p, s.q), couple(s.q, s.p), couple(s.q, s.q);
+  }
+  for (const auto& s : lattice.angularSprings()) {
+    const int m[3] = {s.p, s.a, s.b};
+    for (int x : m)
+      for (int y : m)
+        couple(x, y);
+  }
+  pattern_.resize(size(), size());
+  pattern_.setFromTriplets(triplets.begin(), triplets.end());
+  pattern_.makeCompressed();
+  pattern_.coeffs().setZero();
+
+  auto slot = [&](int p, int q) {
+    BlockSlot s;
+    const int I = free_index_[p], J = free_index_[q];
+    if (I < 0 || J < 0)
+      return s;
+    const int* outer = pattern_.outerIndexPtr();
+    const int* inner = pattern_.innerIndexPtr();
+    const int col = 3 * J;
+    const int* found = std::lower_bound(inner + outer[col], inner + outer[col + 1], 3 * I);
+    assert(found != inner + outer[col + 1] && *found == 3 * I);
+    s.start = static_cast<int>(found - inner);
+    s.column_stride = outer[col + 1] - outer[col];
+    return s;
+  };
+  for (const auto& s : lattice.straightSprings()) {
+    straight_slots_.push_back(slot(s.p, s.p));
+    straight_slots_.push_back(slot(s.p, s.q));
+    straight_slots_.push_back(slot(s.q, s.p));
+    straight_slots_.push_back(slot(s.q, s.q));
+  }
+  for (const auto& s : lattice.angularSprings()) {
+    const int m[3] = {s.p, s.a, s.b};
+    for (int x : m)
+      for (int y : m)
+        angular_slots_.push_back(slot(x, y));
+  }
+}
+
+namespace {
+template <typename Slot, typename M>
+inline void addBlock(double* values, const Slot& slot, const M& block) {
+  if (slot.start < 0)
+    return;
+  for (int c = 0; c < 3; ++c) {
+    double* col = values + slot.start + c * slot.column_stride;
+    for (int r = 0; r < 3; ++r)
+      col[r] += block(r, c);
+  }
+}
+}  // namespace
+
+void ReducedHessian::assemble(const Lattice& lattice, const Positions& X, bool project_psd,
+                              Eigen::SparseMatrix<double>& H) const {
+  assert(H.nonZeros() == pattern_.nonZeros());
+  double* values = H.valuePtr();
+  std::fill(values, values + H.nonZeros(), 0.0);
+
+  Matrix3d h;
+  const auto& straight = lattice.straightSprings();
+  for (size_t i = 0; i < straight.size(); ++i) {
+    const auto& s = straight[i];
+    const BlockSlot* slots = &straight_slots_[4 * i];
+    if (slots[0].start < 0 && slots[3].start < 0)
+      continue;
+    const Vector3d d = X.row(s.q) - X.row(s.p);
+    detail::straightTerm(d, s.rest, s.k, nullptr, &h, project_psd);
+    addBlock(values, slots[0], h);
+    addBlock(values, slots[1], -h);
+    addBlock(values, slots[2], -h);
+    addBlock(values, slots[3], h);
+  }
+
+  const double zeta = lattice.zeta();
+  const auto& angular = lattice.angularSprings();
+  detail::Matrix6d h6;
+  for (size_t i = 0; i < angular.size(); ++i) {
+    const auto& s = angular[i];
+    const BlockSlot* slots = &angular_slots_[9 * i];
+    if (fixed_[s.p] && fixed_[s.a] && fixed_[s.b])
+      continue;
+    const Vector3d u = X.row(s.a) - X.row(s.p);
+    const Vector3d v = X.row(s.b) - X.row(s.p);
+    detail::angularTerm(u, v, s.k, zeta, nullptr, &h6, project_psd);
+    const auto huu = h6.topLeftCorner<3, 3>();
+    const auto huv = h6.topRightCorner<3, 3>();
+    const auto hvu = h6.bottomLeftCorner<3, 3>();
+    const auto hvv = h6.bottomRightCorner<3, 3>();
+    // Masses (p, a, b) with u = x_a − x_p, v = x_b − x_p: the 9×9 Hessian is Bᵀ H6 B.
+    const Matrix3d hpa = -(huu + hvu), hpb = -(huv + hvv);
+    addBlock(values, slots[0], huu + huv + hvu + hvv);  // (p, p)
+    addBlock(values, slots[1], hpa);                    // (p, a)
+    addBlock(values, slots[2], hpb);                    // (p, b)
+    addBlock(values, slots[3], hpa.transpose());        // (a, p)
+    addBlock(values, slots[4], huu);                    // (a, a)
+    addBlock(values, slots[5], huv);                    // (a, b)
+    addBlock(values, slots[6], hpb.transpose());        // (b, p)
+    addBlock(values, slots[7], hvu);                    // (b, a)
+    addBlock(values, slots[8], hvv);                    // (b, b)
+  }
+}
+
+Eigen::VectorXd ReducedHessian::gather(const Positions& G) const {
+  Eigen::VectorXd out(size());
+  for (size_t i = 0; i < free_masses_.size(); ++i)
+    out.segment<3>(3 * i) = G.row(free_masses_[i]);
+  return out;
+}
+
+void ReducedHessian::scatterAdd(const Eigen::VectorXd& step, double alpha, Positions& X) const {
+  assert(step.size() == size());
+  for (size_t i = 0; i < free_masses_.size(); ++i)
+    X.row(free_masses_[i]) += alpha * step.segment<3>(3 * i).transpose();
+}
+
+}  // namespace defvol

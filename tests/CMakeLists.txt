@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: fast, run under the sanitizers too (ctest -L unit).
+add_executable(defvol_unit_tests
+  test_bad_input.cpp
+  test_energy.cpp
+  test_shape_checks.cpp
+  test_solvers.cpp
+)
+target_link_libraries(defvol_unit_tests PRIVATE defvol_sim defvol_options GTest::gtest_main)
+target_compile_definitions(defvol_unit_tests PRIVATE TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(defvol_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+if(DEFVOL_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(defvol_microbench micro_benchmarks.cpp)
+  target_link_libraries(defvol_microbench PRIVATE defvol_sim defvol_options benchmark::benchmark)
+endif()

@@ -1,0 +1,109 @@
+// Google Benchmark micro-benchmarks of the solver's kernels on the default 21×3×3 pipe, bent.
+// Run: build/bin/defvol_microbench
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/SparseCholesky>
+#include <cmath>
+
+#include "sim/energy.h"
+#include "sim/initial_guess.h"
+#include "sim/minimize.h"
+#include "sim/reduced_hessian.h"
+#include "sim/shape_checks.h"
+
+namespace defvol {
+namespace {
+
+struct Fixture {
+  Lattice lattice;
+  PipeConstraint constraint;
+  FixedMasses fixed;
+  Positions X;
+
+  explicit Fixture(int nx = 21)
+      : lattice(make(nx)),
+        constraint{0.8 * lattice.length(), 0.3 * lattice.length(), 0.1 * lattice.length(),
+                   50 * M_PI / 180, 10 * M_PI / 180},
+        fixed(constraint.fixedMasses(lattice)),
+        X(minimize(lattice, fixed, hermiteGuess(lattice, constraint)).positions) {}
+
+  static Lattice make(int nx) {
+    LatticeSettings s;
+    s.dims = {nx, 3, 3};
+    s.spacing = {0.05, 0.05, 0.05};
+    s.material = materialFromYoungPoisson(2e6, 0.3).value();
+    return Lattice::create(s).value();
+  }
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+void BM_Energy(benchmark::State& state) {
+  const Fixture& f = fixture();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(energy(f.lattice, f.X));
+}
+BENCHMARK(BM_Energy);
+
+void BM_EnergyAndGradient(benchmark::State& state) {
+  const Fixture& f = fixture();
+  Positions G;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(energyAndGradient(f.lattice, f.X, G));
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_EnergyAndGradient);
+
+void BM_HessianAssembly(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const ReducedHessian reduced(f.lattice, f.fixed.mask(f.lattice.massCount()));
+  Eigen::SparseMatrix<double> H = reduced.pattern();
+  const bool project = state.range(0) != 0;
+  for (auto _ : state) {
+    reduced.assemble(f.lattice, f.X, project, H);
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel(project ? "projected" : "exact");
+}
+BENCHMARK(BM_HessianAssembly)->Arg(0)->Arg(1);
+
+void BM_Factorization(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const ReducedHessian reduced(f.lattice, f.fixed.mask(f.lattice.massCount()));
+  Eigen::SparseMatrix<double> H = reduced.pattern();
+  reduced.assemble(f.lattice, f.X, false, H);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
+      ldlt;
+  ldlt.analyzePattern(H);
+  for (auto _ : state) {
+    ldlt.factorize(H);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_Factorization);
+
+void BM_ShapeChecks(benchmark::State& state) {
+  const Fixture& f = fixture();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(checkShape(f.lattice, f.X));
+}
+BENCHMARK(BM_ShapeChecks);
+
+void BM_NewtonSolveFromHermite(benchmark::State& state) {
+  const Fixture& f = fixture();
+  ShapeSolver solver(f.lattice, SolverSettings{});
+  const Positions guess = hermiteGuess(f.lattice, f.constraint);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(solver.solve(f.fixed, guess).energy);
+}
+BENCHMARK(BM_NewtonSolveFromHermite)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace defvol
+
+BENCHMARK_MAIN();

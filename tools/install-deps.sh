@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package defvol builds, tests, benchmarks or renders with.
+# Run as root. Idempotent: apt-get skips what is already installed.
+set -euo pipefail
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps.sh: run as root (apt-get needs it), e.g. sudo $0" >&2
+  exit 2
+fi
+
+packages=(
+  # toolchain
+  build-essential cmake pkg-config clang-format
+  # numerics and collision
+  libeigen3-dev libspectra-dev libbullet-dev
+  # planning: OMPL 1.5.2 and the boost dev packages its CMake config requires
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libboost-program-options-dev
+  # meshes and rendering
+  libassimp-dev libosmesa6-dev libpng-dev
+  # input, output, logging
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ "${#missing[@]}" -eq 0 ]; then
+  echo "install-deps.sh: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+echo "install-deps.sh: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+apt-get install -y -q --no-install-recommends "${missing[@]}"
