@@ -17,8 +17,8 @@ namespace {
 
 struct MinimizeOptions {
   PipeOptions pipe;
-  // A bend of about 90° in the x–y plane with a little lift: the default demonstration.
-  std::string constraint = "0.6,0.6,0.1,90,10";
+  // A 90° bend in the x–y plane: the default demonstration.
+  std::string constraint = "0.65,0.6,0,90,0";
   std::string json;
 };
 

@@ -125,13 +125,13 @@ Positions hermiteGuess(const Lattice& lattice, const PipeConstraint& constraint)
   }
   for (int i = 0; i < nx; ++i) {
     const double target = cumulative.back() * i / (nx - 1);
-    const int k = std::clamp<int>(
+    const int seg = std::clamp<int>(
         static_cast<int>(std::lower_bound(cumulative.begin(), cumulative.end(), target) -
                          cumulative.begin()),
         1, kTable);
-    const double span = cumulative[k] - cumulative[k - 1];
-    const double frac = span > 0.0 ? (target - cumulative[k - 1]) / span : 0.0;
-    const double t = i == nx - 1 ? 1.0 : (k - 1 + std::clamp(frac, 0.0, 1.0)) / kTable;
+    const double span = cumulative[seg] - cumulative[seg - 1];
+    const double frac = span > 0.0 ? (target - cumulative[seg - 1]) / span : 0.0;
+    const double t = i == nx - 1 ? 1.0 : (seg - 1 + std::clamp(frac, 0.0, 1.0)) / kTable;
     const Vector3d point = curve.point(t);
     Vector3d tangent = curve.velocity(t);
     // A cusp (zero velocity) can only come from a degenerate constraint; keep A's direction.

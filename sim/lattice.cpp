@@ -25,7 +25,7 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
     if (!std::isfinite(s.spacing[a]) || s.spacing[a] <= 0.0) {
       return Error{std::string("lattice spacing (or size) along ") + kAxis[a] +
                    " must be a finite positive length in metres, got " +
-                   std::to_string(s.spacing[a])};
+                   formatNumber(s.spacing[a])};
     }
   }
   if (static_cast<long long>(s.dims[0]) * s.dims[1] * s.dims[2] > 10'000'000) {
@@ -36,7 +36,7 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
   if (!std::isfinite(s.zeta) || s.zeta < 0.0 || s.zeta >= 1.0) {
     return Error{
         "zeta must satisfy 0 <= zeta < 1 (it is a threshold on cos^2 of a spring angle), got " +
-        std::to_string(s.zeta)};
+        formatNumber(s.zeta)};
   }
 
   Lattice lat(s);

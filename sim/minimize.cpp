@@ -52,7 +52,7 @@ Status SolverSettings::validate() const {
   if (!std::isfinite(tolerance) || tolerance <= 0.0 || tolerance >= 1.0) {
     return Error{
         "solver tolerance must lie in (0, 1) (it is relative to the lattice's force scale), got " +
-        std::to_string(tolerance)};
+        formatNumber(tolerance)};
   }
   if (max_iterations < 0)
     return Error{"max iterations must be >= 0 (0 picks the solver's default)"};

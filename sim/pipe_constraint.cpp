@@ -17,14 +17,14 @@ Status PipeConstraint::validate(const Lattice& lattice) const {
   for (int i = 0; i < 5; ++i) {
     if (!std::isfinite(v[i])) {
       return Error{std::string("pipe constraint ") + names[i] + " must be finite, got " +
-                   std::to_string(v[i])};
+                   formatNumber(v[i])};
     }
   }
   const double min_distance = 1e-3 * lattice.length();
   if (centre().norm() < min_distance) {
     return Error{"pipe constraint puts face B's centre on face A's (distance " +
-                 std::to_string(centre().norm()) + " m); move it at least " +
-                 std::to_string(min_distance) + " m away"};
+                 formatNumber(centre().norm()) + " m); move it at least " +
+                 formatNumber(min_distance) + " m away"};
   }
   return Ok{};
 }

@@ -3,6 +3,7 @@
 // returns Result<T>; asserts are kept for broken invariants inside the library.
 
 #include <cassert>
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <variant>
@@ -43,6 +44,13 @@ class [[nodiscard]] Result {
  private:
   std::variant<T, Error> data_;
 };
+
+/// A number as a person would write it in a message ("%g": 1e-300, not 0.000000).
+inline std::string formatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 /// For validations that produce no value.
 struct Ok {};

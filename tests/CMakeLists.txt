@@ -12,6 +12,14 @@ target_link_libraries(defvol_unit_tests PRIVATE defvol_sim defvol_options GTest:
 target_compile_definitions(defvol_unit_tests PRIVATE TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(defvol_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The binary end to end (exit codes, JSON, errors).
+add_executable(defvol_cli_tests test_cli.cpp)
+target_link_libraries(defvol_cli_tests PRIVATE defvol_options GTest::gtest_main
+                                               nlohmann_json::nlohmann_json)
+target_compile_definitions(defvol_cli_tests PRIVATE DEFVOL_BINARY="$<TARGET_FILE:defvol>")
+add_dependencies(defvol_cli_tests defvol)
+gtest_discover_tests(defvol_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+
 if(DEFVOL_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(defvol_microbench micro_benchmarks.cpp)

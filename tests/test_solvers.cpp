@@ -129,7 +129,9 @@ TEST_P(BothSolvers, CompressedPipeBucklesToAStableMinimum) {
 
 INSTANTIATE_TEST_SUITE_P(Solvers, BothSolvers,
                          ::testing::Values(SolverKind::kNewton, SolverKind::kConjugateGradient),
-                         [](const auto& info) { return std::string(toString(info.param)); });
+                         [](const ::testing::TestParamInfo<SolverKind>& param_info) {
+                           return std::string(toString(param_info.param));
+                         });
 
 // Both reach the same minimum from the same guess on a spread of bends, to 1e-6 relative energy
 // (a 1e-8 force tolerance puts each within ~1e-12 of it: the energy error is quadratic in the
