@@ -20,15 +20,14 @@ ReducedHessian::ReducedHessian(const Lattice& lattice, const std::vector<bool>& 
     free_masses_.push_back(m);
   }
 
-  // Block structure: a 3×3 block for every pair of free masses that share a spring.
-  std::vector<Eigen::Triplet<double>> triplets;
+  // Block structure: a 3×3 block for every pair of free masses that share a spring, built
+  // straight into CSC arrays (a triplet list of the same pattern took 15 ms for the 21×3×3 pipe).
+  const int F = static_cast<int>(free_masses_.size());
+  std::vector<std::vector<int>> rows_of(F);  // block rows I of block column J
   auto couple = [&](int p, int q) {
     const int I = free_index_[p], J = free_index_[q];
-    if (I < 0 || J < 0)
-      return;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        triplets.emplace_back(3 * I + r, 3 * J + c, 0.0);
+    if (I >= 0 && J >= 0)
+      rows_of[J].push_back(I);
   };
   for (const auto& s : lattice.straightSprings()) {
     couple(s.p, s.p), couple(s.p, s.q), couple(s.q, s.p), couple(s.q, s.q);
@@ -39,23 +38,37 @@ ReducedHessian::ReducedHessian(const Lattice& lattice, const std::vector<bool>& 
       for (int y : m)
         couple(x, y);
   }
-  pattern_.resize(size(), size());
-  pattern_.setFromTriplets(triplets.begin(), triplets.end());
-  pattern_.makeCompressed();
-  pattern_.coeffs().setZero();
+  std::vector<int> outer(3 * F + 1, 0);
+  for (int J = 0; J < F; ++J) {
+    auto& r = rows_of[J];
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+    for (int c = 0; c < 3; ++c)
+      outer[3 * J + c + 1] = outer[3 * J + c] + 3 * static_cast<int>(r.size());
+  }
+  const int nnz = outer.back();
+  std::vector<int> inner(nnz);
+  for (int J = 0; J < F; ++J)
+    for (int c = 0; c < 3; ++c) {
+      int k = outer[3 * J + c];
+      for (int I : rows_of[J])
+        for (int r = 0; r < 3; ++r)
+          inner[k++] = 3 * I + r;
+    }
+  std::vector<double> zeros(nnz, 0.0);
+  pattern_ = Eigen::Map<const Eigen::SparseMatrix<double>>(size(), size(), nnz, outer.data(),
+                                                           inner.data(), zeros.data());
 
   auto slot = [&](int p, int q) {
     BlockSlot s;
     const int I = free_index_[p], J = free_index_[q];
     if (I < 0 || J < 0)
       return s;
-    const int* outer = pattern_.outerIndexPtr();
-    const int* inner = pattern_.innerIndexPtr();
-    const int col = 3 * J;
-    const int* found = std::lower_bound(inner + outer[col], inner + outer[col + 1], 3 * I);
-    assert(found != inner + outer[col + 1] && *found == 3 * I);
-    s.start = static_cast<int>(found - inner);
-    s.column_stride = outer[col + 1] - outer[col];
+    const auto& r = rows_of[J];
+    const int rank = static_cast<int>(std::lower_bound(r.begin(), r.end(), I) - r.begin());
+    assert(rank < static_cast<int>(r.size()) && r[rank] == I);
+    s.start = outer[3 * J] + 3 * rank;
+    s.column_stride = 3 * static_cast<int>(r.size());
     return s;
   };
   for (const auto& s : lattice.straightSprings()) {
