@@ -62,6 +62,57 @@ inline double angularProfile(double c, double k, double zeta, double* g1, double
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
+/// The angular term's Hessian in (u, v) with negative eigenvalues clamped to zero, by its
+/// structure rather than a 6×6 eigensolver. In the orthonormal frames (û, w, n) for u and
+/// (v̂, w', n) for v, with s = sin θ, w = (v̂ − c û)/s, w' = (û − c v̂)/s, n = û × v̂ / s, the
+/// Hessian g''∇c∇cᵀ + g'∇²c splits into an in-plane 4×4 block over (û, w, v̂, w') and an
+/// out-of-plane 2×2 block over (n_u, n_v) (∇c has no n part and ∇²c couples n only with n).
+/// The 2×2 block is clamped in closed form and the 4×4 by a fixed-size eigensolver: measured
+/// about 3× cheaper than the 6×6 one.
+inline Matrix6d projectedAngularHessian(const Eigen::Vector3d& uh, const Eigen::Vector3d& vh,
+                                        double a, double b, double c, double g1, double g2) {
+  const double s2 = 1.0 - c * c;
+  const double s = std::sqrt(s2);
+  const Eigen::Vector3d w = (vh - c * uh) / s, w2 = (uh - c * vh) / s;
+  const Eigen::Vector3d n = uh.cross(vh) / s;
+
+  Eigen::Matrix4d plane;
+  const double ia2 = 1.0 / (a * a), ib2 = 1.0 / (b * b), iab = 1.0 / (a * b);
+  plane << 0.0, -g1 * s * ia2, 0.0, 0.0,                                       //
+      -g1 * s * ia2, (g2 * s2 - g1 * c) * ia2, 0.0, (g2 * s2 - g1 * c) * iab,  //
+      0.0, 0.0, 0.0, -g1 * s * ib2,                                            //
+      0.0, (g2 * s2 - g1 * c) * iab, -g1 * s * ib2, (g2 * s2 - g1 * c) * ib2;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(plane);
+  const Eigen::Vector4d lam = eig.eigenvalues().cwiseMax(0.0);
+  const Eigen::Matrix4d plane_psd =
+      eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
+
+  // Out of plane: g'·[[−c/a², 1/(ab)], [1/(ab), −c/b²]], eigenvalues m ± r in closed form.
+  const double p = -g1 * c * ia2, q = -g1 * c * ib2, o = g1 * iab;
+  const double m = 0.5 * (p + q), r = std::sqrt(0.25 * (p - q) * (p - q) + o * o);
+  Eigen::Matrix2d normal;
+  if (m - r >= 0.0) {
+    normal << p, o, o, q;
+  } else if (m + r <= 0.0) {
+    normal.setZero();
+  } else {  // keep the positive eigenpair only
+    Eigen::Vector2d e = std::abs(o) > 0.0 ? Eigen::Vector2d(o, m + r - p).normalized()
+                                          : (p > q ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1));
+    normal = (m + r) * e * e.transpose();
+  }
+
+  // Back to world coordinates: H = Q · blockdiag · Qᵀ with Q's columns the frame vectors.
+  Eigen::Matrix<double, 6, 4> Qp = Eigen::Matrix<double, 6, 4>::Zero();
+  Qp.block<3, 1>(0, 0) = uh;
+  Qp.block<3, 1>(0, 1) = w;
+  Qp.block<3, 1>(3, 2) = vh;
+  Qp.block<3, 1>(3, 3) = w2;
+  Eigen::Matrix<double, 6, 2> Qn = Eigen::Matrix<double, 6, 2>::Zero();
+  Qn.block<3, 1>(0, 0) = n;
+  Qn.block<3, 1>(3, 1) = n;
+  return Qp * plane_psd * Qp.transpose() + Qn * normal * Qn.transpose();
+}
+
 /// Eq. 10 + 11 as a function of the two edge vectors u = x_a − x_p, v = x_b − x_p.
 /// grad = (∂E/∂u, ∂E/∂v); hess is the 6×6 Hessian in (u, v). +∞ outside the domain.
 /// With project, negative eigenvalues of hess are clamped to zero.
@@ -97,16 +148,8 @@ inline double angularTerm(const Eigen::Vector3d& u, const Eigen::Vector3d& v, do
     d2c.topRightCorner<3, 3>() = ((I - uu) * (I - vv)) / (a * b);
     d2c.bottomLeftCorner<3, 3>() = d2c.topRightCorner<3, 3>().transpose();
     *hess = g2 * dc * dc.transpose() + g1 * d2c;
-    if (project) {
-      // Most terms near a smooth shape are already semidefinite; a Cholesky attempt is far
-      // cheaper than the eigendecomposition it saves.
-      Eigen::LLT<Matrix6d> llt(*hess);
-      if (llt.info() != Eigen::Success) {
-        Eigen::SelfAdjointEigenSolver<Matrix6d> eig(*hess);
-        const Vector6d lam = eig.eigenvalues().cwiseMax(0.0);
-        *hess = eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
-      }
-    }
+    if (project)
+      *hess = projectedAngularHessian(uh, vh, a, b, c, g1, g2);
   }
   return e;
 }

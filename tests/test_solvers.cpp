@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "sim/energy.h"
 #include "sim/equilibrium_check.h"
 #include "sim/initial_guess.h"
 #include "sim/minimize.h"
 #include "sim/pipe_constraint.h"
+#include "sim/spring_terms.h"
 
 namespace defvol {
 namespace {
@@ -219,6 +221,39 @@ TEST(Solvers, SettingsAreValidated) {
   EXPECT_FALSE(s.validate().ok());
   EXPECT_FALSE(solverKindFromString("bfgs").ok());
   EXPECT_TRUE(solverKindFromString("cg").ok());
+}
+
+}  // namespace
+}  // namespace defvol
+
+namespace defvol {
+namespace {
+
+// The structured projection of the angular Hessian (2×2 + 4×4 blocks in the spring's own frame)
+// must equal clamping the eigenvalues of the full 6×6 Hessian, on random angles on both sides of
+// the ζ threshold. 1e-9 relative leaves room for the two eigensolvers' round-off (seen: 6e-12).
+TEST(Projection, StructuredEqualsFullEigenClamp) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  int checked = 0;
+  for (int t = 0; t < 2000; ++t) {
+    Eigen::Vector3d u(normal(rng), normal(rng), normal(rng));
+    Eigen::Vector3d v(normal(rng), normal(rng), normal(rng));
+    if (t % 2)
+      v = 0.3 * v + u;  // sharper angles, c² above ζ
+    const double zeta = t % 3 ? 0.5 : 0.05;
+    detail::Matrix6d exact, projected;
+    if (!std::isfinite(detail::angularTerm(u, v, 2.0, zeta, nullptr, &exact, false)))
+      continue;
+    detail::angularTerm(u, v, 2.0, zeta, nullptr, &projected, true);
+    Eigen::SelfAdjointEigenSolver<detail::Matrix6d> eig(exact);
+    const detail::Matrix6d clamped = eig.eigenvectors() *
+                                     eig.eigenvalues().cwiseMax(0.0).asDiagonal() *
+                                     eig.eigenvectors().transpose();
+    EXPECT_LE((clamped - projected).norm(), 1e-9 * exact.norm());
+    ++checked;
+  }
+  EXPECT_GT(checked, 1900);
 }
 
 }  // namespace
