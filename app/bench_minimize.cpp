@@ -148,10 +148,7 @@ Result<std::vector<SolverKind>> parseKinds(const std::string& text) {
 }
 
 int runBench(const BenchOptions& o) {
-  auto settings = o.pipe.latticeSettings();
-  if (!settings)
-    return badInput(settings.error().message);
-  auto lattice_result = Lattice::create(settings.value());
+  auto lattice_result = o.pipe.buildLattice();
   if (!lattice_result)
     return badInput(lattice_result.error().message);
   auto base = o.pipe.solverSettings();

@@ -30,10 +30,7 @@ nlohmann::json positionsJson(const Positions& X) {
 }
 
 int runMinimize(const MinimizeOptions& o) {
-  auto settings = o.pipe.latticeSettings();
-  if (!settings)
-    return badInput(settings.error().message);
-  auto lattice_result = Lattice::create(settings.value());
+  auto lattice_result = o.pipe.buildLattice();
   if (!lattice_result)
     return badInput(lattice_result.error().message);
   const Lattice& lattice = lattice_result.value();

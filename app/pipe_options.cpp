@@ -120,6 +120,13 @@ Result<LatticeSettings> PipeOptions::latticeSettings() const {
   return s;
 }
 
+Result<Lattice> PipeOptions::buildLattice() const {
+  auto settings = latticeSettings();
+  if (!settings)
+    return settings.error();
+  return Lattice::create(settings.value());
+}
+
 Result<SolverSettings> PipeOptions::solverSettings() const {
   auto kind = solverKindFromString(solver);
   if (!kind)

@@ -31,6 +31,8 @@ struct PipeOptions {
   void add(CLI::App& cmd);
 
   Result<LatticeSettings> latticeSettings() const;
+  /// latticeSettings(), then Lattice::create: the first error of either.
+  Result<Lattice> buildLattice() const;
   Result<SolverSettings> solverSettings() const;
   Result<ShapeLimits> limits() const;
 };
