@@ -14,6 +14,7 @@ add_library(defvol_sim
   pipe_constraint.cpp
   reduced_hessian.cpp
   shape_checks.cpp
+  skyline_ldlt.cpp
   stability.cpp
 )
 target_include_directories(defvol_sim PUBLIC ${PROJECT_SOURCE_DIR})

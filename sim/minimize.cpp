@@ -153,15 +153,10 @@ SolveResult ShapeSolver::solve(const FixedMasses& fixed, const Positions& start)
       r.status = SolveStatus::kConverged;
       if (!settings_.escape_saddles)
         break;
-      // Stable iff the exact Hessian's LDLᵀ has positive pivots: one numeric factorization with
-      // the workspace's symbolic analysis. Only a saddle pays for an eigensolver.
+      // Stable iff the exact Hessian's LDLᵀ has positive pivots: one factorization of the
+      // analyzed envelope. Only a saddle pays for an eigensolver.
       ws.reduced.assemble(lattice, it.X, /*project_psd=*/false, ws.H);
-      if (!ws.analyzed) {
-        ws.ldlt.analyzePattern(ws.H);
-        ws.analyzed = true;
-      }
-      ws.ldlt.factorize(ws.H);
-      if (ws.ldlt.info() == Eigen::Success && (ws.ldlt.vectorD().array() > 0.0).all())
+      if (ws.ldlt.factorize(ws.H))
         break;
       const StabilityReport stability = analyzeStability(ws.H, false);
       if (stability.stable)

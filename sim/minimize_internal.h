@@ -1,10 +1,9 @@
 #pragma once
 // Shared by the solver files: the per-constraint workspace and the two descent loops.
 
-#include <Eigen/SparseCholesky>
-
 #include "sim/minimize.h"
 #include "sim/reduced_hessian.h"
+#include "sim/skyline_ldlt.h"
 
 namespace defvol::detail {
 
@@ -12,16 +11,15 @@ struct Workspace {
   std::vector<bool> fixed;
   ReducedHessian reduced;
   Eigen::SparseMatrix<double> H;  // pattern of `reduced`, values overwritten per assembly
-  // Natural ordering: the lattice index runs along the pipe, so H is already banded (half-bandwidth
-  // about 3·ny·nz·2 unknowns) and AMD only adds fill (measured: nnz(L) 15237 with AMD, 13815
-  // natural).
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
-      ldlt;
-  bool analyzed = false;
+  // The lattice index runs along the pipe, so H is banded in its natural order: no reordering,
+  // and the envelope is analyzed once here, for every factorization of every solve.
+  SkylineLdlt ldlt;
   Eigen::SparseMatrix<double> rest_stiffness;  // exact Hessian at rest, built on first saddle
 
   Workspace(const Lattice& lattice, std::vector<bool> mask)
-      : fixed(std::move(mask)), reduced(lattice, fixed), H(reduced.pattern()) {}
+      : fixed(std::move(mask)), reduced(lattice, fixed), H(reduced.pattern()) {
+    ldlt.analyzePattern(H);
+  }
 };
 
 /// The evolving iterate of a solve.

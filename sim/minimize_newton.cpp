@@ -18,34 +18,17 @@ namespace defvol::detail {
 
 namespace {
 
-bool positivePivots(const Workspace& ws) {
-  return ws.ldlt.info() == Eigen::Success && (ws.ldlt.vectorD().array() > 0.0).all();
-}
-
-void factorizeNumeric(Workspace& ws) {
-  if (!ws.analyzed) {
-    ws.ldlt.analyzePattern(ws.H);  // once per lattice and set of fixed masses
-    ws.analyzed = true;
-  }
-  ws.ldlt.factorize(ws.H);
-}
-
 // Factorizes the projected Hessian, shifting its diagonal when it is only semidefinite (a free
 // mass held by compressed springs alone has no transverse stiffness). Returns false when even a
 // large shift fails, which only a non-finite H can cause.
 bool factorizeProjected(Workspace& ws) {
-  factorizeNumeric(ws);
-  if (positivePivots(ws))
+  if (ws.ldlt.factorize(ws.H))
     return true;
   const double scale = ws.H.diagonal().cwiseAbs().maxCoeff();
   if (!std::isfinite(scale) || scale <= 0.0)
     return false;
   for (double shift = 1e-10 * scale; shift <= scale; shift *= 100.0) {
-    ws.ldlt.setShift(shift);
-    ws.ldlt.factorize(ws.H);
-    const bool ok = positivePivots(ws);
-    ws.ldlt.setShift(0.0);
-    if (ok)
+    if (ws.ldlt.factorize(ws.H, shift))
       return true;
   }
   return false;
@@ -74,8 +57,7 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
     const Eigen::VectorXd g = reduced.gather(it.G);
     Eigen::VectorXd step;
     reduced.assemble(lattice, it.X, /*project_psd=*/false, ws.H);
-    factorizeNumeric(ws);
-    const bool exact = positivePivots(ws);
+    const bool exact = ws.ldlt.factorize(ws.H);
     if (exact) {
       step = -ws.ldlt.solve(g);
     } else {

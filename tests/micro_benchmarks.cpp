@@ -11,6 +11,7 @@
 #include "sim/minimize.h"
 #include "sim/reduced_hessian.h"
 #include "sim/shape_checks.h"
+#include "sim/skyline_ldlt.h"
 
 namespace defvol {
 namespace {
@@ -86,6 +87,21 @@ void BM_Factorization(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Factorization);
+
+void BM_SkylineFactorization(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const ReducedHessian reduced(f.lattice, f.fixed.mask(f.lattice.massCount()));
+  Eigen::SparseMatrix<double> H = reduced.pattern();
+  reduced.assemble(f.lattice, f.X, false, H);
+  SkylineLdlt ldlt;
+  ldlt.analyzePattern(H);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ldlt.factorize(H));
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel("envelope " + std::to_string(ldlt.envelopeSize()));
+}
+BENCHMARK(BM_SkylineFactorization);
 
 void BM_ShapeChecks(benchmark::State& state) {
   const Fixture& f = fixture();
