@@ -24,6 +24,10 @@ void PipeOptions::add(CLI::App& cmd) {
                  "cos^2 threshold of the extra bending energy (Eq. 11), 0 <= zeta < 1")
       ->capture_default_str();
   cmd.add_option("--solver", solver, "newton or cg")->capture_default_str();
+  cmd.add_option(
+         "--psd-model", psd_model,
+         "Newton's model where the exact Hessian is indefinite: gauss-newton or eigen-clamped")
+      ->capture_default_str();
   cmd.add_option("--tolerance", tolerance,
                  "stop when the largest force on a free mass is below tolerance x force scale")
       ->capture_default_str();
@@ -134,6 +138,14 @@ Result<SolverSettings> PipeOptions::solverSettings() const {
   SolverSettings s;
   s.kind = kind.value();
   s.tolerance = tolerance;
+  if (psd_model == "gauss-newton") {
+    s.psd_model = HessianModel::kGaussNewton;
+  } else if (psd_model == "eigen-clamped") {
+    s.psd_model = HessianModel::kEigenClamped;
+  } else {
+    return Error{"--psd-model: expected 'gauss-newton' or 'eigen-clamped', got '" + psd_model +
+                 "'"};
+  }
   s.max_iterations = max_iterations;
   if (auto ok = s.validate(); !ok)
     return ok.error();

@@ -22,6 +22,7 @@ struct PipeOptions {
   bool lame_given = false;
   double zeta = 0.5;
   std::string solver = "newton";
+  std::string psd_model = "gauss-newton";
   double tolerance = 1e-6;
   int max_iterations = 0;
   double strain_limit = 0.1;

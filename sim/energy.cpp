@@ -18,7 +18,7 @@ double energy(const Lattice& lattice, const Positions& X) {
   for (const auto& s : lattice.angularSprings()) {
     const Vector3d u = X.row(s.a) - X.row(s.p);
     const Vector3d v = X.row(s.b) - X.row(s.p);
-    e += detail::angularTerm(u, v, s.k, zeta, nullptr, nullptr, false);
+    e += detail::angularTerm(u, v, s.k, zeta, nullptr, nullptr);
   }
   return e;
 }
@@ -42,7 +42,7 @@ double energyAndGradient(const Lattice& lattice, const Positions& X, Positions& 
   for (const auto& s : lattice.angularSprings()) {
     const Vector3d u = X.row(s.a) - X.row(s.p);
     const Vector3d v = X.row(s.b) - X.row(s.p);
-    const double t = detail::angularTerm(u, v, s.k, zeta, &g6, nullptr, false);
+    const double t = detail::angularTerm(u, v, s.k, zeta, &g6, nullptr);
     if (!std::isfinite(t))
       return detail::kInf;
     e += t;
@@ -53,10 +53,23 @@ double energyAndGradient(const Lattice& lattice, const Positions& X, Positions& 
   return e;
 }
 
-Eigen::SparseMatrix<double> hessian(const Lattice& lattice, const Positions& X, bool project_psd) {
+const char* toString(HessianModel model) {
+  switch (model) {
+    case HessianModel::kExact:
+      return "exact";
+    case HessianModel::kEigenClamped:
+      return "eigen-clamped";
+    case HessianModel::kGaussNewton:
+      return "gauss-newton";
+  }
+  return "unknown";
+}
+
+Eigen::SparseMatrix<double> hessian(const Lattice& lattice, const Positions& X,
+                                    HessianModel model) {
   ReducedHessian h(lattice, std::vector<bool>(lattice.massCount(), false));
   Eigen::SparseMatrix<double> out = h.pattern();
-  h.assemble(lattice, X, project_psd, out);
+  h.assemble(lattice, X, model, out);
   return out;
 }
 

@@ -19,11 +19,25 @@ double energy(const Lattice& lattice, const Positions& X);
 /// Returns the energy; when it is +∞, G is left unspecified.
 double energyAndGradient(const Lattice& lattice, const Positions& X, Positions& G);
 
+/// Which second-derivative matrix to assemble. The two modified ones make every spring's Hessian
+/// positive semidefinite before summing, so their sum is a descent model for Newton's method.
+enum class HessianModel {
+  kExact,
+  /// Each spring's Hessian with its negative eigenvalues clamped to zero (the closest
+  /// semidefinite matrix).
+  kEigenClamped,
+  /// Straight springs clamped as above (one scalar: their transverse stiffness under
+  /// compression); angular springs as g''(c)∇c∇cᵀ, the Gauss–Newton part of
+  /// g''∇c∇cᵀ + g'∇²c with the indefinite curvature of cos θ dropped. Semidefinite because
+  /// g'' > 0 everywhere in the domain, and no eigensolver per spring (measured on the benchmark:
+  /// the same Newton iteration counts as kEigenClamped, a fraction of the assembly time).
+  kGaussNewton,
+};
+const char* toString(HessianModel model);
+
 /// Sparse 3N by 3N Hessian ∂²E/∂X², DOF 3·mass + axis, both triangles stored.
-/// With project_psd, each spring's Hessian is made positive semidefinite before it is summed
-/// (the solver's choice); without it, the exact Hessian.
 ///   X  #N by 3 positions, inside the domain
 Eigen::SparseMatrix<double> hessian(const Lattice& lattice, const Positions& X,
-                                    bool project_psd = false);
+                                    HessianModel model = HessianModel::kExact);
 
 }  // namespace defvol

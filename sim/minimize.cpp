@@ -56,6 +56,9 @@ Status SolverSettings::validate() const {
   }
   if (max_iterations < 0)
     return Error{"max iterations must be >= 0 (0 picks the solver's default)"};
+  if (psd_model == HessianModel::kExact)
+    return Error{
+        "the Newton solver's fallback model must be semidefinite (gauss-newton or eigen-clamped)"};
   if (max_saddle_escapes < 0)
     return Error{"max saddle escapes must be >= 0"};
   return Ok{};
@@ -79,6 +82,7 @@ Workspace& ShapeSolver::workspaceFor(const FixedMasses& fixed) {
   if (!workspace_ || workspace_->fixed != mask) {
     workspace_ = std::make_unique<Workspace>(*lattice_, std::move(mask));
   }
+  workspace_->psd_model = settings_.psd_model;
   return *workspace_;
 }
 
@@ -155,7 +159,7 @@ SolveResult ShapeSolver::solve(const FixedMasses& fixed, const Positions& start)
         break;
       // Stable iff the exact Hessian's LDLᵀ has positive pivots: one factorization of the
       // analyzed envelope. Only a saddle pays for an eigensolver.
-      ws.reduced.assemble(lattice, it.X, /*project_psd=*/false, ws.H);
+      ws.reduced.assemble(lattice, it.X, HessianModel::kExact, ws.H);
       if (ws.ldlt.factorize(ws.H))
         break;
       const StabilityReport stability = analyzeStability(ws.H, false);
@@ -163,7 +167,7 @@ SolveResult ShapeSolver::solve(const FixedMasses& fixed, const Positions& start)
         break;
       if (ws.rest_stiffness.size() == 0) {
         ws.rest_stiffness = ws.reduced.pattern();
-        ws.reduced.assemble(lattice, lattice.rest(), false, ws.rest_stiffness);
+        ws.reduced.assemble(lattice, lattice.rest(), HessianModel::kExact, ws.rest_stiffness);
       }
       Eigen::VectorXd direction;
       if (!bucklingMode(ws.H, ws.rest_stiffness, &direction))

@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "sim/energy.h"
 #include "sim/fixed_masses.h"
 #include "sim/lattice.h"
 
@@ -42,6 +43,8 @@ struct SolverSettings {
   SolverKind kind = SolverKind::kNewton;
   double tolerance = 1e-6;  ///< on max |∂E/∂x_free| / Lattice::forceScale()
   int max_iterations = 0;   ///< 0: the kind's default (Newton 200, CG 50 000)
+  /// Newton's semidefinite model where the exact Hessian is not positive definite.
+  HessianModel psd_model = HessianModel::kGaussNewton;
   bool escape_saddles = true;
   int max_saddle_escapes = 8;
 

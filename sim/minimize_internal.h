@@ -14,6 +14,7 @@ struct Workspace {
   // The lattice index runs along the pipe, so H is banded in its natural order: no reordering,
   // and the envelope is analyzed once here, for every factorization of every solve.
   SkylineLdlt ldlt;
+  HessianModel psd_model = HessianModel::kGaussNewton;
   Eigen::SparseMatrix<double> rest_stiffness;  // exact Hessian at rest, built on first saddle
 
   Workspace(const Lattice& lattice, std::vector<bool> mask)

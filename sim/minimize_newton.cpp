@@ -56,12 +56,12 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
 
     const Eigen::VectorXd g = reduced.gather(it.G);
     Eigen::VectorXd step;
-    reduced.assemble(lattice, it.X, /*project_psd=*/false, ws.H);
+    reduced.assemble(lattice, it.X, HessianModel::kExact, ws.H);
     const bool exact = ws.ldlt.factorize(ws.H);
     if (exact) {
       step = -ws.ldlt.solve(g);
     } else {
-      reduced.assemble(lattice, it.X, /*project_psd=*/true, ws.H);
+      reduced.assemble(lattice, it.X, ws.psd_model, ws.H);
       if (factorizeProjected(ws))
         step = -ws.ldlt.solve(g);
     }

@@ -98,7 +98,7 @@ inline void addBlock(double* values, const Slot& slot, const M& block) {
 }
 }  // namespace
 
-void ReducedHessian::assemble(const Lattice& lattice, const Positions& X, bool project_psd,
+void ReducedHessian::assemble(const Lattice& lattice, const Positions& X, HessianModel model,
                               Eigen::SparseMatrix<double>& H) const {
   assert(H.nonZeros() == pattern_.nonZeros());
   double* values = H.valuePtr();
@@ -112,7 +112,7 @@ void ReducedHessian::assemble(const Lattice& lattice, const Positions& X, bool p
     if (slots[0].start < 0 && slots[3].start < 0)
       continue;
     const Vector3d d = X.row(s.q) - X.row(s.p);
-    detail::straightTerm(d, s.rest, s.k, nullptr, &h, project_psd);
+    detail::straightTerm(d, s.rest, s.k, nullptr, &h, model != HessianModel::kExact);
     addBlock(values, slots[0], h);
     addBlock(values, slots[1], -h);
     addBlock(values, slots[2], -h);
@@ -129,7 +129,7 @@ void ReducedHessian::assemble(const Lattice& lattice, const Positions& X, bool p
       continue;
     const Vector3d u = X.row(s.a) - X.row(s.p);
     const Vector3d v = X.row(s.b) - X.row(s.p);
-    detail::angularTerm(u, v, s.k, zeta, nullptr, &h6, project_psd);
+    detail::angularTerm(u, v, s.k, zeta, nullptr, &h6, model);
     const auto huu = h6.topLeftCorner<3, 3>();
     const auto huv = h6.topRightCorner<3, 3>();
     const auto hvu = h6.bottomLeftCorner<3, 3>();

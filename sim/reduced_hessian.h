@@ -6,6 +6,7 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "sim/energy.h"
 #include "sim/lattice.h"
 
 namespace defvol {
@@ -27,8 +28,8 @@ class ReducedHessian {
 
   /// Fills H (which must have pattern()'s structure) with ∂²E/∂x_free², both triangles.
   ///   X  #N by 3 positions inside the energy's domain
-  ///   project_psd  make each spring's Hessian positive semidefinite first
-  void assemble(const Lattice& lattice, const Positions& X, bool project_psd,
+  ///   model  exact, or one of the semidefinite models (see HessianModel)
+  void assemble(const Lattice& lattice, const Positions& X, HessianModel model,
                 Eigen::SparseMatrix<double>& H) const;
 
   /// Gathers the free rows of G (#N by 3) into a vector of size().

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/energy.h"
+
 namespace defvol::detail {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -115,9 +117,10 @@ inline Matrix6d projectedAngularHessian(const Eigen::Vector3d& uh, const Eigen::
 
 /// Eq. 10 + 11 as a function of the two edge vectors u = x_a − x_p, v = x_b − x_p.
 /// grad = (∂E/∂u, ∂E/∂v); hess is the 6×6 Hessian in (u, v). +∞ outside the domain.
-/// With project, negative eigenvalues of hess are clamped to zero.
+/// hess follows model (see HessianModel in energy.h).
 inline double angularTerm(const Eigen::Vector3d& u, const Eigen::Vector3d& v, double k, double zeta,
-                          Vector6d* grad, Matrix6d* hess, bool project) {
+                          Vector6d* grad, Matrix6d* hess,
+                          HessianModel model = HessianModel::kExact) {
   const double a = u.norm(), b = v.norm();
   const double c = (a > 0.0 && b > 0.0) ? u.dot(v) / (a * b) : 1.0;
   double g1 = 0.0, g2 = 0.0;
@@ -139,17 +142,26 @@ inline double angularTerm(const Eigen::Vector3d& u, const Eigen::Vector3d& v, do
   if (grad)
     *grad = g1 * dc;
   if (hess) {
-    const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-    const Eigen::Matrix3d uu = uh * uh.transpose(), vv = vh * vh.transpose();
-    const Eigen::Matrix3d uv = uh * vh.transpose();
-    Matrix6d d2c;
-    d2c.topLeftCorner<3, 3>() = (3.0 * c * uu - c * I - uv.transpose() - uv) / (a * a);
-    d2c.bottomRightCorner<3, 3>() = (3.0 * c * vv - c * I - uv - uv.transpose()) / (b * b);
-    d2c.topRightCorner<3, 3>() = ((I - uu) * (I - vv)) / (a * b);
-    d2c.bottomLeftCorner<3, 3>() = d2c.topRightCorner<3, 3>().transpose();
-    *hess = g2 * dc * dc.transpose() + g1 * d2c;
-    if (project)
-      *hess = projectedAngularHessian(uh, vh, a, b, c, g1, g2);
+    switch (model) {
+      case HessianModel::kExact: {
+        const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+        const Eigen::Matrix3d uu = uh * uh.transpose(), vv = vh * vh.transpose();
+        const Eigen::Matrix3d uv = uh * vh.transpose();
+        Matrix6d d2c;
+        d2c.topLeftCorner<3, 3>() = (3.0 * c * uu - c * I - uv.transpose() - uv) / (a * a);
+        d2c.bottomRightCorner<3, 3>() = (3.0 * c * vv - c * I - uv - uv.transpose()) / (b * b);
+        d2c.topRightCorner<3, 3>() = ((I - uu) * (I - vv)) / (a * b);
+        d2c.bottomLeftCorner<3, 3>() = d2c.topRightCorner<3, 3>().transpose();
+        *hess = g2 * dc * dc.transpose() + g1 * d2c;
+        break;
+      }
+      case HessianModel::kEigenClamped:
+        *hess = projectedAngularHessian(uh, vh, a, b, c, g1, g2);
+        break;
+      case HessianModel::kGaussNewton:
+        *hess = g2 * dc * dc.transpose();
+        break;
+    }
   }
   return e;
 }

@@ -64,20 +64,23 @@ void BM_HessianAssembly(benchmark::State& state) {
   const Fixture& f = fixture();
   const ReducedHessian reduced(f.lattice, f.fixed.mask(f.lattice.massCount()));
   Eigen::SparseMatrix<double> H = reduced.pattern();
-  const bool project = state.range(0) != 0;
+  const auto model = static_cast<HessianModel>(state.range(0));
   for (auto _ : state) {
-    reduced.assemble(f.lattice, f.X, project, H);
+    reduced.assemble(f.lattice, f.X, model, H);
     benchmark::ClobberMemory();
   }
-  state.SetLabel(project ? "projected" : "exact");
+  state.SetLabel(toString(model));
 }
-BENCHMARK(BM_HessianAssembly)->Arg(0)->Arg(1);
+BENCHMARK(BM_HessianAssembly)
+    ->Arg(static_cast<int>(HessianModel::kExact))
+    ->Arg(static_cast<int>(HessianModel::kEigenClamped))
+    ->Arg(static_cast<int>(HessianModel::kGaussNewton));
 
 void BM_Factorization(benchmark::State& state) {
   const Fixture& f = fixture();
   const ReducedHessian reduced(f.lattice, f.fixed.mask(f.lattice.massCount()));
   Eigen::SparseMatrix<double> H = reduced.pattern();
-  reduced.assemble(f.lattice, f.X, false, H);
+  reduced.assemble(f.lattice, f.X, HessianModel::kExact, H);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
       ldlt;
   ldlt.analyzePattern(H);
@@ -92,7 +95,7 @@ void BM_SkylineFactorization(benchmark::State& state) {
   const Fixture& f = fixture();
   const ReducedHessian reduced(f.lattice, f.fixed.mask(f.lattice.massCount()));
   Eigen::SparseMatrix<double> H = reduced.pattern();
-  reduced.assemble(f.lattice, f.X, false, H);
+  reduced.assemble(f.lattice, f.X, HessianModel::kExact, H);
   SkylineLdlt ldlt;
   ldlt.analyzePattern(H);
   for (auto _ : state) {

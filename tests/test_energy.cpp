@@ -437,7 +437,7 @@ TEST(EnergyHessian, MatchesDifferencesOfTheGradient) {
       const Positions X = derivativeShape(lattice, c, rng);
       if (c.sheared)
         expectClearOfKink(lattice, X, h);
-      const Eigen::MatrixXd H(hessian(lattice, X, /*project_psd=*/false));
+      const Eigen::MatrixXd H(hessian(lattice, X, HessianModel::kExact));
       ASSERT_EQ(H.rows(), X.size());
       ASSERT_EQ(H.cols(), X.size());
       // Same step as for the gradient: the error analysis is the same one derivative up.
@@ -474,12 +474,13 @@ TEST(EnergyHessian, IsSymmetric) {
     SCOPED_TRACE(c.name);
     const Lattice lattice = makeLattice(c.dims, c.spacing, c.zeta);
     const Positions X = derivativeShape(lattice, c, rng);
-    for (bool project : {false, true}) {
-      const Eigen::MatrixXd H(hessian(lattice, X, project));
+    for (HessianModel model :
+         {HessianModel::kExact, HessianModel::kEigenClamped, HessianModel::kGaussNewton}) {
+      const Eigen::MatrixXd H(hessian(lattice, X, model));
       // Mirrored entries are the same sums of the same products taken in a different order (and
       // the projection's V Λ Vᵀ is symmetric only up to rounding): a few eps of the largest entry.
       EXPECT_LE((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-13 * H.cwiseAbs().maxCoeff())
-          << "project_psd " << project;
+          << toString(model);
     }
   }
 }
@@ -499,14 +500,16 @@ TEST(EnergyHessian, ProjectedIsPositiveSemidefiniteWhereExactIsNot) {
                                  makeLattice({5, 4, 3}, {0.1, 0.2, 0.3}, kShearZeta)}) {
     SCOPED_TRACE(testing::Message() << lattice.nx() << "x" << lattice.ny() << "x" << lattice.nz());
     const Positions X = compressedBentShape(lattice);
-    const Eigen::MatrixXd exact(hessian(lattice, X, false));
-    const Eigen::MatrixXd projected(hessian(lattice, X, true));
+    const Eigen::MatrixXd exact(hessian(lattice, X, HessianModel::kExact));
     const double norm = spectralNorm(exact);
     // The premise: this shape really makes the exact Hessian indefinite, by a clear margin.
     EXPECT_LT(smallestEigenvalue(exact), -1e-4 * norm);
-    // A sum of semidefinite spring Hessians: semidefinite up to the rounding of each spring's
-    // eigendecomposition, a few eps of the norm; 1e-9 leaves a wide berth.
-    EXPECT_GE(smallestEigenvalue(projected), -1e-9 * norm);
+    for (HessianModel model : {HessianModel::kEigenClamped, HessianModel::kGaussNewton}) {
+      const Eigen::MatrixXd projected(hessian(lattice, X, model));
+      // A sum of semidefinite spring Hessians: semidefinite up to the rounding of each spring's
+      // eigendecomposition, a few eps of the norm; 1e-9 leaves a wide berth.
+      EXPECT_GE(smallestEigenvalue(projected), -1e-9 * norm) << toString(model);
+    }
   }
 }
 
@@ -518,9 +521,13 @@ TEST(EnergyHessian, ProjectedEqualsExactAtRest) {
     // angles), so projecting changes nothing beyond rounding: the rest positions' rounding makes
     // some 1 − rest/l a tiny negative, which the projection clamps, and rank-deficient blocks go
     // through an eigendecomposition; both are a few eps of the largest entry.
-    const Eigen::MatrixXd exact(hessian(lattice, lattice.rest(), false));
-    const Eigen::MatrixXd projected(hessian(lattice, lattice.rest(), true));
-    EXPECT_LE((projected - exact).cwiseAbs().maxCoeff(), 1e-12 * exact.cwiseAbs().maxCoeff());
+    // Gauss–Newton drops g'(c)∇²c, which vanishes at rest with c = 0 and g'(0) = 0.
+    const Eigen::MatrixXd exact(hessian(lattice, lattice.rest(), HessianModel::kExact));
+    for (HessianModel model : {HessianModel::kEigenClamped, HessianModel::kGaussNewton}) {
+      const Eigen::MatrixXd projected(hessian(lattice, lattice.rest(), model));
+      EXPECT_LE((projected - exact).cwiseAbs().maxCoeff(), 1e-12 * exact.cwiseAbs().maxCoeff())
+          << toString(model);
+    }
     // And the rest shape is a minimum: the exact Hessian is semidefinite there.
     EXPECT_GE(smallestEigenvalue(exact), -1e-9 * spectralNorm(exact));
   }

@@ -157,6 +157,22 @@ TEST(Solvers, NewtonAndConjugateGradientAgree) {
   }
 }
 
+// Newton's two semidefinite fallback models lead to the same minimum.
+TEST(Solvers, NewtonFallbackModelsAgree) {
+  const Lattice lattice = defaultPipe();
+  const PipeConstraint c{0.7, 0.5, 0.2, 80 * kDeg, 20 * kDeg};
+  SolverSettings gauss = solver(SolverKind::kNewton), clamped = gauss;
+  clamped.psd_model = HessianModel::kEigenClamped;
+  const Positions guess = hermiteGuess(lattice, c);
+  const SolveResult a = minimize(lattice, c.fixedMasses(lattice), guess, gauss);
+  const SolveResult b = minimize(lattice, c.fixedMasses(lattice), guess, clamped);
+  ASSERT_TRUE(a.converged() && b.converged());
+  EXPECT_NEAR(a.energy, b.energy, 1e-9 * a.energy);
+  SolverSettings exact = gauss;
+  exact.psd_model = HessianModel::kExact;
+  EXPECT_FALSE(exact.validate().ok());
+}
+
 // Continuation along an edge: starting from the answer for a nearby constraint costs fewer
 // iterations than the Hermite guess, and starting from the answer itself costs none.
 TEST(Solvers, WarmStartFromANearbyShape) {
@@ -243,9 +259,9 @@ TEST(Projection, StructuredEqualsFullEigenClamp) {
       v = 0.3 * v + u;  // sharper angles, c² above ζ
     const double zeta = t % 3 ? 0.5 : 0.05;
     detail::Matrix6d exact, projected;
-    if (!std::isfinite(detail::angularTerm(u, v, 2.0, zeta, nullptr, &exact, false)))
+    if (!std::isfinite(detail::angularTerm(u, v, 2.0, zeta, nullptr, &exact, HessianModel::kExact)))
       continue;
-    detail::angularTerm(u, v, 2.0, zeta, nullptr, &projected, true);
+    detail::angularTerm(u, v, 2.0, zeta, nullptr, &projected, HessianModel::kEigenClamped);
     Eigen::SelfAdjointEigenSolver<detail::Matrix6d> eig(exact);
     const detail::Matrix6d clamped = eig.eigenvectors() *
                                      eig.eigenvalues().cwiseMax(0.0).asDiagonal() *
