@@ -10,7 +10,8 @@ namespace defvol::detail {
 struct Workspace {
   std::vector<bool> fixed;
   ReducedHessian reduced;
-  Eigen::SparseMatrix<double> H;  // pattern of `reduced`, values overwritten per assembly
+  Eigen::SparseMatrix<double> H;      // pattern of `reduced`, values overwritten per assembly
+  Eigen::SparseMatrix<double> model;  // the semidefinite model, same pattern
   // The lattice index runs along the pipe, so H is banded in its natural order: no reordering,
   // and the envelope is analyzed once here, for every factorization of every solve.
   SkylineLdlt ldlt;
@@ -18,7 +19,7 @@ struct Workspace {
   Eigen::SparseMatrix<double> rest_stiffness;  // exact Hessian at rest, built on first saddle
 
   Workspace(const Lattice& lattice, std::vector<bool> mask)
-      : fixed(std::move(mask)), reduced(lattice, fixed), H(reduced.pattern()) {
+      : fixed(std::move(mask)), reduced(lattice, fixed), H(reduced.pattern()), model(reduced.pattern()) {
     ldlt.analyzePattern(H);
   }
 };

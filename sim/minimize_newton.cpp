@@ -1,12 +1,14 @@
 // Newton's method on the free masses.
 //
 // Each iteration first factorizes the exact Hessian; when it is positive definite (always, near a
-// stable minimum) the step is the exact Newton step, and convergence is quadratic. Otherwise each
-// spring's Hessian is made positive semidefinite and summed, which guarantees a descent
-// direction. Projection alone converges only linearly: clamping the negative curvature of bent
-// angular springs makes the model too stiff (measured: 19–98 iterations against 5–52 for this
-// hybrid on the same constraints). Where the projected model is too stiff, e.g. when drifting off
-// a saddle, a full step is extended by doubling while the energy keeps falling.
+// stable minimum) the step is the exact Newton step with an Armijo line search, and convergence
+// is quadratic. Otherwise every spring's Hessian is made positive semidefinite (SolverSettings::
+// psd_model) and the sum, factorized, gives a descent step; a full step is extended by doubling
+// while the energy keeps falling. Projection alone converges only linearly: the clamped negative
+// curvature of bent angular springs makes the model too stiff (measured: 19–98 iterations against
+// 5–52 for the exact-first hybrid on the same constraints). When the next iterate is still
+// indefinite, the solver switches to a trust region: Steihaug–Toint CG on the exact Hessian,
+// preconditioned by the factorized model, which follows negative curvature to the region's edge.
 
 #include <cmath>
 
@@ -17,6 +19,63 @@
 namespace defvol::detail {
 
 namespace {
+
+struct SteihaugStep {
+  Eigen::VectorXd p;
+  double m_norm = 0.0;  // ‖p‖_M
+  bool boundary = false;
+};
+
+// Steihaug–Toint truncated CG (Nocedal & Wright, Alg. 7.2) on min gᵀp + ½ pᵀHp, ‖p‖_M ≤ radius,
+// preconditioned by the factorized semidefinite model M. Where H has negative curvature, CG
+// meets it and goes to the boundary along it: the model cannot see that direction, H can.
+SteihaugStep steihaug(const Eigen::SparseMatrix<double>& H, const SkylineLdlt& M,
+                      const Eigen::VectorXd& g, double radius) {
+  SteihaugStep out;
+  const Eigen::Index n = g.size();
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(n), r = g, z = M.solve(r), d = -z;
+  double rz = r.dot(z);
+  double pp = 0.0, pd = 0.0, dd = rz;  // pᵀMp, pᵀMd, dᵀMd by the usual recurrences
+  const double stop = 1e-3 * std::sqrt(std::max(rz, 0.0));
+  auto toBoundary = [&](double* m_norm) {
+    // τ ≥ 0 with ‖p + τ d‖²_M = radius².
+    const double disc = pd * pd + dd * (radius * radius - pp);
+    const double tau = (-pd + std::sqrt(std::max(disc, 0.0))) / dd;
+    *m_norm = radius;
+    return Eigen::VectorXd(p + tau * d);
+  };
+  for (int j = 0; j < 50; ++j) {
+    const Eigen::VectorXd Hd = H * d;
+    const double kappa = d.dot(Hd);
+    if (!(kappa > 0.0)) {
+      out.p = toBoundary(&out.m_norm);
+      out.boundary = true;
+      return out;
+    }
+    const double alpha = rz / kappa;
+    const double pp_next = pp + 2.0 * alpha * pd + alpha * alpha * dd;
+    if (pp_next >= radius * radius) {
+      out.p = toBoundary(&out.m_norm);
+      out.boundary = true;
+      return out;
+    }
+    p += alpha * d;
+    r += alpha * Hd;
+    z = M.solve(r);
+    const double rz_next = r.dot(z);
+    pp = pp_next;
+    if (std::sqrt(std::max(rz_next, 0.0)) <= stop)
+      break;
+    const double beta = rz_next / rz;
+    pd = beta * (pd + alpha * dd);
+    dd = rz_next + beta * beta * dd;
+    d = -z + beta * d;
+    rz = rz_next;
+  }
+  out.p = p;
+  out.m_norm = std::sqrt(pp);
+  return out;
+}
 
 // Factorizes the projected Hessian, shifting its diagonal when it is only semidefinite (a free
 // mass held by compressed springs alone has no transverse stiffness). Returns false when even a
@@ -36,10 +95,19 @@ bool factorizeProjected(Workspace& ws) {
 
 }  // namespace
 
+// Indefinite iterations taken as line-search steps on the semidefinite model before switching
+// to the trust region. One: most cold starts leave the indefinite region in a single model step
+// (measured: median 5 iterations either way), and those that do not are the ones that creep
+// along directions the model cannot see (p95 45 iterations with line search only, 23 with the
+// switch; benchmark of 100 constraints).
+constexpr int kLineSearchIndefiniteSteps = 1;
+
 DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force_tolerance,
                              int max_iterations, Iterate& it) {
   const ReducedHessian& reduced = ws.reduced;
   Positions trial;
+  double radius = 0.0;
+  int indefinite_streak = 0;  // trust region of the indefinite phase, in the model's norm
   auto energyAt = [&](const Eigen::VectorXd& step, double alpha) {
     trial = it.X;
     reduced.scatterAdd(step, alpha, trial);
@@ -59,7 +127,40 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
     reduced.assemble(lattice, it.X, HessianModel::kExact, ws.H);
     const bool exact = ws.ldlt.factorize(ws.H);
     if (exact) {
+      indefinite_streak = 0;
       step = -ws.ldlt.solve(g);
+    } else if (indefinite_streak++ >= kLineSearchIndefiniteSteps) {
+      reduced.assemble(lattice, it.X, ws.psd_model, ws.model);
+      std::swap(ws.H, ws.model);  // factorizeProjected works on ws.H
+      const bool ok = factorizeProjected(ws);
+      std::swap(ws.H, ws.model);  // ws.H: exact again
+      if (ok) {
+        if (radius <= 0.0)
+          radius = std::sqrt(std::max(g.dot(ws.ldlt.solve(g)), 0.0));
+        bool moved = false;
+        for (int attempt = 0; attempt < 12 && !moved; ++attempt) {
+          const SteihaugStep s = steihaug(ws.H, ws.ldlt, g, radius);
+          const double predicted = -(g.dot(s.p) + 0.5 * s.p.dot(ws.H * s.p));
+          const double e = energyAt(s.p, 1.0);
+          const double actual = it.energy - e;
+          if (std::isfinite(e) && predicted > 0.0 && actual > 1e-4 * predicted) {
+            const double rho = actual / predicted;
+            if (rho > 0.75 && s.boundary)
+              radius *= 2.0;
+            if (rho < 0.25)
+              radius = 0.25 * s.m_norm;
+            reduced.scatterAdd(s.p, 1.0, it.X);
+            it.energy = energyAndGradient(lattice, it.X, it.G);
+            ++it.evaluations;
+            moved = true;
+          } else {
+            radius = 0.25 * s.m_norm;
+          }
+        }
+        if (moved)
+          continue;
+        return DescentOutcome::kLineSearchFailed;
+      }
     } else {
       reduced.assemble(lattice, it.X, ws.psd_model, ws.H);
       if (factorizeProjected(ws))
