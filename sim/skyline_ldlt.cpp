@@ -5,66 +5,59 @@
 
 namespace defvol {
 
-namespace {
-// Eigen's dot is vectorized (the compiler may not reorder a plain loop's sum); its order is fixed
-// by length and alignment, so results stay bit-identical run to run.
-inline double dot(const double* a, const double* b, int n) {
-  if (n <= 0)
-    return 0.0;
-  return Eigen::Map<const Eigen::VectorXd>(a, n).dot(Eigen::Map<const Eigen::VectorXd>(b, n));
-}
-}  // namespace
-
 void SkylineLdlt::analyzePattern(const Eigen::SparseMatrix<double>& A) {
   assert(A.rows() == A.cols() && A.isCompressed());
   n_ = A.rows();
-  first_.assign(n_, 0);
+  last_.assign(n_, 0);
   start_.assign(n_ + 1, 0);
-  // Column i of the symmetric A holds row i's lower entries (rows j ≤ i of column i).
-  for (Eigen::Index i = 0; i < n_; ++i) {
-    int first = static_cast<int>(i);
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, i); it; ++it) {
-      if (it.row() <= i)
-        first = std::min(first, static_cast<int>(it.row()));
+  // Column j of L spans rows j+1 .. last_[j]. Elimination of column j fills rows up to its last
+  // entry in every later column it touches, so the envelope is made non-decreasing: then it
+  // holds all the fill.
+  int running = 0;
+  for (Eigen::Index j = 0; j < n_; ++j) {
+    int last = static_cast<int>(j);
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
+      last = std::max(last, static_cast<int>(it.row()));
     }
-    first_[i] = first;
-    start_[i + 1] = start_[i] + static_cast<size_t>(i - first);
+    running = std::max(running, last);
+    last_[j] = running;
+    start_[j + 1] = start_[j] + static_cast<size_t>(running - j);
   }
   values_.assign(start_[n_], 0.0);
   d_.assign(n_, 0.0);
-  work_.assign(n_, 0.0);
 }
 
 bool SkylineLdlt::factorize(const Eigen::SparseMatrix<double>& A, double shift) {
   assert(A.rows() == n_);
-  for (Eigen::Index i = 0; i < n_; ++i) {
-    const int fi = first_[i];
-    double* li = values_.data() + start_[i];  // L(i, fi .. i−1)
-    std::fill(li, li + (i - fi), 0.0);
-    double diag = shift;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, i); it; ++it) {
-      if (it.row() < i)
-        li[it.row() - fi] = it.value();
-      if (it.row() == i)
-        diag += it.value();
+  std::fill(values_.begin(), values_.end(), 0.0);
+  for (Eigen::Index j = 0; j < n_; ++j) {
+    double* col = values_.data() + start_[j] - (j + 1);  // col[i] = entry (i, j), i > j
+    d_[j] = shift;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
+      if (it.row() > j)
+        col[it.row()] = it.value();
+      if (it.row() == j)
+        d_[j] += it.value();
     }
-    // u_j = L(i,j)·D_j accumulates in li in place of L(i,j) until row i is done.
-    for (int j = fi; j < i; ++j) {
-      const int fj = first_[j];
-      const int k0 = std::max(fi, fj);
-      const double* lj = values_.data() + start_[j] - fj;  // lj[k] = L(j, k)
-      const double* ui = li - fi;                          // ui[k] = u_k of row i
-      li[j - fi] -= dot(ui + k0, lj + k0, j - k0);
-    }
-    for (int j = fi; j < i; ++j) {
-      const double u = li[j - fi];
-      const double l = u / d_[j];
-      diag -= u * l;
-      li[j - fi] = l;
-    }
-    if (!(diag > 0.0))
+  }
+  // Right-looking: eliminating column j subtracts u_k u_i / d_j from every (i, k), j < k ≤ i,
+  // u = the column before division. Each update is an axpy over contiguous rows (no reduction),
+  // which the compiler vectorizes as it stands.
+  for (Eigen::Index j = 0; j < n_; ++j) {
+    const double dj = d_[j];
+    if (!(dj > 0.0))
       return false;
-    d_[i] = diag;
+    double* uj = values_.data() + start_[j] - (j + 1);  // uj[i], j < i ≤ last_[j]
+    const int last = last_[j];
+    for (int k = static_cast<int>(j) + 1; k <= last; ++k) {
+      const double lkj = uj[k] / dj;
+      d_[k] -= lkj * uj[k];
+      double* uk = values_.data() + start_[k] - (k + 1);
+      for (int i = k + 1; i <= last; ++i)
+        uk[i] -= lkj * uj[i];
+    }
+    for (int i = static_cast<int>(j) + 1; i <= last; ++i)
+      uj[i] /= dj;
   }
   return true;
 }
@@ -72,19 +65,20 @@ bool SkylineLdlt::factorize(const Eigen::SparseMatrix<double>& A, double shift) 
 Eigen::VectorXd SkylineLdlt::solve(const Eigen::VectorXd& b) const {
   assert(b.size() == n_);
   Eigen::VectorXd x = b;
-  for (Eigen::Index i = 0; i < n_; ++i) {  // L y = b
-    const int fi = first_[i];
-    const double* li = values_.data() + start_[i] - fi;
-    x[i] -= dot(li + fi, x.data() + fi, static_cast<int>(i) - fi);
+  for (Eigen::Index j = 0; j < n_; ++j) {  // L y = b, column by column
+    const double* lj = values_.data() + start_[j] - (j + 1);
+    const double xj = x[j];
+    for (int i = static_cast<int>(j) + 1; i <= last_[j]; ++i)
+      x[i] -= lj[i] * xj;
   }
   for (Eigen::Index i = 0; i < n_; ++i)
     x[i] /= d_[i];
-  for (Eigen::Index i = n_ - 1; i >= 0; --i) {  // Lᵀ x = z
-    const int fi = first_[i];
-    const double* li = values_.data() + start_[i] - fi;
-    const double xi = x[i];
-    for (int k = fi; k < i; ++k)
-      x[k] -= li[k] * xi;
+  for (Eigen::Index j = n_ - 1; j >= 0; --j) {  // Lᵀ x = z
+    const double* lj = values_.data() + start_[j] - (j + 1);
+    double t = x[j];
+    for (int i = static_cast<int>(j) + 1; i <= last_[j]; ++i)
+      t -= lj[i] * x[i];
+    x[j] = t;
   }
   return x;
 }

@@ -1,10 +1,10 @@
 #pragma once
-// LDLᵀ of a symmetric positive definite sparse matrix stored by its envelope (skyline): row i
-// holds the dense segment from its first non-zero column to the diagonal.
+// LDLᵀ of a symmetric positive definite sparse matrix stored by its envelope: column j of L
+// holds the dense segment from the diagonal down to its last non-zero row.
 //
 // Why not Eigen's SimplicialLDLT: the lattice Hessian in DESIGN.md's index order is banded
 // (half-bandwidth 3·ny·nz + 2 unknowns: 29 for the 3×3 pipe), so the envelope has no fill worth
-// tracking, and the dense row segments give contiguous dot products the compiler vectorizes.
+// tracking, and the dense column segments make every update a contiguous axpy.
 // Measured on the 21×3×3 pipe: see defvol_microbench BM_Factorization. It also stops at the first
 // non-positive pivot, which is all the Newton solver needs to know about an indefinite Hessian.
 
@@ -29,11 +29,10 @@ class SkylineLdlt {
 
  private:
   Eigen::Index n_ = 0;
-  std::vector<int> first_;      // first column of row i's segment
-  std::vector<size_t> start_;   // offset of L(i, first_[i]) in values_
-  std::vector<double> values_;  // strictly lower rows, dense segments
+  std::vector<int> last_;       // last row of column j's segment (non-decreasing)
+  std::vector<size_t> start_;   // offset of L(j+1, j) in values_
+  std::vector<double> values_;  // strictly lower columns, dense segments
   std::vector<double> d_;
-  std::vector<double> work_;
 };
 
 }  // namespace defvol
