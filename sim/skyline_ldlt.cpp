@@ -29,35 +29,54 @@ void SkylineLdlt::analyzePattern(const Eigen::SparseMatrix<double>& A) {
 
 bool SkylineLdlt::factorize(const Eigen::SparseMatrix<double>& A, double shift) {
   assert(A.rows() == n_);
-  std::fill(values_.begin(), values_.end(), 0.0);
-  for (Eigen::Index j = 0; j < n_; ++j) {
+  for (Eigen::Index j = 0; j < n_; ++j) {  // copy A's lower columns, zeros in the gaps
     double* col = values_.data() + start_[j] - (j + 1);  // col[i] = entry (i, j), i > j
     d_[j] = shift;
+    Eigen::Index next = j + 1;
     for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
-      if (it.row() > j)
-        col[it.row()] = it.value();
-      if (it.row() == j)
+      const Eigen::Index i = it.row();
+      if (i == j)
         d_[j] += it.value();
+      if (i <= j)
+        continue;
+      while (next < i)
+        col[next++] = 0.0;
+      col[i] = it.value();
+      next = i + 1;
     }
+    while (next <= last_[j])
+      col[next++] = 0.0;
   }
   // Right-looking: eliminating column j subtracts u_k u_i / d_j from every (i, k), j < k ≤ i,
-  // u = the column before division. Each update is an axpy over contiguous rows (no reduction),
-  // which the compiler vectorizes as it stands.
+  // u = the column before division. Each update is an axpy over contiguous rows (no reduction,
+  // so the compiler vectorizes it); columns k go two at a time so each u_i is loaded once.
   for (Eigen::Index j = 0; j < n_; ++j) {
     const double dj = d_[j];
     if (!(dj > 0.0))
       return false;
-    double* uj = values_.data() + start_[j] - (j + 1);  // uj[i], j < i ≤ last_[j]
+    const double* uj = values_.data() + start_[j] - (j + 1);  // uj[i], j < i ≤ last_[j]
     const int last = last_[j];
-    for (int k = static_cast<int>(j) + 1; k <= last; ++k) {
-      const double lkj = uj[k] / dj;
-      d_[k] -= lkj * uj[k];
-      double* uk = values_.data() + start_[k] - (k + 1);
-      for (int i = k + 1; i <= last; ++i)
-        uk[i] -= lkj * uj[i];
+    int k = static_cast<int>(j) + 1;
+    for (; k + 1 <= last; k += 2) {
+      const double l0 = uj[k] / dj, l1 = uj[k + 1] / dj;
+      d_[k] -= l0 * uj[k];
+      d_[k + 1] -= l1 * uj[k + 1];
+      double* u0 = values_.data() + start_[k] - (k + 1);
+      double* u1 = values_.data() + start_[k + 1] - (k + 2);
+      u0[k + 1] -= l0 * uj[k + 1];
+      for (int i = k + 2; i <= last; ++i) {
+        const double u = uj[i];
+        u0[i] -= l0 * u;
+        u1[i] -= l1 * u;
+      }
     }
+    if (k <= last) {
+      const double l0 = uj[k] / dj;
+      d_[k] -= l0 * uj[k];
+    }
+    double* lj = values_.data() + start_[j] - (j + 1);
     for (int i = static_cast<int>(j) + 1; i <= last; ++i)
-      uj[i] /= dj;
+      lj[i] /= dj;
   }
   return true;
 }
