@@ -162,16 +162,20 @@ SolveResult ShapeSolver::solve(const FixedMasses& fixed, const Positions& start)
       ws.reduced.assemble(lattice, it.X, HessianModel::kExact, ws.H);
       if (ws.ldlt.factorize(ws.H))
         break;
-      const StabilityReport stability = analyzeStability(ws.H, false);
-      if (stability.stable)
-        break;
       if (ws.rest_stiffness.size() == 0) {
         ws.rest_stiffness = ws.reduced.pattern();
         ws.reduced.assemble(lattice, lattice.rest(), HessianModel::kExact, ws.rest_stiffness);
       }
+      // The buckling mode when there is one; otherwise H may be only semidefinite (then
+      // analyzeStability decides) or Lanczos in K's metric did not converge (then H's own most
+      // negative eigenvector).
       Eigen::VectorXd direction;
-      if (!bucklingMode(ws.H, ws.rest_stiffness, &direction))
+      if (!bucklingMode(ws.H, ws.rest_stiffness, &direction)) {
+        const StabilityReport stability = analyzeStability(ws.H, false);
+        if (stability.stable)
+          break;
         direction = stability.direction;
+      }
       if (r.saddle_escapes >= settings_.max_saddle_escapes || direction.size() == 0 ||
           !escapeSaddle(lattice, ws.reduced, direction, it)) {
         r.status = SolveStatus::kUnstable;
