@@ -26,6 +26,7 @@ struct SteihaugStep {
   Eigen::VectorXd p;
   double m_norm = 0.0;  // ‖p‖_M
   bool boundary = false;
+  bool negative_curvature = false;  // CG met dᵀHd ≤ 0: H is indefinite here
 };
 
 // Steihaug–Toint truncated CG (Nocedal & Wright, Alg. 7.2) on min gᵀp + ½ pᵀHp, ‖p‖_M ≤ radius,
@@ -52,6 +53,7 @@ SteihaugStep steihaug(const Eigen::SparseMatrix<double>& H, const SkylineLdlt& M
     if (!(kappa > 0.0)) {
       out.p = toBoundary(&out.m_norm);
       out.boundary = true;
+      out.negative_curvature = true;
       return out;
     }
     const double alpha = rz / kappa;
@@ -110,8 +112,9 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
   Positions trial;
   double radius = 0.0;
   int indefinite_streak = 0;
-  bool chord = false;  // ws.ldlt holds the exact factorization at the previous iterate  // trust
-                       // region of the indefinite phase, in the model's norm
+  bool chord = false;
+  bool skip_exact = false;  // ws.ldlt holds the exact factorization at the previous iterate  //
+                            // trust region of the indefinite phase, in the model's norm
   auto energyAt = [&](const Eigen::VectorXd& step, double alpha) {
     trial = it.X;
     reduced.scatterAdd(step, alpha, trial);
@@ -148,7 +151,10 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
       }
     }
     reduced.assemble(lattice, it.X, HessianModel::kExact, ws.H);
-    const bool exact = ws.ldlt.factorize(ws.H);
+    // After CG has just met negative curvature, H one step away is almost surely indefinite
+    // too: skip the factorization that would only find that out.
+    const bool exact = !skip_exact && ws.ldlt.factorize(ws.H);
+    skip_exact = false;
     if (exact) {
       indefinite_streak = 0;
       step = -ws.ldlt.solve(g);
@@ -163,6 +169,7 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
         bool moved = false;
         for (int attempt = 0; attempt < 12 && !moved; ++attempt) {
           const SteihaugStep s = steihaug(ws.H, ws.ldlt, g, radius);
+          skip_exact = s.negative_curvature;
           const double predicted = -(g.dot(s.p) + 0.5 * s.p.dot(ws.H * s.p));
           const double e = energyAt(s.p, 1.0);
           const double actual = it.energy - e;
