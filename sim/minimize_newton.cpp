@@ -99,6 +99,38 @@ bool factorizeProjected(Workspace& ws) {
 
 }  // namespace
 
+// One trust-region step on the exact Hessian ws.H, preconditioned by the factorized model in
+// ws.ldlt: up to 12 tries, shrinking the radius after each rejection. Returns false when none
+// lowers the energy.
+bool trustRegionStep(const Lattice& lattice, Workspace& ws, const Eigen::VectorXd& g,
+                     double& radius, bool& met_negative_curvature, Iterate& it, Positions& trial) {
+  if (radius <= 0.0)
+    radius = std::sqrt(std::max(g.dot(ws.ldlt.solve(g)), 0.0));
+  for (int attempt = 0; attempt < 12; ++attempt) {
+    const SteihaugStep s = steihaug(ws.H, ws.ldlt, g, radius);
+    met_negative_curvature = s.negative_curvature;
+    const double predicted = -(g.dot(s.p) + 0.5 * s.p.dot(ws.H * s.p));
+    trial = it.X;
+    ws.reduced.scatterAdd(s.p, 1.0, trial);
+    const double e = energy(lattice, trial);
+    ++it.evaluations;
+    const double actual = it.energy - e;
+    if (std::isfinite(e) && predicted > 0.0 && actual > 1e-4 * predicted) {
+      const double rho = actual / predicted;
+      if (rho > 0.75 && s.boundary)
+        radius *= 2.0;
+      if (rho < 0.25)
+        radius = 0.25 * s.m_norm;
+      it.X = trial;
+      it.energy = energyAndGradient(lattice, it.X, it.G);
+      ++it.evaluations;
+      return true;
+    }
+    radius = 0.25 * s.m_norm;
+  }
+  return false;
+}
+
 // Indefinite iterations taken as line-search steps on the semidefinite model before switching
 // to the trust region. One: most cold starts leave the indefinite region in a single model step
 // (measured: median 5 iterations either way), and those that do not are the ones that creep
@@ -110,11 +142,10 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
                              int max_iterations, Iterate& it) {
   const ReducedHessian& reduced = ws.reduced;
   Positions trial;
-  double radius = 0.0;
-  int indefinite_streak = 0;
-  bool chord = false;
-  bool skip_exact = false;  // ws.ldlt holds the exact factorization at the previous iterate  //
-                            // trust region of the indefinite phase, in the model's norm
+  double radius = 0.0;        // trust region of the indefinite phase, in the model's norm
+  int indefinite_streak = 0;  // consecutive iterations whose exact Hessian was not definite
+  bool chord = false;         // ws.ldlt holds the exact factorization at the previous iterate
+  bool skip_exact = false;    // CG just met negative curvature
   auto energyAt = [&](const Eigen::VectorXd& step, double alpha) {
     trial = it.X;
     reduced.scatterAdd(step, alpha, trial);
@@ -162,34 +193,11 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
       reduced.assemble(lattice, it.X, ws.psd_model, ws.model);
       std::swap(ws.H, ws.model);  // factorizeProjected works on ws.H
       const bool ok = factorizeProjected(ws);
-      std::swap(ws.H, ws.model);  // ws.H: exact again
+      std::swap(ws.H, ws.model);  // ws.H is the exact Hessian again, ws.ldlt the model's factor
       if (ok) {
-        if (radius <= 0.0)
-          radius = std::sqrt(std::max(g.dot(ws.ldlt.solve(g)), 0.0));
-        bool moved = false;
-        for (int attempt = 0; attempt < 12 && !moved; ++attempt) {
-          const SteihaugStep s = steihaug(ws.H, ws.ldlt, g, radius);
-          skip_exact = s.negative_curvature;
-          const double predicted = -(g.dot(s.p) + 0.5 * s.p.dot(ws.H * s.p));
-          const double e = energyAt(s.p, 1.0);
-          const double actual = it.energy - e;
-          if (std::isfinite(e) && predicted > 0.0 && actual > 1e-4 * predicted) {
-            const double rho = actual / predicted;
-            if (rho > 0.75 && s.boundary)
-              radius *= 2.0;
-            if (rho < 0.25)
-              radius = 0.25 * s.m_norm;
-            reduced.scatterAdd(s.p, 1.0, it.X);
-            it.energy = energyAndGradient(lattice, it.X, it.G);
-            ++it.evaluations;
-            moved = true;
-          } else {
-            radius = 0.25 * s.m_norm;
-          }
-        }
-        if (moved)
-          continue;
-        return DescentOutcome::kLineSearchFailed;
+        if (!trustRegionStep(lattice, ws, g, radius, skip_exact, it, trial))
+          return DescentOutcome::kLineSearchFailed;
+        continue;
       }
     } else {
       reduced.assemble(lattice, it.X, ws.psd_model, ws.H);
