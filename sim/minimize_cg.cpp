@@ -23,11 +23,8 @@ DescentOutcome conjugateGradientDescent(const Lattice& lattice, Workspace& ws,
   Positions trial_x, trial_g;
 
   for (;;) {
-    if (freeForceNorm(reduced, it.G) <= force_tolerance)
-      return DescentOutcome::kConverged;
-    if (it.iterations >= max_iterations)
-      return DescentOutcome::kIterationLimit;
-    ++it.iterations;
+    if (DescentOutcome outcome; stopping(reduced, force_tolerance, max_iterations, it, &outcome))
+      return outcome;
 
     double slope = g.dot(d);
     if (!(slope < 0.0)) {  // not a descent direction: restart on steepest descent

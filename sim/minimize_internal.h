@@ -19,7 +19,10 @@ struct Workspace {
   Eigen::SparseMatrix<double> rest_stiffness;  // exact Hessian at rest, built on first saddle
 
   Workspace(const Lattice& lattice, std::vector<bool> mask)
-      : fixed(std::move(mask)), reduced(lattice, fixed), H(reduced.pattern()), model(reduced.pattern()) {
+      : fixed(std::move(mask)),
+        reduced(lattice, fixed),
+        H(reduced.pattern()),
+        model(reduced.pattern()) {
     ldlt.analyzePattern(H);
   }
 };
@@ -43,5 +46,22 @@ DescentOutcome conjugateGradientDescent(const Lattice& lattice, Workspace& ws,
 
 /// Largest force on a free mass.
 double freeForceNorm(const ReducedHessian& reduced, const Positions& G);
+
+/// The stopping rule both solvers share, checked at the top of every iteration: true with
+/// *outcome set when the force is within tolerance or the iterations are used up; otherwise
+/// counts the iteration about to start.
+inline bool stopping(const ReducedHessian& reduced, double force_tolerance, int max_iterations,
+                     Iterate& it, DescentOutcome* outcome) {
+  if (freeForceNorm(reduced, it.G) <= force_tolerance) {
+    *outcome = DescentOutcome::kConverged;
+    return true;
+  }
+  if (it.iterations >= max_iterations) {
+    *outcome = DescentOutcome::kIterationLimit;
+    return true;
+  }
+  ++it.iterations;
+  return false;
+}
 
 }  // namespace defvol::detail

@@ -154,11 +154,8 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
   };
 
   for (;;) {
-    if (freeForceNorm(reduced, it.G) <= force_tolerance)
-      return DescentOutcome::kConverged;
-    if (it.iterations >= max_iterations)
-      return DescentOutcome::kIterationLimit;
-    ++it.iterations;
+    if (DescentOutcome outcome; stopping(reduced, force_tolerance, max_iterations, it, &outcome))
+      return outcome;
 
     const Eigen::VectorXd g = reduced.gather(it.G);
     Eigen::VectorXd step;
