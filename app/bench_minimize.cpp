@@ -24,6 +24,7 @@ struct BenchOptions {
   unsigned long long seed = 1;
   std::string sizes = "21,41,81,161";
   int scaling_cases = 20;
+  int repeats = 3;
   std::string scaling_solvers = "newton,cg";
   bool no_scaling = false;
   std::string json;
@@ -109,9 +110,13 @@ struct Run {
 };
 
 // Each solver keeps one ShapeSolver for all cases, as the planner does: the fixed faces are the
-// same, so the sparsity pattern and symbolic factorization are shared by every case.
+// same, so the sparsity pattern and symbolic factorization are shared by every case. A case's
+// time is the best of `repeats` solves: solves are deterministic (same iterations, same result),
+// so repeating only filters out a shared machine's interference, which otherwise moved the
+// scaling exponent between 1.22 and 1.45 from run to run.
 std::vector<Run> runCases(const Lattice& lattice, const std::vector<PipeConstraint>& constraints,
-                          const std::vector<SolverKind>& kinds, const SolverSettings& base) {
+                          const std::vector<SolverKind>& kinds, const SolverSettings& base,
+                          int repeats) {
   std::vector<Run> runs;
   std::vector<ShapeSolver> solvers;
   for (SolverKind k : kinds) {
@@ -125,6 +130,8 @@ std::vector<Run> runCases(const Lattice& lattice, const std::vector<PipeConstrai
     const Positions guess = hermiteGuess(lattice, c);
     for (size_t k = 0; k < kinds.size(); ++k) {  // interleaved, so machine noise hits both alike
       SolveResult r = solvers[k].solve(fixed, guess);
+      for (int rep = 1; rep < repeats; ++rep)
+        r.seconds = std::min(r.seconds, solvers[k].solve(fixed, guess).seconds);
       r.positions.resize(0, 3);
       runs[k].results.push_back(std::move(r));
     }
@@ -156,6 +163,8 @@ int runBench(const BenchOptions& o) {
     return badInput(base.error().message);
   if (o.cases < 1)
     return badInput("--cases must be at least 1");
+  if (o.repeats < 1)
+    return badInput("--repeats must be at least 1");
   if (o.scaling_cases < 1)
     return badInput("--scaling-cases must be at least 1");
   auto scaling_kinds = parseKinds(o.scaling_solvers);
@@ -180,17 +189,19 @@ int runBench(const BenchOptions& o) {
   const auto& dims = lattice.settings().dims;
   const auto constraints = randomConstraints(lattice.length(), o.cases, o.seed);
   const std::vector<SolverKind> kinds = {SolverKind::kNewton, SolverKind::kConjugateGradient};
-  const auto runs = runCases(lattice, constraints, kinds, base.value());
+  const auto runs = runCases(lattice, constraints, kinds, base.value(), o.repeats);
 
   nlohmann::json j;
   j["lattice"] = {dims[0], dims[1], dims[2]};
   j["cases"] = o.cases;
   j["seed"] = o.seed;
   j["tolerance"] = base.value().tolerance;
+  j["repeats"] = o.repeats;
   fmt::print(
       "bench minimize: {} random constraints on the {}x{}x{} pipe (seed {}), tolerance {:g} "
-      "x force scale {:.4g} N\n",
-      o.cases, dims[0], dims[1], dims[2], o.seed, base.value().tolerance, lattice.forceScale());
+      "x force scale {:.4g} N, best of {} solves per case\n",
+      o.cases, dims[0], dims[1], dims[2], o.seed, base.value().tolerance, lattice.forceScale(),
+      o.repeats);
   fmt::print("{:<7} {:>10} | {:>9} {:>9} {:>9} {:>9} ms | {:>8} {:>7} {:>8} {:>7} iterations\n",
              "solver", "converged", "mean", "median", "std", "p95", "mean", "median", "std", "p95");
   for (const Run& run : runs) {
@@ -251,7 +262,8 @@ int runBench(const BenchOptions& o) {
       if (!sized)
         return badInput(sized.error().message);
       const auto cs = randomConstraints(sized.value().length(), o.scaling_cases, o.seed);
-      const auto sruns = runCases(sized.value(), cs, scaling_kinds.value(), base.value());
+      const auto sruns =
+          runCases(sized.value(), cs, scaling_kinds.value(), base.value(), o.repeats);
       masses.push_back(sized.value().massCount());
       nlohmann::json row = {{"nx", nx}, {"masses", sized.value().massCount()}};
       std::string line =
@@ -309,6 +321,8 @@ Runner addBenchMinimizeCommand(CLI::App& bench) {
   cmd->add_option("--scaling-cases", opts->scaling_cases, "constraints per scaling size")
       ->capture_default_str();
   cmd->add_option("--scaling-solvers", opts->scaling_solvers, "solvers in the scaling series")
+      ->capture_default_str();
+  cmd->add_option("--repeats", opts->repeats, "time each case as the best of this many solves")
       ->capture_default_str();
   cmd->add_flag("--no-scaling", opts->no_scaling, "skip the scaling series");
   cmd->add_option("--json", opts->json, "write every figure, per case, to this file");
