@@ -1,6 +1,8 @@
 # sim/: the deformable lattice, its energy, constraints, initial guess, minimizers and shape checks.
-# Depends on Eigen (and Spectra for eigenvalues) only; knows nothing of OMPL or OpenGL.
+# Depends on Eigen, Spectra (eigenvalues), Bullet (collision world) and assimp (mesh files);
+# knows nothing of OMPL or OpenGL.
 add_library(defvol_sim
+  collision_world.cpp
   energy.cpp
   equilibrium_check.cpp
   fixed_masses.cpp
@@ -8,6 +10,7 @@ add_library(defvol_sim
   lattice.cpp
   line_search.cpp
   material.cpp
+  mesh_import.cpp
   minimize.cpp
   minimize_cg.cpp
   minimize_newton.cpp
@@ -18,5 +21,10 @@ add_library(defvol_sim
   stability.cpp
 )
 target_include_directories(defvol_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(defvol_sim PUBLIC Eigen3::Eigen PRIVATE Spectra::Spectra defvol_options)
+# Bullet in double precision, matching the lattice's positions (never mix with the float build).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(assimp REQUIRED)
+target_link_libraries(defvol_sim PUBLIC Eigen3::Eigen
+                                 PRIVATE Spectra::Spectra PkgConfig::BULLET assimp::assimp defvol_options)
 target_compile_options(defvol_sim PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -1,0 +1,250 @@
+#include "sim/collision_world.h"
+
+#include <btBulletCollisionCommon.h>
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace defvol {
+
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+btTransform bt(const Eigen::Isometry3d& pose) {
+  const Eigen::Matrix3d& R = pose.linear();
+  btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                    R(2, 2));
+  return btTransform(basis, bt(Eigen::Vector3d(pose.translation())));
+}
+
+// Filter groups: cells meet obstacles, never each other.
+constexpr int kObstacleGroup = 1;
+constexpr int kCellGroup = 2;
+
+// The cell hulls carry margin m: Bullet then tests the hull grown by m, whose distance to a
+// convex piece is the hull's minus m. Growing by the query's own radius turns "nearer than m"
+// into "touching", which Bullet reports reliably, and the hull's true distance is the reported
+// one plus m. Obstacles keep no margin, so their surfaces are exactly the given ones (Bullet's
+// 0.04 default would grow every box by 4 cm).
+struct MinDistance : btCollisionWorld::ContactResultCallback {
+  double min = std::numeric_limits<double>::infinity();
+  MinDistance() {
+    m_collisionFilterGroup = kCellGroup;
+    m_collisionFilterMask = kObstacleGroup;
+  }
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
+                           const btCollisionObjectWrapper*, int, int) override {
+    min = std::min(min, static_cast<double>(cp.getDistance()));
+    return 0;
+  }
+};
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  // Declared in construction order; destroyed in reverse, world first (Bullet's rule).
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world{&dispatcher, &broadphase, &configuration};
+
+  struct Obstacle {
+    std::unique_ptr<btTriangleMesh> triangles;  // meshes only
+    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btCollisionObject> object;
+    bool closed = false;
+  };
+  std::vector<Obstacle> obstacles;
+
+  const Lattice* lattice = nullptr;
+  std::vector<std::array<int, 8>> cell_corners;  // mass indices of each cell's corners
+  std::vector<std::unique_ptr<btConvexHullShape>> hulls;
+  std::vector<std::unique_ptr<btCollisionObject>> cells;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Positions X;  // last shape, world coordinates of the lattice are pose * X
+
+  ~Impl() {
+    for (auto& c : cells)
+      world.removeCollisionObject(c.get());
+    for (auto& o : obstacles)
+      world.removeCollisionObject(o.object.get());
+  }
+
+  int add(Obstacle o, const Eigen::Isometry3d& at) {
+    o.shape->setMargin(0.0);
+    o.object = std::make_unique<btCollisionObject>();
+    o.object->setCollisionShape(o.shape.get());
+    o.object->setWorldTransform(bt(at));
+    world.addCollisionObject(o.object.get(), kObstacleGroup, kCellGroup);
+    obstacles.push_back(std::move(o));
+    return static_cast<int>(obstacles.size()) - 1;
+  }
+
+  void setCellMargin(double margin) {
+    for (size_t c = 0; c < cells.size(); ++c) {
+      hulls[c]->setMargin(static_cast<btScalar>(margin));
+      hulls[c]->recalcLocalAabb();
+      world.updateSingleAabb(cells[c].get());
+    }
+  }
+
+  // Smallest reported distance over all cells, with the hulls grown by margin.
+  double minReported(double margin) {
+    setCellMargin(margin);
+    MinDistance result;
+    for (auto& c : cells)
+      world.contactTest(c.get(), result);
+    return result.min;
+  }
+
+  // Is the lattice inside a closed mesh? With no contact found, a cell straddles no surface, so
+  // one mass tells for the whole connected lattice: the parity of a ray's surface crossings.
+  bool insideClosedMesh() {
+    if (X.rows() == 0)
+      return false;
+    bool any_closed = false;
+    for (const Obstacle& o : obstacles)
+      any_closed = any_closed || o.closed;
+    if (!any_closed)
+      return false;
+    const Eigen::Vector3d p = pose * Eigen::Vector3d(X.row(0).transpose());
+    // A direction unlikely to graze an edge or a vertex of a hand-made mesh.
+    const Eigen::Vector3d dir = Eigen::Vector3d(0.5901, 0.5519, 0.5893).normalized();
+    btCollisionWorld::AllHitsRayResultCallback hits(bt(p), bt(Eigen::Vector3d(p + 1e4 * dir)));
+    hits.m_collisionFilterGroup = kCellGroup;
+    hits.m_collisionFilterMask = kObstacleGroup;
+    world.rayTest(hits.m_rayFromWorld, hits.m_rayToWorld, hits);
+    for (const Obstacle& o : obstacles) {
+      if (!o.closed)
+        continue;
+      std::vector<double> fractions;
+      for (int i = 0; i < hits.m_collisionObjects.size(); ++i)
+        if (hits.m_collisionObjects[i] == o.object.get())
+          fractions.push_back(hits.m_hitFractions[i]);
+      std::sort(fractions.begin(), fractions.end());
+      // A crossing through a shared edge is reported by both triangles: count it once.
+      fractions.erase(std::unique(fractions.begin(), fractions.end(),
+                                  [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+                      fractions.end());
+      if (fractions.size() % 2 == 1)
+        return true;
+    }
+    return false;
+  }
+};
+
+CollisionWorld::CollisionWorld() : impl_(std::make_unique<Impl>()) {}
+CollisionWorld::~CollisionWorld() = default;
+
+int CollisionWorld::addBox(const Eigen::Vector3d& half_extents, const Eigen::Isometry3d& pose) {
+  Impl::Obstacle o;
+  o.shape = std::make_unique<btBoxShape>(bt(half_extents));
+  return impl_->add(std::move(o), pose);
+}
+
+int CollisionWorld::addSphere(double radius, const Eigen::Isometry3d& pose) {
+  Impl::Obstacle o;
+  o.shape = std::make_unique<btSphereShape>(static_cast<btScalar>(radius));
+  return impl_->add(std::move(o), pose);
+}
+
+int CollisionWorld::addCylinder(double radius, double half_height, const Eigen::Isometry3d& pose) {
+  Impl::Obstacle o;
+  o.shape = std::make_unique<btCylinderShapeZ>(btVector3(radius, radius, half_height));
+  return impl_->add(std::move(o), pose);
+}
+
+int CollisionWorld::addMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& pose,
+                            const Eigen::Vector3d& scale) {
+  Impl::Obstacle o;
+  o.triangles =
+      std::make_unique<btTriangleMesh>(/*use32bitIndices=*/true, /*use4componentVertices=*/false);
+  for (int f = 0; f < mesh.F.rows(); ++f) {
+    btVector3 v[3];
+    for (int k = 0; k < 3; ++k)
+      v[k] = bt(Eigen::Vector3d(mesh.V.row(mesh.F(f, k)).transpose().cwiseProduct(scale)));
+    o.triangles->addTriangle(v[0], v[1], v[2]);
+  }
+  o.shape = std::make_unique<btBvhTriangleMeshShape>(o.triangles.get(), true);
+  o.closed = isClosed(mesh);
+  return impl_->add(std::move(o), pose);
+}
+
+int CollisionWorld::obstacleCount() const {
+  return static_cast<int>(impl_->obstacles.size());
+}
+
+void CollisionWorld::setLattice(const Lattice& lattice) {
+  Impl& w = *impl_;
+  for (auto& c : w.cells)
+    w.world.removeCollisionObject(c.get());
+  w.cells.clear();
+  w.hulls.clear();
+  w.cell_corners.clear();
+  w.lattice = &lattice;
+  for (int i = 0; i + 1 < lattice.nx(); ++i)
+    for (int j = 0; j + 1 < lattice.ny(); ++j)
+      for (int k = 0; k + 1 < lattice.nz(); ++k) {
+        std::array<int, 8> corners{};
+        int n = 0;
+        for (int di = 0; di < 2; ++di)
+          for (int dj = 0; dj < 2; ++dj)
+            for (int dk = 0; dk < 2; ++dk)
+              corners[n++] = lattice.index(i + di, j + dj, k + dk);
+        w.cell_corners.push_back(corners);
+        auto hull = std::make_unique<btConvexHullShape>();
+        for (int m : corners)
+          hull->addPoint(bt(Eigen::Vector3d(lattice.rest().row(m).transpose())), false);
+        hull->recalcLocalAabb();
+        hull->setMargin(0.0);
+        auto object = std::make_unique<btCollisionObject>();
+        object->setCollisionShape(hull.get());
+        w.world.addCollisionObject(object.get(), kCellGroup, kObstacleGroup);
+        w.hulls.push_back(std::move(hull));
+        w.cells.push_back(std::move(object));
+      }
+  updateLattice(lattice.rest(), Eigen::Isometry3d::Identity());
+}
+
+void CollisionWorld::updateLattice(const Positions& X, const Eigen::Isometry3d& pose) {
+  Impl& w = *impl_;
+  assert(w.lattice && X.rows() == w.lattice->massCount());
+  w.X = X;
+  w.pose = pose;
+  const btTransform transform = bt(pose);
+  for (size_t c = 0; c < w.cells.size(); ++c) {
+    btVector3* points = w.hulls[c]->getUnscaledPoints();
+    for (int n = 0; n < 8; ++n)
+      points[n] = bt(Eigen::Vector3d(X.row(w.cell_corners[c][n]).transpose()));
+    // Moving a hull's points leaves its cached bounds stale: recompute them, then the world's
+    // box, or the broadphase misses the contact.
+    w.hulls[c]->recalcLocalAabb();
+    w.cells[c]->setWorldTransform(transform);
+    w.world.updateSingleAabb(w.cells[c].get());
+  }
+}
+
+bool CollisionWorld::inCollision(double margin) {
+  assert(margin >= 0.0);
+  // A hair of margin keeps exact touching (distance 0) on the reported side.
+  const double m = std::max(margin, 1e-9);
+  return impl_->minReported(m) <= 0.0 || impl_->insideClosedMesh();
+}
+
+double CollisionWorld::clearance(double max_distance) {
+  assert(max_distance > 0.0);
+  const double reported = impl_->minReported(max_distance);
+  const bool inside = impl_->insideClosedMesh();
+  if (!std::isfinite(reported))
+    return inside ? -max_distance : max_distance;
+  return std::min(reported + max_distance, max_distance);
+}
+
+}  // namespace defvol

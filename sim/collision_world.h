@@ -1,0 +1,48 @@
+#pragma once
+// Static obstacles and the deformed lattice in one Bullet collision world (btCollisionWorld with
+// a btDbvtBroadphase, double precision). The lattice enters as one convex hull per cell, updated
+// in place for every shape and pose; cells are tested against obstacles only (self-intersection
+// stays the lattice's own check, shape_checks.h). Not thread-safe: one world per thread.
+
+#include <Eigen/Geometry>
+#include <memory>
+
+#include "sim/lattice.h"
+#include "sim/triangle_mesh.h"
+
+namespace defvol {
+
+class CollisionWorld {
+ public:
+  CollisionWorld();
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  /// Obstacles, fixed in the world. Each returns its index. Primitives are centred on the pose's
+  /// origin; the cylinder's axis is the pose's z.
+  int addBox(const Eigen::Vector3d& half_extents, const Eigen::Isometry3d& pose);
+  int addSphere(double radius, const Eigen::Isometry3d& pose);
+  int addCylinder(double radius, double half_height, const Eigen::Isometry3d& pose);
+  /// A triangle mesh (BVH), scaled per axis, then posed. A closed mesh also has an inside.
+  int addMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& pose,
+              const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+  int obstacleCount() const;
+
+  /// One hull per cell of this lattice (the lattice must outlive the world's use of it).
+  void setLattice(const Lattice& lattice);
+  /// The lattice's shape X (#N by 3, in face A's frame) placed at pose in the world.
+  void updateLattice(const Positions& X, const Eigen::Isometry3d& pose);
+
+  /// Is any cell closer than margin ≥ 0 to an obstacle, overlapping it, or inside a closed mesh?
+  bool inCollision(double margin = 0.0);
+  /// The smallest distance between a cell and an obstacle [m], negative for penetration depth,
+  /// and at most max_distance (returned when nothing is nearer).
+  double clearance(double max_distance);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace defvol

@@ -1,0 +1,71 @@
+#include "sim/mesh_import.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <filesystem>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace defvol {
+
+bool isClosed(const TriangleMesh& mesh) {
+  if (mesh.F.rows() == 0)
+    return false;
+  std::map<std::pair<int, int>, int> edges;
+  for (int f = 0; f < mesh.F.rows(); ++f)
+    for (int e = 0; e < 3; ++e) {
+      const int a = mesh.F(f, e), b = mesh.F(f, (e + 1) % 3);
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  for (const auto& [edge, count] : edges)
+    if (count != 2)
+      return false;
+  return true;
+}
+
+Result<TriangleMesh> loadMesh(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    return Error{"mesh file " + path + " does not exist (paths are relative to the scenario file)"};
+  }
+  Assimp::Importer importer;
+  // The importer owns the scene; it is released with the importer (RAII).
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode) {
+    return Error{"cannot read mesh " + path + ": " + importer.GetErrorString()};
+  }
+  TriangleMesh out;
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> faces;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    const int base = static_cast<int>(vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3)
+        continue;  // points and lines carry no surface
+      faces.emplace_back(base + static_cast<int>(face.mIndices[0]),
+                         base + static_cast<int>(face.mIndices[1]),
+                         base + static_cast<int>(face.mIndices[2]));
+    }
+  }
+  if (faces.empty())
+    return Error{"mesh " + path + " has no triangles"};
+  out.V.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+  for (size_t i = 0; i < vertices.size(); ++i)
+    out.V.row(static_cast<Eigen::Index>(i)) = vertices[i];
+  out.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (size_t i = 0; i < faces.size(); ++i)
+    out.F.row(static_cast<Eigen::Index>(i)) = faces[i];
+  return out;
+}
+
+}  // namespace defvol

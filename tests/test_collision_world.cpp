@@ -1,0 +1,175 @@
+// The collision world against analytic distances: boxes, spheres, cylinders and meshes, touching,
+// overlapping, inside a closed mesh, after pose and shape changes; and mesh files.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/collision_world.h"
+#include "sim/mesh_import.h"
+
+namespace defvol {
+namespace {
+
+// A 2×2×2 lattice, one cell of 0.1 m: at rest it spans x ∈ [0, 0.1], y, z ∈ [−0.05, 0.05].
+Lattice cube() {
+  LatticeSettings s;
+  s.dims = {2, 2, 2};
+  s.spacing = {0.1, 0.1, 0.1};
+  s.material = materialFromYoungPoisson(1e6, 0.3).value();
+  return Lattice::create(s).value();
+}
+
+Eigen::Isometry3d at(double x, double y, double z) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() << x, y, z;
+  return T;
+}
+
+// The closed surface of the box [−h, h]³: 8 vertices, 12 outward triangles.
+TriangleMesh boxMesh(double h) {
+  TriangleMesh m;
+  m.V.resize(8, 3);
+  for (int i = 0; i < 8; ++i)
+    m.V.row(i) << (i & 1 ? h : -h), (i & 2 ? h : -h), (i & 4 ? h : -h);
+  m.F.resize(12, 3);
+  m.F << 0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6,
+      1, 3, 5, 3, 7, 5;
+  return m;
+}
+
+// Bullet's GJK on these exact shapes, in double precision, is good to ~1e-9; 1e-6 is the
+// issue's bar.
+constexpr double kTol = 1e-6;
+
+class Obstacles : public ::testing::TestWithParam<bool> {};  // box primitive or box mesh
+
+TEST_P(Obstacles, DistanceTouchingOverlapAndPose) {
+  const Lattice lattice = cube();
+  CollisionWorld world;
+  if (GetParam())
+    world.addMesh(boxMesh(0.5), at(2, 0, 0));
+  else
+    world.addBox({0.5, 0.5, 0.5}, at(2, 0, 0));  // spans x ∈ [1.5, 2.5]
+  world.setLattice(lattice);
+
+  world.updateLattice(lattice.rest(), at(1.2, 0, 0));  // cell x ∈ [1.2, 1.3]: 0.2 m away
+  EXPECT_NEAR(world.clearance(1.0), 0.2, kTol);
+  EXPECT_FALSE(world.inCollision(0.0));
+  EXPECT_FALSE(world.inCollision(0.19));
+  EXPECT_TRUE(world.inCollision(0.21));
+  EXPECT_NEAR(world.clearance(0.1), 0.1, kTol);  // capped at max_distance
+
+  world.updateLattice(lattice.rest(), at(1.4, 0, 0));  // touching the face
+  EXPECT_NEAR(world.clearance(1.0), 0.0, kTol);
+  EXPECT_TRUE(world.inCollision(0.0));
+
+  world.updateLattice(lattice.rest(), at(1.45, 0, 0));  // 5 cm into the box
+  EXPECT_NEAR(world.clearance(1.0), -0.05, kTol);
+  EXPECT_TRUE(world.inCollision(0.0));
+
+  // Turned 90° about z, beside the box along −y: the cell spans y ∈ [−0.9, −0.8], box y ≥ −0.5.
+  Eigen::Isometry3d turned = at(2, -0.9, 0);
+  turned.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  world.updateLattice(lattice.rest(), turned);
+  EXPECT_NEAR(world.clearance(1.0), 0.3, kTol);
+
+  // A shape change: one corner pulled 0.25 m towards the box (+y) moves the nearest point.
+  Positions X = lattice.rest();
+  // In the lattice's frame +x maps to world +y under `turned`; move the four far-x corners 0.25 m.
+  for (int m : {lattice.index(1, 0, 0), lattice.index(1, 1, 0), lattice.index(1, 0, 1),
+                lattice.index(1, 1, 1)})
+    X(m, 0) += 0.25;
+  world.updateLattice(X, turned);
+  EXPECT_NEAR(world.clearance(1.0), 0.05, kTol);
+}
+
+INSTANTIATE_TEST_SUITE_P(CollisionWorld, Obstacles, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& p) {
+                           return std::string(p.param ? "mesh" : "box");
+                         });
+
+TEST(CollisionWorld, SphereAndCylinder) {
+  const Lattice lattice = cube();
+  {
+    CollisionWorld world;
+    world.addSphere(0.3, at(1, 0, 0));
+    world.setLattice(lattice);
+    // The cell's face x = 0.1 is 0.9 from the centre, straight on: clearance 0.6.
+    EXPECT_NEAR(world.clearance(2.0), 0.6, kTol);
+  }
+  {
+    CollisionWorld world;
+    world.addCylinder(0.2, 1.0, at(0, 1, 0));  // axis z through (0, 1): side at y = 0.8
+    world.setLattice(lattice);
+    EXPECT_NEAR(world.clearance(2.0), 0.75, kTol);
+  }
+}
+
+TEST(CollisionWorld, InsideAClosedMeshCollides) {
+  const Lattice lattice = cube();
+  CollisionWorld world;
+  world.addMesh(boxMesh(2.0), at(0, 0, 0));
+  world.setLattice(lattice);
+  EXPECT_TRUE(world.inCollision(0.0));  // no triangle near, but enclosed
+  EXPECT_LT(world.clearance(0.5), 0.0);
+  world.updateLattice(lattice.rest(), at(5, 0, 0));
+  EXPECT_FALSE(world.inCollision(0.0));
+  EXPECT_NEAR(world.clearance(10.0), 3.0, kTol);
+}
+
+TEST(CollisionWorld, OpenMeshHasNoInside) {
+  TriangleMesh m = boxMesh(2.0);
+  m.F.conservativeResize(10, 3);  // two triangles removed: open
+  EXPECT_FALSE(isClosed(m));
+  EXPECT_TRUE(isClosed(boxMesh(1.0)));
+  const Lattice lattice = cube();
+  CollisionWorld world;
+  world.addMesh(m, at(0, 0, 0));
+  world.setLattice(lattice);
+  EXPECT_FALSE(world.inCollision(0.0));
+}
+
+std::filesystem::path scratchFile(const std::string& name, const std::string& text) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("defvol_mesh_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+TEST(MeshImport, ObjLoadsAsAClosedMesh) {
+  std::string obj;
+  const TriangleMesh box = boxMesh(0.5);
+  for (int i = 0; i < 8; ++i)
+    obj += "v " + std::to_string(box.V(i, 0)) + " " + std::to_string(box.V(i, 1)) + " " +
+           std::to_string(box.V(i, 2)) + "\n";
+  for (int f = 0; f < 12; ++f)
+    obj += "f " + std::to_string(box.F(f, 0) + 1) + " " + std::to_string(box.F(f, 1) + 1) + " " +
+           std::to_string(box.F(f, 2) + 1) + "\n";
+  const auto mesh = loadMesh(scratchFile("box.obj", obj).string());
+  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+  EXPECT_EQ(mesh.value().F.rows(), 12);
+  EXPECT_EQ(mesh.value().V.rows(), 8);
+  EXPECT_TRUE(isClosed(mesh.value()));
+  EXPECT_NEAR(mesh.value().V.maxCoeff(), 0.5, 1e-12);
+}
+
+TEST(MeshImport, BadFilesAreErrors) {
+  const auto missing = loadMesh("/nonexistent/frame.obj");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("does not exist"), std::string::npos);
+
+  const auto garbage =
+      loadMesh(scratchFile("garbage.stl", "solid x\nthis is not a mesh\n").string());
+  EXPECT_FALSE(garbage.ok());
+
+  const auto points = loadMesh(scratchFile("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n").string());
+  ASSERT_FALSE(points.ok());
+}
+
+}  // namespace
+}  // namespace defvol
