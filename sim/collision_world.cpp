@@ -69,6 +69,7 @@ struct CollisionWorld::Impl {
   std::vector<std::unique_ptr<btCollisionObject>> cells;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Positions X;  // last shape, world coordinates of the lattice are pose * X
+  double cell_margin = 0.0;
 
   ~Impl() {
     for (auto& c : cells)
@@ -87,7 +88,12 @@ struct CollisionWorld::Impl {
     return static_cast<int>(obstacles.size()) - 1;
   }
 
+  // The hulls' margin persists between queries and shape updates (recalcLocalAabb includes it),
+  // so bounds are only recomputed here when a query asks for a different radius.
   void setCellMargin(double margin) {
+    if (margin == cell_margin)
+      return;
+    cell_margin = margin;
     for (size_t c = 0; c < cells.size(); ++c) {
       hulls[c]->setMargin(static_cast<btScalar>(margin));
       hulls[c]->recalcLocalAabb();
@@ -202,8 +208,8 @@ void CollisionWorld::setLattice(const Lattice& lattice) {
         auto hull = std::make_unique<btConvexHullShape>();
         for (int m : corners)
           hull->addPoint(bt(Eigen::Vector3d(lattice.rest().row(m).transpose())), false);
+        hull->setMargin(static_cast<btScalar>(w.cell_margin));
         hull->recalcLocalAabb();
-        hull->setMargin(0.0);
         auto object = std::make_unique<btCollisionObject>();
         object->setCollisionShape(hull.get());
         w.world.addCollisionObject(object.get(), kCellGroup, kObstacleGroup);
