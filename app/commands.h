@@ -11,6 +11,7 @@ namespace defvol::app {
 using Runner = std::function<int()>;
 
 Runner addMinimizeCommand(CLI::App& parent);
+Runner addCheckCommand(CLI::App& parent);
 Runner addBenchMinimizeCommand(CLI::App& bench);
 
 /// One line on stderr, "defvol: error: ...", and the exit code for bad input.

@@ -3,6 +3,7 @@
 # knows nothing of OMPL or OpenGL.
 add_library(defvol_sim
   collision_world.cpp
+  configuration_check.cpp
   energy.cpp
   equilibrium_check.cpp
   fixed_masses.cpp

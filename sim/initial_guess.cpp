@@ -1,8 +1,11 @@
 #include "sim/initial_guess.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace defvol {
@@ -151,7 +154,49 @@ Positions hermiteGuess(const Lattice& lattice, const PipeConstraint& constraint)
 }
 
 Positions restGuess(const Lattice& lattice, const FixedMasses& fixed) {
-  Positions X = lattice.rest();
+  // Moving only the fixed masses would crush the cells next to a poked mass (a poke as deep as
+  // the spacing puts two masses on top of each other, outside the energy's domain). Spread the
+  // prescribed displacements instead: the free masses' displacement u is harmonic on the spring
+  // graph (L_ff u_f = −L_fc u_c, edge weights 1/rest²), which keeps every cell open for moderate
+  // pokes and decays with distance from the poke.
+  const int n = lattice.massCount();
+  const std::vector<bool> is_fixed = fixed.mask(n);
+  std::vector<int> slot(n, -1);
+  int free_count = 0;
+  for (int m = 0; m < n; ++m)
+    if (!is_fixed[m])
+      slot[m] = free_count++;
+  Positions U = Positions::Zero(n, 3);
+  for (size_t r = 0; r < fixed.indices.size(); ++r) {
+    const int m = fixed.indices[r];
+    U.row(m) = fixed.targets.row(static_cast<Eigen::Index>(r)) - lattice.rest().row(m);
+  }
+  if (free_count > 0) {
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(free_count, 3);
+    for (const StraightSpring& s : lattice.straightSprings()) {
+      const double w = 1.0 / (s.rest * s.rest);
+      for (const auto& [a, b] : {std::pair{s.p, s.q}, std::pair{s.q, s.p}}) {
+        if (slot[a] < 0)
+          continue;
+        entries.emplace_back(slot[a], slot[a], w);
+        if (slot[b] >= 0)
+          entries.emplace_back(slot[a], slot[b], -w);
+        else
+          rhs.row(slot[a]) += w * U.row(b);
+      }
+    }
+    Eigen::SparseMatrix<double> L(free_count, free_count);
+    L.setFromTriplets(entries.begin(), entries.end());
+    // Every free mass is connected to a fixed one through the lattice, so L_ff is SPD.
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(L);
+    assert(ldlt.info() == Eigen::Success);
+    const Eigen::MatrixXd u = ldlt.solve(rhs);
+    for (int m = 0; m < n; ++m)
+      if (slot[m] >= 0)
+        U.row(m) = u.row(slot[m]);
+  }
+  Positions X = lattice.rest() + U;
   fixed.apply(X);
   return X;
 }

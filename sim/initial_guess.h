@@ -22,8 +22,9 @@ namespace defvol {
 ///   returns #N by 3 positions
 Positions hermiteGuess(const Lattice& lattice, const PipeConstraint& constraint);
 
-/// The rest shape with the fixed masses moved to their targets: the start for constraint kinds
-/// that have no better guess (a poked plate).
+/// The rest shape displaced by the harmonic extension of the fixed masses' displacements (on the
+/// straight-spring graph), fixed masses at their targets: the start for constraint kinds that
+/// have no better guess (a poked plate).
 Positions restGuess(const Lattice& lattice, const FixedMasses& fixed);
 
 }  // namespace defvol

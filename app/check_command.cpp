@@ -1,0 +1,159 @@
+// `defvol check SCENARIO`: loads and validates a scenario, builds its world, minimizes the start
+// and goal shapes (or every shape of a shapes scenario) and says whether each is valid and why.
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/json_file.h"
+#include "app/scenario_loader.h"
+#include "app/scenario_world.h"
+#include "sim/configuration_check.h"
+#include "sim/initial_guess.h"
+
+namespace defvol::app {
+
+namespace {
+
+struct CheckOptions {
+  std::string scenario;
+  std::string json;
+};
+
+/// Clearances beyond this are reported as "at least": the query's cost grows with its radius.
+constexpr double kClearanceCap = 1.0;
+
+struct Checked {
+  std::string label;
+  ConfigurationReport report;
+};
+
+void printReport(const Checked& c, const Scenario& sc) {
+  const ConfigurationReport& r = c.report;
+  const EquilibriumReport& eq = r.equilibrium;
+  fmt::print("{}: {}\n", c.label, r.valid ? "valid" : "NOT VALID");
+  fmt::print("  energy      {:.6g} J  (newton: {}, {} iterations, {:.2f} ms)\n", r.solve.energy,
+             toString(r.solve.status), r.solve.iterations, r.solve.seconds * 1e3);
+  if (r.solve.status == SolveStatus::kInvalidStart) {
+    fmt::print("  problem     {}\n", r.problems.front());
+    return;
+  }
+  fmt::print("  strain      {:.4g}  (limit {:g})\n", eq.shape.strain_max, sc.limits.strain);
+  fmt::print("  curvature   {:.4g} 1/m  (limit {:g} 1/m)\n", eq.shape.curvature_max,
+             sc.limits.curvature);
+  fmt::print("  stability   {}, smallest eigenvalue {:.4g} N/m\n",
+             eq.stable ? "stable" : "UNSTABLE", eq.min_eigenvalue);
+  fmt::print("  cells       {} inverted, {}\n", eq.shape.inverted_cells,
+             eq.shape.self_intersecting ? "SELF-INTERSECTING" : "no self-intersection");
+  if (sc.obstacles.empty()) {
+    fmt::print("  obstacles   none\n");
+  } else {
+    fmt::print("  obstacles   {}, clearance {}{:.4g} m  (margin {:g} m)\n",
+               r.in_collision ? "IN COLLISION" : "no collision",
+               r.clearance >= kClearanceCap ? "at least " : "", r.clearance, sc.clearance);
+  }
+  for (const auto& p : r.problems)
+    fmt::print("  problem     {}\n", p);
+}
+
+nlohmann::json reportJson(const Checked& c) {
+  const ConfigurationReport& r = c.report;
+  const EquilibriumReport& eq = r.equilibrium;
+  nlohmann::json j;
+  j["name"] = c.label;
+  j["valid"] = r.valid;
+  j["problems"] = r.problems;
+  j["status"] = toString(r.solve.status);
+  j["iterations"] = r.solve.iterations;
+  j["seconds"] = r.solve.seconds;
+  j["energy"] = r.solve.energy;
+  j["strain_max"] = eq.shape.strain_max;
+  j["curvature_max"] = eq.shape.curvature_max;
+  j["stable"] = eq.stable;
+  j["min_eigenvalue"] = eq.min_eigenvalue;
+  j["inverted_cells"] = eq.shape.inverted_cells;
+  j["self_intersecting"] = eq.shape.self_intersecting;
+  j["in_collision"] = r.in_collision;
+  j["clearance"] = std::isfinite(r.clearance) ? nlohmann::json(r.clearance) : nlohmann::json();
+  return j;
+}
+
+int runCheck(const CheckOptions& o) {
+  Result<Scenario> loaded = loadScenario(o.scenario);
+  if (!loaded)
+    return badInput(loaded.error().message);
+  const Scenario& sc = loaded.value();
+  Result<Lattice> lattice_result = Lattice::create(sc.object);
+  assert(lattice_result.ok());  // the loader validated the object
+  const Lattice& lattice = lattice_result.value();
+
+  CollisionWorld world;
+  addObstacles(sc, world);
+  world.setLattice(lattice);
+  ShapeSolver solver(lattice, SolverSettings{});
+
+  const auto& d = sc.object.dims;
+  fmt::print(
+      "scenario '{}' ({}): {}, {}x{}x{} masses, {} obstacles{}\n", sc.name, sc.path,
+      sc.kind == Scenario::Kind::kPlan ? "plan" : "shapes", d[0], d[1], d[2], sc.obstacles.size(),
+      sc.kind == Scenario::Kind::kPlan ? (sc.anchored() ? ", anchored" : ", free-flying") : "");
+  std::vector<Checked> checked;
+  if (sc.kind == Scenario::Kind::kPlan) {
+    for (const auto* cfg : {&sc.start, &sc.goal}) {
+      const FixedMasses fixed = cfg->constraint.fixedMasses(lattice);
+      checked.push_back(
+          {cfg == &sc.start ? "start" : "goal",
+           checkConfiguration(solver, fixed, hermiteGuess(lattice, cfg->constraint), cfg->pose,
+                              &world, sc.limits, sc.clearance, kClearanceCap)});
+    }
+  } else {
+    for (const ShapeCase& shape : sc.shapes) {
+      checked.push_back(
+          {shape.name, checkConfiguration(solver, shape.fixed, initialShape(lattice, shape),
+                                          Eigen::Isometry3d::Identity(), &world, sc.limits,
+                                          sc.clearance, kClearanceCap)});
+    }
+  }
+
+  bool all_valid = true;
+  for (const Checked& c : checked) {
+    printReport(c, sc);
+    all_valid = all_valid && c.report.valid;
+  }
+  if (!o.json.empty()) {
+    nlohmann::json j;
+    j["scenario"] = sc.path;
+    j["name"] = sc.name;
+    j["kind"] = sc.kind == Scenario::Kind::kPlan ? "plan" : "shapes";
+    j["valid"] = all_valid;
+    j["checked"] = nlohmann::json::array();
+    for (const Checked& c : checked)
+      j["checked"].push_back(reportJson(c));
+    if (auto ok = writeJsonFile(o.json, j); !ok)
+      return badInput(ok.error().message);
+    fmt::print("wrote {}\n", o.json);
+  }
+  if (!all_valid) {
+    fmt::print("{}: not every {} is valid (see the problems above)\n", sc.path,
+               sc.kind == Scenario::Kind::kPlan ? "configuration" : "shape");
+  }
+  return all_valid ? 0 : 1;
+}
+
+}  // namespace
+
+Runner addCheckCommand(CLI::App& parent) {
+  auto opts = std::make_shared<CheckOptions>();
+  CLI::App* cmd = parent.add_subcommand(
+      "check",
+      "Load and validate a scenario, minimize its start and goal shapes (or each listed shape) and "
+      "report energy, limits, stability, self-intersection, collision and clearance. Exit 0 when "
+      "all are valid, 1 when one is not, 2 for a bad file.");
+  cmd->add_option("scenario", opts->scenario, "the scenario file (YAML)")->required();
+  cmd->add_option("--json", opts->json, "also write the report to this file");
+  return [opts]() -> int { return runCheck(*opts); };
+}
+
+}  // namespace defvol::app

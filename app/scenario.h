@@ -1,0 +1,118 @@
+#pragma once
+// A scenario as loaded from its YAML file (scenario_loader.h): plain, validated data in SI units
+// and radians, with every mesh already read. Two kinds:
+// - plan: an object moved from a start to a goal configuration among obstacles (paper §3);
+// - shapes: a list of constraint sets whose minimum-energy shapes are shown (Fig. 3, Fig. 4).
+// The file's own syntax (degrees, roll-pitch-yaw, relative paths) lives only in the loader.
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/fixed_masses.h"
+#include "sim/lattice.h"
+#include "sim/pipe_constraint.h"
+#include "sim/shape_checks.h"
+#include "sim/triangle_mesh.h"
+
+namespace defvol::app {
+
+/// Where something came from, for messages: "file:line:column" (both 1-based).
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string str() const;
+};
+
+struct Obstacle {
+  enum class Kind { kMesh, kBox, kSphere, kCylinder };
+  Kind kind = Kind::kBox;
+  std::string name;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< in the world
+  // kMesh
+  std::string mesh_path;  ///< as resolved (relative to the scenario file)
+  TriangleMesh mesh;      ///< in the mesh file's own coordinates, before scale
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  // kBox: full size; kSphere, kCylinder: radius; kCylinder: height along the pose's z
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  double height = 0.0;
+  SourceLocation where;
+};
+
+/// A configuration of the object: the pipe constraint and the pose of face A's frame in the world.
+struct Configuration {
+  PipeConstraint constraint;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  SourceLocation where;
+};
+
+/// Limits on where the planner may sample. Angles in radians.
+struct Bounds {
+  std::array<double, 5> constraint_min{};  ///< x, y, z [m], θ, φ [rad]
+  std::array<double, 5> constraint_max{};
+  Eigen::Vector3d position_min = Eigen::Vector3d::Zero();  ///< of face A's origin (free objects)
+  Eigen::Vector3d position_max = Eigen::Vector3d::Zero();
+};
+
+/// The planner's knobs, named as in the paper (§3).
+struct PlannerOptions {
+  int nodes_per_deformation = 20;  ///< N: rigid placements tried per valid deformation
+  int neighbours = 5;              ///< K: nearest neighbours a new node is connected to
+  int enhancement_nodes = 10;      ///< M: extra nodes in difficult regions
+  std::uint64_t seed = 1;
+  double time_limit = 60.0;  ///< [s]
+  double resolution = 0.25;  ///< largest mass displacement per local-planner step / spacing
+};
+
+struct Camera {
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  double fov = 40.0 * 3.14159265358979323846 / 180.0;  ///< vertical [rad]
+};
+
+struct RenderOptions {
+  int width = 1280, height = 720;
+  std::optional<Camera> camera;  ///< none: framed on the scene's bounds
+  int frames = 120;
+  int snapshots = 6;
+  enum class SnapshotStyle { kOverlay, kPanels };
+  SnapshotStyle snapshot_style = SnapshotStyle::kOverlay;
+  bool strain_colours = false;
+};
+
+/// One constraint set of a shapes scenario, already turned into fixed masses.
+struct ShapeCase {
+  std::string name;
+  FixedMasses fixed;
+  /// Set when the case is a pipe constraint (the Hermite guess then starts the solve).
+  std::optional<PipeConstraint> pipe;
+  SourceLocation where;
+};
+
+struct Scenario {
+  enum class Kind { kPlan, kShapes };
+  Kind kind = Kind::kPlan;
+  std::string path;  ///< the scenario file
+  std::string name;  ///< the file's stem unless given
+  LatticeSettings object;
+  ShapeLimits limits;
+  double clearance = 0.0;                   ///< the smallest allowed distance to an obstacle [m]
+  std::optional<Eigen::Isometry3d> anchor;  ///< face A fixed in the world (5-D planning)
+  std::vector<Obstacle> obstacles;
+  // kPlan
+  Configuration start, goal;
+  Bounds bounds;
+  PlannerOptions planner;
+  // kShapes
+  std::vector<ShapeCase> shapes;
+  RenderOptions render;
+
+  bool anchored() const { return anchor.has_value(); }
+};
+
+}  // namespace defvol::app

@@ -1,0 +1,494 @@
+#include "app/scenario_loader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "app/yaml_fields.h"
+#include "sim/material.h"
+#include "sim/mesh_import.h"
+
+namespace defvol::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+// ---- poses ------------------------------------------------------------------------------------
+
+/// R = Rz(yaw) Ry(pitch) Rx(roll): roll about x first, then pitch about y, then yaw about z.
+Eigen::Matrix3d rollPitchYaw(const Eigen::Vector3d& rpy_degrees) {
+  const Eigen::Vector3d a = rpy_degrees * kDegree;
+  return (Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+/// The pose keys (position, and rpy or quaternion) of a mapping.
+Eigen::Isometry3d readPose(const Fields& f) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (f.has("position"))
+    pose.translation() = f.get("position").vec3();
+  if (f.has("rpy") && f.has("quaternion"))
+    f.get("quaternion").fail("both 'rpy' and 'quaternion' are given", "one rotation");
+  if (f.has("rpy")) {
+    pose.linear() = rollPitchYaw(f.get("rpy").vec3());
+  } else if (f.has("quaternion")) {
+    const Field q = f.get("quaternion");
+    const auto v = q.numbers(4);
+    Eigen::Quaterniond quat(v[0], v[1], v[2], v[3]);
+    const double norm = quat.norm();
+    if (std::abs(norm - 1.0) > 1e-3) {
+      q.fail("not a unit quaternion (|q| = " + formatNumber(norm) + ")",
+             "[w, x, y, z] with w^2 + x^2 + y^2 + z^2 = 1");
+    }
+    pose.linear() = quat.normalized().toRotationMatrix();
+  }
+  return pose;
+}
+
+// ---- object and limits ------------------------------------------------------------------------
+
+LatticeSettings readObject(const Field& field) {
+  const Fields f(field, {"lattice", "size", "spacing", "material", "zeta"});
+  LatticeSettings s;
+  const Field dims = f.get("lattice");
+  const auto items = dims.items();
+  if (items.size() != 3)
+    dims.fail("got a list of " + std::to_string(items.size()), "[nx, ny, nz], like [21, 3, 3]");
+  for (int a = 0; a < 3; ++a)
+    s.dims[a] = static_cast<int>(items[a].integer(2, 10000));
+  const long long masses = 1LL * s.dims[0] * s.dims[1] * s.dims[2];
+  if (masses > 1000000)
+    dims.fail(std::to_string(masses) + " masses is too many", "at most 1000000 masses");
+
+  const std::string extent = f.oneOf({"size", "spacing"});
+  const Field ext = f.get(extent.c_str());
+  ext.numbers(3);  // a list of three numbers, before each one's range
+  std::array<double, 3> e{};
+  const auto lengths = ext.items();
+  for (int a = 0; a < 3; ++a)
+    e[a] = lengths[a].number(0.0, kInf, true);
+  s.spacing = extent == "size" ? LatticeSettings::spacingForSize(s.dims, e) : e;
+
+  const Field mat = f.get("material");
+  const Fields m(mat, {"young", "poisson", "lambda", "mu"});
+  Result<Material> material = Error{""};
+  if (m.has("young") || m.has("poisson")) {
+    if (m.has("lambda") || m.has("mu"))
+      mat.fail("mixes (young, poisson) with (lambda, mu)", "one pair");
+    const double young = m.get("young").number(0.0, kInf, true);
+    const double poisson = m.get("poisson").number(-1.0, 0.5, true, true);
+    material = materialFromYoungPoisson(young, poisson);
+  } else {
+    const double lambda = m.get("lambda").number();
+    const double mu = m.get("mu").number(0.0, kInf, true);
+    material = materialFromLame(lambda, mu);
+  }
+  if (!material)
+    mat.fail(material.error().message);
+  s.material = material.value();
+  if (f.has("zeta"))
+    s.zeta = f.get("zeta").number(0.0, 1.0, false, true);
+  return s;
+}
+
+void readLimits(const Field& field, Scenario& sc) {
+  const Fields f(field, {"strain", "curvature", "clearance"});
+  if (f.has("strain"))
+    sc.limits.strain = f.get("strain").number(0.0, 1.0, true);
+  if (f.has("curvature"))
+    sc.limits.curvature = f.get("curvature").number(0.0, kInf, true);
+  if (f.has("clearance"))
+    sc.clearance = f.get("clearance").number(0.0, kInf);
+}
+
+// ---- obstacles --------------------------------------------------------------------------------
+
+Obstacle readObstacle(const Field& field, const fs::path& folder) {
+  const Fields f(field, {"name", "mesh", "scale", "box", "sphere", "cylinder", "position", "rpy",
+                         "quaternion"});
+  Obstacle o;
+  o.where = field.where();
+  if (f.has("name"))
+    o.name = f.get("name").string();
+  o.pose = readPose(f);
+  const std::string kind = f.oneOf({"mesh", "box", "sphere", "cylinder"});
+  if (kind != "mesh" && f.has("scale"))
+    f.get("scale").fail("'scale' applies to meshes only", "the primitive's own size");
+  if (kind == "mesh") {
+    o.kind = Obstacle::Kind::kMesh;
+    const Field file = f.get("mesh");
+    const fs::path relative = file.string();
+    const fs::path resolved = relative.is_absolute() ? relative : folder / relative;
+    o.mesh_path = resolved.lexically_normal().string();
+    std::error_code ec;
+    if (!fs::is_regular_file(resolved, ec)) {
+      file.fail("mesh file '" + relative.string() + "' not found (looked for " + o.mesh_path + ")",
+                "a path relative to the scenario file");
+    }
+    Result<TriangleMesh> mesh = loadMesh(o.mesh_path);
+    if (!mesh)
+      file.fail(mesh.error().message, "an OBJ, STL, PLY or glTF file with triangles");
+    o.mesh = std::move(mesh).value();
+    if (f.has("scale")) {
+      const Field sc = f.get("scale");
+      if (sc.isScalar()) {
+        o.scale.setConstant(sc.number(0.0, kInf, true));
+      } else {
+        const auto items = sc.items();
+        if (items.size() != 3)
+          sc.fail("got a list of " + std::to_string(items.size()), "a number or [sx, sy, sz]");
+        for (int a = 0; a < 3; ++a)
+          o.scale[a] = items[a].number(0.0, kInf, true);
+      }
+    }
+  } else if (kind == "box") {
+    o.kind = Obstacle::Kind::kBox;
+    const Field size = f.get("box");
+    const auto items = size.items();
+    if (items.size() != 3)
+      size.fail("got a list of " + std::to_string(items.size()), "[sx, sy, sz], the full size");
+    for (int a = 0; a < 3; ++a)
+      o.size[a] = items[a].number(0.0, kInf, true);
+  } else if (kind == "sphere") {
+    o.kind = Obstacle::Kind::kSphere;
+    o.radius = f.get("sphere").number(0.0, kInf, true);
+  } else {
+    o.kind = Obstacle::Kind::kCylinder;
+    const Fields c(f.get("cylinder"), {"radius", "height"});
+    o.radius = c.get("radius").number(0.0, kInf, true);
+    o.height = c.get("height").number(0.0, kInf, true);
+  }
+  return o;
+}
+
+// ---- configurations and bounds ----------------------------------------------------------------
+
+const char* const kConstraintKeys[5] = {"x", "y", "z", "theta", "phi"};
+
+/// {x, y, z, theta, phi} with angles in degrees (x required, the rest default to 0), or "rest".
+PipeConstraint readConstraint(const Field& field, const Lattice& lattice) {
+  if (field.isScalar()) {
+    field.word({"rest"});
+    return PipeConstraint::rest(lattice);
+  }
+  const Fields f(field, {"x", "y", "z", "theta", "phi"});
+  PipeConstraint c;
+  c.x = f.get("x").number();
+  if (f.has("y"))
+    c.y = f.get("y").number();
+  if (f.has("z"))
+    c.z = f.get("z").number();
+  if (f.has("theta"))
+    c.theta = f.get("theta").number(-360.0, 360.0) * kDegree;
+  if (f.has("phi"))
+    c.phi = f.get("phi").number(-90.0, 90.0) * kDegree;
+  const Status ok = c.validate(lattice);
+  if (!ok)
+    field.fail(ok.error().message);
+  return c;
+}
+
+std::array<double, 5> constraintValues(const PipeConstraint& c) {
+  return {c.x, c.y, c.z, c.theta, c.phi};
+}
+
+Configuration readConfiguration(const Field& field, const Lattice& lattice, bool anchored) {
+  const Fields f(field, {"constraint", "position", "rpy", "quaternion"});
+  Configuration cfg;
+  cfg.where = field.where();
+  cfg.constraint = readConstraint(f.get("constraint"), lattice);
+  if (anchored) {
+    f.forbid({"position", "rpy", "quaternion"},
+             "the object is anchored (the top-level 'anchor' fixes face A); remove it, or remove "
+             "'anchor' to plan a free-flying object");
+  } else {
+    if (!f.has("position"))
+      field.fail(
+          "missing key 'position' (face A's origin in the world; the object is free "
+          "because the scenario has no 'anchor')");
+    cfg.pose = readPose(f);
+  }
+  return cfg;
+}
+
+void readBounds(const Field& field, Scenario& sc) {
+  const Fields f(field, {"constraint", "position"});
+  const Fields c(f.get("constraint"), {"x", "y", "z", "theta", "phi"});
+  for (int d = 0; d < 5; ++d) {
+    const auto [lo, hi] = c.get(kConstraintKeys[d]).range();
+    const double unit = d >= 3 ? kDegree : 1.0;
+    sc.bounds.constraint_min[d] = lo * unit;
+    sc.bounds.constraint_max[d] = hi * unit;
+  }
+  if (sc.anchored()) {
+    f.forbid({"position"}, "the object is anchored, so face A does not move");
+    return;
+  }
+  const Fields p(f.get("position"), {"min", "max"});
+  sc.bounds.position_min = p.get("min").vec3();
+  sc.bounds.position_max = p.get("max").vec3();
+  for (int a = 0; a < 3; ++a) {
+    if (sc.bounds.position_min[a] > sc.bounds.position_max[a])
+      p.get("max").fail("max is below min along axis " + std::to_string(a), "min <= max");
+  }
+}
+
+/// The start or goal inside the bounds, or an error at the offending value.
+void checkInBounds(const Field& config_field, const Configuration& cfg, const Scenario& sc,
+                   const char* which) {
+  const Fields f(config_field, {"constraint", "position", "rpy", "quaternion"});
+  const auto v = constraintValues(cfg.constraint);
+  for (int d = 0; d < 5; ++d) {
+    const double lo = sc.bounds.constraint_min[d], hi = sc.bounds.constraint_max[d];
+    if (v[d] >= lo - 1e-12 && v[d] <= hi + 1e-12)
+      continue;
+    const double unit = d >= 3 ? kDegree : 1.0;
+    Field at = f.get("constraint");
+    if (at.isMap()) {
+      const Fields c(at, {"x", "y", "z", "theta", "phi"});
+      if (c.has(kConstraintKeys[d]))
+        at = c.get(kConstraintKeys[d]);
+    }
+    at.fail(std::string("the ") + which + " is outside the bounds: " + kConstraintKeys[d] + " = " +
+                formatNumber(v[d] / unit) + " is not in bounds.constraint." + kConstraintKeys[d] +
+                " [" + formatNumber(lo / unit) + ", " + formatNumber(hi / unit) + "]",
+            "a value inside the bounds, or wider bounds");
+  }
+  if (sc.anchored())
+    return;
+  const Eigen::Vector3d p = cfg.pose.translation();
+  for (int a = 0; a < 3; ++a) {
+    if (p[a] >= sc.bounds.position_min[a] - 1e-12 && p[a] <= sc.bounds.position_max[a] + 1e-12)
+      continue;
+    f.get("position")
+        .fail(std::string("the ") + which + " is outside the bounds: " + "xyz"[a] + " = " +
+                  formatNumber(p[a]) + " is not in bounds.position [" +
+                  formatNumber(sc.bounds.position_min[a]) + ", " +
+                  formatNumber(sc.bounds.position_max[a]) + "]",
+              "a position inside the bounds, or wider bounds");
+  }
+}
+
+// ---- planner and render -----------------------------------------------------------------------
+
+void readPlanner(const Field& field, PlannerOptions& p) {
+  const Fields f(field, {"nodes_per_deformation", "neighbours", "enhancement_nodes", "seed",
+                         "time_limit", "resolution"});
+  if (f.has("nodes_per_deformation"))
+    p.nodes_per_deformation = static_cast<int>(f.get("nodes_per_deformation").integer(1, 100000));
+  if (f.has("neighbours"))
+    p.neighbours = static_cast<int>(f.get("neighbours").integer(1, 10000));
+  if (f.has("enhancement_nodes"))
+    p.enhancement_nodes = static_cast<int>(f.get("enhancement_nodes").integer(0, 10000000));
+  if (f.has("seed")) {
+    // OMPL rejects seed 0.
+    p.seed =
+        static_cast<std::uint64_t>(f.get("seed").integer(1, std::numeric_limits<long long>::max()));
+  }
+  if (f.has("time_limit"))
+    p.time_limit = f.get("time_limit").number(0.0, 1e7, true);
+  if (f.has("resolution"))
+    p.resolution = f.get("resolution").number(0.0, 1.0, true);
+}
+
+void readRender(const Field& field, RenderOptions& r) {
+  const Fields f(field, {"width", "height", "camera", "frames", "snapshots", "snapshot_style",
+                         "strain_colours"});
+  if (f.has("width"))
+    r.width = static_cast<int>(f.get("width").integer(16, 8192));
+  if (f.has("height"))
+    r.height = static_cast<int>(f.get("height").integer(16, 8192));
+  if (f.has("frames"))
+    r.frames = static_cast<int>(f.get("frames").integer(1, 100000));
+  if (f.has("snapshots"))
+    r.snapshots = static_cast<int>(f.get("snapshots").integer(1, 64));
+  if (f.has("snapshot_style")) {
+    r.snapshot_style = f.get("snapshot_style").word({"overlay", "panels"}) == "overlay"
+                           ? RenderOptions::SnapshotStyle::kOverlay
+                           : RenderOptions::SnapshotStyle::kPanels;
+  }
+  if (f.has("strain_colours"))
+    r.strain_colours = f.get("strain_colours").boolean();
+  if (f.has("camera")) {
+    const Field cam_field = f.get("camera");
+    const Fields c(cam_field, {"eye", "target", "up", "fov"});
+    Camera cam;
+    cam.eye = c.get("eye").vec3();
+    cam.target = c.get("target").vec3();
+    if (c.has("up"))
+      cam.up = c.get("up").vec3();
+    if (c.has("fov"))
+      cam.fov = c.get("fov").number(1.0, 170.0) * kDegree;
+    const Eigen::Vector3d view = cam.target - cam.eye;
+    if (view.norm() < 1e-9)
+      c.get("target").fail("the camera's target is its eye", "a target away from the eye");
+    if (cam.up.norm() < 1e-9 || view.normalized().cross(cam.up.normalized()).norm() < 1e-6)
+      c.get("up").fail("'up' is zero or along the view direction", "a direction across the view");
+    r.camera = cam;
+  }
+}
+
+// ---- shapes scenarios -------------------------------------------------------------------------
+
+/// The masses of a named face: x- is face A (i = 0), x+ face B (i = nx − 1), and so on.
+std::vector<int> faceMasses(const Lattice& lattice, const std::string& face) {
+  const int axis = face[0] - 'x';
+  const int n = lattice.settings().dims[axis];
+  const int layer = face[1] == '-' ? 0 : n - 1;
+  std::vector<int> out;
+  for (int i = 0; i < lattice.nx(); ++i)
+    for (int j = 0; j < lattice.ny(); ++j)
+      for (int k = 0; k < lattice.nz(); ++k) {
+        const int c[3] = {i, j, k};
+        if (c[axis] == layer)
+          out.push_back(lattice.index(i, j, k));
+      }
+  return out;
+}
+
+ShapeCase readShape(const Field& field, const Lattice& lattice, int number) {
+  const Fields f(field, {"name", "constraint", "hold", "poke"});
+  ShapeCase sc;
+  sc.where = field.where();
+  sc.name = f.has("name") ? f.get("name").string() : "shape " + std::to_string(number + 1);
+  const std::string kind = f.oneOf({"constraint", "hold"});
+  if (kind == "constraint") {
+    f.forbid({"poke"}, "a pipe constraint fixes both end faces; use 'hold' to poke a face");
+    sc.pipe = readConstraint(f.get("constraint"), lattice);
+    sc.fixed = sc.pipe->fixedMasses(lattice);
+    return sc;
+  }
+  std::vector<bool> held(lattice.massCount(), false);
+  for (const Field& face : f.get("hold").items()) {
+    for (int m : faceMasses(lattice, face.word({"x-", "x+", "y-", "y+", "z-", "z+"}))) {
+      if (held[m])
+        continue;
+      held[m] = true;
+      sc.fixed.indices.push_back(m);
+    }
+  }
+  if (sc.fixed.indices.empty())
+    f.get("hold").fail("no face is held", "a list of faces, like [x-, x+]");
+  Positions targets(static_cast<Eigen::Index>(sc.fixed.indices.size()) + (f.has("poke") ? 1 : 0),
+                    3);
+  for (size_t r = 0; r < sc.fixed.indices.size(); ++r)
+    targets.row(static_cast<Eigen::Index>(r)) = lattice.rest().row(sc.fixed.indices[r]);
+  if (f.has("poke")) {
+    const Fields p(f.get("poke"), {"mass", "offset"});
+    const Field mass = p.get("mass");
+    const auto ijk = mass.items();
+    if (ijk.size() != 3)
+      mass.fail("got a list of " + std::to_string(ijk.size()), "a lattice index [i, j, k]");
+    int c[3];
+    for (int a = 0; a < 3; ++a)
+      c[a] = static_cast<int>(ijk[a].integer(0, lattice.settings().dims[a] - 1));
+    const int m = lattice.index(c[0], c[1], c[2]);
+    if (held[m])
+      mass.fail("the poked mass is on a held face", "a mass on a free face");
+    const Eigen::Vector3d offset = p.get("offset").vec3();
+    sc.fixed.indices.push_back(m);
+    targets.row(targets.rows() - 1) = lattice.rest().row(m) + offset.transpose();
+  }
+  sc.fixed.targets = targets;
+  const Status ok = sc.fixed.validate(lattice);
+  if (!ok)
+    field.fail(ok.error().message);
+  return sc;
+}
+
+// ---- the whole file ---------------------------------------------------------------------------
+
+Scenario readScenario(const Field& root, const std::string& path) {
+  if (!root.node().IsDefined() || root.node().IsNull())
+    root.fail("the file is empty", "a scenario mapping (see scenarios/README.md)");
+  const Fields f(root, {"name", "description", "kind", "object", "limits", "anchor", "obstacles",
+                        "start", "goal", "bounds", "planner", "shapes", "render"});
+  Scenario sc;
+  sc.path = path;
+  sc.name = f.has("name") ? f.get("name").string() : fs::path(path).stem().string();
+  if (f.has("description"))
+    f.get("description").string();
+  if (f.has("kind"))
+    sc.kind = f.get("kind").word({"plan", "shapes"}) == "plan" ? Scenario::Kind::kPlan
+                                                               : Scenario::Kind::kShapes;
+
+  sc.object = readObject(f.get("object"));
+  Result<Lattice> lattice = Lattice::create(sc.object);
+  if (!lattice)
+    f.get("object").fail(lattice.error().message);
+  if (f.has("limits"))
+    readLimits(f.get("limits"), sc);
+
+  const fs::path folder = fs::path(path).parent_path();
+  if (f.has("obstacles")) {
+    for (const Field& o : f.get("obstacles").items())
+      sc.obstacles.push_back(readObstacle(o, folder));
+  }
+  if (f.has("render"))
+    readRender(f.get("render"), sc.render);
+
+  if (sc.kind == Scenario::Kind::kShapes) {
+    f.forbid({"anchor", "start", "goal", "bounds", "planner"},
+             "this is a 'kind: shapes' scenario, which lists shapes under 'shapes'");
+    const auto shapes = f.get("shapes").items();
+    if (shapes.empty())
+      f.get("shapes").fail("the list is empty", "at least one shape");
+    for (size_t i = 0; i < shapes.size(); ++i)
+      sc.shapes.push_back(readShape(shapes[i], lattice.value(), static_cast<int>(i)));
+    return sc;
+  }
+
+  f.forbid({"shapes"}, "'shapes' belongs to 'kind: shapes' scenarios; this one plans");
+  if (f.has("anchor")) {
+    const Fields a(f.get("anchor"), {"position", "rpy", "quaternion"});
+    sc.anchor = readPose(a);
+  }
+  const Field start = f.get("start"), goal = f.get("goal");
+  sc.start = readConfiguration(start, lattice.value(), sc.anchored());
+  sc.goal = readConfiguration(goal, lattice.value(), sc.anchored());
+  if (sc.anchored())
+    sc.start.pose = sc.goal.pose = *sc.anchor;
+  readBounds(f.get("bounds"), sc);
+  checkInBounds(start, sc.start, sc, "start");
+  checkInBounds(goal, sc.goal, sc, "goal");
+  if (f.has("planner"))
+    readPlanner(f.get("planner"), sc.planner);
+  return sc;
+}
+
+}  // namespace
+
+Result<Scenario> parseScenario(const std::string& text, const std::string& path) {
+  try {
+    const Field root = parseYaml(text, &path);
+    return readScenario(root, path);
+  } catch (const YamlError& e) {
+    return Error{e.what()};
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp's own conversions should all be guarded above; this keeps a missed one an error.
+    return Error{path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                 std::to_string(e.mark.column + 1) + ": " + e.msg};
+  }
+}
+
+Result<Scenario> loadScenario(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    return Error{path + ": scenario file not found"};
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in && !in.eof())
+    return Error{path + ": cannot read the scenario file"};
+  return parseScenario(text.str(), path);
+}
+
+}  // namespace defvol::app

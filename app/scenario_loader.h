@@ -1,0 +1,22 @@
+#pragma once
+// Scenario files (YAML, DESIGN.md "Scenario files"): the one place that knows their syntax.
+// scenarios/README.md documents every key; the shipped scenarios are worked examples.
+//
+// Every error is one message "file:line:column: key.path: what is wrong; expected what", for
+// unknown keys (with the nearest valid key suggested), duplicate keys, wrong types, values out
+// of range, missing or unreadable meshes, and a start or goal outside the bounds. Nothing is
+// written and nothing is kept of a file that fails.
+#include <string>
+
+#include "app/scenario.h"
+#include "sim/result.h"
+
+namespace defvol::app {
+
+/// Reads, validates and resolves a scenario file (mesh paths relative to the file's folder).
+Result<Scenario> loadScenario(const std::string& path);
+
+/// The same from text in memory; `path` names it in messages and anchors relative mesh paths.
+Result<Scenario> parseScenario(const std::string& text, const std::string& path);
+
+}  // namespace defvol::app

@@ -1,0 +1,30 @@
+#include "app/scenario_world.h"
+
+#include "sim/initial_guess.h"
+
+namespace defvol::app {
+
+void addObstacles(const Scenario& scenario, CollisionWorld& world) {
+  for (const Obstacle& o : scenario.obstacles) {
+    switch (o.kind) {
+      case Obstacle::Kind::kMesh:
+        world.addMesh(o.mesh, o.pose, o.scale);
+        break;
+      case Obstacle::Kind::kBox:
+        world.addBox(0.5 * o.size, o.pose);
+        break;
+      case Obstacle::Kind::kSphere:
+        world.addSphere(o.radius, o.pose);
+        break;
+      case Obstacle::Kind::kCylinder:
+        world.addCylinder(o.radius, 0.5 * o.height, o.pose);
+        break;
+    }
+  }
+}
+
+Positions initialShape(const Lattice& lattice, const ShapeCase& shape) {
+  return shape.pipe ? hermiteGuess(lattice, *shape.pipe) : restGuess(lattice, shape.fixed);
+}
+
+}  // namespace defvol::app
