@@ -59,6 +59,8 @@ LatticeSettings readObject(const Field& field) {
   const Fields f(field, {"lattice", "size", "spacing", "material", "zeta"});
   LatticeSettings s;
   const Field dims = f.get("lattice");
+  if (!dims.isSequence())
+    dims.fail("got '" + dims.node().Scalar() + "'", "[nx, ny, nz], like [21, 3, 3]");
   const auto items = dims.items();
   if (items.size() != 3)
     dims.fail("got a list of " + std::to_string(items.size()), "[nx, ny, nz], like [21, 3, 3]");
@@ -130,7 +132,8 @@ Obstacle readObstacle(const Field& field, const fs::path& folder) {
     o.mesh_path = resolved.lexically_normal().string();
     std::error_code ec;
     if (!fs::is_regular_file(resolved, ec)) {
-      file.fail("mesh file '" + relative.string() + "' not found (looked for " + o.mesh_path + ")",
+      file.fail("mesh file '" + relative.string() + "' not found (looked for " +
+                    fs::absolute(resolved).lexically_normal().string() + ")",
                 "a path relative to the scenario file");
     }
     Result<TriangleMesh> mesh = loadMesh(o.mesh_path);
@@ -176,7 +179,9 @@ const char* const kConstraintKeys[5] = {"x", "y", "z", "theta", "phi"};
 /// {x, y, z, theta, phi} with angles in degrees (x required, the rest default to 0), or "rest".
 PipeConstraint readConstraint(const Field& field, const Lattice& lattice) {
   if (field.isScalar()) {
-    field.word({"rest"});
+    if (field.string() != "rest")
+      field.fail("got '" + field.string() + "'",
+                 "rest, or {x: .., y: .., z: .., theta: .., phi: ..}");
     return PipeConstraint::rest(lattice);
   }
   const Fields f(field, {"x", "y", "z", "theta", "phi"});

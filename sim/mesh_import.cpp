@@ -31,12 +31,24 @@ Result<TriangleMesh> loadMesh(const std::string& path) {
     return Error{"mesh file " + path + " does not exist (paths are relative to the scenario file)"};
   }
   Assimp::Importer importer;
+  // Only positions matter here. Dropping the rest first lets JoinIdenticalVertices weld the
+  // corners that STL's per-facet normals (or OBJ's texture coordinates) keep apart, so that a
+  // closed surface comes out closed.
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
+                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                  aiComponent_BONEWEIGHTS | aiComponent_MATERIALS);
   // The importer owns the scene; it is released with the importer (RAII).
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) {
-    return Error{"cannot read mesh " + path + ": " + importer.GetErrorString()};
+    const std::string why = importer.GetErrorString();
+    // A file of bare vertices (or lines only) reads fine but leaves PreTransformVertices with
+    // nothing to keep; say what that means for the user.
+    if (why.find("No output meshes") != std::string::npos)
+      return Error{"mesh " + path + " has no triangles (assimp: " + why + ")"};
+    return Error{"cannot read mesh " + path + ": " + why};
   }
   TriangleMesh out;
   std::vector<Eigen::Vector3d> vertices;

@@ -6,11 +6,16 @@ add_executable(defvol_unit_tests
   test_bad_input.cpp
   test_collision_world.cpp
   test_energy.cpp
+  test_scenario.cpp
   test_shape_checks.cpp
   test_solvers.cpp
 )
-target_link_libraries(defvol_unit_tests PRIVATE defvol_sim defvol_options GTest::gtest_main)
-target_compile_definitions(defvol_unit_tests PRIVATE TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(defvol_unit_tests PRIVATE defvol_app defvol_sim defvol_options
+                                                GTest::gtest_main)
+target_compile_definitions(defvol_unit_tests PRIVATE
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(defvol_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The binary end to end (exit codes, JSON, errors).
