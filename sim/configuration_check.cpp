@@ -44,8 +44,11 @@ ConfigurationReport checkConfiguration(ShapeSolver& solver, const FixedMasses& f
     r.in_collision = world->inCollision(margin);
     r.clearance = world->clearance(std::max(clearance_cap, margin));
     if (r.in_collision) {
-      problems.push_back("it touches an obstacle (clearance " + formatNumber(r.clearance) +
-                         " m, margin " + formatNumber(margin) + " m)");
+      problems.push_back(r.clearance < 0.0
+                             ? "it overlaps an obstacle by " + formatNumber(-r.clearance) + " m"
+                             : "it is " + formatNumber(r.clearance) +
+                                   " m from an obstacle, nearer than the margin " +
+                                   formatNumber(margin) + " m");
     }
   } else {
     r.clearance = std::numeric_limits<double>::infinity();

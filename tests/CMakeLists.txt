@@ -22,7 +22,10 @@ gtest_discover_tests(defvol_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 add_executable(defvol_cli_tests test_cli.cpp)
 target_link_libraries(defvol_cli_tests PRIVATE defvol_options GTest::gtest_main
                                                nlohmann_json::nlohmann_json)
-target_compile_definitions(defvol_cli_tests PRIVATE DEFVOL_BINARY="$<TARGET_FILE:defvol>")
+target_compile_definitions(defvol_cli_tests PRIVATE
+  DEFVOL_BINARY="$<TARGET_FILE:defvol>"
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 add_dependencies(defvol_cli_tests defvol)
 gtest_discover_tests(defvol_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 

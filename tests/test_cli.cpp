@@ -109,4 +109,48 @@ TEST(Cli, BenchMinimizeSmallRun) {
   EXPECT_TRUE(j["scaling"]["exponent"].contains("cg"));
 }
 
+TEST(Cli, CheckValidScenarioExits0AndWritesItsReport) {
+  const auto path = scratch("check.json");
+  const CliRun r =
+      run("check " + std::string(SCENARIO_DIR) + "/small_post.yaml --json " + path.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("start: valid"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("goal: valid"), std::string::npos) << r.out;
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["valid"], true);
+  ASSERT_EQ(j["checked"].size(), 2u);
+  for (const auto& c : j["checked"]) {
+    EXPECT_EQ(c["status"], "converged");
+    EXPECT_EQ(c["in_collision"], false);
+    EXPECT_GT(c["clearance"].get<double>(), 0.005);
+  }
+}
+
+TEST(Cli, CheckSaysWhichConfigurationIsInvalidAndExits1) {
+  const CliRun r = run("check " + std::string(TEST_DATA_DIR) + "/scenarios/goal_in_post.yaml");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("start: valid"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("goal: NOT VALID"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("overlaps an obstacle"), std::string::npos) << r.out;
+}
+
+// Every file of the broken corpus: exit 2, one line naming the file, and no report written.
+TEST(Cli, CheckBrokenScenariosExit2AndWriteNothing) {
+  int files = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(TEST_DATA_DIR) + "/bad_scenarios")) {
+    if (e.path().extension() != ".yaml")
+      continue;
+    ++files;
+    const auto out = scratch("bad_" + e.path().stem().string() + ".json");
+    const CliRun r = run("check " + e.path().string() + " --json " + out.string());
+    EXPECT_EQ(r.code, 2) << e.path() << ": " << r.out;
+    EXPECT_EQ(r.out.rfind("defvol: error: " + e.path().string() + ":", 0), 0u) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << out;
+  }
+  EXPECT_GE(files, 25);
+}
+
 }  // namespace
