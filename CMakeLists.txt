@@ -34,6 +34,7 @@ if(DEFVOL_SANITIZE)
 endif()
 
 add_subdirectory(sim)
+add_subdirectory(planning)
 add_subdirectory(app)
 
 if(DEFVOL_BUILD_TESTS)

@@ -12,6 +12,7 @@ using Runner = std::function<int()>;
 
 Runner addMinimizeCommand(CLI::App& parent);
 Runner addCheckCommand(CLI::App& parent);
+Runner addPlanCommand(CLI::App& parent);
 Runner addBenchMinimizeCommand(CLI::App& bench);
 
 /// One line on stderr, "defvol: error: ...", and the exit code for bad input.

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<CLI::App*, Runner>> verbs;
   const Runner minimize = addMinimizeCommand(app);
   const Runner check = addCheckCommand(app);
+  const Runner plan = addPlanCommand(app);
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks, measured in one run");
   bench->require_subcommand(1);
   const Runner bench_minimize = addBenchMinimizeCommand(*bench);
@@ -45,6 +46,8 @@ int main(int argc, char** argv) {
     return minimize();
   if (app.got_subcommand("check"))
     return check();
+  if (app.got_subcommand("plan"))
+    return plan();
   if (bench->got_subcommand("minimize"))
     return bench_minimize();
   return badInput("no command given (run with --help)");

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "planning/configuration.h"
 #include "sim/fixed_masses.h"
 #include "sim/lattice.h"
 #include "sim/pipe_constraint.h"
@@ -41,31 +42,6 @@ struct Obstacle {
   double radius = 0.0;
   double height = 0.0;
   SourceLocation where;
-};
-
-/// A configuration of the object: the pipe constraint and the pose of face A's frame in the world.
-struct Configuration {
-  PipeConstraint constraint;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  SourceLocation where;
-};
-
-/// Limits on where the planner may sample. Angles in radians.
-struct Bounds {
-  std::array<double, 5> constraint_min{};  ///< x, y, z [m], θ, φ [rad]
-  std::array<double, 5> constraint_max{};
-  Eigen::Vector3d position_min = Eigen::Vector3d::Zero();  ///< of face A's origin (free objects)
-  Eigen::Vector3d position_max = Eigen::Vector3d::Zero();
-};
-
-/// The planner's knobs, named as in the paper (§3).
-struct PlannerOptions {
-  int nodes_per_deformation = 20;  ///< N: rigid placements tried per valid deformation
-  int neighbours = 5;              ///< K: nearest neighbours a new node is connected to
-  int enhancement_nodes = 10;      ///< M: extra nodes in difficult regions
-  std::uint64_t seed = 1;
-  double time_limit = 60.0;  ///< [s]
-  double resolution = 0.25;  ///< largest mass displacement per local-planner step / spacing
 };
 
 struct Camera {
@@ -106,8 +82,9 @@ struct Scenario {
   std::vector<Obstacle> obstacles;
   // kPlan
   Configuration start, goal;
+  SourceLocation start_where, goal_where;
   Bounds bounds;
-  PlannerOptions planner;
+  PlannerSettings planner;
   // kShapes
   std::vector<ShapeCase> shapes;
   RenderOptions render;

@@ -208,7 +208,6 @@ std::array<double, 5> constraintValues(const PipeConstraint& c) {
 Configuration readConfiguration(const Field& field, const Lattice& lattice, bool anchored) {
   const Fields f(field, {"constraint", "position", "rpy", "quaternion"});
   Configuration cfg;
-  cfg.where = field.where();
   cfg.constraint = readConstraint(f.get("constraint"), lattice);
   if (anchored) {
     f.forbid({"position", "rpy", "quaternion"},
@@ -284,9 +283,9 @@ void checkInBounds(const Field& config_field, const Configuration& cfg, const Sc
 
 // ---- planner and render -----------------------------------------------------------------------
 
-void readPlanner(const Field& field, PlannerOptions& p) {
+void readPlanner(const Field& field, PlannerSettings& p) {
   const Fields f(field, {"nodes_per_deformation", "neighbours", "enhancement_nodes", "seed",
-                         "time_limit", "resolution"});
+                         "time_limit", "resolution", "bridge_fraction"});
   if (f.has("nodes_per_deformation"))
     p.nodes_per_deformation = static_cast<int>(f.get("nodes_per_deformation").integer(1, 100000));
   if (f.has("neighbours"))
@@ -302,6 +301,8 @@ void readPlanner(const Field& field, PlannerOptions& p) {
     p.time_limit = f.get("time_limit").number(0.0, 1e7, true);
   if (f.has("resolution"))
     p.resolution = f.get("resolution").number(0.0, 1.0, true);
+  if (f.has("bridge_fraction"))
+    p.bridge_fraction = f.get("bridge_fraction").number(0.0, 1.0);
 }
 
 void readRender(const Field& field, RenderOptions& r) {
@@ -459,6 +460,8 @@ Scenario readScenario(const Field& root, const std::string& path) {
   const Field start = f.get("start"), goal = f.get("goal");
   sc.start = readConfiguration(start, lattice.value(), sc.anchored());
   sc.goal = readConfiguration(goal, lattice.value(), sc.anchored());
+  sc.start_where = start.where();
+  sc.goal_where = goal.where();
   if (sc.anchored())
     sc.start.pose = sc.goal.pose = *sc.anchor;
   readBounds(f.get("bounds"), sc);

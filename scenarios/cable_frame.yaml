@@ -14,7 +14,7 @@ object:
   zeta: 0.5
 
 limits:
-  strain: 0.1                  # largest |l - l0| / l0 of any spring
+  strain: 0.15                 # largest |l - l0| / l0 of any spring
   curvature: 10                # largest |cos angle| / (la + lb) [1/m]
   clearance: 0.01              # smallest distance to an obstacle [m]
 
@@ -52,7 +52,7 @@ planner:
   enhancement_nodes: 20        # M
   seed: 1
   time_limit: 60               # [s]
-  resolution: 0.25             # largest mass displacement per step / lattice spacing
+  resolution: 0.5              # largest mass displacement per step / lattice spacing
 
 render:
   width: 1280

@@ -58,7 +58,7 @@ bounds:
 planner:
   nodes_per_deformation: 200   # N, as in the paper
   neighbours: 20               # K, as in the paper
-  enhancement_nodes: 200       # M
+  enhancement_nodes: 5         # M
   seed: 1
   time_limit: 600              # [s]
   resolution: 0.25

@@ -18,6 +18,15 @@ target_compile_definitions(defvol_unit_tests PRIVATE
   ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(defvol_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The planner end to end on the small scenario (a few seconds per plan).
+add_executable(defvol_planning_tests test_planner.cpp)
+target_link_libraries(defvol_planning_tests PRIVATE defvol_app defvol_planning defvol_options
+                                                    GTest::gtest_main)
+target_compile_definitions(defvol_planning_tests PRIVATE
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+gtest_discover_tests(defvol_planning_tests PROPERTIES LABELS planning DISCOVERY_TIMEOUT 60)
+
 # The binary end to end (exit codes, JSON, errors).
 add_executable(defvol_cli_tests test_cli.cpp)
 target_link_libraries(defvol_cli_tests PRIVATE defvol_options GTest::gtest_main

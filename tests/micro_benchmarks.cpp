@@ -122,6 +122,25 @@ void BM_NewtonSolveFromHermite(benchmark::State& state) {
 }
 BENCHMARK(BM_NewtonSolveFromHermite)->Unit(benchmark::kMillisecond);
 
+// One continuation step of the local planner: from an equilibrium, face B moved by 5 mm and
+// turned by 0.5°, warm-started from the previous shape.
+void BM_ContinuationStep(benchmark::State& state) {
+  const Fixture& f = fixture();
+  ShapeSolver solver(f.lattice, SolverSettings{});
+  PipeConstraint next = f.constraint;
+  next.x -= 0.005;
+  next.theta += 0.5 * M_PI / 180;
+  const FixedMasses fixed = next.fixedMasses(f.lattice);
+  SolveResult r;
+  for (auto _ : state) {
+    r = solver.solve(fixed, f.X);
+    benchmark::DoNotOptimize(r.energy);
+  }
+  state.counters["iterations"] = r.iterations;
+  state.counters["evaluations"] = r.evaluations;
+}
+BENCHMARK(BM_ContinuationStep)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace defvol
 

@@ -1,0 +1,124 @@
+#include "app/plan_output.h"
+
+#include <cmath>
+
+namespace defvol::app {
+
+namespace {
+
+constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+
+}  // namespace
+
+PlanningProblem planningProblem(const Scenario& sc) {
+  PlanningProblem p;
+  p.object = sc.object;
+  p.limits = sc.limits;
+  p.clearance = sc.clearance;
+  p.anchor = sc.anchor;
+  p.start = sc.start;
+  p.goal = sc.goal;
+  p.bounds = sc.bounds;
+  return p;
+}
+
+nlohmann::json configurationJson(const Configuration& c) {
+  const PipeConstraint& k = c.constraint;
+  const Eigen::Quaterniond q(c.pose.linear());
+  const Eigen::Vector3d p = c.pose.translation();
+  return {{"constraint",
+           {{"x", k.x},
+            {"y", k.y},
+            {"z", k.z},
+            {"theta", k.theta * kDegrees},
+            {"phi", k.phi * kDegrees}}},
+          {"position", {p.x(), p.y(), p.z()}},
+          {"quaternion", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+nlohmann::json pathJson(const Scenario& sc, const PlannerSettings& settings,
+                        const PlanResult& result) {
+  const Lattice lattice = Lattice::create(sc.object).value();
+  const auto& sp = lattice.spacing();
+  nlohmann::json j;
+  j["scenario"] = sc.name;
+  j["seed"] = settings.seed;
+  j["lattice"] = {sc.object.dims[0], sc.object.dims[1], sc.object.dims[2]};
+  j["spacing"] = {sp[0], sp[1], sp[2]};
+  j["anchored"] = sc.anchored();
+  j["step_bound"] = settings.resolution * std::min({sp[0], sp[1], sp[2]});
+  j["waypoints"] = nlohmann::json::array();
+  for (const Configuration& c : result.waypoints)
+    j["waypoints"].push_back(configurationJson(c));
+  j["states"] = nlohmann::json::array();
+  for (const PathState& s : result.path) {
+    nlohmann::json state = configurationJson(s.configuration);
+    state["energy"] = s.energy;
+    nlohmann::json positions = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < s.shape.rows(); ++i) {
+      const Eigen::Vector3d x = s.configuration.pose * s.shape.row(i).transpose();
+      positions.push_back({x.x(), x.y(), x.z()});
+    }
+    state["positions"] = std::move(positions);
+    j["states"].push_back(std::move(state));
+  }
+  return j;
+}
+
+nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
+                          const PlanResult& result) {
+  const PlanReport& r = result.report;
+  const PlanningStats& st = r.stats;
+  nlohmann::json j;
+  j["scenario"] = sc.name;
+  j["scenario_file"] = sc.path;
+  j["status"] = toString(r.status);
+  if (!r.message.empty())
+    j["message"] = r.message;
+  j["settings"] = {{"seed", settings.seed},
+                   {"time_limit", settings.time_limit},
+                   {"nodes_per_deformation", settings.nodes_per_deformation},
+                   {"neighbours", settings.neighbours},
+                   {"enhancement_nodes", settings.enhancement_nodes},
+                   {"resolution", settings.resolution},
+                   {"solver", toString(settings.solver)},
+                   {"warm_start", settings.warm_start},
+                   {"cache", settings.cache}};
+  const double graph = std::max(0.0, r.seconds - st.minimization_seconds - st.collision_seconds);
+  j["time"] = {{"total", r.seconds},
+               {"minimization", st.minimization_seconds},
+               {"collision", st.collision_seconds},
+               {"graph_and_other", graph},
+               {"roadmap", r.roadmap_seconds},
+               {"smoothing", r.smoothing_seconds},
+               {"dense_path", r.path_seconds}};
+  j["roadmap"] = {{"nodes", r.nodes},
+                  {"edges", r.edges},
+                  {"components", r.components},
+                  {"deformations_sampled", st.deformations_sampled},
+                  {"deformations_valid", st.deformations_valid},
+                  {"placements_tried", st.placements_tried},
+                  {"placements_free", st.placements_free},
+                  {"minimizations", st.minimizations},
+                  {"collision_checks", st.collision_checks},
+                  {"local_steps", st.local_steps}};
+  nlohmann::json rejected;
+  for (int k = 1; k < kRejectionCount; ++k)
+    rejected[toString(static_cast<Rejection>(k))] = st.edges_rejected[k];
+  j["edges"] = {{"tried", st.edges_tried}, {"valid", st.edges_valid}, {"rejected", rejected}};
+  if (r.status == PlanStatus::kSolved) {
+    j["path"] = {{"waypoints", r.waypoints},
+                 {"states", result.path.size()},
+                 {"length", r.length},
+                 {"max_energy", r.max_energy},
+                 {"min_clearance", r.min_clearance},
+                 {"max_step", r.max_step},
+                 {"before_smoothing",
+                  {{"waypoints", r.waypoints_before_smoothing},
+                   {"length", r.length_before_smoothing},
+                   {"max_energy", r.max_energy_before_smoothing}}}};
+  }
+  return j;
+}
+
+}  // namespace defvol::app

@@ -1,0 +1,21 @@
+# planning/: the quasi-static PRM on OMPL — state space, sampler, validity checker, continuation
+# local planner, deterministic roadmap driver, dense paths and smoothing. Depends on sim/ and
+# OMPL; knows nothing of OpenGL.
+find_package(ompl REQUIRED)  # OMPL 1.5.2 on Debian: variables, not targets (DESIGN.md)
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+
+add_library(defvol_planning
+  configuration.cpp
+  configuration_space.cpp
+  local_planner.cpp
+  ompl_glue.cpp
+  planner.cpp
+  planning_context.cpp
+  roadmap_planner.cpp
+)
+target_include_directories(defvol_planning PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(defvol_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(defvol_planning PUBLIC defvol_sim ${OMPL_LIBRARIES} Boost::serialization
+                                             Boost::filesystem Boost::system
+                                      PRIVATE defvol_options)
+target_compile_options(defvol_planning PRIVATE $<$<CONFIG:Release>:-O3>)

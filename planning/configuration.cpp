@@ -1,0 +1,42 @@
+#include "planning/configuration.h"
+
+namespace defvol {
+
+bool Bounds::contains(const PipeConstraint& c) const {
+  const double v[5] = {c.x, c.y, c.z, c.theta, c.phi};
+  for (int d = 0; d < 5; ++d)
+    if (!(v[d] >= constraint_min[d] - 1e-12 && v[d] <= constraint_max[d] + 1e-12))
+      return false;
+  return true;
+}
+
+bool Bounds::contains(const Eigen::Vector3d& p) const {
+  for (int a = 0; a < 3; ++a)
+    if (!(p[a] >= position_min[a] - 1e-12 && p[a] <= position_max[a] + 1e-12))
+      return false;
+  return true;
+}
+
+}  // namespace defvol
+
+namespace defvol {
+
+Configuration interpolate(const Configuration& a, const Configuration& b, double t) {
+  Configuration c;
+  const PipeConstraint &p = a.constraint, &q = b.constraint;
+  c.constraint = {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.z + t * (q.z - p.z),
+                  p.theta + t * (q.theta - p.theta), p.phi + t * (q.phi - p.phi)};
+  if (t == 0.0) {
+    c.pose = a.pose;
+  } else if (t == 1.0) {
+    c.pose = b.pose;
+  } else {
+    const Eigen::Quaterniond qa(a.pose.linear()), qb(b.pose.linear());
+    c.pose.setIdentity();
+    c.pose.linear() = qa.slerp(t, qb).toRotationMatrix();
+    c.pose.translation() = (1.0 - t) * a.pose.translation() + t * b.pose.translation();
+  }
+  return c;
+}
+
+}  // namespace defvol

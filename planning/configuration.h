@@ -1,0 +1,59 @@
+#pragma once
+// What the planner plans over (DESIGN.md "Planning"): a configuration is the pipe constraint and
+// the pose of face A's frame in the world. An anchored object keeps its pose and plans in the
+// 5-D constraint space; a free one plans in SE(3) x constraint (11-D).
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+
+#include "sim/minimize.h"
+#include "sim/pipe_constraint.h"
+
+namespace defvol {
+
+struct Configuration {
+  PipeConstraint constraint;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< face A's frame in the world
+};
+
+/// Where the planner samples. Angles in radians. A free object's orientation is unbounded.
+struct Bounds {
+  std::array<double, 5> constraint_min{};  ///< x, y, z [m], θ, φ [rad]
+  std::array<double, 5> constraint_max{};
+  Eigen::Vector3d position_min = Eigen::Vector3d::Zero();  ///< of face A's origin (free objects)
+  Eigen::Vector3d position_max = Eigen::Vector3d::Zero();
+
+  bool contains(const PipeConstraint& c) const;
+  bool contains(const Eigen::Vector3d& position) const;
+};
+
+/// The planner's knobs, named as in the paper (§3), and the switches that turn our additions off
+/// (the benchmark compares against the paper's unmodified scheme).
+struct PlannerSettings {
+  int nodes_per_deformation = 20;  ///< N: rigid placements tried per valid deformation
+  int neighbours = 5;              ///< K: nearest neighbours a new node is connected to
+  /// M: extra nodes in difficult regions (OMPL's expandRoadmap) after every round of 10
+  /// sampled milestones.
+  int enhancement_nodes = 10;
+  std::uint64_t seed = 1;
+  double time_limit = 60.0;  ///< [s]
+  /// Local-planner step bound: between consecutive states no mass moves more than
+  /// resolution × the lattice's smallest spacing.
+  double resolution = 0.25;
+  /// Free objects: the fraction of placements drawn by the bridge test, the rest uniform.
+  double bridge_fraction = 0.5;
+
+  SolverKind solver = SolverKind::kNewton;
+  bool warm_start = true;  ///< continuation from the previous step's shape (else the guess)
+  bool cache = true;       ///< the deformation cache (else every lookup minimizes again)
+};
+
+}  // namespace defvol
+
+namespace defvol {
+
+/// The configuration a fraction t of the way from a to b: the constraint linearly, the pose's
+/// translation linearly and its rotation along the shortest arc (slerp).
+Configuration interpolate(const Configuration& a, const Configuration& b, double t);
+
+}  // namespace defvol

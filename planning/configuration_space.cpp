@@ -1,0 +1,181 @@
+#include "planning/configuration_space.h"
+
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace defvol {
+
+namespace ob = ompl::base;
+
+namespace {
+
+using R = ob::RealVectorStateSpace::StateType;
+using SE3 = ob::SE3StateSpace::StateType;
+
+/// Uniform and near sampling of a configuration with its own seeded generator: the same seed
+/// gives the same sequence whatever else ran before in the process.
+class ConfigurationSampler : public ob::StateSampler {
+ public:
+  ConfigurationSampler(const ob::StateSpace* space, const Bounds& bounds, bool anchored,
+                       std::uint32_t seed)
+      : ob::StateSampler(space), bounds_(bounds), anchored_(anchored) {
+    rng_.setLocalSeed(seed);
+  }
+
+  void sampleUniform(ob::State* state) override {
+    auto* c = state->as<ob::CompoundState>();
+    const int first = anchored_ ? 0 : 1;
+    if (!anchored_) {
+      auto* pose = c->as<SE3>(0);
+      pose->setXYZ(rng_.uniformReal(bounds_.position_min.x(), bounds_.position_max.x()),
+                   rng_.uniformReal(bounds_.position_min.y(), bounds_.position_max.y()),
+                   rng_.uniformReal(bounds_.position_min.z(), bounds_.position_max.z()));
+      double q[4];
+      rng_.quaternion(q);  // x, y, z, w
+      auto& rot = pose->rotation();
+      rot.x = q[0];
+      rot.y = q[1];
+      rot.z = q[2];
+      rot.w = q[3];
+    }
+    auto* xyz = c->as<R>(first);
+    auto* angles = c->as<R>(first + 1);
+    for (int d = 0; d < 3; ++d)
+      xyz->values[d] = rng_.uniformReal(bounds_.constraint_min[d], bounds_.constraint_max[d]);
+    for (int d = 0; d < 2; ++d)
+      angles->values[d] =
+          rng_.uniformReal(bounds_.constraint_min[3 + d], bounds_.constraint_max[3 + d]);
+  }
+
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    // A uniform sample, pulled towards `near` until it is within `distance` (interpolation is
+    // along the space's own geodesics, so bounds and rotations stay valid).
+    sampleUniform(state);
+    const double d = space_->distance(near, state);
+    if (d > distance)
+      space_->interpolate(near, state, distance / d, state);
+  }
+
+  void sampleGaussian(ob::State* state, const ob::State* mean, double stddev) override {
+    sampleUniformNear(state, mean, std::abs(rng_.gaussian(0.0, stddev)));
+  }
+
+ private:
+  Bounds bounds_;
+  bool anchored_;
+};
+
+}  // namespace
+
+ConfigurationSpace::ConfigurationSpace(const Lattice& lattice, const Bounds& bounds,
+                                       std::optional<Eigen::Isometry3d> anchor, std::uint64_t seed)
+    : anchor_(anchor), bounds_(bounds) {
+  const double L = lattice.length();
+  auto compound = std::make_shared<ob::CompoundStateSpace>();
+  if (!anchor_) {
+    auto se3 = std::make_shared<ob::SE3StateSpace>();
+    ob::RealVectorBounds b(3);
+    for (int a = 0; a < 3; ++a) {
+      b.setLow(a, bounds.position_min[a]);
+      b.setHigh(a, bounds.position_max[a]);
+    }
+    se3->setBounds(b);
+    se3->setSubspaceWeight(1, L);
+    compound->addSubspace(se3, 1.0);
+  }
+  auto xyz = std::make_shared<ob::RealVectorStateSpace>(3);
+  auto angles = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bx(3), ba(2);
+  for (int d = 0; d < 3; ++d) {
+    bx.setLow(d, bounds.constraint_min[d]);
+    bx.setHigh(d, bounds.constraint_max[d]);
+  }
+  for (int d = 0; d < 2; ++d) {
+    ba.setLow(d, bounds.constraint_min[3 + d]);
+    ba.setHigh(d, bounds.constraint_max[3 + d]);
+  }
+  xyz->setBounds(bx);
+  angles->setBounds(ba);
+  compound->addSubspace(xyz, 1.0);
+  compound->addSubspace(angles, 0.5 * L);
+  compound->lock();
+
+  const bool anchored = anchor_.has_value();
+  // Each allocated sampler gets its own seed from the run's seed and its order of allocation.
+  auto allocations = std::make_shared<std::uint32_t>(0);
+  const Bounds b = bounds_;
+  compound->setStateSamplerAllocator([b, anchored, seed, allocations](const ob::StateSpace* s) {
+    const auto local = static_cast<std::uint32_t>(seed * 2654435761u + 97u * ++*allocations);
+    return std::make_shared<ConfigurationSampler>(s, b, anchored,
+                                                  std::max<std::uint32_t>(local, 1));
+  });
+  space_ = compound;
+}
+
+Configuration ConfigurationSpace::configuration(const ob::State* state) const {
+  const auto* c = state->as<ob::CompoundState>();
+  Configuration out;
+  int first = 0;
+  if (anchor_) {
+    out.pose = *anchor_;
+  } else {
+    const auto* pose = c->as<SE3>(0);
+    out.pose.setIdentity();
+    out.pose.translation() << pose->getX(), pose->getY(), pose->getZ();
+    const auto& r = pose->rotation();
+    out.pose.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+    first = 1;
+  }
+  const auto* xyz = c->as<R>(first);
+  const auto* angles = c->as<R>(first + 1);
+  out.constraint = {xyz->values[0], xyz->values[1], xyz->values[2], angles->values[0],
+                    angles->values[1]};
+  return out;
+}
+
+void ConfigurationSpace::setState(const Configuration& cfg, ob::State* state) const {
+  auto* c = state->as<ob::CompoundState>();
+  int first = 0;
+  if (!anchor_) {
+    auto* pose = c->as<SE3>(0);
+    const Eigen::Vector3d p = cfg.pose.translation();
+    pose->setXYZ(p.x(), p.y(), p.z());
+    const Eigen::Quaterniond q(cfg.pose.linear());
+    auto& r = pose->rotation();
+    r.w = q.w();
+    r.x = q.x();
+    r.y = q.y();
+    r.z = q.z();
+    first = 1;
+  }
+  auto* xyz = c->as<R>(first);
+  auto* angles = c->as<R>(first + 1);
+  xyz->values[0] = cfg.constraint.x;
+  xyz->values[1] = cfg.constraint.y;
+  xyz->values[2] = cfg.constraint.z;
+  angles->values[0] = cfg.constraint.theta;
+  angles->values[1] = cfg.constraint.phi;
+}
+
+std::vector<double> ConfigurationSpace::key(const ob::State* state) const {
+  const auto* c = state->as<ob::CompoundState>();
+  std::vector<double> k;
+  int first = 0;
+  if (!anchor_) {
+    const auto* pose = c->as<SE3>(0);
+    const auto& r = pose->rotation();
+    k = {pose->getX(), pose->getY(), pose->getZ(), r.w, r.x, r.y, r.z};
+    first = 1;
+  }
+  const auto* xyz = c->as<R>(first);
+  const auto* angles = c->as<R>(first + 1);
+  k.insert(k.end(),
+           {xyz->values[0], xyz->values[1], xyz->values[2], angles->values[0], angles->values[1]});
+  return k;
+}
+
+}  // namespace defvol

@@ -1,0 +1,158 @@
+#include "planning/local_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/initial_guess.h"
+
+namespace defvol {
+
+namespace {
+
+/// A rough bound of the mass motion from a to b [m], to size the first step: translation, plus
+/// rotation times the pipe's length, plus B's motion, plus B's turn times half the length.
+double motionEstimate(const Lattice& lattice, const Configuration& a, const Configuration& b) {
+  const double L = lattice.length();
+  const double rotation = Eigen::AngleAxisd(a.pose.linear().transpose() * b.pose.linear()).angle();
+  const PipeConstraint &p = a.constraint, &q = b.constraint;
+  const double turn = std::hypot(q.theta - p.theta, q.phi - p.phi);
+  return (b.pose.translation() - a.pose.translation()).norm() + L * rotation +
+         std::hypot(q.x - p.x, q.y - p.y, q.z - p.z) + 0.5 * L * turn;
+}
+
+bool sameConstraint(const PipeConstraint& p, const PipeConstraint& q) {
+  return p.x == q.x && p.y == q.y && p.z == q.z && p.theta == q.theta && p.phi == q.phi;
+}
+
+/// The shapes along a motion from a to b, one solve per step. Shared by planLocally and
+/// replayLocally so that a replay repeats the planning's arithmetic exactly.
+/// Each solve starts from a predictor: the secant through the last two accepted shapes, or, for
+/// the first step, the last shape moved by the change of the Hermite guess (cutting a warm
+/// start's Newton iterations from about 5 to about 2). A predictor outside the energy's domain
+/// falls back to the last shape. With warm starts off (the paper's scheme) every step starts
+/// from the Hermite guess.
+class Continuation {
+ public:
+  Continuation(PlanningContext& ctx, const Configuration& a, const Configuration& b,
+               const Deformation& shape_a)
+      : ctx_(ctx),
+        a_(a),
+        b_(b),
+        rigid_(sameConstraint(a.constraint, b.constraint)),
+        last_(shape_a) {}
+
+  const Deformation& last() const { return last_; }
+  double t() const { return t_; }
+
+  /// The shape at t_next > t(), not yet accepted.
+  Deformation trial(double t_next) const {
+    if (rigid_)
+      return last_;  // a rigid motion keeps the shape
+    const PipeConstraint c = interpolate(a_, b_, t_next).constraint;
+    if (!ctx_.settings().warm_start)
+      return ctx_.solve(c, hermiteGuess(ctx_.lattice(), c));
+    Positions predicted;
+    if (has_previous_) {
+      predicted = last_.shape + (last_.shape - previous_) * ((t_next - t_) / (t_ - t_previous_));
+    } else {
+      const PipeConstraint now = interpolate(a_, b_, t_).constraint;
+      predicted = last_.shape + hermiteGuess(ctx_.lattice(), c) - hermiteGuess(ctx_.lattice(), now);
+    }
+    Deformation d = ctx_.solve(c, predicted);
+    if (d.verdict == Rejection::kNotConverged && !std::isfinite(d.energy))
+      d = ctx_.solve(c, last_.shape);
+    return d;
+  }
+
+  void accept(double t, Deformation d) {
+    previous_ = std::move(last_.shape);
+    t_previous_ = t_;
+    has_previous_ = true;
+    t_ = t;
+    last_ = std::move(d);
+  }
+
+ private:
+  PlanningContext& ctx_;
+  Configuration a_, b_;
+  bool rigid_;
+  Deformation last_;
+  double t_ = 0.0;
+  Positions previous_;
+  double t_previous_ = 0.0;
+  bool has_previous_ = false;
+};
+
+}  // namespace
+
+double maxMassMotion(const Positions& X, const Eigen::Isometry3d& P, const Positions& Y,
+                     const Eigen::Isometry3d& Q) {
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < X.rows(); ++i) {
+    const Eigen::Vector3d x = P * X.row(i).transpose();
+    const Eigen::Vector3d y = Q * Y.row(i).transpose();
+    worst = std::max(worst, (x - y).squaredNorm());
+  }
+  return std::sqrt(worst);
+}
+
+LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deformation& shape_a,
+                      const Configuration& b, const Positions* shape_b) {
+  LocalPlan plan;
+  plan.max_energy = shape_a.energy;
+  const double bound = ctx.stepBound();
+  const double estimate = motionEstimate(ctx.lattice(), a, b);
+  const double first = std::min(1.0, bound / std::max(estimate, 1e-12));
+  const double smallest = first * 1e-3;
+  Continuation path(ctx, a, b, shape_a);
+  Configuration at = a;
+  double dt = first;
+  const auto done = [&](Rejection why) {
+    plan.rejection = why;
+    plan.reached = path.t();
+    plan.last = path.last();
+    return plan;
+  };
+  while (path.t() < 1.0) {
+    const double t_next = std::min(1.0, path.t() + dt);
+    const Configuration next = interpolate(a, b, t_next);
+    Deformation d = path.trial(t_next);
+    const double moved = maxMassMotion(path.last().shape, at.pose, d.shape, next.pose);
+    if (moved > bound) {
+      if (dt <= smallest)
+        return done(Rejection::kSnapThrough);
+      dt = std::max(0.5 * dt, smallest);
+      continue;
+    }
+    if (!d.valid())
+      return done(d.verdict);
+    if (!ctx.collisionFree(d.shape, next.pose))
+      return done(Rejection::kCollision);
+    plan.max_energy = std::max(plan.max_energy, d.energy);
+    path.accept(t_next, std::move(d));
+    at = next;
+    plan.steps.push_back(t_next);
+    ++ctx.stats.local_steps;
+    // Grow again after easy steps: a step that moved masses by less than half the bound.
+    if (moved < 0.5 * bound)
+      dt = std::min(1.0, 1.5 * dt);
+  }
+  if (shape_b && maxMassMotion(path.last().shape, b.pose, *shape_b, b.pose) > bound)
+    return done(Rejection::kOtherEndShape);
+  return done(Rejection::kNone);
+}
+
+std::vector<PathState> replayLocally(PlanningContext& ctx, const Configuration& a,
+                                     const Deformation& shape_a, const Configuration& b,
+                                     const std::vector<double>& steps) {
+  std::vector<PathState> states;
+  states.push_back({a, shape_a.energy, shape_a.shape});
+  Continuation path(ctx, a, b, shape_a);
+  for (double t : steps) {
+    path.accept(t, path.trial(t));
+    states.push_back({interpolate(a, b, t), path.last().energy, path.last().shape});
+  }
+  return states;
+}
+
+}  // namespace defvol

@@ -1,0 +1,297 @@
+#include "planning/planner.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+#include "planning/configuration_space.h"
+#include "planning/ompl_glue.h"
+#include "planning/roadmap_planner.h"
+#include "sim/initial_guess.h"
+
+namespace defvol {
+
+namespace ob = ompl::base;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Clearances along the path are measured up to this [m]: the query grows every cell's hull by
+/// it, so its cost grows with it, and beyond a few lattice spacings the number says little.
+constexpr double kClearanceCap = 0.25;
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// OMPL seeds every RNG it creates from a process-wide generator that, unless seeded once
+/// before any RNG exists, starts from the clock. Ours are all seeded locally per run; this only
+/// keeps the rest of OMPL from reading the clock.
+void seedOmplOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(1);
+  });
+}
+
+/// A per-purpose seed from the run's seed (OMPL's local seeds are 32-bit and must not be 0).
+std::uint32_t subSeed(std::uint64_t seed, std::uint32_t purpose) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * purpose;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<std::uint32_t>(z % 0xFFFFFFFBull) + 1u;
+}
+
+std::string describe(PlanningContext& ctx, const Deformation& d) {
+  const ShapeReport shape = checkShape(ctx.lattice(), d.shape);
+  const ShapeLimits& limits = ctx.problem().limits;
+  switch (d.verdict) {
+    case Rejection::kLimits:
+      return shape.strain_max > limits.strain
+                 ? "its strain " + formatNumber(shape.strain_max) + " exceeds the limit " +
+                       formatNumber(limits.strain)
+                 : "its curvature " + formatNumber(shape.curvature_max) +
+                       " 1/m exceeds the limit " + formatNumber(limits.curvature) + " 1/m";
+    case Rejection::kInverted:
+      return std::to_string(shape.inverted_cells) + " of its cells are inverted";
+    case Rejection::kSelfIntersection:
+      return "its shape intersects itself";
+    case Rejection::kUnstable:
+      return "its minimum-energy shape is not a stable equilibrium";
+    case Rejection::kNotConverged:
+      return "its shape minimization did not converge";
+    default:
+      return toString(d.verdict);
+  }
+}
+
+}  // namespace
+
+const char* toString(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kSolved:
+      return "solved";
+    case PlanStatus::kNoPath:
+      return "no_path";
+    case PlanStatus::kInterrupted:
+      return "interrupted";
+    case PlanStatus::kInvalidStart:
+      return "invalid_start";
+    case PlanStatus::kInvalidGoal:
+      return "invalid_goal";
+  }
+  return "?";
+}
+
+std::string configurationProblem(PlanningContext& ctx, const Configuration& c) {
+  const Bounds& bounds = ctx.problem().bounds;
+  if (!bounds.contains(c.constraint))
+    return "its constraint is outside the bounds";
+  if (!ctx.problem().anchor && !bounds.contains(Eigen::Vector3d(c.pose.translation())))
+    return "its position is outside the bounds";
+  if (Status ok = c.constraint.validate(ctx.lattice()); !ok)
+    return ok.error().message;
+  const Deformation d = ctx.deformation(c.constraint);
+  if (!d.valid())
+    return describe(ctx, d);
+  if (!ctx.collisionFree(d.shape, c.pose)) {
+    const double clearance = ctx.clearance(d.shape, c.pose, 1.0);
+    return clearance < 0.0 ? "it overlaps an obstacle by " + formatNumber(-clearance) + " m"
+                           : "it is " + formatNumber(clearance) +
+                                 " m from an obstacle, nearer than the margin " +
+                                 formatNumber(ctx.problem().clearance) + " m";
+  }
+  return "";
+}
+
+PlanResult plan(const PlanningProblem& problem, CollisionWorld& world,
+                const PlannerSettings& settings, const PlanCallbacks& callbacks) {
+  const auto t0 = Clock::now();
+  seedOmplOnce();
+  const Lattice lattice = Lattice::create(problem.object).value();
+  PlanningContext ctx(lattice, problem, world, settings);
+  PlanResult result;
+  PlanReport& report = result.report;
+  const auto finish = [&]() -> PlanResult& {
+    report.seconds = since(t0);
+    report.stats = ctx.stats;
+    return result;
+  };
+
+  if (const std::string why = configurationProblem(ctx, problem.start); !why.empty()) {
+    report.status = PlanStatus::kInvalidStart;
+    report.message = "the start is not valid: " + why;
+    return finish();
+  }
+  if (const std::string why = configurationProblem(ctx, problem.goal); !why.empty()) {
+    report.status = PlanStatus::kInvalidGoal;
+    report.message = "the goal is not valid: " + why;
+    return finish();
+  }
+
+  // ---- OMPL setup: our space, sampler, validity checker and local planner ----
+  const ConfigurationSpace space(lattice, problem.bounds, problem.anchor,
+                                 subSeed(settings.seed, 1));
+  auto si = std::make_shared<ob::SpaceInformation>(space.space());
+  si->setStateValidityChecker(std::make_shared<ConfigurationValidityChecker>(si, space, ctx));
+  auto validator = std::make_shared<ContinuationMotionValidator>(si, space, ctx);
+  si->setMotionValidator(validator);
+  const std::uint32_t sampler_seed = subSeed(settings.seed, 2);
+  si->setValidStateSamplerAllocator([&space, &ctx, sampler_seed](const ob::SpaceInformation* s) {
+    return std::make_shared<DeformationSampler>(s, space, ctx, sampler_seed);
+  });
+  si->setup();
+
+  ob::ScopedState<> start(si), goal(si);
+  space.setState(problem.start, start.get());
+  space.setState(problem.goal, goal.get());
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(start, goal);
+
+  QuasiStaticPRM prm(si, subSeed(settings.seed, 3));
+  prm.setProblemDefinition(pdef);
+  prm.setMaxNearestNeighbors(static_cast<unsigned>(settings.neighbours));
+  prm.setup();
+
+  const auto stopped = [&] {
+    return (callbacks.stop && callbacks.stop->load()) || since(t0) > settings.time_limit;
+  };
+  const auto startV = prm.addNode(start.get());
+  const auto goalV = prm.addNode(goal.get());
+  const auto progress = [&](bool solved) {
+    if (!callbacks.progress)
+      return;
+    PlanProgress p;
+    p.nodes = prm.milestoneCount();
+    p.edges = prm.edgeCount();
+    p.components = prm.components();
+    p.elapsed = since(t0);
+    p.closest = solved ? 0.0 : prm.closestInComponent(startV, goal.get());
+    callbacks.progress(p);
+  };
+
+  // ---- the roadmap, in rounds: 10 sampled milestones, then M enhancement nodes ----
+  constexpr int kRoundMilestones = 10;
+  bool solved = prm.connected(startV, goalV);
+  while (!solved && !stopped()) {
+    for (int i = 0; i < kRoundMilestones && !solved && !stopped(); ++i) {
+      prm.grow(1, stopped);
+      solved = prm.connected(startV, goalV);
+    }
+    for (int i = 0; i < settings.enhancement_nodes && !solved && !stopped(); ++i) {
+      prm.enhance(1, stopped);
+      solved = prm.connected(startV, goalV);
+    }
+    progress(solved);
+  }
+  report.roadmap_seconds = since(t0);
+  report.nodes = prm.milestoneCount();
+  report.edges = prm.edgeCount();
+  report.components = prm.components();
+  if (!solved) {
+    report.status =
+        callbacks.stop && callbacks.stop->load() ? PlanStatus::kInterrupted : PlanStatus::kNoPath;
+    return finish();
+  }
+  progress(true);
+
+  // ---- waypoints, then shortcut smoothing ----
+  std::vector<ob::State*> states = prm.path(startV, goalV);
+  const auto edgeRecord = [&](const ob::State* a, const ob::State* b) {
+    const MotionRecord* r = validator->record(space.key(a), space.key(b));
+    return r ? r : validator->record(space.key(b), space.key(a));
+  };
+  const auto metrics = [&](size_t from, size_t to) {
+    double length = 0.0, energy = 0.0;
+    for (size_t k = from; k < to; ++k) {
+      const MotionRecord* r = edgeRecord(states[k], states[k + 1]);
+      assert(r && "every roadmap edge was checked by the motion validator");
+      length += r->length;
+      energy = std::max(energy, r->max_energy);
+    }
+    return std::pair{length, energy};
+  };
+  report.waypoints_before_smoothing = static_cast<int>(states.size());
+  std::tie(report.length_before_smoothing, report.max_energy_before_smoothing) =
+      metrics(0, states.size() - 1);
+
+  // Greedy shortcuts, farthest first, at most three tries per waypoint: a fixed budget, so the
+  // result does not depend on the machine's speed. A shortcut must be a valid motion, shorter,
+  // and reach no higher energy than the stretch it replaces.
+  const auto t_smooth = Clock::now();
+  constexpr int kTriesPerWaypoint = 3;
+  for (size_t i = 0; i + 2 < states.size() && !stopped(); ++i) {
+    int tries = 0;
+    for (size_t j = states.size() - 1; j >= i + 2 && tries < kTriesPerWaypoint && !stopped();
+         --j, ++tries) {
+      const auto [old_length, old_energy] = metrics(i, j);
+      if (!si->checkMotion(states[i], states[j]))
+        continue;
+      const MotionRecord* r = validator->record(space.key(states[i]), space.key(states[j]));
+      if (r->length < old_length && r->max_energy <= old_energy * (1.0 + 1e-9)) {
+        for (size_t k = i + 1; k < j; ++k)
+          si->freeState(states[k]);
+        states.erase(states.begin() + static_cast<long>(i) + 1,
+                     states.begin() + static_cast<long>(j));
+        break;
+      }
+    }
+  }
+  report.smoothing_seconds = since(t_smooth);
+  report.waypoints = static_cast<int>(states.size());
+  std::tie(report.length, report.max_energy) = metrics(0, states.size() - 1);
+
+  // ---- the dense path: every accepted step, recomputed exactly ----
+  const auto t_path = Clock::now();
+  for (const ob::State* s : states)
+    result.waypoints.push_back(space.configuration(s));
+  for (size_t k = 0; k + 1 < states.size(); ++k) {
+    const auto ka = space.key(states[k]), kb = space.key(states[k + 1]);
+    std::vector<PathState> segment;
+    if (const MotionRecord* r = validator->record(ka, kb)) {
+      const Configuration a = space.configuration(states[k]);
+      segment = replayLocally(ctx, a, ctx.deformation(a.constraint), r->to, r->steps);
+    } else {
+      r = validator->record(kb, ka);
+      const Configuration b = space.configuration(states[k + 1]);
+      segment = replayLocally(ctx, b, ctx.deformation(b.constraint), r->to, r->steps);
+      std::reverse(segment.begin(), segment.end());
+    }
+    for (PathState& s : segment) {
+      // At a waypoint the arriving continuation and the node's own shape are kept both unless
+      // identical: they share a configuration and lie within one step bound of each other.
+      if (!result.path.empty() && result.path.back().shape == s.shape)
+        continue;
+      result.path.push_back(std::move(s));
+    }
+  }
+  for (ob::State* s : states)
+    si->freeState(s);
+
+  report.min_clearance = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < result.path.size(); ++k) {
+    const PathState& s = result.path[k];
+    report.min_clearance =
+        std::min(report.min_clearance, ctx.clearance(s.shape, s.configuration.pose, kClearanceCap));
+    if (k > 0) {
+      const PathState& p = result.path[k - 1];
+      report.max_step = std::max(report.max_step, maxMassMotion(p.shape, p.configuration.pose,
+                                                                s.shape, s.configuration.pose));
+    }
+  }
+  report.path_seconds = since(t_path);
+  report.status = PlanStatus::kSolved;
+  return finish();
+}
+
+}  // namespace defvol

@@ -1,0 +1,57 @@
+#pragma once
+// The quasi-static planner (paper §3, DESIGN.md "Planning"): a roadmap of equilibrium
+// configurations built by OMPL's PRM over our sampler, validity checker and continuation local
+// planner; the path out dense, every local-planner step with its shape; then shortcut smoothing
+// that keeps every edge valid and lowers both length and the largest energy along the path.
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "planning/local_planner.h"
+#include "planning/planning_context.h"
+
+namespace defvol {
+
+enum class PlanStatus { kSolved, kNoPath, kInterrupted, kInvalidStart, kInvalidGoal };
+const char* toString(PlanStatus s);
+
+struct PlanProgress {
+  unsigned long nodes = 0, edges = 0, components = 0;
+  double elapsed = 0.0;
+  double closest = 0.0;  ///< distance from the goal to the start's component (0 once solved)
+};
+
+struct PlanCallbacks {
+  std::function<void(const PlanProgress&)> progress;  ///< after every round
+  const std::atomic<bool>* stop = nullptr;            ///< set (e.g. by Ctrl-C) to stop early
+};
+
+struct PlanReport {
+  PlanStatus status = PlanStatus::kNoPath;
+  std::string message;  ///< for the invalid start or goal: which and why
+  double seconds = 0.0, roadmap_seconds = 0.0, smoothing_seconds = 0.0, path_seconds = 0.0;
+  PlanningStats stats;  ///< minimization and collision time are inside it
+  unsigned long nodes = 0, edges = 0, components = 0;
+  // The path (when solved)
+  int waypoints_before_smoothing = 0, waypoints = 0;
+  double length_before_smoothing = 0.0, length = 0.0;  ///< state-space distance
+  double max_energy_before_smoothing = 0.0, max_energy = 0.0;
+  double min_clearance = 0.0;  ///< over the dense path [m], at most 0.25 (the measuring cap)
+  double max_step = 0.0;       ///< largest mass motion between consecutive states [m]
+};
+
+struct PlanResult {
+  PlanReport report;
+  std::vector<Configuration> waypoints;  ///< roadmap nodes along the path, after smoothing
+  std::vector<PathState> path;           ///< dense: every local-planner step
+};
+
+///   world  holds the obstacles (the planner gives it the lattice)
+PlanResult plan(const PlanningProblem& problem, CollisionWorld& world,
+                const PlannerSettings& settings, const PlanCallbacks& callbacks = {});
+
+/// Why a configuration is not a valid start or goal, or "" when it is.
+std::string configurationProblem(PlanningContext& ctx, const Configuration& c);
+
+}  // namespace defvol

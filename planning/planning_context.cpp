@@ -1,0 +1,130 @@
+#include "planning/planning_context.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "sim/initial_guess.h"
+
+namespace defvol {
+
+namespace {
+
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~Stopwatch() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+const char* toString(Rejection r) {
+  switch (r) {
+    case Rejection::kNone:
+      return "none";
+    case Rejection::kNotConverged:
+      return "not_converged";
+    case Rejection::kUnstable:
+      return "unstable";
+    case Rejection::kLimits:
+      return "limits";
+    case Rejection::kInverted:
+      return "inverted_cells";
+    case Rejection::kSelfIntersection:
+      return "self_intersection";
+    case Rejection::kCollision:
+      return "collision";
+    case Rejection::kSnapThrough:
+      return "snap_through";
+    case Rejection::kOtherEndShape:
+      return "other_end_shape";
+  }
+  return "?";
+}
+
+PlanningContext::PlanningContext(const Lattice& lattice, const PlanningProblem& problem,
+                                 CollisionWorld& world, const PlannerSettings& settings)
+    : lattice_(lattice),
+      problem_(problem),
+      world_(world),
+      settings_(settings),
+      solver_(lattice, [&] {
+        SolverSettings s;
+        s.kind = settings.solver;
+        return s;
+      }()) {
+  const auto& sp = lattice.spacing();
+  step_bound_ = settings.resolution * std::min({sp[0], sp[1], sp[2]});
+  world_.setLattice(lattice_);
+}
+
+Rejection PlanningContext::judge(const SolveResult& r) const {
+  if (r.status == SolveStatus::kUnstable)
+    return Rejection::kUnstable;
+  if (!r.converged())
+    return Rejection::kNotConverged;
+  const ShapeReport shape = checkShape(lattice_, r.positions);
+  if (!shape.withinLimits(problem_.limits))
+    return Rejection::kLimits;
+  if (shape.inverted_cells > 0)
+    return Rejection::kInverted;
+  if (shape.self_intersecting)
+    return Rejection::kSelfIntersection;
+  return Rejection::kNone;
+}
+
+Deformation PlanningContext::solve(const PipeConstraint& c, const Positions& start) {
+  SolveResult r;
+  {
+    Stopwatch watch(stats.minimization_seconds);
+    r = solver_.solve(c.fixedMasses(lattice_), start);
+    ++stats.minimizations;
+  }
+  Deformation d;
+  d.verdict = judge(r);
+  d.energy = r.energy;
+  d.shape = std::move(r.positions);
+  return d;
+}
+
+const Deformation& PlanningContext::deformation(const PipeConstraint& c) {
+  const Key key = keyOf(c);
+  if (auto it = continued_.find(key); it != continued_.end())
+    return it->second;
+  if (settings_.cache) {
+    if (auto it = cache_.find(key); it != cache_.end())
+      return it->second;
+    return cache_.emplace(key, solve(c, hermiteGuess(lattice_, c))).first->second;
+  }
+  scratch_ = solve(c, hermiteGuess(lattice_, c));
+  return scratch_;
+}
+
+void PlanningContext::remember(const PipeConstraint& c, Deformation d) {
+  continued_[keyOf(c)] = std::move(d);
+}
+
+bool PlanningContext::known(const PipeConstraint& c) const {
+  const Key key = keyOf(c);
+  return continued_.count(key) > 0 || cache_.count(key) > 0;
+}
+
+bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d& pose) {
+  Stopwatch watch(stats.collision_seconds);
+  ++stats.collision_checks;
+  world_.updateLattice(X, pose);
+  return !world_.inCollision(problem_.clearance);
+}
+
+double PlanningContext::clearance(const Positions& X, const Eigen::Isometry3d& pose, double cap) {
+  Stopwatch watch(stats.collision_seconds);
+  world_.updateLattice(X, pose);
+  return world_.obstacleCount() > 0 ? world_.clearance(cap) : cap;
+}
+
+}  // namespace defvol

@@ -1,0 +1,110 @@
+#pragma once
+// The physics and geometry the OMPL glue asks about, in one place: equilibrium shapes (with the
+// deformation cache), their validity, and where they collide. Single-threaded, like the solver
+// and the collision world it wraps. Every query is timed so that a report can split the time
+// into minimization, collision and graph work.
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "planning/configuration.h"
+#include "sim/collision_world.h"
+#include "sim/minimize.h"
+#include "sim/shape_checks.h"
+
+namespace defvol {
+
+/// Why a shape, a placement or an edge was turned down.
+enum class Rejection {
+  kNone,
+  kNotConverged,      ///< the minimizer hit its cap or could not descend
+  kUnstable,          ///< a saddle, not an equilibrium a real pipe stays in
+  kLimits,            ///< strain or curvature beyond the elastic limits
+  kInverted,          ///< a cell turned inside out
+  kSelfIntersection,  ///< non-adjacent cells touch
+  kCollision,         ///< nearer to an obstacle than the clearance margin
+  kSnapThrough,       ///< the shape jumps between steps, however small the step
+  kOtherEndShape,     ///< continuation arrives at another equilibrium than the end node's
+};
+constexpr int kRejectionCount = 9;
+const char* toString(Rejection r);
+
+/// An equilibrium shape for one constraint, in face A's frame.
+struct Deformation {
+  Positions shape;  ///< #N by 3
+  double energy = 0.0;
+  Rejection verdict = Rejection::kNone;  ///< kNone: a valid shape
+  bool valid() const { return verdict == Rejection::kNone; }
+};
+
+struct PlanningStats {
+  double minimization_seconds = 0.0;
+  double collision_seconds = 0.0;
+  long minimizations = 0;
+  long collision_checks = 0;
+  long deformations_sampled = 0;  ///< random constraints minimized for new nodes
+  long deformations_valid = 0;
+  long placements_tried = 0;  ///< rigid transforms of valid deformations
+  long placements_free = 0;
+  long edges_tried = 0;
+  long edges_valid = 0;
+  std::array<long, kRejectionCount> edges_rejected{};  ///< by Rejection
+  long local_steps = 0;                                ///< accepted continuation steps
+};
+
+struct PlanningProblem {
+  LatticeSettings object;
+  ShapeLimits limits;
+  double clearance = 0.0;  ///< margin [m]
+  std::optional<Eigen::Isometry3d> anchor;
+  Configuration start, goal;
+  Bounds bounds;
+};
+
+class PlanningContext {
+ public:
+  /// The world holds the obstacles; the context gives it the lattice.
+  PlanningContext(const Lattice& lattice, const PlanningProblem& problem, CollisionWorld& world,
+                  const PlannerSettings& settings);
+
+  const Lattice& lattice() const { return lattice_; }
+  const PlanningProblem& problem() const { return problem_; }
+  const PlannerSettings& settings() const { return settings_; }
+  /// Largest allowed mass motion between consecutive states [m].
+  double stepBound() const { return step_bound_; }
+
+  /// The node shape for a constraint: one a continuation reached (remember()), else the cached
+  /// minimum from the Hermite guess, minimized now when not cached (or the cache is off).
+  const Deformation& deformation(const PipeConstraint& c);
+  /// A continuation's shape for a node it created (kept even with the cache off: it cannot be
+  /// recomputed from the guess).
+  void remember(const PipeConstraint& c, Deformation d);
+  bool known(const PipeConstraint& c) const;
+
+  /// One minimization from `start` (continuation), judged.
+  Deformation solve(const PipeConstraint& c, const Positions& start);
+  /// Is the shape X at pose clear of the obstacles by the margin?
+  bool collisionFree(const Positions& X, const Eigen::Isometry3d& pose);
+  /// Smallest distance to an obstacle, at most cap [m].
+  double clearance(const Positions& X, const Eigen::Isometry3d& pose, double cap);
+
+  PlanningStats stats;
+
+ private:
+  using Key = std::array<double, 5>;
+  static Key keyOf(const PipeConstraint& c) { return {c.x, c.y, c.z, c.theta, c.phi}; }
+  Rejection judge(const SolveResult& r) const;
+
+  const Lattice& lattice_;
+  PlanningProblem problem_;
+  CollisionWorld& world_;
+  PlannerSettings settings_;
+  ShapeSolver solver_;
+  double step_bound_;
+  std::map<Key, Deformation> cache_;      ///< minimized from the guess
+  std::map<Key, Deformation> continued_;  ///< reached by continuation
+  Deformation scratch_;                   ///< the last uncached lookup (cache off)
+};
+
+}  // namespace defvol

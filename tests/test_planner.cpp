@@ -1,0 +1,150 @@
+// The quasi-static planner end to end on the small scenario: every dense state re-checked from
+// scratch, determinism, a sealed goal, invalid starts and goals, and the success rate over
+// several seeds (as OMPL's own planner tests do).
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "app/plan_output.h"
+#include "app/scenario_loader.h"
+#include "app/scenario_world.h"
+#include "planning/planner.h"
+#include "sim/shape_checks.h"
+
+namespace defvol::app {
+namespace {
+
+Scenario load(const std::string& path) {
+  Result<Scenario> r = loadScenario(path);
+  if (!r.ok()) {
+    ADD_FAILURE() << r.error().message;
+    std::abort();
+  }
+  return std::move(r).value();
+}
+
+Scenario smallPost() {
+  return load(std::string(SCENARIO_DIR) + "/small_post.yaml");
+}
+
+PlanResult planScenario(const Scenario& sc, const PlannerSettings& settings) {
+  CollisionWorld world;
+  addObstacles(sc, world);
+  return plan(planningProblem(sc), world, settings);
+}
+
+TEST(Planner, SmallScenarioPathHoldsUpWhenRecheckedFromScratch) {
+  const Scenario sc = smallPost();
+  const PlanResult r = planScenario(sc, sc.planner);
+  ASSERT_EQ(r.report.status, PlanStatus::kSolved) << r.report.message;
+  ASSERT_GE(r.path.size(), 2u);
+
+  // Fresh objects: nothing shared with the planner's caches or workspaces.
+  const Lattice lattice = Lattice::create(sc.object).value();
+  CollisionWorld world;
+  addObstacles(sc, world);
+  world.setLattice(lattice);
+  ShapeSolver solver(lattice, SolverSettings{});
+  const auto& sp = lattice.spacing();
+  const double bound = sc.planner.resolution * std::min({sp[0], sp[1], sp[2]});
+  std::mt19937 noise_rng(7);
+  std::uniform_real_distribution<double> noise(-0.01 * sp[1], 0.01 * sp[1]);
+
+  // The path starts at the start and ends at the goal.
+  const auto& first = r.path.front().configuration.constraint;
+  const auto& last = r.path.back().configuration.constraint;
+  EXPECT_DOUBLE_EQ(first.x, sc.start.constraint.x);
+  EXPECT_DOUBLE_EQ(last.x, sc.goal.constraint.x);
+  EXPECT_DOUBLE_EQ(last.theta, sc.goal.constraint.theta);
+
+  for (size_t k = 0; k < r.path.size(); ++k) {
+    SCOPED_TRACE("state " + std::to_string(k));
+    const PathState& s = r.path[k];
+    // An equilibrium: re-minimized from a perturbed copy of its shape, the solver returns to
+    // it — within a tenth of the path's own step bound — and finds it stable.
+    Positions start = s.shape;
+    for (Eigen::Index i = 0; i < start.size(); ++i)
+      start.data()[i] += noise(noise_rng);
+    const SolveResult again = solver.solve(s.configuration.constraint.fixedMasses(lattice), start);
+    ASSERT_TRUE(again.converged()) << toString(again.status);
+    EXPECT_LT((again.positions - s.shape).rowwise().norm().maxCoeff(), 0.1 * bound);
+    EXPECT_NEAR(again.energy, s.energy, 1e-6 * std::max(1.0, s.energy));
+
+    const ShapeReport shape = checkShape(lattice, s.shape);
+    EXPECT_TRUE(shape.valid(sc.limits))
+        << "strain " << shape.strain_max << ", inverted " << shape.inverted_cells;
+    world.updateLattice(s.shape, s.configuration.pose);
+    EXPECT_FALSE(world.inCollision(sc.clearance));
+    if (k > 0) {
+      const PathState& p = r.path[k - 1];
+      EXPECT_LE(maxMassMotion(p.shape, p.configuration.pose, s.shape, s.configuration.pose),
+                bound * (1.0 + 1e-12));
+    }
+  }
+  // Smoothing never makes the path longer or its energy higher.
+  EXPECT_LE(r.report.length, r.report.length_before_smoothing);
+  EXPECT_LE(r.report.max_energy, r.report.max_energy_before_smoothing * (1.0 + 1e-9));
+  EXPECT_GE(r.report.min_clearance, sc.clearance);
+}
+
+TEST(Planner, SameSeedSameBytesDifferentSeedRuns) {
+  Scenario sc = smallPost();
+  const std::string a = pathJson(sc, sc.planner, planScenario(sc, sc.planner)).dump();
+  const std::string b = pathJson(sc, sc.planner, planScenario(sc, sc.planner)).dump();
+  EXPECT_EQ(a, b);
+  PlannerSettings other = sc.planner;
+  other.seed = 99;
+  const PlanResult c = planScenario(sc, other);
+  EXPECT_EQ(c.report.status, PlanStatus::kSolved);
+}
+
+TEST(Planner, SealedGoalEndsWithNoPathWithinTheTimeLimit) {
+  const Scenario sc = load(std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml");
+  PlannerSettings settings = sc.planner;
+  settings.time_limit = 2.0;
+  const PlanResult r = planScenario(sc, settings);
+  EXPECT_EQ(r.report.status, PlanStatus::kNoPath);
+  EXPECT_TRUE(r.path.empty());
+  // Stops at the limit, give or take one local plan.
+  EXPECT_LT(r.report.seconds, settings.time_limit + 2.0);
+  EXPECT_GT(r.report.nodes, 2u);
+}
+
+TEST(Planner, InvalidStartOrGoalIsReportedBeforePlanning) {
+  const Scenario sc = smallPost();
+  PlanningProblem problem = planningProblem(sc);
+  CollisionWorld world;
+  addObstacles(sc, world);
+
+  PlanningProblem in_post = problem;
+  in_post.start.constraint = {0.375, 0.14, 0.0, 35 * M_PI / 180, 0.0};
+  PlanResult r = plan(in_post, world, sc.planner);
+  EXPECT_EQ(r.report.status, PlanStatus::kInvalidStart);
+  EXPECT_NE(r.report.message.find("the start is not valid"), std::string::npos);
+  EXPECT_NE(r.report.message.find("overlaps an obstacle"), std::string::npos) << r.report.message;
+  EXPECT_EQ(r.report.nodes, 0u);
+
+  PlanningProblem stretched = problem;
+  stretched.goal.constraint = {0.46, 0.0, 0.0, 0.0, 0.0};  // 2 % longer than the pipe
+  stretched.limits.strain = 0.01;
+  r = plan(stretched, world, sc.planner);
+  EXPECT_EQ(r.report.status, PlanStatus::kInvalidGoal);
+  EXPECT_NE(r.report.message.find("the goal is not valid: its strain"), std::string::npos)
+      << r.report.message;
+}
+
+TEST(Planner, SolvesTheSmallScenarioForMostSeeds) {
+  const Scenario sc = smallPost();
+  int solved = 0;
+  constexpr int kSeeds = 6;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    PlannerSettings settings = sc.planner;
+    settings.seed = static_cast<std::uint64_t>(seed);
+    solved += planScenario(sc, settings).report.status == PlanStatus::kSolved ? 1 : 0;
+  }
+  EXPECT_GE(solved, kSeeds - 1);
+}
+
+}  // namespace
+}  // namespace defvol::app
