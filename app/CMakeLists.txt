@@ -15,6 +15,7 @@ target_link_libraries(defvol_app PUBLIC defvol_sim defvol_planning nlohmann_json
 
 add_executable(defvol
   bench_minimize.cpp
+  bench_plan.cpp
   check_command.cpp
   main.cpp
   minimize_command.cpp

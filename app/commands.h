@@ -14,6 +14,7 @@ Runner addMinimizeCommand(CLI::App& parent);
 Runner addCheckCommand(CLI::App& parent);
 Runner addPlanCommand(CLI::App& parent);
 Runner addBenchMinimizeCommand(CLI::App& bench);
+Runner addBenchPlanCommand(CLI::App& bench);
 
 /// One line on stderr, "defvol: error: ...", and the exit code for bad input.
 int badInput(const std::string& message);

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks, measured in one run");
   bench->require_subcommand(1);
   const Runner bench_minimize = addBenchMinimizeCommand(*bench);
+  const Runner bench_plan = addBenchPlanCommand(*bench);
 
   try {
     app.parse(argc, argv);
@@ -50,5 +51,7 @@ int main(int argc, char** argv) {
     return plan();
   if (bench->got_subcommand("minimize"))
     return bench_minimize();
+  if (bench->got_subcommand("plan"))
+    return bench_plan();
   return badInput("no command given (run with --help)");
 }

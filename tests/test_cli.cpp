@@ -1,5 +1,6 @@
 // The defvol binary end to end: exit codes, one-line errors, the JSON it writes, no partial output.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -82,7 +84,8 @@ TEST(Cli, BadArgumentsGetOneLineAndExitCode2) {
 }
 
 TEST(Cli, EveryVerbHasHelp) {
-  for (const std::string verb : {"", "minimize", "bench", "bench minimize"}) {
+  for (const std::string verb :
+       {"", "minimize", "check", "plan", "bench", "bench minimize", "bench plan"}) {
     const CliRun r = run(verb + " --help");
     EXPECT_EQ(r.code, 0) << verb;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << verb;
@@ -151,6 +154,125 @@ TEST(Cli, CheckBrokenScenariosExit2AndWriteNothing) {
     EXPECT_FALSE(std::filesystem::exists(out)) << out;
   }
   EXPECT_GE(files, 25);
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(Cli, PlanWritesPathAndReportAndRepeatsByteForByte) {
+  const auto a = scratch("plan_a"), b = scratch("plan_b");
+  const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
+  const CliRun r = run("plan " + scenario + " --out " + a.string() + " --seed 3");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("solved"), std::string::npos) << r.out;
+  ASSERT_EQ(run("plan " + scenario + " --out " + b.string() + " --seed 3").code, 0);
+  const std::string path_a = slurp(a / "path.json");
+  ASSERT_FALSE(path_a.empty());
+  EXPECT_EQ(path_a, slurp(b / "path.json"));
+
+  const nlohmann::json path = nlohmann::json::parse(path_a);
+  ASSERT_GE(path["states"].size(), 2u);
+  for (const char* key : {"constraint", "position", "quaternion", "energy", "positions"})
+    EXPECT_TRUE(path["states"][0].contains(key)) << key;
+  EXPECT_EQ(path["states"][0]["positions"].size(), 10u * 3u * 3u);
+  const nlohmann::json report = nlohmann::json::parse(slurp(a / "report.json"));
+  EXPECT_EQ(report["status"], "solved");
+  for (const char* key : {"time", "roadmap", "edges", "path"})
+    EXPECT_TRUE(report.contains(key));
+  for (const char* key : {"minimization", "collision", "graph_and_other"})
+    EXPECT_TRUE(report["time"].contains(key)) << key;
+  for (const char* key : {"length", "max_energy", "min_clearance"})
+    EXPECT_TRUE(report["path"].contains(key)) << key;
+}
+
+TEST(Cli, PlanWithoutAPathExits1AndStillReports) {
+  const auto out = scratch("plan_sealed");
+  const CliRun r = run("plan " + std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml --out " +
+                       out.string() + " --time-limit 1");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "report.json"))["status"], "no_path");
+  EXPECT_FALSE(std::filesystem::exists(out / "path.json"));
+}
+
+TEST(Cli, PlanWithAnInvalidGoalSaysWhichAndWhyBeforePlanning) {
+  const auto out = scratch("plan_invalid");
+  const CliRun r = run("plan " + std::string(TEST_DATA_DIR) +
+                       "/scenarios/goal_in_post.yaml --out " + out.string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("the goal is not valid: it overlaps an obstacle"), std::string::npos)
+      << r.out;
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["status"], "invalid_goal");
+  EXPECT_EQ(report["roadmap"]["nodes"], 0);
+}
+
+TEST(Cli, PlanWithABrokenScenarioExits2AndCreatesNothing) {
+  const auto out = scratch("plan_broken");
+  const CliRun r = run("plan " + std::string(TEST_DATA_DIR) +
+                       "/bad_scenarios/seed_zero.yaml --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, BenchPlanWritesAnOmplBenchmarkLog) {
+  const auto log = scratch("bench.log");
+  const CliRun r = run("bench plan " + std::string(SCENARIO_DIR) +
+                       "/small_post.yaml --runs 2 --seed 3 --log " + log.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("median"), std::string::npos) << r.out;
+  std::ifstream in(log);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);)
+    lines.push_back(line);
+  ASSERT_GT(lines.size(), 20u);
+  EXPECT_EQ(lines[0], "OMPL version 1.5.2");
+  EXPECT_EQ(lines[1], "Experiment defvol_small_post");
+  const auto has = [&](const std::string& l) {
+    return std::find(lines.begin(), lines.end(), l) != lines.end();
+  };
+  EXPECT_TRUE(has("2 runs per planner"));
+  EXPECT_TRUE(has("1 enum type"));
+  EXPECT_TRUE(has("1 planners"));
+  EXPECT_TRUE(has("geometric_QuasiStaticPRM"));
+  EXPECT_TRUE(has("12 properties for each run"));
+  const auto runs = std::find(lines.begin(), lines.end(), "2 runs");
+  ASSERT_NE(runs, lines.end());
+  for (int k = 1; k <= 2; ++k) {  // 12 values, each followed by "; "
+    const std::string& row = *(runs + k);
+    size_t fields = 0;
+    for (size_t at = row.find("; "); at != std::string::npos; at = row.find("; ", at + 2))
+      ++fields;
+    EXPECT_EQ(fields, 12u) << row;
+  }
+  EXPECT_EQ(*(runs + 3), ".");
+}
+
+// Ctrl-C: the planner stops at its next check, and the report is still written.
+TEST(Cli, PlanInterruptedStopsCleanlyAndStillReports) {
+  const auto out = scratch("plan_interrupted");
+  const std::string scenario = std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execl(DEFVOL_BINARY, DEFVOL_BINARY, "plan", scenario.c_str(), "--out", out.c_str(),
+          "--time-limit", "600", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until planning has begun (the output folder exists), then interrupt.
+  for (int i = 0; i < 200 && !std::filesystem::exists(out); ++i)
+    usleep(10000);
+  usleep(300000);
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "report.json"))["status"], "interrupted");
 }
 
 }  // namespace
