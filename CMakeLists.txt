@@ -31,6 +31,10 @@ if(DEFVOL_SANITIZE)
                                                   -fno-sanitize-recover=undefined
                                                   -fno-omit-frame-pointer)
   target_link_options(defvol_options INTERFACE -fsanitize=address,undefined)
+  # Under ASan, Eigen stops trusting malloc's 16-byte alignment and over-allocates by hand; its
+  # inline templates instantiated here then free memory that the prebuilt libompl allocated
+  # (and vice versa) with the other scheme. glibc's and ASan's allocators both align to 16.
+  target_compile_definitions(defvol_options INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 add_subdirectory(sim)

@@ -30,6 +30,7 @@ bool DeformationSampler::newDeformation() {
       ++ctx_.stats.deformations_valid;
       current_ = c;
       current_shape_ = d.shape;
+      ctx_.markNode(c);
       placements_left_ = space_.anchored() ? 1 : ctx_.settings().nodes_per_deformation;
       found = true;
     }

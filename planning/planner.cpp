@@ -104,6 +104,7 @@ std::string configurationProblem(PlanningContext& ctx, const Configuration& c) {
   const Deformation d = ctx.deformation(c.constraint);
   if (!d.valid())
     return describe(ctx, d);
+  ctx.markNode(c.constraint);
   if (!ctx.collisionFree(d.shape, c.pose)) {
     const double clearance = ctx.clearance(d.shape, c.pose, 1.0);
     return clearance < 0.0 ? "it overlaps an obstacle by " + formatNumber(-clearance) + " m"

@@ -111,7 +111,7 @@ void PlanningContext::remember(const PipeConstraint& c, Deformation d) {
 
 bool PlanningContext::known(const PipeConstraint& c) const {
   const Key key = keyOf(c);
-  return continued_.count(key) > 0 || cache_.count(key) > 0;
+  return continued_.count(key) > 0 || nodes_.count(key) > 0;
 }
 
 bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d& pose) {

@@ -6,6 +6,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "planning/configuration.h"
@@ -80,6 +81,9 @@ class PlanningContext {
   /// A continuation's shape for a node it created (kept even with the cache off: it cannot be
   /// recomputed from the guess).
   void remember(const PipeConstraint& c, Deformation d);
+  /// Marks a constraint as a roadmap node's (its shape is deformation(c)).
+  void markNode(const PipeConstraint& c) { nodes_.insert(keyOf(c)); }
+  /// Is c a node's constraint (marked, or reached by a continuation)? Independent of the cache.
   bool known(const PipeConstraint& c) const;
 
   /// One minimization from `start` (continuation), judged.
@@ -104,7 +108,8 @@ class PlanningContext {
   double step_bound_;
   std::map<Key, Deformation> cache_;      ///< minimized from the guess
   std::map<Key, Deformation> continued_;  ///< reached by continuation
-  Deformation scratch_;                   ///< the last uncached lookup (cache off)
+  std::set<Key> nodes_;
+  Deformation scratch_;  ///< the last uncached lookup (cache off)
 };
 
 }  // namespace defvol
