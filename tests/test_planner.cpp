@@ -28,6 +28,13 @@ Scenario smallPost() {
   return load(std::string(SCENARIO_DIR) + "/small_post.yaml");
 }
 
+/// The scenario's settings with a time limit far beyond what the small scenario needs, so that
+/// a slow build (the sanitizers) reaches the same, seed-determined result.
+PlannerSettings generous(PlannerSettings s) {
+  s.time_limit = 600.0;
+  return s;
+}
+
 PlanResult planScenario(const Scenario& sc, const PlannerSettings& settings) {
   CollisionWorld world;
   addObstacles(sc, world);
@@ -36,7 +43,7 @@ PlanResult planScenario(const Scenario& sc, const PlannerSettings& settings) {
 
 TEST(Planner, SmallScenarioPathHoldsUpWhenRecheckedFromScratch) {
   const Scenario sc = smallPost();
-  const PlanResult r = planScenario(sc, sc.planner);
+  const PlanResult r = planScenario(sc, generous(sc.planner));
   ASSERT_EQ(r.report.status, PlanStatus::kSolved) << r.report.message;
   ASSERT_GE(r.path.size(), 2u);
 
@@ -90,10 +97,11 @@ TEST(Planner, SmallScenarioPathHoldsUpWhenRecheckedFromScratch) {
 
 TEST(Planner, SameSeedSameBytesDifferentSeedRuns) {
   Scenario sc = smallPost();
-  const std::string a = pathJson(sc, sc.planner, planScenario(sc, sc.planner)).dump();
-  const std::string b = pathJson(sc, sc.planner, planScenario(sc, sc.planner)).dump();
+  const PlannerSettings settings = generous(sc.planner);
+  const std::string a = pathJson(sc, settings, planScenario(sc, settings)).dump();
+  const std::string b = pathJson(sc, settings, planScenario(sc, settings)).dump();
   EXPECT_EQ(a, b);
-  PlannerSettings other = sc.planner;
+  PlannerSettings other = settings;
   other.seed = 99;
   const PlanResult c = planScenario(sc, other);
   EXPECT_EQ(c.report.status, PlanStatus::kSolved);
@@ -141,6 +149,7 @@ TEST(Planner, SolvesTheSmallScenarioForMostSeeds) {
   for (int seed = 1; seed <= kSeeds; ++seed) {
     PlannerSettings settings = sc.planner;
     settings.seed = static_cast<std::uint64_t>(seed);
+    settings.time_limit = 120.0;  // each seed takes a few seconds; ten times that under ASan
     solved += planScenario(sc, settings).report.status == PlanStatus::kSolved ? 1 : 0;
   }
   EXPECT_GE(solved, kSeeds - 1);
