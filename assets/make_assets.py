@@ -95,10 +95,10 @@ def write_stl(path, verts, tris, name):
 
 def l_hole_block():
     """Fig. 6: a cube (side 0.8, centred on the origin) under a square plate, with an L-shaped
-    tunnel of square section 0.2: down from the plate's top at the centre, turning at the cube's
-    centre, out through the cube's +x face. The plate (2.6 x 2.6 x 0.05, top at z = 0.45) makes
-    the tunnel the only way from above the plate to the +x side below it."""
-    half, w, plate_top, plate_half = 0.4, 0.1, 0.45, 1.3
+    tunnel of square section 0.22: down from the plate's top at the centre, turning at the
+    cube's centre, out through the cube's +x face. The plate (2.6 x 2.6 x 0.05, top at z = 0.45)
+    makes the tunnel the only way from above the plate to the +x side below it."""
+    half, w, plate_top, plate_half = 0.4, 0.11, 0.45, 1.3
     xs = [-plate_half, -half, -w, w, half, plate_half]
     zs = [-half, -w, w, half, plate_top]
 
@@ -126,7 +126,7 @@ def main():
     verts, tris = l_hole_block()
     write_obj(os.path.join(HERE, "l_hole_block.obj"), verts, tris,
               ["defvol: cube with an L-shaped tunnel under a plate (assets/make_assets.py)",
-               "cube 0.8 centred on the origin; tunnel section 0.2 x 0.2; plate 2.6 x 2.6 x 0.05,"
+               "cube 0.8 centred on the origin; tunnel section 0.22 x 0.22; plate 2.6 x 2.6 x 0.05,"
                " top at z = 0.45; metres"])
     verts, tris = window_frame()
     write_stl(os.path.join(HERE, "window_frame.stl"), verts, tris, "window_frame")

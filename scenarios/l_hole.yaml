@@ -2,7 +2,7 @@
 #
 # The block (assets/l_hole_block.obj, made by assets/make_assets.py): a cube of side 0.8 centred
 # on the origin, hanging under a 2.6 x 2.6 x 0.05 plate whose top is at z = 0.45. The tunnel has a
-# square section w = 0.2: down from the plate's top at the centre to the cube's centre, then out
+# square section w = 0.22: down from the plate's top at the centre to the cube's centre, then out
 # through the cube's +x face. The plate is our addition: without it a free pipe would simply fly
 # around the cube. With face A's position bounded to |x|, |y| <= 0.6 and the pipe 0.6 long, no
 # point of the pipe gets within 0.1 of the plate's edge, so the tunnel is the only way down.
@@ -10,13 +10,17 @@
 # Corner bound (why the pipe cannot pass rigidly). A rigid bar of length L and thickness t turns a
 # right-angled corner between corridors of width w only if, at 45 degrees with its inner side on
 # the inner corner and both ends on the outer walls, it fits:
-#     L <= 2 (sqrt(2) w - t) = 2 (0.2828 - 0.04) = 0.486 m.
-# Tilting the bar across the tunnel's other dimension gains at most (w - t) = 0.16 m of depth:
-#     L <= sqrt(0.486^2 + 0.16^2) = 0.512 m.
-# Both 45-degree end points lie inside the legs (0.30 m of leg beyond the corner is needed and
-# the legs have 0.35 and 0.30 m), so the corridors' finite length does not help. The pipe is
-# L = 0.60 m > 0.512 m: it must bend. Bent to a radius R its outer fibres stretch by about
-# (t/2)/R, so the strain limit 0.15 allows R down to 0.13 m, well inside the tunnel's width.
+#     L <= 2 (sqrt(2) w - t) = 2 (0.3111 - 0.04) = 0.542 m.
+# Tilting the bar across the tunnel's other dimension gains at most (w - t) = 0.18 m of depth:
+#     L <= sqrt(0.542^2 + 0.18^2) = 0.571 m.
+# The 45-degree end points lie about 1.5 w = 0.33 m from the corner's centre, inside both legs
+# (0.45 m up, 0.40 m out), so the corridors' finite length does not help. The pipe is
+# L = 0.60 m > 0.571 m: it must bend.
+#
+# Bent, it fits: with face A at (-0.075, 0, 0.284), pointing down, and face B at
+# (x 0.359, z 0.359, phi 90) in A's frame — B pointing along the horizontal leg — the minimum-
+# energy shape wraps the inner corner with strain 0.083 (limit 0.15) and 0.014 m of clearance
+# (tests/test_scenario.cpp checks this configuration).
 name: l_hole
 kind: plan
 
@@ -46,22 +50,22 @@ goal:                          # out of the cube's +x face, lying along +x
 
 bounds:
   constraint:                  # face B in face A's frame [m, degrees]
-    x: [0.25, 0.61]
-    y: [-0.35, 0.35]
-    z: [-0.35, 0.35]
-    theta: [-120, 120]
-    phi: [-80, 80]
+    x: [0.3, 0.61]
+    y: [-0.45, 0.45]
+    z: [-0.45, 0.45]
+    theta: [-110, 110]
+    phi: [-90, 90]
   position:                    # face A's origin in the world [m]
     min: [-0.6, -0.6, -0.3]
     max: [0.6, 0.6, 1.2]
 
 planner:
-  nodes_per_deformation: 200   # N, as in the paper
-  neighbours: 20               # K, as in the paper
-  enhancement_nodes: 5         # M
+  nodes_per_deformation: 20    # N (the paper: 200)
+  neighbours: 10               # K (the paper: 20)
+  enhancement_nodes: 10        # M
   seed: 1
   time_limit: 600              # [s]
-  resolution: 0.25
+  resolution: 0.5              # a step moves no mass more than 1 cm
 
 render:
   width: 1280

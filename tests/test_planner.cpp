@@ -155,5 +155,43 @@ TEST(Planner, SolvesTheSmallScenarioForMostSeeds) {
   EXPECT_GE(solved, kSeeds - 1);
 }
 
+// The L-hole can be passed with bending inside the limits: a hand-made chain of configurations
+// from the start, down the vertical leg, around the corner and out, each consecutive pair joined
+// by the local planner directly. (Finding such configurations by sampling is what the planner
+// still fails to do in l_hole's time budget.)
+TEST(Planner, TheLHoleIsPassableWithBending) {
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
+  const Lattice lattice = Lattice::create(sc.object).value();
+  CollisionWorld world;
+  addObstacles(sc, world);
+  PlanningContext ctx(lattice, planningProblem(sc), world, sc.planner);
+  const double deg = M_PI / 180.0;
+  const auto at = [&](PipeConstraint c, Eigen::Vector3d p, double pitch) {
+    Configuration cfg;
+    cfg.constraint = c;
+    cfg.pose.linear() = Eigen::AngleAxisd(pitch * deg, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    cfg.pose.translation() = p;
+    return cfg;
+  };
+  const PipeConstraint rest = PipeConstraint::rest(lattice);
+  const std::vector<Configuration> chain = {
+      sc.start,
+      at(rest, {0, 0, 0.75}, 90),                                  // hanging in the vertical leg
+      at({0.359, 0, 0.359, 0, 90 * deg}, {-0.075, 0, 0.284}, 90),  // B turned into the corner
+      at({0.275, 0, 0.443, 0, 90 * deg}, {-0.075, 0, 0.2}, 90),    // B along the horizontal leg
+      at({0.45, 0, 0.38, 0, 50 * deg}, {0, 0, 0.04}, 45),          // A at the corner
+      at(rest, {-0.05, 0, 0}, 0),                                  // straight in the horizontal leg
+      sc.goal};
+  for (size_t k = 0; k + 1 < chain.size(); ++k) {
+    SCOPED_TRACE("segment " + std::to_string(k));
+    const Deformation from = ctx.deformation(chain[k].constraint);
+    ASSERT_TRUE(from.valid()) << toString(from.verdict);
+    ASSERT_TRUE(ctx.collisionFree(from.shape, chain[k].pose));
+    const Positions end = ctx.deformation(chain[k + 1].constraint).shape;
+    const LocalPlan plan = planLocally(ctx, chain[k], from, chain[k + 1], &end);
+    EXPECT_TRUE(plan.valid()) << toString(plan.rejection) << " at t = " << plan.reached;
+  }
+}
+
 }  // namespace
 }  // namespace defvol::app

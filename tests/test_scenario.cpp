@@ -278,16 +278,35 @@ TEST(ShippedScenarios, TheLHoleIsTheOnlyWayAndTooTightForTheRigidPipe) {
   const Loaded l = loadShipped("l_hole.yaml");
   const Scenario& sc = l.scenario;
   // The corner bound of the file's comments, from the scenario's own numbers.
-  const double w = 0.2, t = sc.object.spacing[1] * (sc.object.dims[1] - 1);
+  const double w = 0.22, t = sc.object.spacing[1] * (sc.object.dims[1] - 1);
   const double planar = 2.0 * (std::sqrt(2.0) * w - t);
   const double bound = std::hypot(planar, w - t);
-  EXPECT_GT(l.lattice.length(), bound * 1.1);
+  EXPECT_GT(l.lattice.length(), bound * 1.04);  // 0.60 against 0.571: 5 % too long
   // Face A may not go far enough from the centre for the pipe to reach round the plate's edge.
   const double reach =
       std::max({std::abs(sc.bounds.position_min.x()), std::abs(sc.bounds.position_max.x()),
                 std::abs(sc.bounds.position_min.y()), std::abs(sc.bounds.position_max.y())}) +
       l.lattice.length();
   EXPECT_LT(reach, 1.3 - 0.05);
+
+  // ... but bent it fits the corner: the configuration of the file's comments is valid, with
+  // room to spare beyond the margin.
+  Configuration corner;
+  corner.constraint = {0.359, 0.0, 0.359, 0.0, kPi / 2};
+  corner.pose.linear() = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  corner.pose.translation() << -0.075, 0.0, 0.284;
+  CollisionWorld world;
+  addObstacles(sc, world);
+  world.setLattice(l.lattice);
+  ShapeSolver solver(l.lattice, SolverSettings{});
+  const ConfigurationReport r = checkConfiguration(
+      solver, corner.constraint.fixedMasses(l.lattice), hermiteGuess(l.lattice, corner.constraint),
+      corner.pose, &world, sc.limits, sc.clearance, 1.0);
+  std::string why;
+  for (const auto& p : r.problems)
+    why += p + "; ";
+  EXPECT_TRUE(r.valid) << why;
+  EXPECT_GT(r.clearance, 2.0 * sc.clearance);
 }
 
 // ---- the project's meshes ---------------------------------------------------------------------
@@ -324,11 +343,12 @@ TEST(Assets, TheTunnelIsOpenAndTheCubeSolid) {
     T.translation() << x - 0.01, y, z;  // the probe's cell spans x ∈ [0, 0.02] from face A
     world.updateLattice(probe.rest(), T);
   };
-  // In the vertical leg and in the horizontal leg: 0.1 from the walls, less the probe's half-size.
+  // In the vertical leg and in the horizontal leg: 0.11 from the walls, less the probe's
+  // half-size.
   place(0, 0, 0.25);
-  EXPECT_NEAR(world.clearance(1.0), 0.09, 1e-6);
+  EXPECT_NEAR(world.clearance(1.0), 0.10, 1e-6);
   place(0.25, 0, 0);
-  EXPECT_NEAR(world.clearance(1.0), 0.09, 1e-6);
+  EXPECT_NEAR(world.clearance(1.0), 0.10, 1e-6);
   // Inside the cube's solid part, and above the plate.
   place(0, 0.25, -0.25);
   EXPECT_TRUE(world.inCollision());
