@@ -109,9 +109,7 @@ int runPlan(const PlanOptions& o, CLI::App& cmd) {
     return 0;
   }
   fmt::print("wrote {}\n", report_path);
-  if (r.status == PlanStatus::kInvalidStart || r.status == PlanStatus::kInvalidGoal)
-    return 1;
-  return 1;
+  return 1;  // no path: none within the limit, an invalid start or goal, or interrupted
 }
 
 }  // namespace

@@ -38,8 +38,7 @@ nlohmann::json configurationJson(const Configuration& c) {
 
 nlohmann::json pathJson(const Scenario& sc, const PlannerSettings& settings,
                         const PlanResult& result) {
-  const Lattice lattice = Lattice::create(sc.object).value();
-  const auto& sp = lattice.spacing();
+  const auto& sp = sc.object.spacing;
   nlohmann::json j;
   j["scenario"] = sc.name;
   j["seed"] = settings.seed;

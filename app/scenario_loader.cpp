@@ -53,6 +53,20 @@ Eigen::Isometry3d readPose(const Fields& f) {
   return pose;
 }
 
+/// Three positive numbers (a size, a spacing, a scale); `expected` says which, for the message.
+Eigen::Vector3d positiveTriple(const Field& field, const std::string& expected) {
+  if (!field.isSequence() || field.node().size() != 3) {
+    field.fail(field.isSequence() ? "got a list of " + std::to_string(field.node().size())
+                                  : "got '" + field.node().Scalar() + "'",
+               expected);
+  }
+  Eigen::Vector3d v;
+  const auto items = field.items();
+  for (int a = 0; a < 3; ++a)
+    v[a] = items[a].number(0.0, kInf, true);
+  return v;
+}
+
 // ---- object and limits ------------------------------------------------------------------------
 
 LatticeSettings readObject(const Field& field) {
@@ -71,12 +85,9 @@ LatticeSettings readObject(const Field& field) {
     dims.fail(std::to_string(masses) + " masses is too many", "at most 1000000 masses");
 
   const std::string extent = f.oneOf({"size", "spacing"});
-  const Field ext = f.get(extent.c_str());
-  ext.numbers(3);  // a list of three numbers, before each one's range
-  std::array<double, 3> e{};
-  const auto lengths = ext.items();
-  for (int a = 0; a < 3; ++a)
-    e[a] = lengths[a].number(0.0, kInf, true);
+  const Eigen::Vector3d ext =
+      positiveTriple(f.get(extent.c_str()), "a list of 3 numbers, like [0, 0.5, 1]");
+  const std::array<double, 3> e{ext[0], ext[1], ext[2]};
   s.spacing = extent == "size" ? LatticeSettings::spacingForSize(s.dims, e) : e;
 
   const Field mat = f.get("material");
@@ -142,24 +153,14 @@ Obstacle readObstacle(const Field& field, const fs::path& folder) {
     o.mesh = std::move(mesh).value();
     if (f.has("scale")) {
       const Field sc = f.get("scale");
-      if (sc.isScalar()) {
+      if (sc.isScalar())
         o.scale.setConstant(sc.number(0.0, kInf, true));
-      } else {
-        const auto items = sc.items();
-        if (items.size() != 3)
-          sc.fail("got a list of " + std::to_string(items.size()), "a number or [sx, sy, sz]");
-        for (int a = 0; a < 3; ++a)
-          o.scale[a] = items[a].number(0.0, kInf, true);
-      }
+      else
+        o.scale = positiveTriple(sc, "a number or [sx, sy, sz]");
     }
   } else if (kind == "box") {
     o.kind = Obstacle::Kind::kBox;
-    const Field size = f.get("box");
-    const auto items = size.items();
-    if (items.size() != 3)
-      size.fail("got a list of " + std::to_string(items.size()), "[sx, sy, sz], the full size");
-    for (int a = 0; a < 3; ++a)
-      o.size[a] = items[a].number(0.0, kInf, true);
+    o.size = positiveTriple(f.get("box"), "[sx, sy, sz], the full size");
   } else if (kind == "sphere") {
     o.kind = Obstacle::Kind::kSphere;
     o.radius = f.get("sphere").number(0.0, kInf, true);

@@ -14,6 +14,7 @@
 #include "planning/configuration_space.h"
 #include "planning/ompl_glue.h"
 #include "planning/roadmap_planner.h"
+#include "sim/configuration_check.h"
 #include "sim/initial_guess.h"
 
 namespace defvol {
@@ -53,19 +54,13 @@ std::uint32_t subSeed(std::uint64_t seed, std::uint32_t purpose) {
 }
 
 std::string describe(PlanningContext& ctx, const Deformation& d) {
-  const ShapeReport shape = checkShape(ctx.lattice(), d.shape);
-  const ShapeLimits& limits = ctx.problem().limits;
   switch (d.verdict) {
     case Rejection::kLimits:
-      return shape.strain_max > limits.strain
-                 ? "its strain " + formatNumber(shape.strain_max) + " exceeds the limit " +
-                       formatNumber(limits.strain)
-                 : "its curvature " + formatNumber(shape.curvature_max) +
-                       " 1/m exceeds the limit " + formatNumber(limits.curvature) + " 1/m";
     case Rejection::kInverted:
-      return std::to_string(shape.inverted_cells) + " of its cells are inverted";
-    case Rejection::kSelfIntersection:
-      return "its shape intersects itself";
+    case Rejection::kSelfIntersection: {
+      const auto problems = shapeProblems(checkShape(ctx.lattice(), d.shape), ctx.problem().limits);
+      return problems.empty() ? toString(d.verdict) : problems.front();
+    }
     case Rejection::kUnstable:
       return "its minimum-energy shape is not a stable equilibrium";
     case Rejection::kNotConverged:
@@ -105,13 +100,8 @@ std::string configurationProblem(PlanningContext& ctx, const Configuration& c) {
   if (!d.valid())
     return describe(ctx, d);
   ctx.markNode(c.constraint);
-  if (!ctx.collisionFree(d.shape, c.pose)) {
-    const double clearance = ctx.clearance(d.shape, c.pose, 1.0);
-    return clearance < 0.0 ? "it overlaps an obstacle by " + formatNumber(-clearance) + " m"
-                           : "it is " + formatNumber(clearance) +
-                                 " m from an obstacle, nearer than the margin " +
-                                 formatNumber(ctx.problem().clearance) + " m";
-  }
+  if (!ctx.collisionFree(d.shape, c.pose))
+    return collisionProblem(ctx.clearance(d.shape, c.pose, 1.0), ctx.problem().clearance);
   return "";
 }
 

@@ -4,6 +4,30 @@
 
 namespace defvol {
 
+std::vector<std::string> shapeProblems(const ShapeReport& shape, const ShapeLimits& limits) {
+  std::vector<std::string> problems;
+  if (shape.strain_max > limits.strain) {
+    problems.push_back("its strain " + formatNumber(shape.strain_max) + " exceeds the limit " +
+                       formatNumber(limits.strain));
+  }
+  if (shape.curvature_max > limits.curvature) {
+    problems.push_back("its curvature " + formatNumber(shape.curvature_max) +
+                       " 1/m exceeds the limit " + formatNumber(limits.curvature) + " 1/m");
+  }
+  if (shape.inverted_cells > 0)
+    problems.push_back(std::to_string(shape.inverted_cells) + " of its cells are inverted");
+  if (shape.self_intersecting)
+    problems.push_back("its shape intersects itself");
+  return problems;
+}
+
+std::string collisionProblem(double clearance, double margin) {
+  return clearance < 0.0
+             ? "it overlaps an obstacle by " + formatNumber(-clearance) + " m"
+             : "it is " + formatNumber(clearance) + " m from an obstacle, nearer than the margin " +
+                   formatNumber(margin) + " m";
+}
+
 ConfigurationReport checkConfiguration(ShapeSolver& solver, const FixedMasses& fixed,
                                        const Positions& start, const Eigen::Isometry3d& pose,
                                        CollisionWorld* world, const ShapeLimits& limits,
@@ -23,18 +47,8 @@ ConfigurationReport checkConfiguration(ShapeSolver& solver, const FixedMasses& f
   }
   r.equilibrium = checkEquilibrium(lattice, fixed, r.solve.positions, limits, true);
   const EquilibriumReport& eq = r.equilibrium;
-  if (eq.shape.strain_max > limits.strain) {
-    problems.push_back("strain " + formatNumber(eq.shape.strain_max) + " exceeds the limit " +
-                       formatNumber(limits.strain));
-  }
-  if (eq.shape.curvature_max > limits.curvature) {
-    problems.push_back("curvature " + formatNumber(eq.shape.curvature_max) +
-                       " 1/m exceeds the limit " + formatNumber(limits.curvature) + " 1/m");
-  }
-  if (eq.shape.inverted_cells > 0)
-    problems.push_back(std::to_string(eq.shape.inverted_cells) + " inverted cells");
-  if (eq.shape.self_intersecting)
-    problems.push_back("the shape intersects itself");
+  for (std::string& p : shapeProblems(eq.shape, limits))
+    problems.push_back(std::move(p));
   if (!eq.stable) {
     problems.push_back("not a stable equilibrium (smallest eigenvalue " +
                        formatNumber(eq.min_eigenvalue) + " N/m)");
@@ -43,13 +57,8 @@ ConfigurationReport checkConfiguration(ShapeSolver& solver, const FixedMasses& f
     world->updateLattice(r.solve.positions, pose);
     r.in_collision = world->inCollision(margin);
     r.clearance = world->clearance(std::max(clearance_cap, margin));
-    if (r.in_collision) {
-      problems.push_back(r.clearance < 0.0
-                             ? "it overlaps an obstacle by " + formatNumber(-r.clearance) + " m"
-                             : "it is " + formatNumber(r.clearance) +
-                                   " m from an obstacle, nearer than the margin " +
-                                   formatNumber(margin) + " m");
-    }
+    if (r.in_collision)
+      problems.push_back(collisionProblem(r.clearance, margin));
   } else {
     r.clearance = std::numeric_limits<double>::infinity();
   }

@@ -23,6 +23,13 @@ struct ConfigurationReport {
   std::vector<std::string> problems;  ///< why not valid, one phrase each
 };
 
+/// What about a shape breaks the elastic limits or its cells, one phrase each ("its strain 0.2
+/// exceeds the limit 0.1"); empty when nothing does. Shared by every report that says why.
+std::vector<std::string> shapeProblems(const ShapeReport& shape, const ShapeLimits& limits);
+
+/// Why a placement with this clearance [m] is too near: overlapping, or nearer than the margin.
+std::string collisionProblem(double clearance, double margin);
+
 /// Minimizes `fixed` from `start` with `solver`, checks the shape, and places it at `pose`.
 ///   fixed     a validated constraint for the solver's lattice
 ///   start     #N by 3 initial shape (the Hermite guess for a pipe constraint)
