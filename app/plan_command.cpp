@@ -90,6 +90,15 @@ int runPlan(const PlanOptions& o, CLI::App& cmd) {
       "placements free\n",
       r.nodes, r.edges, r.components, st.deformations_valid, st.deformations_sampled,
       st.placements_free, st.placements_tried);
+  if (st.corridor_length > 0.0)
+    fmt::print(
+        "  corridor {:.2f} m through the workspace ({:.2f} s); {} deformations laid along it, {} "
+        "valid, {} free\n",
+        st.corridor_length, st.corridor_seconds, st.deformations_laid, st.deformations_laid_valid,
+        st.placements_laid_free);
+  else if (st.corridor_seconds > 0.0)
+    fmt::print("  corridor none joins start and goal through the workspace ({:.2f} s)\n",
+               st.corridor_seconds);
   fmt::print("  edges    {} tried, {} valid; rejected:", st.edges_tried, st.edges_valid);
   for (int k = 1; k < kRejectionCount; ++k) {
     if (st.edges_rejected[k])

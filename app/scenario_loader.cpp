@@ -286,7 +286,7 @@ void checkInBounds(const Field& config_field, const Configuration& cfg, const Sc
 
 void readPlanner(const Field& field, PlannerSettings& p) {
   const Fields f(field, {"nodes_per_deformation", "neighbours", "enhancement_nodes", "seed",
-                         "time_limit", "resolution", "bridge_fraction"});
+                         "time_limit", "resolution", "bridge_fraction", "corridor_fraction"});
   if (f.has("nodes_per_deformation"))
     p.nodes_per_deformation = static_cast<int>(f.get("nodes_per_deformation").integer(1, 100000));
   if (f.has("neighbours"))
@@ -304,6 +304,8 @@ void readPlanner(const Field& field, PlannerSettings& p) {
     p.resolution = f.get("resolution").number(0.0, 1.0, true);
   if (f.has("bridge_fraction"))
     p.bridge_fraction = f.get("bridge_fraction").number(0.0, 1.0);
+  if (f.has("corridor_fraction"))
+    p.corridor_fraction = f.get("corridor_fraction").number(0.0, 1.0);
 }
 
 void readRender(const Field& field, RenderOptions& r) {

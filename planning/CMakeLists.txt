@@ -12,6 +12,7 @@ add_library(defvol_planning
   planner.cpp
   planning_context.cpp
   roadmap_planner.cpp
+  workspace_corridor.cpp
 )
 target_include_directories(defvol_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(defvol_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})

@@ -42,6 +42,9 @@ struct PlannerSettings {
   double resolution = 0.25;
   /// Free objects: the fraction of placements drawn by the bridge test, the rest uniform.
   double bridge_fraction = 0.5;
+  /// Free objects: the fraction of deformations laid along the workspace corridor from start
+  /// to goal (workspace_corridor.h) instead of drawn uniformly; 0 turns the corridor off.
+  double corridor_fraction = 0.5;
 
   SolverKind solver = SolverKind::kNewton;
   bool warm_start = true;  ///< continuation from the previous step's shape (else the guess)

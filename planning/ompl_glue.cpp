@@ -2,6 +2,8 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include <cmath>
+
 namespace defvol {
 
 namespace ob = ompl::base;
@@ -10,8 +12,12 @@ namespace ob = ompl::base;
 
 DeformationSampler::DeformationSampler(const ob::SpaceInformation* si,
                                        const ConfigurationSpace& space, PlanningContext& ctx,
-                                       std::uint32_t seed)
-    : ob::ValidStateSampler(si), space_(space), ctx_(ctx), uniform_(si->allocStateSampler()) {
+                                       std::uint32_t seed, const CorridorGuide* guide)
+    : ob::ValidStateSampler(si),
+      space_(space),
+      ctx_(ctx),
+      uniform_(si->allocStateSampler()),
+      guide_(guide) {
   // uniform_ comes from ConfigurationSpace's allocator, seeded per run; rng_ from the run too.
   name_ = "deformation";
   rng_.setLocalSeed(seed);
@@ -22,8 +28,19 @@ bool DeformationSampler::newDeformation() {
   ob::State* scratch = si_->allocState();
   bool found = false;
   for (int attempt = 0; attempt < 4 && !found; ++attempt) {
-    uniform_->sampleUniform(scratch);
-    const PipeConstraint c = space_.configuration(scratch).constraint;
+    laid_pose_.reset();
+    PipeConstraint c;
+    if (guide_ && rng_.uniform01() < ctx_.settings().corridor_fraction) {
+      const std::optional<Configuration> laid = alongCorridor();
+      if (!laid)
+        continue;
+      c = laid->constraint;
+      laid_pose_ = laid->pose;
+      ++ctx_.stats.deformations_laid;
+    } else {
+      uniform_->sampleUniform(scratch);
+      c = space_.configuration(scratch).constraint;
+    }
     ++ctx_.stats.deformations_sampled;
     const Deformation& d = ctx_.deformation(c);
     if (d.valid()) {
@@ -31,7 +48,11 @@ bool DeformationSampler::newDeformation() {
       current_ = c;
       current_shape_ = d.shape;
       ctx_.markNode(c);
-      placements_left_ = space_.anchored() ? 1 : ctx_.settings().nodes_per_deformation;
+      // A laid deformation comes with its pose: placing it elsewhere would waste the corridor.
+      placements_left_ =
+          space_.anchored() || laid_pose_ ? 1 : ctx_.settings().nodes_per_deformation;
+      if (laid_pose_)
+        ++ctx_.stats.deformations_laid_valid;
       found = true;
     }
   }
@@ -39,19 +60,46 @@ bool DeformationSampler::newDeformation() {
   return found;
 }
 
+std::optional<Configuration> DeformationSampler::alongCorridor() {
+  // Where the pipe lies and which way round; then each end is moved and turned a little, so
+  // the samples cover the corridor's section and not only its centre line (a pipe rounding a
+  // corner has its ends towards the outer walls).
+  const Corridor& corridor = guide_->corridor;
+  const double length = ctx_.lattice().length();
+  const double s = rng_.uniformReal(0.0, corridor.length());
+  const bool forward = guide_->direction > 0 || (guide_->direction == 0 && rng_.uniform01() < 0.5);
+  PipeEnds ends = layAlong(corridor, s, length, forward);
+  const double sigma = 0.05 * length, sigma_angle = 10.0 * M_PI / 180.0;
+  const auto turn = [&](const Eigen::Vector3d& v) {
+    Eigen::Vector3d axis(rng_.gaussian01(), rng_.gaussian01(), rng_.gaussian01());
+    if (axis.norm() < 1e-12)
+      return v;
+    return Eigen::Vector3d(Eigen::AngleAxisd(rng_.gaussian(0.0, sigma_angle), axis.normalized()) *
+                           v);
+  };
+  for (int a = 0; a < 3; ++a) {
+    ends.a[a] += rng_.gaussian(0.0, sigma);
+    ends.b[a] += rng_.gaussian(0.0, sigma);
+  }
+  ends.axis_a = turn(ends.axis_a);
+  ends.axis_b = turn(ends.axis_b);
+  const Configuration cfg = configurationOf(ends, rng_.uniformReal(-M_PI, M_PI));
+  const Bounds& bounds = ctx_.problem().bounds;
+  if (!bounds.contains(cfg.constraint) || !bounds.contains(Eigen::Vector3d(cfg.pose.translation())))
+    return std::nullopt;
+  return cfg;
+}
+
 Eigen::Isometry3d DeformationSampler::uniformPose(ob::State* scratch) {
   uniform_->sampleUniform(scratch);
   return space_.configuration(scratch).pose;
 }
 
-Eigen::Isometry3d DeformationSampler::poseNear(const Eigen::Isometry3d& pose) {
-  // σ of a quarter of the pipe's length and 15°: wide enough for the two ends of a bridge to
-  // land on opposite walls of a passage about as wide as the pipe is long over four.
-  const double sigma_position = 0.25 * ctx_.lattice().length();
-  const double sigma_angle = 15.0 * 3.14159265358979323846 / 180.0;
+Eigen::Isometry3d DeformationSampler::poseNear(const Eigen::Isometry3d& pose, double sigma,
+                                               double sigma_angle) {
   Eigen::Isometry3d out = pose;
   for (int a = 0; a < 3; ++a)
-    out.translation()[a] += rng_.gaussian(0.0, sigma_position);
+    out.translation()[a] += rng_.gaussian(0.0, sigma);
   Eigen::Vector3d axis(rng_.gaussian01(), rng_.gaussian01(), rng_.gaussian01());
   if (axis.norm() < 1e-12)
     axis = Eigen::Vector3d::UnitZ();
@@ -69,6 +117,13 @@ bool DeformationSampler::sample(ob::State* state) {
   ++ctx_.stats.placements_tried;
   if (space_.anchored()) {
     cfg.pose = *ctx_.problem().anchor;
+  } else if (laid_pose_) {
+    // Where it was laid first, then close by: the corridor fixed the pose with the shape.
+    const bool first = placements_left_ + 1 == ctx_.settings().nodes_per_deformation;
+    cfg.pose = first ? *laid_pose_
+                     : poseNear(*laid_pose_, 0.02 * ctx_.lattice().length(), 3.0 * M_PI / 180.0);
+    if (!ctx_.problem().bounds.contains(Eigen::Vector3d(cfg.pose.translation())))
+      return false;
   } else if (rng_.uniform01() >= ctx_.settings().bridge_fraction) {
     cfg.pose = uniformPose(state);
   } else {
@@ -78,7 +133,9 @@ bool DeformationSampler::sample(ob::State* state) {
     const Eigen::Isometry3d p1 = uniformPose(state);
     if (ctx_.collisionFree(current_shape_, p1))
       return false;
-    const Eigen::Isometry3d p2 = poseNear(p1);
+    // σ of a quarter of the pipe's length and 15°: wide enough for the two ends of a bridge to
+    // land on opposite walls of a passage about as wide as the pipe is long over four.
+    const Eigen::Isometry3d p2 = poseNear(p1, 0.25 * ctx_.lattice().length(), 15.0 * M_PI / 180.0);
     if (ctx_.collisionFree(current_shape_, p2))
       return false;
     Configuration c1, c2;
@@ -92,6 +149,7 @@ bool DeformationSampler::sample(ob::State* state) {
   space_.setState(cfg, state);
   const bool free = ctx_.collisionFree(current_shape_, cfg.pose);
   ctx_.stats.placements_free += free ? 1 : 0;
+  ctx_.stats.placements_laid_free += free && laid_pose_ ? 1 : 0;
   return free;
 }
 

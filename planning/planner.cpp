@@ -14,6 +14,7 @@
 #include "planning/configuration_space.h"
 #include "planning/ompl_glue.h"
 #include "planning/roadmap_planner.h"
+#include "planning/workspace_corridor.h"
 #include "sim/configuration_check.h"
 #include "sim/initial_guess.h"
 
@@ -68,6 +69,43 @@ std::string describe(PlanningContext& ctx, const Deformation& d) {
     default:
       return toString(d.verdict);
   }
+}
+
+/// The start-to-goal corridor for a free object, with the way the pipe lies along it; nullopt
+/// for an anchored object, with the corridor off, or when the workspace holds none.
+std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
+                                           const std::function<bool()>& stop) {
+  const PlanningProblem& problem = ctx.problem();
+  if (problem.anchor || ctx.settings().corridor_fraction <= 0.0)
+    return std::nullopt;
+  const auto t0 = Clock::now();
+  const Lattice& lattice = ctx.lattice();
+  const Eigen::Array3d extent = lattice.rest().colwise().maxCoeff().transpose().array() -
+                                lattice.rest().colwise().minCoeff().transpose().array();
+  CorridorSettings settings;
+  // The centre line must keep the section's half-diagonal plus the margin from the walls.
+  settings.min_clearance = 0.5 * std::hypot(extent.y(), extent.z()) + problem.clearance;
+  settings.cell = std::clamp(settings.min_clearance, 0.02, 0.1);
+  // Face A stays in the position bounds; the pipe reaches at most its length beyond them.
+  const Eigen::Vector3d reach = Eigen::Vector3d::Constant(lattice.length());
+  const Eigen::AlignedBox3d box(problem.bounds.position_min - reach,
+                                problem.bounds.position_max + reach);
+  const auto centroid = [&](const Configuration& c) -> Eigen::Vector3d {
+    return c.pose * Eigen::Vector3d(ctx.deformation(c.constraint).shape.colwise().mean());
+  };
+  std::optional<Corridor> corridor = findCorridor(ctx.world(), centroid(problem.start),
+                                                  centroid(problem.goal), box, settings, stop);
+  ctx.stats.corridor_seconds = since(t0);
+  if (!corridor)
+    return std::nullopt;
+  ctx.stats.corridor_length = corridor->length();
+  // Which face leads along the corridor, at the start and at the goal.
+  const auto leads = [&](const Configuration& c) {
+    const Eigen::Vector3d b = c.pose * c.constraint.centre();
+    return corridor->project(b) > corridor->project(c.pose.translation()) ? 1 : -1;
+  };
+  const int at_start = leads(problem.start), at_goal = leads(problem.goal);
+  return CorridorGuide{std::move(*corridor), at_start == at_goal ? at_start : 0};
 }
 
 }  // namespace
@@ -137,10 +175,16 @@ PlanResult plan(const PlanningProblem& problem, CollisionWorld& world,
   si->setStateValidityChecker(std::make_shared<ConfigurationValidityChecker>(si, space, ctx));
   auto validator = std::make_shared<ContinuationMotionValidator>(si, space, ctx);
   si->setMotionValidator(validator);
+  const auto stopped = [&] {
+    return (callbacks.stop && callbacks.stop->load()) || since(t0) > settings.time_limit;
+  };
+  const std::optional<CorridorGuide> guide = corridorGuide(ctx, stopped);
   const std::uint32_t sampler_seed = subSeed(settings.seed, 2);
-  si->setValidStateSamplerAllocator([&space, &ctx, sampler_seed](const ob::SpaceInformation* s) {
-    return std::make_shared<DeformationSampler>(s, space, ctx, sampler_seed);
-  });
+  const CorridorGuide* guide_ptr = guide ? &*guide : nullptr;
+  si->setValidStateSamplerAllocator(
+      [&space, &ctx, sampler_seed, guide_ptr](const ob::SpaceInformation* s) {
+        return std::make_shared<DeformationSampler>(s, space, ctx, sampler_seed, guide_ptr);
+      });
   si->setup();
 
   ob::ScopedState<> start(si), goal(si);
@@ -154,9 +198,6 @@ PlanResult plan(const PlanningProblem& problem, CollisionWorld& world,
   prm.setMaxNearestNeighbors(static_cast<unsigned>(settings.neighbours));
   prm.setup();
 
-  const auto stopped = [&] {
-    return (callbacks.stop && callbacks.stop->load()) || since(t0) > settings.time_limit;
-  };
   const auto startV = prm.addNode(start.get());
   const auto goalV = prm.addNode(goal.get());
   const auto progress = [&](bool solved) {

@@ -46,7 +46,12 @@ struct PlanningStats {
   long collision_checks = 0;
   long deformations_sampled = 0;  ///< random constraints minimized for new nodes
   long deformations_valid = 0;
-  long placements_tried = 0;  ///< rigid transforms of valid deformations
+  long deformations_laid = 0;  ///< of those sampled, laid along the corridor
+  long deformations_laid_valid = 0;
+  long placements_laid_free = 0;
+  double corridor_seconds = 0.0;  ///< finding the corridor
+  double corridor_length = 0.0;   ///< [m]; 0 when there is none
+  long placements_tried = 0;      ///< rigid transforms of valid deformations
   long placements_free = 0;
   long edges_tried = 0;
   long edges_valid = 0;
@@ -72,6 +77,8 @@ class PlanningContext {
   const Lattice& lattice() const { return lattice_; }
   const PlanningProblem& problem() const { return problem_; }
   const PlannerSettings& settings() const { return settings_; }
+  /// The obstacles (and the lattice's hulls, which collisionFree() and clearance() move).
+  CollisionWorld& world() { return world_; }
   /// Largest allowed mass motion between consecutive states [m].
   double stepBound() const { return step_bound_; }
 

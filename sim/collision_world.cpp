@@ -115,12 +115,16 @@ struct CollisionWorld::Impl {
   bool insideClosedMesh() {
     if (X.rows() == 0)
       return false;
+    return insideClosedMesh(pose * Eigen::Vector3d(X.row(0).transpose()));
+  }
+
+  // Is point p inside a closed mesh: the parity of a ray's surface crossings.
+  bool insideClosedMesh(const Eigen::Vector3d& p) {
     bool any_closed = false;
     for (const Obstacle& o : obstacles)
       any_closed = any_closed || o.closed;
     if (!any_closed)
       return false;
-    const Eigen::Vector3d p = pose * Eigen::Vector3d(X.row(0).transpose());
     // A direction unlikely to graze an edge or a vertex of a hand-made mesh.
     const Eigen::Vector3d dir = Eigen::Vector3d(0.5901, 0.5519, 0.5893).normalized();
     btCollisionWorld::AllHitsRayResultCallback hits(bt(p), bt(Eigen::Vector3d(p + 1e4 * dir)));
@@ -242,6 +246,22 @@ bool CollisionWorld::inCollision(double margin) {
   // A hair of margin keeps exact touching (distance 0) on the reported side.
   const double m = std::max(margin, 1e-9);
   return impl_->minReported(m) <= 0.0 || impl_->insideClosedMesh();
+}
+
+double CollisionWorld::pointClearance(const Eigen::Vector3d& p, double max_distance) {
+  assert(max_distance > 0.0);
+  // A probe sphere of radius max_distance: Bullet reports its distance to a piece as the
+  // point's minus the radius. It needs no place in the world for a contact test.
+  btSphereShape sphere(static_cast<btScalar>(max_distance));
+  btCollisionObject probe;
+  probe.setCollisionShape(&sphere);
+  probe.setWorldTransform(bt(Eigen::Isometry3d(Eigen::Translation3d(p))));
+  MinDistance result;
+  impl_->world.contactTest(&probe, result);
+  if (impl_->insideClosedMesh(p))
+    return std::isfinite(result.min) ? -(result.min + max_distance) : -max_distance;
+  return std::isfinite(result.min) ? std::min(result.min + max_distance, max_distance)
+                                   : max_distance;
 }
 
 double CollisionWorld::clearance(double max_distance) {

@@ -121,6 +121,22 @@ TEST(CollisionWorld, InsideAClosedMeshCollides) {
   EXPECT_NEAR(world.clearance(10.0), 3.0, kTol);
 }
 
+TEST(CollisionWorld, PointClearance) {
+  for (const bool mesh : {false, true}) {
+    SCOPED_TRACE(mesh ? "box mesh" : "box primitive");
+    CollisionWorld world;  // no lattice needed for point queries
+    if (mesh)
+      world.addMesh(boxMesh(0.5), at(1, 0, 0));
+    else
+      world.addBox({0.5, 0.5, 0.5}, at(1, 0, 0));
+    EXPECT_NEAR(world.pointClearance({0, 0, 0}, 1.0), 0.5, kTol);                   // face x = 0.5
+    EXPECT_NEAR(world.pointClearance({0, 0, 0}, 0.3), 0.3, kTol);                   // capped
+    EXPECT_NEAR(world.pointClearance({2, 1, 0}, 2.0), std::hypot(0.5, 0.5), kTol);  // an edge
+    EXPECT_NEAR(world.pointClearance({1, 0, 0.3}, 1.0), -0.2, kTol);  // inside, 0.2 from the top
+    EXPECT_LT(world.pointClearance({1, 0, 0}, 0.1), 0.0);  // deep inside, nothing within reach
+  }
+}
+
 TEST(CollisionWorld, OpenMeshHasNoInside) {
   TriangleMesh m = boxMesh(2.0);
   m.F.conservativeResize(10, 3);  // two triangles removed: open

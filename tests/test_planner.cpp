@@ -10,6 +10,7 @@
 #include "app/scenario_loader.h"
 #include "app/scenario_world.h"
 #include "planning/planner.h"
+#include "planning/workspace_corridor.h"
 #include "sim/shape_checks.h"
 
 namespace defvol::app {
@@ -191,6 +192,69 @@ TEST(Planner, TheLHoleIsPassableWithBending) {
     const LocalPlan plan = planLocally(ctx, chain[k], from, chain[k + 1], &end);
     EXPECT_TRUE(plan.valid()) << toString(plan.rejection) << " at t = " << plan.reached;
   }
+}
+
+TEST(Corridor, ArcLengthTangentAndProjection) {
+  const Corridor c({{0, 0, 0}, {1, 0, 0}, {1, 2, 0}});  // an L: 1 along x, then 2 along y
+  EXPECT_DOUBLE_EQ(c.length(), 3.0);
+  EXPECT_TRUE(c.at(0.5).isApprox(Eigen::Vector3d(0.5, 0, 0)));
+  EXPECT_TRUE(c.at(2.0).isApprox(Eigen::Vector3d(1, 1, 0)));
+  EXPECT_TRUE(c.at(-1.0).isApprox(Eigen::Vector3d(-1, 0, 0)));  // extended straight
+  EXPECT_TRUE(c.at(4.0).isApprox(Eigen::Vector3d(1, 3, 0)));
+  EXPECT_TRUE(c.tangent(2.0, 0.5).isApprox(Eigen::Vector3d::UnitY()));
+  EXPECT_TRUE(c.tangent(1.0, 0.5).isApprox(Eigen::Vector3d(1, 1, 0).normalized()));  // the corner
+  EXPECT_NEAR(c.project({0.3, -0.2, 0.1}), 0.3, 1e-12);
+  EXPECT_NEAR(c.project({1.5, 1.5, 0}), 2.5, 1e-12);
+}
+
+TEST(Corridor, LayingAPipeGivesItsConstraintAndPose) {
+  const double L = 0.6;
+  // Straight: the rest constraint, face A half a length behind the centre.
+  const Corridor straight({{0, 0, 0}, {0, 0, -2}});
+  const Configuration rest = configurationOf(layAlong(straight, 1.0, L, true), 0.3);
+  EXPECT_NEAR(rest.constraint.x, L, 1e-12);
+  EXPECT_NEAR(std::hypot(rest.constraint.y, rest.constraint.z), 0.0, 1e-12);
+  EXPECT_NEAR(std::hypot(rest.constraint.theta, rest.constraint.phi), 0.0, 1e-12);
+  EXPECT_TRUE(rest.pose.translation().isApprox(Eigen::Vector3d(0, 0, -0.7)));
+  EXPECT_TRUE((rest.pose.linear() * Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitZ()));
+  // Round a corner, either way: the constraint puts face B where it was laid, along the curve.
+  const Corridor bend({{0, 0, 1}, {0, 0, 0}, {1, 0, 0}});
+  for (const bool forward : {true, false}) {
+    const PipeEnds ends = layAlong(bend, 1.0, L, forward);
+    const Configuration cfg = configurationOf(ends, -1.1);
+    EXPECT_TRUE((cfg.pose * cfg.constraint.centre()).isApprox(ends.b, 1e-12));
+    EXPECT_TRUE((cfg.pose.linear() * cfg.constraint.axis()).isApprox(ends.axis_b, 1e-12));
+    EXPECT_TRUE(cfg.pose.linear().isUnitary(1e-12));
+    EXPECT_NEAR(cfg.pose.linear().determinant(), 1.0, 1e-12);
+  }
+}
+
+TEST(Corridor, ThreadsTheLHole) {
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
+  CollisionWorld world;
+  addObstacles(sc, world);
+  CorridorSettings settings;
+  settings.min_clearance = 0.5 * std::hypot(0.04, 0.04) + sc.clearance;
+  settings.cell = settings.min_clearance;
+  const Eigen::Vector3d from(0, 0, 0.8), to(0.85, 0, 0);  // start's and goal's centroids
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-1.2, -1.2, -0.9), Eigen::Vector3d(1.2, 1.2, 1.8));
+  const std::optional<Corridor> c = findCorridor(world, from, to, box, settings);
+  ASSERT_TRUE(c);
+  EXPECT_TRUE(c->points().front().isApprox(from));
+  EXPECT_TRUE(c->points().back().isApprox(to));
+  // Down the vertical leg and out of the horizontal one: no shorter way round the plate exists
+  // within the box, and the tunnel's whole length is about 0.8 + 0.85 m less the corner.
+  EXPECT_GT(c->length(), 1.4);
+  EXPECT_LT(c->length(), 1.8);
+  for (double s = 0.0; s <= c->length(); s += 0.01) {
+    const Eigen::Vector3d p = c->at(s);
+    EXPECT_GE(world.pointClearance(p, 0.25), settings.min_clearance - 1e-9) << p.transpose();
+    if (p.z() < 0.4 && p.x() < 0.4) {  // inside the cube: within the tunnel's section
+      EXPECT_LT(std::max(std::abs(p.y()), std::min(std::abs(p.x()), std::abs(p.z()))), 0.11);
+    }
+  }
+  // The goal sealed inside the cube: no corridor.
+  EXPECT_FALSE(findCorridor(world, from, Eigen::Vector3d(-0.3, 0.3, -0.3), box, settings));
 }
 
 }  // namespace

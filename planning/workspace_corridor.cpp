@@ -1,0 +1,227 @@
+#include "planning/workspace_corridor.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace defvol {
+
+Corridor::Corridor(std::vector<Eigen::Vector3d> points) : points_(std::move(points)) {
+  assert(points_.size() >= 2);
+  arc_.assign(points_.size(), 0.0);
+  for (size_t i = 1; i < points_.size(); ++i) {
+    arc_[i] = arc_[i - 1] + (points_[i] - points_[i - 1]).norm();
+    assert(arc_[i] > arc_[i - 1]);
+  }
+}
+
+Eigen::Vector3d Corridor::at(double s) const {
+  if (s <= 0.0)
+    return points_[0] + s * (points_[1] - points_[0]).normalized();
+  const size_t last = points_.size() - 1;
+  if (s >= length())
+    return points_[last] + (s - length()) * (points_[last] - points_[last - 1]).normalized();
+  const size_t i =
+      static_cast<size_t>(std::upper_bound(arc_.begin(), arc_.end(), s) - arc_.begin()) - 1;
+  const double t = (s - arc_[i]) / (arc_[i + 1] - arc_[i]);
+  return (1.0 - t) * points_[i] + t * points_[i + 1];
+}
+
+Eigen::Vector3d Corridor::tangent(double s, double h) const {
+  return (at(s + h) - at(s - h)).normalized();
+}
+
+double Corridor::project(const Eigen::Vector3d& p) const {
+  double best = std::numeric_limits<double>::infinity(), best_s = 0.0;
+  for (size_t i = 0; i + 1 < points_.size(); ++i) {
+    const Eigen::Vector3d d = points_[i + 1] - points_[i];
+    const double t = std::clamp((p - points_[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    const double dist = (points_[i] + t * d - p).squaredNorm();
+    if (dist < best) {
+      best = dist;
+      best_s = arc_[i] + t * (arc_[i + 1] - arc_[i]);
+    }
+  }
+  return best_s;
+}
+
+namespace {
+
+// The grid and its lazily measured clearances.
+class ClearanceGrid {
+ public:
+  ClearanceGrid(CollisionWorld& world, const Eigen::AlignedBox3d& box,
+                const CorridorSettings& settings)
+      : world_(world), settings_(settings), origin_(box.min()) {
+    for (int a = 0; a < 3; ++a)
+      n_[a] = std::max(2, static_cast<int>(std::ceil(box.sizes()[a] / settings.cell)) + 1);
+    clearance_.assign(size(), std::numeric_limits<float>::quiet_NaN());
+  }
+  long size() const { return static_cast<long>(n_[0]) * n_[1] * n_[2]; }
+  long index(int i, int j, int k) const { return (static_cast<long>(k) * n_[1] + j) * n_[0] + i; }
+  Eigen::Vector3i cellOf(long id) const {
+    return {static_cast<int>(id % n_[0]), static_cast<int>((id / n_[0]) % n_[1]),
+            static_cast<int>(id / (static_cast<long>(n_[0]) * n_[1]))};
+  }
+  bool inside(const Eigen::Vector3i& c) const {
+    return (c.array() >= 0).all() && c[0] < n_[0] && c[1] < n_[1] && c[2] < n_[2];
+  }
+  Eigen::Vector3d centre(const Eigen::Vector3i& c) const {
+    return origin_ + settings_.cell * c.cast<double>();
+  }
+  Eigen::Vector3i nearest(const Eigen::Vector3d& p) const {
+    Eigen::Vector3i c;
+    for (int a = 0; a < 3; ++a)
+      c[a] = std::clamp(static_cast<int>(std::lround((p[a] - origin_[a]) / settings_.cell)), 0,
+                        n_[a] - 1);
+    return c;
+  }
+  double clearance(long id) {
+    float& c = clearance_[id];
+    if (std::isnan(c))
+      c = static_cast<float>(world_.pointClearance(centre(cellOf(id)), settings_.max_clearance));
+    return c;
+  }
+  bool admitted(long id) { return clearance(id) >= settings_.min_clearance; }
+
+ private:
+  CollisionWorld& world_;
+  const CorridorSettings& settings_;
+  Eigen::Vector3d origin_;
+  int n_[3];
+  std::vector<float> clearance_;
+};
+
+// The admitted cell nearest to p with the most room, within two cells, or -1.
+long entryCell(ClearanceGrid& grid, const Eigen::Vector3d& p) {
+  const Eigen::Vector3i c0 = grid.nearest(p);
+  long best = -1;
+  double best_clearance = -1.0;
+  for (int dk = -2; dk <= 2; ++dk)
+    for (int dj = -2; dj <= 2; ++dj)
+      for (int di = -2; di <= 2; ++di) {
+        const Eigen::Vector3i c = c0 + Eigen::Vector3i(di, dj, dk);
+        if (!grid.inside(c))
+          continue;
+        const long id = grid.index(c[0], c[1], c[2]);
+        if (grid.admitted(id) && grid.clearance(id) > best_clearance) {
+          best = id;
+          best_clearance = grid.clearance(id);
+        }
+      }
+  return best;
+}
+
+}  // namespace
+
+std::optional<Corridor> findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
+                                     const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
+                                     const CorridorSettings& settings,
+                                     const std::function<bool()>& stop) {
+  ClearanceGrid grid(world, box, settings);
+  const long source = entryCell(grid, from), target = entryCell(grid, to);
+  if (source < 0 || target < 0)
+    return std::nullopt;
+
+  // A* with the straight-line distance as heuristic (admissible: every move costs at least its
+  // length).
+  const double c0 = 2.0 * settings.min_clearance;
+  const Eigen::Vector3d goal_centre = grid.centre(grid.cellOf(target));
+  std::vector<float> cost(grid.size(), std::numeric_limits<float>::infinity());
+  std::vector<long> parent(grid.size(), -1);
+  using Entry = std::pair<double, long>;  // f, cell
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  cost[source] = 0.0f;
+  open.push({(grid.centre(grid.cellOf(source)) - goal_centre).norm(), source});
+  long expanded = 0;
+  bool reached = false;
+  while (!open.empty() && expanded < settings.max_cells) {
+    const auto [f, id] = open.top();
+    open.pop();
+    const Eigen::Vector3i c = grid.cellOf(id);
+    if (f - (grid.centre(c) - goal_centre).norm() > cost[id] + 1e-9)
+      continue;  // a stale entry
+    if (id == target) {
+      reached = true;
+      break;
+    }
+    if (++expanded % 1000 == 0 && stop && stop())
+      return std::nullopt;
+    for (int dk = -1; dk <= 1; ++dk)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const Eigen::Vector3i n = c + Eigen::Vector3i(di, dj, dk);
+          if ((di == 0 && dj == 0 && dk == 0) || !grid.inside(n))
+            continue;
+          const long nid = grid.index(n[0], n[1], n[2]);
+          if (!grid.admitted(nid))
+            continue;
+          const double room = grid.clearance(nid);
+          const double step = settings.cell * std::sqrt(double(di * di + dj * dj + dk * dk)) *
+                              (1.0 + (c0 / room) * (c0 / room));
+          const double g = cost[id] + step;
+          if (g < cost[nid]) {
+            cost[nid] = static_cast<float>(g);
+            parent[nid] = id;
+            open.push({g + (grid.centre(n) - goal_centre).norm(), nid});
+          }
+        }
+  }
+  if (!reached)
+    return std::nullopt;
+
+  std::vector<Eigen::Vector3d> cells;
+  for (long id = target; id >= 0; id = parent[id])
+    cells.push_back(grid.centre(grid.cellOf(id)));
+  std::reverse(cells.begin(), cells.end());
+  cells.front() = from;
+  cells.back() = to;
+
+  // The grid's staircase, relaxed: each interior point moves to its neighbours' mean when that
+  // keeps its room, a few times over.
+  for (int pass = 0; pass < 8; ++pass)
+    for (size_t i = 1; i + 1 < cells.size(); ++i) {
+      const Eigen::Vector3d mean = 0.5 * (cells[i - 1] + cells[i + 1]);
+      if (world.pointClearance(mean, settings.max_clearance) >= settings.min_clearance)
+        cells[i] = 0.5 * (cells[i] + mean);
+    }
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::Vector3d& p : cells)
+    if (points.empty() || (p - points.back()).norm() > 1e-9)
+      points.push_back(p);
+  if (points.size() < 2)
+    return std::nullopt;
+  return Corridor(std::move(points));
+}
+
+PipeEnds layAlong(const Corridor& corridor, double s, double length, bool forward) {
+  const double h = length / 6.0;
+  const double sa = forward ? s - 0.5 * length : s + 0.5 * length;
+  const double sb = forward ? s + 0.5 * length : s - 0.5 * length;
+  const double sign = forward ? 1.0 : -1.0;
+  return {corridor.at(sa), corridor.at(sb), sign * corridor.tangent(sa, h),
+          sign * corridor.tangent(sb, h)};
+}
+
+Configuration configurationOf(const PipeEnds& ends, double roll) {
+  const Eigen::Vector3d x = ends.axis_a.normalized();
+  // Any y perpendicular to x; the roll then turns it about x.
+  const Eigen::Vector3d helper =
+      std::abs(x.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d y = helper.cross(x).normalized();
+  Eigen::Matrix3d R;
+  R << x, y, x.cross(y);
+  Configuration cfg;
+  cfg.pose.linear() = Eigen::AngleAxisd(roll, x).toRotationMatrix() * R;
+  cfg.pose.translation() = ends.a;
+  const Eigen::Vector3d centre = cfg.pose.linear().transpose() * (ends.b - ends.a);
+  const Eigen::Vector3d axis = cfg.pose.linear().transpose() * ends.axis_b.normalized();
+  // B's axis is (cos φ cos θ, cos φ sin θ, sin φ) (pipe_constraint.h).
+  cfg.constraint = {centre.x(), centre.y(), centre.z(), std::atan2(axis.y(), axis.x()),
+                    std::asin(std::clamp(axis.z(), -1.0, 1.0))};
+  return cfg;
+}
+
+}  // namespace defvol

@@ -1,0 +1,83 @@
+#pragma once
+// A corridor through the free workspace for a free object's centre line: the curve the pipe can
+// slide along from where it starts to where it ends, kept as far from the obstacles as it can.
+//
+// Why: a pipe threading a tunnel must have its position inside the tunnel's section and its axis
+// along it, both to within centimetres — a uniform sample is that lucky about once in 10^5. The
+// workspace tells where the tunnel is; the corridor turns that into samples (DeformationSampler
+// lays the pipe along it), and the physics still decides every shape.
+//
+// Found by A* over a grid of cubes: a cell is admitted when its centre is at least the pipe's
+// half-diagonal plus the margin away from every obstacle, and a move between cells costs its
+// length times (1 + (c0 / clearance)²), so the path runs near the medial axis where there is
+// room and takes the shortest way in the open. Clearances are computed lazily, only for cells
+// the search reaches.
+#include <Eigen/Geometry>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "planning/configuration.h"
+#include "sim/collision_world.h"
+
+namespace defvol {
+
+struct CorridorSettings {
+  double cell = 0.04;           ///< grid spacing [m]
+  double min_clearance = 0.03;  ///< a centre-line point's least distance to an obstacle [m]
+  double max_clearance = 0.25;  ///< clearances are measured up to this [m]
+  long max_cells = 400000;      ///< give up after expanding this many cells
+};
+
+/// A polyline with arc-length parametrization, extended straight beyond both ends.
+class Corridor {
+ public:
+  /// points  #P by 3 (P ≥ 2), consecutive points distinct
+  explicit Corridor(std::vector<Eigen::Vector3d> points);
+  double length() const { return arc_.back(); }
+  /// The point at arc length s (any real s: straight extrapolation before 0 and after length).
+  Eigen::Vector3d at(double s) const;
+  /// The unit direction of travel at s, as the chord over [s − h, s + h].
+  Eigen::Vector3d tangent(double s, double h) const;
+  /// Arc length of the curve point nearest to p.
+  double project(const Eigen::Vector3d& p) const;
+  const std::vector<Eigen::Vector3d>& points() const { return points_; }
+
+ private:
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<double> arc_;  ///< arc_[i]: length up to points_[i]
+};
+
+/// The corridor from `from` to `to` inside `box`, or nullopt when the grid holds none (either
+/// end too near an obstacle, or the free cells do not join them) or `stop` returns true (it is
+/// asked every thousand cells). The world's obstacles are queried with points only; its lattice
+/// is left as it is.
+std::optional<Corridor> findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
+                                     const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
+                                     const CorridorSettings& settings,
+                                     const std::function<bool()>& stop = {});
+
+/// A corridor and which way the pipe lies along it: direction +1 when face B leads (is further
+/// along the curve than face A) at both start and goal, −1 when A leads at both, 0 when they
+/// disagree.
+struct CorridorGuide {
+  Corridor corridor;
+  int direction = 0;
+};
+
+/// Face A and face B centres, and their axes (A's pointing towards B, B's outward), in the world.
+struct PipeEnds {
+  Eigen::Vector3d a, b;
+  Eigen::Vector3d axis_a, axis_b;
+};
+
+/// The ends of a pipe of arc length `length` laid along the corridor centred at arc length s:
+/// forward puts face A at s − length/2 and face B at s + length/2, each axis along the curve
+/// (the chord over ± length/6); backward the other way round.
+PipeEnds layAlong(const Corridor& corridor, double s, double length, bool forward);
+
+/// The configuration with these ends: face A at ends.a with its x axis along ends.axis_a,
+/// rolled by `roll` [rad] about it; the constraint puts face B at ends.b with axis ends.axis_b.
+Configuration configurationOf(const PipeEnds& ends, double roll);
+
+}  // namespace defvol
