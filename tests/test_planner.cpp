@@ -42,13 +42,12 @@ PlanResult planScenario(const Scenario& sc, const PlannerSettings& settings) {
   return plan(planningProblem(sc), world, settings);
 }
 
-TEST(Planner, SmallScenarioPathHoldsUpWhenRecheckedFromScratch) {
-  const Scenario sc = smallPost();
-  const PlanResult r = planScenario(sc, generous(sc.planner));
+// Every dense state of a solved plan, re-checked with fresh objects: nothing shared with the
+// planner's caches or workspaces.
+void expectPathHoldsUp(const Scenario& sc, const PlanResult& r) {
   ASSERT_EQ(r.report.status, PlanStatus::kSolved) << r.report.message;
   ASSERT_GE(r.path.size(), 2u);
 
-  // Fresh objects: nothing shared with the planner's caches or workspaces.
   const Lattice lattice = Lattice::create(sc.object).value();
   CollisionWorld world;
   addObstacles(sc, world);
@@ -94,6 +93,34 @@ TEST(Planner, SmallScenarioPathHoldsUpWhenRecheckedFromScratch) {
   EXPECT_LE(r.report.length, r.report.length_before_smoothing);
   EXPECT_LE(r.report.max_energy, r.report.max_energy_before_smoothing * (1.0 + 1e-9));
   EXPECT_GE(r.report.min_clearance, sc.clearance);
+}
+
+TEST(Planner, SmallScenarioPathHoldsUpWhenRecheckedFromScratch) {
+  const Scenario sc = smallPost();
+  expectPathHoldsUp(sc, planScenario(sc, generous(sc.planner)));
+}
+
+// The paper's hardest scene end to end: a free pipe down the L-shaped tunnel, which it can only
+// pass bent (scenarios/l_hole.yaml). About half a minute in a Release build; the sanitizers
+// make it ten times that, so their build leaves it out.
+TEST(Planner, ThreadsTheLHole) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "too slow under AddressSanitizer";
+#endif
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
+  PlannerSettings settings = sc.planner;
+  settings.seed = 3;
+  const PlanResult r = planScenario(sc, settings);
+  expectPathHoldsUp(sc, r);
+  // It went through the tunnel: some state has the whole pipe inside the cube (below the plate,
+  // x < 0.4). Neither leg holds the 0.6 m pipe straight, so that state rounds the corner.
+  bool inside = false;
+  for (const PathState& s : r.path) {
+    const Eigen::Matrix3Xd X = s.configuration.pose * s.shape.transpose();
+    inside = inside || (X.row(2).maxCoeff() < 0.40 && X.row(0).maxCoeff() < 0.40);
+  }
+  EXPECT_TRUE(inside);
+  EXPECT_GT(r.report.stats.deformations_laid_valid, 0);
 }
 
 TEST(Planner, SameSeedSameBytesDifferentSeedRuns) {
