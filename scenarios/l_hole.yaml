@@ -21,6 +21,11 @@
 # (x 0.359, z 0.359, phi 90) in A's frame — B pointing along the horizontal leg — the minimum-
 # energy shape wraps the inner corner with strain 0.083 (limit 0.15) and 0.014 m of clearance
 # (tests/test_scenario.cpp checks this configuration).
+#
+# The planner finds that passage through the workspace corridor (README, "Planning"): A* from the
+# start's centroid to the goal's finds the tunnel, and half the deformations are laid along it.
+# Without it (corridor_fraction: 0) the corner configurations are about one random deformation in
+# 10^5 and 600 s runs end with no path.
 name: l_hole
 kind: plan
 
@@ -66,6 +71,7 @@ planner:
   seed: 1
   time_limit: 600              # [s]
   resolution: 0.5              # a step moves no mass more than 1 cm
+  corridor_fraction: 0.5       # deformations laid along the start-to-goal corridor
 
 render:
   width: 1280
