@@ -97,8 +97,7 @@ int runPlan(const PlanOptions& o, CLI::App& cmd) {
         st.corridor_length, st.corridor_seconds, st.deformations_laid, st.deformations_laid_valid,
         st.placements_laid_free);
   else if (st.corridor_seconds > 0.0)
-    fmt::print("  corridor none joins start and goal through the workspace ({:.2f} s)\n",
-               st.corridor_seconds);
+    fmt::print("  corridor none found between start and goal ({:.2f} s)\n", st.corridor_seconds);
   fmt::print("  edges    {} tried, {} valid; rejected:", st.edges_tried, st.edges_valid);
   for (int k = 1; k < kRejectionCount; ++k) {
     if (st.edges_rejected[k])

@@ -138,7 +138,9 @@ TEST(Planner, SameSeedSameBytesDifferentSeedRuns) {
 TEST(Planner, SealedGoalEndsWithNoPathWithinTheTimeLimit) {
   const Scenario sc = load(std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml");
   PlannerSettings settings = sc.planner;
-  settings.time_limit = 2.0;
+  // Room for the corridor search, which finds none after searching the whole workspace (0.2 s;
+  // over 1 s under the sanitizers), and for a roadmap after it.
+  settings.time_limit = 5.0;
   const PlanResult r = planScenario(sc, settings);
   EXPECT_EQ(r.report.status, PlanStatus::kNoPath);
   EXPECT_TRUE(r.path.empty());
