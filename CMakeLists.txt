@@ -39,6 +39,7 @@ endif()
 
 add_subdirectory(sim)
 add_subdirectory(planning)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(DEFVOL_BUILD_TESTS)

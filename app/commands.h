@@ -15,6 +15,11 @@ Runner addCheckCommand(CLI::App& parent);
 Runner addPlanCommand(CLI::App& parent);
 Runner addBenchMinimizeCommand(CLI::App& bench);
 Runner addBenchPlanCommand(CLI::App& bench);
+Runner addRenderCommand(CLI::App& parent);
+Runner addRunCommand(CLI::App& parent);
+Runner addFiguresCommand(CLI::App& parent);
+Runner addCompareCommand(CLI::App& parent);
+Runner addBenchRenderCommand(CLI::App& bench);
 
 /// One line on stderr, "defvol: error: ...", and the exit code for bad input.
 int badInput(const std::string& message);

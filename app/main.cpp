@@ -22,14 +22,18 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "defvol 0.1.0");
 
-  std::vector<std::pair<CLI::App*, Runner>> verbs;
   const Runner minimize = addMinimizeCommand(app);
   const Runner check = addCheckCommand(app);
+  const Runner run = addRunCommand(app);
   const Runner plan = addPlanCommand(app);
+  const Runner render = addRenderCommand(app);
+  const Runner figures = addFiguresCommand(app);
+  const Runner compare = addCompareCommand(app);
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks, measured in one run");
   bench->require_subcommand(1);
   const Runner bench_minimize = addBenchMinimizeCommand(*bench);
   const Runner bench_plan = addBenchPlanCommand(*bench);
+  const Runner bench_render = addBenchRenderCommand(*bench);
 
   try {
     app.parse(argc, argv);
@@ -49,9 +53,19 @@ int main(int argc, char** argv) {
     return check();
   if (app.got_subcommand("plan"))
     return plan();
+  if (app.got_subcommand("run"))
+    return run();
+  if (app.got_subcommand("render"))
+    return render();
+  if (app.got_subcommand("figures"))
+    return figures();
+  if (app.got_subcommand("compare"))
+    return compare();
   if (bench->got_subcommand("minimize"))
     return bench_minimize();
   if (bench->got_subcommand("plan"))
     return bench_plan();
+  if (bench->got_subcommand("render"))
+    return bench_render();
   return badInput("no command given (run with --help)");
 }

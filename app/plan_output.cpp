@@ -1,6 +1,7 @@
 #include "app/plan_output.h"
 
 #include <cmath>
+#include <filesystem>
 
 namespace defvol::app {
 
@@ -41,6 +42,8 @@ nlohmann::json pathJson(const Scenario& sc, const PlannerSettings& settings,
   const auto& sp = sc.object.spacing;
   nlohmann::json j;
   j["scenario"] = sc.name;
+  // Absolute, so that `defvol render` finds the obstacles from any working directory.
+  j["scenario_file"] = std::filesystem::absolute(sc.path).lexically_normal().string();
   j["seed"] = settings.seed;
   j["lattice"] = {sc.object.dims[0], sc.object.dims[1], sc.object.dims[2]};
   j["spacing"] = {sp[0], sp[1], sp[2]};

@@ -11,8 +11,9 @@ namespace defvol::app {
 /// The scenario as a planning problem.
 PlanningProblem planningProblem(const Scenario& scenario);
 
-/// path.json: scenario, seed, lattice, step bound, waypoints, and every dense state with its
-/// constraint (metres, degrees), pose (position, quaternion w x y z), energy and positions
+/// path.json: scenario (its name), scenario_file (absolute), seed, lattice, step bound, waypoints,
+/// and every dense state with its constraint (metres, degrees), pose (position, quaternion w x y
+/// z), energy and positions
 /// (#N rows [x, y, z] in the world). No timings, so the same seed gives the same bytes.
 nlohmann::json pathJson(const Scenario& scenario, const PlannerSettings& settings,
                         const PlanResult& result);

@@ -41,6 +41,9 @@ struct Obstacle {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   double radius = 0.0;
   double height = 0.0;
+  // Looks (rendering only): sRGB 0–1 (none: the renderer's default), and opacity in (0, 1].
+  std::optional<Eigen::Vector3d> colour;
+  double opacity = 1.0;
   SourceLocation where;
 };
 

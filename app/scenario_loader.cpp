@@ -126,11 +126,22 @@ void readLimits(const Field& field, Scenario& sc) {
 
 Obstacle readObstacle(const Field& field, const fs::path& folder) {
   const Fields f(field, {"name", "mesh", "scale", "box", "sphere", "cylinder", "position", "rpy",
-                         "quaternion"});
+                         "quaternion", "colour", "opacity"});
   Obstacle o;
   o.where = field.where();
   if (f.has("name"))
     o.name = f.get("name").string();
+  if (f.has("colour")) {
+    const Field c = f.get("colour");
+    const std::vector<double> rgb = c.numbers(3);
+    for (double v : rgb) {
+      if (v < 0.0 || v > 1.0)
+        c.fail("a channel is outside [0, 1]", "[r, g, b], each in [0, 1]");
+    }
+    o.colour = Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
+  }
+  if (f.has("opacity"))
+    o.opacity = f.get("opacity").number(0.0, 1.0, true);
   o.pose = readPose(f);
   const std::string kind = f.oneOf({"mesh", "box", "sphere", "cylinder"});
   if (kind != "mesh" && f.has("scale"))

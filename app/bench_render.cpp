@@ -1,0 +1,164 @@
+// `defvol bench render [SCENARIO]`: frames per second of the renderer on a scenario's scene.
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "app/commands.h"
+#include "app/render_options.h"
+#include "app/render_scene.h"
+#include "app/scenario_loader.h"
+#include "planning/configuration.h"
+#include "render/png_io.h"
+#include "render/scene_renderer.h"
+#include "sim/initial_guess.h"
+#include "sim/minimize.h"
+
+namespace defvol::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct BenchRenderOptions {
+  std::string scenario;
+  int frames = 120;
+  int width = 1280, height = 720;
+  int samples = 4;
+  bool no_shadows = false;
+  int png_frames = 10;
+};
+
+double seconds(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+int runBenchRender(const BenchRenderOptions& o) {
+  std::string file = o.scenario;
+  if (file.empty()) {
+    const std::string dir = shippedScenarioDir();
+    if (dir.empty())
+      return badInput("the shipped scenarios are not found; pass a scenario file");
+    file = (fs::path(dir) / "cable_frame.yaml").string();
+  }
+  Result<Scenario> loaded = loadScenario(file);
+  if (!loaded)
+    return badInput(loaded.error().message);
+  const Scenario& sc = loaded.value();
+  if (sc.kind != Scenario::Kind::kPlan)
+    return badInput(sc.path + ": bench render needs a plan scenario (start and goal)");
+  Result<Lattice> lattice_result = Lattice::create(sc.object);
+  const Lattice& lattice = lattice_result.value();
+
+  // Shapes to animate: continuation from the start's constraint to the goal's (the straight
+  // line in constraint space; collisions do not matter here), each shape posed in the world.
+  const int shapes = std::max(2, std::min(o.frames, 40));
+  std::vector<Positions> states;
+  ShapeSolver solver(lattice, SolverSettings{});
+  Positions X = hermiteGuess(lattice, sc.start.constraint);
+  for (int i = 0; i < shapes; ++i) {
+    const Configuration c = interpolate(sc.start, sc.goal, double(i) / (shapes - 1));
+    const SolveResult r = solver.solve(c.constraint.fixedMasses(lattice), X);
+    if (r.converged())
+      X = r.positions;
+    Positions W(X.rows(), 3);
+    for (Eigen::Index m = 0; m < X.rows(); ++m)
+      W.row(m) = (c.pose * X.row(m).transpose()).transpose();
+    states.push_back(std::move(W));
+  }
+
+  render::RendererSettings settings;
+  settings.samples = o.samples;
+  settings.shadows = !o.no_shadows;
+  auto made = render::SceneRenderer::create(settings);
+  if (!made)
+    return badInput(made.error().message);
+  render::SceneRenderer& renderer = *made.value();
+  const std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
+  renderer.setObstacles(obstacles);
+  renderer.setLattice(lattice);
+  std::vector<const Positions*> ptrs;
+  for (const Positions& s : states)
+    ptrs.push_back(&s);
+  render::View view;
+  view.width = o.width;
+  view.height = o.height;
+  view.bounds = render::sceneBounds(obstacles, ptrs);
+  view.camera = sceneCamera(sc, view.bounds, double(o.width) / o.height);
+
+  fmt::print("bench render {}: {}x{}, {}x MSAA, shadows {}, {} frames\n", sc.name, o.width,
+             o.height, renderer.samples(), o.no_shadows ? "off" : "on", o.frames);
+  fmt::print("  {}\n", renderer.description());
+  std::fflush(stdout);
+  // Warm-up: llvmpipe compiles the shaders on the first draws.
+  const auto tw = Clock::now();
+  for (int i = 0; i < 3; ++i) {
+    render::LatticeDrawing d;
+    d.X = states[size_t(i) % states.size()];
+    (void)renderer.render(view, {d});
+  }
+  const double warmup = seconds(tw);
+  double draw = 0.0, readback = 0.0;
+  std::vector<render::Image> kept;
+  const auto t0 = Clock::now();
+  for (int f = 0; f < o.frames; ++f) {
+    render::LatticeDrawing d;
+    d.X = states[size_t(f) % states.size()];
+    render::Image image = renderer.render(view, {d});
+    draw += renderer.lastTimings().draw;
+    readback += renderer.lastTimings().readback;
+    if (int(kept.size()) < o.png_frames)
+      kept.push_back(std::move(image));
+  }
+  const double total = seconds(t0);
+  fmt::print("  warm-up (shader compilation, first 3 frames) {:.2f} s\n", warmup);
+  fmt::print(
+      "  render + read back: {:.1f} frames/s ({:.1f} ms per frame: draw {:.1f} ms, "
+      "resolve and read back {:.1f} ms, upload and other {:.1f} ms)\n",
+      o.frames / total, 1e3 * total / o.frames, 1e3 * draw / o.frames, 1e3 * readback / o.frames,
+      1e3 * std::max(0.0, total - draw - readback) / o.frames);
+  if (!kept.empty()) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("defvol_bench_render_" + std::to_string(::getpid()));
+    render::PngOptions png;
+    png.compression = 2;
+    const auto tp = Clock::now();
+    for (size_t i = 0; i < kept.size(); ++i) {
+      if (auto ok = render::writePng((dir / fmt::format("f{}.png", i)).string(), kept[i], png); !ok)
+        return badInput(ok.error().message);
+    }
+    const double per_png = seconds(tp) / double(kept.size());
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    fmt::print(
+        "  PNG writing (zlib level 2): {:.1f} ms per frame; frames to disk: {:.1f} frames/s\n",
+        1e3 * per_png, 1.0 / (total / o.frames + per_png));
+  }
+  return 0;
+}
+
+}  // namespace
+
+Runner addBenchRenderCommand(CLI::App& bench) {
+  auto opts = std::make_shared<BenchRenderOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "render",
+      "Frames per second of the renderer: the scenario's scene (default cable_frame) at "
+      "1280x720 with anti-aliasing, the lattice changing shape every frame; then the cost of "
+      "writing each frame as a PNG.");
+  cmd->add_option("scenario", opts->scenario, "a plan scenario (default: cable_frame)");
+  cmd->add_option("--frames", opts->frames, "frames to time (default 120)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--width", opts->width, "default 1280")->check(CLI::Range(16, 8192));
+  cmd->add_option("--height", opts->height, "default 720")->check(CLI::Range(16, 8192));
+  cmd->add_option("--samples", opts->samples, "MSAA samples (default 4)")
+      ->check(CLI::IsMember({1, 2, 4, 8}));
+  cmd->add_flag("--no-shadows", opts->no_shadows, "without the shadow pass");
+  return [opts]() -> int { return runBenchRender(*opts); };
+}
+
+}  // namespace defvol::app

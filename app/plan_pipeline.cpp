@@ -1,0 +1,102 @@
+#include "app/plan_pipeline.h"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+
+#include "app/commands.h"
+#include "app/json_file.h"
+#include "app/plan_output.h"
+#include "app/scenario_world.h"
+
+namespace defvol::app {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void onInterrupt(int) {
+  g_interrupted.store(true);
+}
+
+}  // namespace
+
+PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const std::string& out) {
+  PlanRun run;
+  std::error_code ec;
+  CollisionWorld world;
+  addObstacles(sc, world);
+  const bool terminal = isatty(fileno(stderr)) != 0;
+  PlanCallbacks callbacks;
+  callbacks.stop = &g_interrupted;
+  callbacks.progress = [terminal](const PlanProgress& p) {
+    if (!terminal)
+      return;
+    fmt::print(stderr,
+               "\rnodes {:6}  edges {:7}  components {:5}  elapsed {:7.1f} s  goal distance "
+               "{:8.4g}   ",
+               p.nodes, p.edges, p.components, p.elapsed, p.closest);
+    std::fflush(stderr);
+  };
+  g_interrupted.store(false);
+  auto previous = std::signal(SIGINT, onInterrupt);
+  run.result = plan(planningProblem(sc), world, settings, callbacks);
+  std::signal(SIGINT, previous);
+  if (terminal)
+    fmt::print(stderr, "\n");
+
+  const PlanResult& result = run.result;
+  const PlanReport& r = result.report;
+  const std::string report_path = (std::filesystem::path(out) / "report.json").string();
+  const std::string path_path = (std::filesystem::path(out) / "path.json").string();
+  if (auto ok = writeJsonFile(report_path, reportJson(sc, settings, result)); !ok) {
+    run.exit_code = badInput(ok.error().message);
+    return run;
+  }
+  if (r.status == PlanStatus::kSolved) {
+    if (auto ok = writeJsonFile(path_path, pathJson(sc, settings, result)); !ok) {
+      run.exit_code = badInput(ok.error().message);
+      return run;
+    }
+  } else {
+    std::filesystem::remove(path_path, ec);  // no stale path from an earlier run
+  }
+
+  const auto& st = r.stats;
+  fmt::print("{}: {} in {:.2f} s (seed {})\n", sc.name, toString(r.status), r.seconds,
+             settings.seed);
+  if (!r.message.empty())
+    fmt::print("  {}\n", r.message);
+  fmt::print(
+      "  roadmap  {} nodes, {} edges, {} components; {} of {} deformations valid, {} of {} "
+      "placements free\n",
+      r.nodes, r.edges, r.components, st.deformations_valid, st.deformations_sampled,
+      st.placements_free, st.placements_tried);
+  fmt::print("  edges    {} tried, {} valid; rejected:", st.edges_tried, st.edges_valid);
+  for (int k = 1; k < kRejectionCount; ++k) {
+    if (st.edges_rejected[k])
+      fmt::print(" {} {}", toString(static_cast<Rejection>(k)), st.edges_rejected[k]);
+  }
+  fmt::print("\n  time     minimization {:.2f} s, collision {:.2f} s, graph and other {:.2f} s\n",
+             st.minimization_seconds, st.collision_seconds,
+             std::max(0.0, r.seconds - st.minimization_seconds - st.collision_seconds));
+  if (r.status == PlanStatus::kSolved) {
+    fmt::print(
+        "  path     {} waypoints ({} before smoothing), {} states, length {:.4g} ({:.4g} before), "
+        "max energy {:.4g} J ({:.4g} before), min clearance {:.4g} m, largest step {:.3g} m\n",
+        r.waypoints, r.waypoints_before_smoothing, result.path.size(), r.length,
+        r.length_before_smoothing, r.max_energy, r.max_energy_before_smoothing, r.min_clearance,
+        r.max_step);
+    fmt::print("wrote {} and {}\n", path_path, report_path);
+    run.exit_code = 0;
+    return run;
+  }
+  fmt::print("wrote {}\n", report_path);
+  run.exit_code = 1;  // no path: none within the limit, an invalid start or goal, or interrupted
+  return run;
+}
+
+}  // namespace defvol::app

@@ -1,0 +1,230 @@
+#include "app/render_pipeline.h"
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/render_scene.h"
+#include "render/colour_map.h"
+#include "render/figure.h"
+#include "render/png_io.h"
+#include "render/text.h"
+
+namespace defvol::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<const Positions*> pointers(const std::vector<Positions>& states) {
+  std::vector<const Positions*> p;
+  for (const Positions& X : states)
+    p.push_back(&X);
+  return p;
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'')
+      q += "'\\''";
+    else
+      q += c;
+  }
+  return q + "'";
+}
+
+/// Face B's centre: the mean of the last cross-section's masses.
+Eigen::Vector3d freeEnd(const Lattice& lattice, const Positions& X) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  const std::vector<int> face = lattice.face(lattice.nx() - 1);
+  for (int m : face)
+    c += X.row(m).transpose();
+  return c / double(face.size());
+}
+
+}  // namespace
+
+Eigen::AlignedBox3d figureBounds(const Scenario& sc, const std::vector<Positions>& states) {
+  std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
+  return render::sceneBounds(obstacles, pointers(states));
+}
+
+render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
+                         const Lattice& lattice, const FigureSpec& spec) {
+  std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
+  obstacles.insert(obstacles.end(), spec.marks.begin(), spec.marks.end());
+  renderer.setObstacles(obstacles);
+  renderer.setLattice(lattice);
+  std::vector<Positions> all;
+  for (const FigureState& s : spec.states)
+    all.push_back(s.X);
+  const Eigen::AlignedBox3d bounds = render::sceneBounds(obstacles, pointers(all));
+  const int font = labelFont(spec.height);
+  const int n = static_cast<int>(spec.states.size());
+
+  render::View view;
+  view.bounds = bounds;
+  view.strain_range = spec.strain_range;
+  render::Image figure;
+  if (spec.style == RenderOptions::SnapshotStyle::kPanels && n > 1) {
+    // The content's on-screen aspect, from a camera framed on it at the figure's aspect.
+    const render::CameraView probe =
+        sceneCamera(sc, bounds, double(spec.width) / double(spec.height));
+    const render::Projection proj(probe, spec.width, spec.height, bounds);
+    Eigen::AlignedBox2d screen;
+    for (int k = 0; k < 8; ++k) {
+      Eigen::Vector2d px;
+      if (proj.toPixel(bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)), &px))
+        screen.extend(px);
+    }
+    const double aspect =
+        screen.isEmpty() ? 1.6
+                         : std::max(0.1, screen.sizes().x() / std::max(1.0, screen.sizes().y()));
+    const render::PanelLayout layout = render::panelLayout(n, spec.width, spec.height, aspect);
+    view.width = layout.panel_width;
+    view.height = layout.panel_height;
+    view.camera = sceneCamera(sc, bounds, double(view.width) / double(view.height));
+    std::vector<render::Image> panels;
+    std::vector<std::string> labels;
+    for (const FigureState& s : spec.states) {
+      render::LatticeDrawing d;
+      d.X = s.X;
+      panels.push_back(renderer.render(view, {d}));
+      labels.push_back(s.label);
+    }
+    figure = render::composePanels(panels, layout, spec.width, spec.height, labels, font);
+  } else {
+    view.width = spec.width;
+    view.height = spec.height;
+    view.camera = sceneCamera(sc, bounds, double(view.width) / double(view.height));
+    std::vector<render::LatticeDrawing> drawings;
+    for (int i = 0; i < n; ++i) {
+      render::LatticeDrawing d;
+      d.X = spec.states[size_t(i)].X;
+      // Earlier states fainter: opacity from 0.22 up to 1 for the last.
+      const double t = n > 1 ? double(i) / (n - 1) : 1.0;
+      d.opacity = static_cast<float>(i == n - 1 ? 1.0 : 0.22 + 0.5 * t);
+      drawings.push_back(std::move(d));
+    }
+    figure = renderer.render(view, drawings);
+    if (spec.number_states && n > 1) {
+      const render::Projection proj(view.camera, view.width, view.height, bounds);
+      for (int i = 0; i < n; ++i) {
+        Eigen::Vector2d px;
+        if (proj.toPixel(freeEnd(lattice, spec.states[size_t(i)].X), &px)) {
+          const std::string label = std::to_string(i + 1);
+          const int w = render::textWidth(label, font);
+          render::drawLabel(figure, int(px.x()) + font / 2, int(px.y()) - font - w / 2, label,
+                            font);
+        }
+      }
+    }
+  }
+  if (spec.strain_range > 0.0) {
+    render::drawStrainLegend(figure, spec.strain_range, figure.width - font, font,
+                             std::max(60, spec.height / 4), font);
+  }
+  if (!spec.caption.empty())
+    render::drawCaption(figure, spec.caption, true, font);
+  return figure;
+}
+
+std::string findOnPath(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  if (!path)
+    return "";
+  std::string dirs = path;
+  size_t at = 0;
+  while (at <= dirs.size()) {
+    const size_t end = std::min(dirs.find(':', at), dirs.size());
+    const fs::path candidate = fs::path(dirs.substr(at, end - at)) / name;
+    std::error_code ec;
+    if (end > at && fs::is_regular_file(candidate, ec) &&
+        (fs::status(candidate, ec).permissions() & fs::perms::owner_exec) != fs::perms::none)
+      return candidate.string();
+    at = end + 1;
+  }
+  return "";
+}
+
+Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenario& sc,
+                                  const Lattice& lattice, const std::vector<Positions>& frames,
+                                  const FramesSpec& spec, const std::string& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  FramesSummary summary;
+  const fs::path dir = fs::path(out) / "frames";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec)
+    return Error{"cannot create " + dir.string() + ": " + ec.message()};
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("frame_", 0) == 0 && e.path().extension() == ".png")
+      fs::remove(e.path(), ec);
+  }
+  const std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
+  renderer.setObstacles(obstacles);
+  renderer.setLattice(lattice);
+  render::View view;
+  view.width = spec.width;
+  view.height = spec.height;
+  view.bounds = render::sceneBounds(obstacles, pointers(frames));
+  view.camera = sceneCamera(sc, view.bounds, double(spec.width) / double(spec.height));
+  view.strain_range = spec.strain_range;
+  const int font = labelFont(spec.height);
+  render::PngOptions png;
+  png.compression = 2;  // frames are many: speed over the last 10 % of size
+  for (size_t f = 0; f < frames.size(); ++f) {
+    render::LatticeDrawing d;
+    d.X = frames[f];
+    render::Image image = renderer.render(view, {d});
+    if (spec.strain_range > 0.0)
+      render::drawStrainLegend(image, spec.strain_range, image.width - font, font,
+                               std::max(60, spec.height / 4), font);
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04zu.png", f);
+    if (auto ok = render::writePng((dir / name).string(), image, png); !ok)
+      return ok.error();
+    ++summary.written;
+    if (spec.progress)
+      spec.progress(int(f + 1), int(frames.size()));
+  }
+  if (spec.video) {
+    const std::string ffmpeg = findOnPath("ffmpeg");
+    if (ffmpeg.empty()) {
+      summary.video_note = "ffmpeg is not installed (not on PATH): no MP4; the frames are PNGs";
+    } else if (frames.size() < 2) {
+      summary.video_note = "one frame only: no MP4";
+    } else {
+      const fs::path mp4 = fs::path(out) / "animation.mp4";
+      const fs::path tmp = fs::path(out) / "animation.tmp.mp4";
+      const std::string cmd =
+          shellQuote(ffmpeg) + " -y -loglevel error -framerate 30 -i " +
+          shellQuote((dir / "frame_%04d.png").string()) +
+          " -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' -c:v libx264 -pix_fmt yuv420p -crf 18 " +
+          shellQuote(tmp.string()) + " < /dev/null";
+      const int status = std::system(cmd.c_str());
+      if (status == 0 && fs::exists(tmp, ec)) {
+        fs::rename(tmp, mp4, ec);
+        if (!ec)
+          summary.video = mp4.string();
+      }
+      if (summary.video.empty()) {
+        fs::remove(tmp, ec);
+        summary.video_note = "ffmpeg failed (exit status " +
+                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                             "): no MP4; the frames are PNGs";
+      }
+    }
+  }
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return summary;
+}
+
+}  // namespace defvol::app

@@ -1,0 +1,65 @@
+#pragma once
+// Rendering a planned path or a scenario's shapes into files: animation frames, the snapshot
+// figure, and an MP4 when ffmpeg is installed. DESIGN.md "Outputs".
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/dense_path.h"
+#include "app/scenario.h"
+#include "render/image.h"
+#include "render/scene_renderer.h"
+
+namespace defvol::app {
+
+/// One state of a figure, with its label (panels) and extra marks (clamps, arrows).
+struct FigureState {
+  Positions X;  ///< #N by 3 world positions
+  std::string label;
+};
+
+struct FigureSpec {
+  std::vector<FigureState> states;
+  RenderOptions::SnapshotStyle style = RenderOptions::SnapshotStyle::kOverlay;
+  int width = 1280, height = 720;
+  double strain_range = 0.0;                 ///< > 0: strain colours and a legend
+  std::string caption;                       ///< along the bottom edge ("" for none)
+  bool number_states = true;                 ///< overlay: a number beside each state's free end
+  std::vector<render::SceneObstacle> marks;  ///< drawn with the obstacles
+};
+
+/// Draws the figure: panels side by side (all with one camera, framed on every state) or the
+/// states overlaid, earlier ones fainter.
+render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& scenario,
+                         const Lattice& lattice, const FigureSpec& spec);
+
+struct FramesSpec {
+  int frames = 120;
+  int width = 1280, height = 720;
+  double strain_range = 0.0;
+  bool video = true;  ///< an MP4 through ffmpeg when it is on PATH
+  std::function<void(int done, int total)> progress;
+};
+
+struct FramesSummary {
+  int written = 0;
+  ResampleStats resample;
+  std::string video;       ///< the MP4's path, or "" when there is none
+  std::string video_note;  ///< why not, when there is none
+  double seconds = 0.0;
+};
+
+/// frames/frame_0000.png onwards in out (stale frame files from an earlier run are removed
+/// first), and animation.mp4 beside them when ffmpeg is installed.
+///   frames  the resampled states (resamplePath), each #N by 3 world positions
+Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenario& scenario,
+                                  const Lattice& lattice, const std::vector<Positions>& frames,
+                                  const FramesSpec& spec, const std::string& out);
+
+/// The bounds of the scenario's obstacles and the given states.
+Eigen::AlignedBox3d figureBounds(const Scenario& scenario, const std::vector<Positions>& states);
+
+/// The full path of an executable on PATH, or "".
+std::string findOnPath(const std::string& name);
+
+}  // namespace defvol::app

@@ -1,0 +1,178 @@
+#include "render/png_io.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
+namespace defvol::render {
+
+namespace {
+
+struct FileCloser {
+  void operator()(FILE* f) const {
+    if (f)
+      std::fclose(f);
+  }
+};
+using File = std::unique_ptr<FILE, FileCloser>;
+
+/// libpng reports errors by calling this, which must not return: it records the message and
+/// jumps back to the setjmp in the caller.
+struct ErrorState {
+  char message[256] = "";
+};
+
+extern "C" void onPngError(png_structp png, png_const_charp msg) {
+  auto* state = static_cast<ErrorState*>(png_get_error_ptr(png));
+  std::snprintf(state->message, sizeof state->message, "%s", msg);
+  png_longjmp(png, 1);
+}
+
+extern "C" void onPngWarning(png_structp, png_const_charp) {}
+
+// The setjmp bodies live in functions without C++ objects whose destructors a longjmp would
+// skip: only plain pointers and PODs in scope.
+bool encode(FILE* f, const Image& image, int level, ErrorState& err) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, onPngError, onPngWarning);
+  if (!png) {
+    std::snprintf(err.message, sizeof err.message, "out of memory");
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, f);
+  png_set_compression_level(png, level);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y)
+    png_write_row(png, image.pixel(0, y));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+bool decode(FILE* f, Image* out, ErrorState& err) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, onPngError, onPngWarning);
+  if (!png) {
+    std::snprintf(err.message, sizeof err.message, "out of memory");
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_init_io(png, f);
+  png_read_info(png, info);
+  const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
+  if (w == 0 || h == 0 || w > 32768 || h > 32768) {
+    std::snprintf(err.message, sizeof err.message, "unsupported size %ux%u (at most 32768)", w, h);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  const int type = png_get_color_type(png, info);
+  if (png_get_bit_depth(png, info) == 16)
+    png_set_strip_16(png);
+  if (type == PNG_COLOR_TYPE_PALETTE)
+    png_set_palette_to_rgb(png);
+  if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA)
+    png_set_gray_to_rgb(png);
+  if (png_get_bit_depth(png, info) < 8)
+    png_set_packing(png);
+  if (type == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png, info) < 8)
+    png_set_expand_gray_1_2_4_to_8(png);
+  if (png_get_valid(png, info, PNG_INFO_tRNS))
+    png_set_tRNS_to_alpha(png);
+  if (!(type & PNG_COLOR_MASK_ALPHA) && !png_get_valid(png, info, PNG_INFO_tRNS))
+    png_set_filler(png, 0xff, PNG_FILLER_AFTER);
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  if (png_get_rowbytes(png, info) != std::size_t(w) * 4) {
+    std::snprintf(err.message, sizeof err.message, "unsupported pixel format");
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  out->width = static_cast<int>(w);
+  out->height = static_cast<int>(h);
+  out->rgba.assign(std::size_t(w) * h * 4, 0);
+  // Row pointers into out->rgba, allocated before any libpng call that may jump.
+  png_bytep* rows = static_cast<png_bytep*>(png_malloc(png, sizeof(png_bytep) * h));
+  for (png_uint_32 y = 0; y < h; ++y)
+    rows[y] = out->pixel(0, static_cast<int>(y));
+  png_set_rows(png, info, rows);
+  // png_read_image may jump on a truncated file: the rows buffer is freed by the jump target
+  // through png's own allocator bookkeeping below.
+  static_assert(sizeof(png_bytep) == sizeof(void*));
+  if (setjmp(png_jmpbuf(png))) {
+    png_free(png, rows);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_read_image(png, rows);
+  png_read_end(png, nullptr);
+  png_free(png, rows);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+}  // namespace
+
+Status writePng(const std::string& path, const Image& image, const PngOptions& options) {
+  namespace fs = std::filesystem;
+  if (image.empty())
+    return Error{"cannot write " + path + ": the image is empty"};
+  const fs::path target(path);
+  std::error_code ec;
+  if (target.has_parent_path())
+    fs::create_directories(target.parent_path(), ec);
+  if (ec)
+    return Error{"cannot create directory " + target.parent_path().string() + ": " + ec.message()};
+  const std::string tmp = path + ".tmp";
+  ErrorState err;
+  {
+    File f(std::fopen(tmp.c_str(), "wb"));
+    if (!f)
+      return Error{"cannot write " + tmp + ": " + std::strerror(errno)};
+    const bool ok = encode(f.get(), image, std::clamp(options.compression, 0, 9), err);
+    const bool flushed = std::fflush(f.get()) == 0 && !std::ferror(f.get());
+    if (!ok || !flushed) {
+      f.reset();
+      fs::remove(tmp, ec);
+      return Error{"failed writing " + tmp + ": " + (ok ? std::strerror(errno) : err.message)};
+    }
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    return Error{"cannot rename " + tmp + " to " + path + ": " + ec.message()};
+  }
+  return Ok{};
+}
+
+Result<Image> readPng(const std::string& path) {
+  File f(std::fopen(path.c_str(), "rb"));
+  if (!f)
+    return Error{"cannot read " + path + ": " + std::strerror(errno)};
+  unsigned char sig[8] = {};
+  if (std::fread(sig, 1, 8, f.get()) != 8 || png_sig_cmp(sig, 0, 8) != 0)
+    return Error{path + ": not a PNG file (its first bytes are not the PNG signature)"};
+  std::rewind(f.get());
+  Image image;
+  ErrorState err;
+  if (!decode(f.get(), &image, err))
+    return Error{path + ": corrupt or truncated PNG (" + err.message + ")"};
+  return image;
+}
+
+}  // namespace defvol::render
