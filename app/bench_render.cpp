@@ -81,14 +81,7 @@ int runBenchRender(const BenchRenderOptions& o) {
   const std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
   renderer.setObstacles(obstacles);
   renderer.setLattice(lattice);
-  std::vector<const Positions*> ptrs;
-  for (const Positions& s : states)
-    ptrs.push_back(&s);
-  render::View view;
-  view.width = o.width;
-  view.height = o.height;
-  view.bounds = render::sceneBounds(obstacles, ptrs);
-  view.camera = sceneCamera(sc, view.bounds, double(o.width) / o.height);
+  const render::View view = sceneView(sc, obstacles, states, o.width, o.height);
 
   fmt::print("bench render {}: {}x{}, {}x MSAA, shadows {}, {} frames\n", sc.name, o.width,
              o.height, renderer.samples(), o.no_shadows ? "off" : "on", o.frames);

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/render_scene.h"
@@ -69,7 +70,11 @@ Result<FigureSpec> shapeFigure(const Scenario& sc, const Lattice& lattice, const
       const std::string prefix =
           sc.shapes.size() > 1 || before_after ? fmt::format("({}) ", letters[panel % 26]) : "";
       spec.states.push_back({X, prefix + what});
-      largest = std::max(largest, render::massStrain(lattice, X).cwiseAbs().maxCoeff());
+      // The colour range follows the bulk of the strain field, not its peak under a poke: the
+      // 95th percentile of |strain| over the masses (the peak saturates).
+      Eigen::VectorXd e = render::massStrain(lattice, X).cwiseAbs();
+      std::sort(e.data(), e.data() + e.size());
+      largest = std::max(largest, e[static_cast<Eigen::Index>(0.95 * double(e.size() - 1))]);
       ++panel;
     };
     if (before_after) {

@@ -83,9 +83,7 @@ int runFigures(const FiguresOptions& o) {
       return badInput(p.error().message);
     given_l_hole = std::move(p).value();
   }
-  render::RendererSettings rs;
-  rs.samples = o.flags.samples;
-  auto made = render::SceneRenderer::create(rs);
+  auto made = render::SceneRenderer::create(rendererSettings(o.flags));
   if (!made)
     return badInput(made.error().message);
   render::SceneRenderer& renderer = *made.value();
@@ -111,9 +109,9 @@ int runFigures(const FiguresOptions& o) {
         return 1;
       }
       spec = std::move(s).value();
-      spec.caption = fig == 3 ? "Fig. 3  A thick plate held on two opposite sides (clamps) and "
+      spec.caption = fig == 3 ? "Fig. 3:  A thick plate held on two opposite sides (clamps) and "
                                 "poked on its top face (arrow): the minimum-energy shape"
-                              : "Fig. 4  A pipe whose ends are pushed together by 8 %: (a) the "
+                              : "Fig. 4:  A pipe whose ends are pushed together by 8 %: (a) the "
                                 "initial guess, straight, (b) after minimization, buckled";
     } else {
       std::optional<DensePath> path;
@@ -135,12 +133,12 @@ int runFigures(const FiguresOptions& o) {
           return badInput(o.l_hole_path + ": its lattice is not l_hole's");
         spec = pathSnapshots(sc, lattice, *path, ro);
         spec.caption = fig == 5 ? fmt::format(
-                                      "Fig. 5  Snapshots along a path of a cable fixed to "
+                                      "Fig. 5:  Snapshots along a path of a cable fixed to "
                                       "a base, threaded through the frame ({} states, "
                                       "earlier ones fainter)",
                                       spec.states.size())
                                 : fmt::format(
-                                      "Fig. 6  A pipe through the L-shaped hole inside a "
+                                      "Fig. 6:  A pipe through the L-shaped hole inside a "
                                       "cube ({} states, earlier ones fainter)",
                                       spec.states.size());
       } else {
@@ -150,7 +148,7 @@ int runFigures(const FiguresOptions& o) {
         spec.states.push_back({shapeInWorld(lattice, sc.start), "start"});
         spec.states.push_back({shapeInWorld(lattice, sc.goal), "goal"});
         spec.caption = fmt::format(
-            "Fig. {}  {}: NO PATH FOUND in {:.0f} s; the start (1, faint) and the goal (2) only",
+            "Fig. {}:  {}: NO PATH FOUND in {:.0f} s; the start (1, faint) and the goal (2) only",
             fig, sc.name, planned);
       }
     }
@@ -194,6 +192,7 @@ Runner addFiguresCommand(CLI::App& parent) {
       ->check(CLI::Range(16, 8192));
   cmd->add_option("--samples", opts->flags.samples, "MSAA samples (default 4)")
       ->check(CLI::IsMember({1, 2, 4, 8}));
+  cmd->add_flag("--no-shadows", opts->flags.no_shadows, "no shadows");
   return [opts]() -> int { return runFigures(*opts); };
 }
 

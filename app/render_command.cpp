@@ -37,9 +37,7 @@ struct RunOptions {
 };
 
 Result<std::unique_ptr<render::SceneRenderer>> makeRenderer(const RenderFlags& flags) {
-  render::RendererSettings settings;
-  settings.samples = flags.samples;
-  return render::SceneRenderer::create(settings);
+  return render::SceneRenderer::create(rendererSettings(flags));
 }
 
 void frameProgress(int done, int total) {

@@ -24,6 +24,14 @@ void addRenderFlags(CLI::App& cmd, RenderFlags& f, bool frames) {
   cmd.add_flag("--strain-colours", f.strain_colours, "colour the lattice by local strain");
   cmd.add_option("--samples", f.samples, "MSAA samples per pixel (1: no anti-aliasing)")
       ->check(CLI::IsMember({1, 2, 4, 8}));
+  cmd.add_flag("--no-shadows", f.no_shadows, "no shadows (a little faster)");
+}
+
+render::RendererSettings rendererSettings(const RenderFlags& f) {
+  render::RendererSettings s;
+  s.samples = f.samples;
+  s.shadows = !f.no_shadows;
+  return s;
 }
 
 RenderOptions applyRenderFlags(RenderOptions o, const RenderFlags& f) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/scenario.h"
+#include "render/scene_renderer.h"
 
 namespace defvol::app {
 
@@ -14,7 +15,11 @@ struct RenderFlags {
   bool strain_colours = false;
   bool no_frames = false, no_video = false;
   int samples = 4;
+  bool no_shadows = false;
 };
+
+/// The renderer's settings from the flags.
+render::RendererSettings rendererSettings(const RenderFlags& flags);
 
 void addRenderFlags(CLI::App& cmd, RenderFlags& flags, bool frames);
 

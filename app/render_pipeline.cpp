@@ -64,19 +64,16 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
   std::vector<Positions> all;
   for (const FigureState& s : spec.states)
     all.push_back(s.X);
-  const Eigen::AlignedBox3d bounds = render::sceneBounds(obstacles, pointers(all));
   const int font = labelFont(spec.height);
   const int n = static_cast<int>(spec.states.size());
 
-  render::View view;
-  view.bounds = bounds;
+  render::View view = sceneView(sc, obstacles, all, spec.width, spec.height);
   view.strain_range = spec.strain_range;
+  const Eigen::AlignedBox3d bounds = view.bounds;
   render::Image figure;
   if (spec.style == RenderOptions::SnapshotStyle::kPanels && n > 1) {
     // The content's on-screen aspect, from a camera framed on it at the figure's aspect.
-    const render::CameraView probe =
-        sceneCamera(sc, bounds, double(spec.width) / double(spec.height));
-    const render::Projection proj(probe, spec.width, spec.height, bounds);
+    const render::Projection proj(view.camera, spec.width, spec.height, bounds);
     Eigen::AlignedBox2d screen;
     for (int k = 0; k < 8; ++k) {
       Eigen::Vector2d px;
@@ -100,9 +97,6 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
     }
     figure = render::composePanels(panels, layout, spec.width, spec.height, labels, font);
   } else {
-    view.width = spec.width;
-    view.height = spec.height;
-    view.camera = sceneCamera(sc, bounds, double(view.width) / double(view.height));
     std::vector<render::LatticeDrawing> drawings;
     for (int i = 0; i < n; ++i) {
       render::LatticeDrawing d;
@@ -171,11 +165,7 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
   const std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
   renderer.setObstacles(obstacles);
   renderer.setLattice(lattice);
-  render::View view;
-  view.width = spec.width;
-  view.height = spec.height;
-  view.bounds = render::sceneBounds(obstacles, pointers(frames));
-  view.camera = sceneCamera(sc, view.bounds, double(spec.width) / double(spec.height));
+  render::View view = sceneView(sc, obstacles, frames, spec.width, spec.height);
   view.strain_range = spec.strain_range;
   const int font = labelFont(spec.height);
   render::PngOptions png;

@@ -11,26 +11,85 @@ constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 }  // namespace
 
+std::optional<size_t> floorObstacle(const Scenario& sc) {
+  for (size_t i = 0; i < sc.obstacles.size(); ++i) {
+    const Obstacle& f = sc.obstacles[i];
+    if (f.kind != Obstacle::Kind::kBox || !f.pose.linear().isApprox(Eigen::Matrix3d::Identity()) ||
+        f.size.z() > 0.25 * std::min(f.size.x(), f.size.y()))
+      continue;
+    const Eigen::Vector3d c = f.pose.translation();
+    const Eigen::AlignedBox3d box(c - 0.5 * f.size, c + 0.5 * f.size);
+    const double eps = 1e-6 * f.size.norm();
+    bool under_all = true;
+    for (size_t j = 0; j < sc.obstacles.size() && under_all; ++j) {
+      if (j == i)
+        continue;
+      const render::SceneMesh m = obstacleMesh(sc, j);
+      for (Eigen::Index v = 0; v < m.V.rows() && under_all; ++v) {
+        const Eigen::Vector3d p = m.V.row(v).transpose().cast<double>();
+        under_all = p.z() >= box.max().z() - eps && p.x() >= box.min().x() &&
+                    p.x() <= box.max().x() && p.y() >= box.min().y() && p.y() <= box.max().y();
+      }
+    }
+    if (under_all)
+      return i;
+  }
+  return std::nullopt;
+}
+
+render::SceneMesh obstacleMesh(const Scenario& sc, size_t i) {
+  const Obstacle& o = sc.obstacles[i];
+  switch (o.kind) {
+    case Obstacle::Kind::kMesh:
+      return render::flatMesh(o.mesh, o.pose, o.scale);
+    case Obstacle::Kind::kBox:
+      return render::boxMesh(o.size, o.pose);
+    case Obstacle::Kind::kSphere:
+      return render::sphereMesh(o.radius, o.pose);
+    case Obstacle::Kind::kCylinder:
+      return render::cylinderMesh(o.radius, o.height, o.pose);
+  }
+  return {};
+}
+
+render::View sceneView(const Scenario& sc, const std::vector<render::SceneObstacle>& drawn,
+                       const std::vector<Positions>& states, int width, int height) {
+  std::vector<const Positions*> ptrs;
+  for (const Positions& X : states)
+    ptrs.push_back(&X);
+  render::View view;
+  view.width = width;
+  view.height = height;
+  view.bounds = render::sceneBounds(drawn, ptrs);
+  if (const auto floor = floorObstacle(sc)) {
+    const Obstacle& f = sc.obstacles[*floor];
+    view.ground_height = f.pose.translation().z() + 0.5 * f.size.z();
+    // Frame on what stands on the floor, not on the floor's whole extent.
+    std::vector<render::SceneObstacle> rest;
+    for (size_t i = 0; i < drawn.size(); ++i) {
+      if (i != *floor)
+        rest.push_back(drawn[i]);
+    }
+    Eigen::AlignedBox3d standing = render::sceneBounds(rest, ptrs);
+    standing.extend(
+        Eigen::Vector3d(standing.center().x(), standing.center().y(), *view.ground_height));
+    view.bounds = standing;
+  }
+  view.camera = sceneCamera(sc, view.bounds, double(width) / double(height));
+  return view;
+}
+
 std::vector<render::SceneObstacle> sceneObstacles(const Scenario& sc) {
   std::vector<render::SceneObstacle> out;
-  for (const Obstacle& o : sc.obstacles) {
+  const std::optional<size_t> floor = floorObstacle(sc);
+  for (size_t i = 0; i < sc.obstacles.size(); ++i) {
+    const Obstacle& o = sc.obstacles[i];
     render::SceneObstacle s;
-    switch (o.kind) {
-      case Obstacle::Kind::kMesh:
-        s.mesh = render::flatMesh(o.mesh, o.pose, o.scale);
-        break;
-      case Obstacle::Kind::kBox:
-        s.mesh = render::boxMesh(o.size, o.pose);
-        break;
-      case Obstacle::Kind::kSphere:
-        s.mesh = render::sphereMesh(o.radius, o.pose);
-        break;
-      case Obstacle::Kind::kCylinder:
-        s.mesh = render::cylinderMesh(o.radius, o.height, o.pose);
-        break;
-    }
+    s.mesh = obstacleMesh(sc, i);
     if (o.colour)
       s.colour = o.colour->cast<float>();
+    else if (floor && *floor == i)
+      s.colour = Eigen::Vector3f(0.93f, 0.93f, 0.92f);
     s.opacity = static_cast<float>(o.opacity);
     out.push_back(std::move(s));
   }

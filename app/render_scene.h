@@ -2,13 +2,23 @@
 // From a scenario to what the renderer draws: its obstacles (the same meshes and primitives the
 // collision world holds), the camera (the scenario's, or framed on the scene), and the sizes
 // of labels.
+#include <optional>
 #include <vector>
 
 #include "app/scenario.h"
 #include "render/camera.h"
 #include "render/scene.h"
+#include "render/scene_renderer.h"
 
 namespace defvol::app {
+
+/// The obstacle that is the floor, if any: a thin axis-aligned box under every other obstacle
+/// whose footprint holds all of theirs (cable_frame's ground). It is drawn in the ground's
+/// colour with the ground grid on its top.
+std::optional<size_t> floorObstacle(const Scenario& scenario);
+
+/// Obstacle i's mesh in the world (primitives tessellated).
+render::SceneMesh obstacleMesh(const Scenario& scenario, size_t i);
 
 /// Every obstacle of the scenario, in file order, with its colour and opacity.
 std::vector<render::SceneObstacle> sceneObstacles(const Scenario& scenario);
@@ -17,6 +27,13 @@ std::vector<render::SceneObstacle> sceneObstacles(const Scenario& scenario);
 ///   aspect  width / height of the image (or panel) it is for
 render::CameraView sceneCamera(const Scenario& scenario, const Eigen::AlignedBox3d& bounds,
                                double aspect);
+
+/// The view of the scene for an image of w × h: bounds of the obstacles (and marks) and states,
+/// the scenario's camera or one framed on them, the ground at the floor obstacle's top or under
+/// everything.
+///   states  each #N by 3 world positions
+render::View sceneView(const Scenario& scenario, const std::vector<render::SceneObstacle>& drawn,
+                       const std::vector<Positions>& states, int width, int height);
 
 /// Marks for a shapes scenario's constraint set, drawn like obstacles: a grey clamp over every
 /// face whose masses are all held, and an arrow onto every other fixed mass, pointing along its

@@ -16,6 +16,6 @@ Eigen::Vector3f strainColour(double strain, double range);
 /// top-right corner is at (right, top). Returns the box's width.
 ///   font  pixel size of the labels (text.h)
 int drawStrainLegend(Image& image, double range, int right, int top, int bar_height, int font,
-                     const std::string& title = "strain |l - l0| / l0");
+                     const std::string& title = "strain (l - l0) / l0");
 
 }  // namespace defvol::render

@@ -43,13 +43,42 @@ Image composePanels(const std::vector<Image>& panels, const PanelLayout& layout,
   return figure;
 }
 
+std::vector<std::string> wrapText(const std::string& text, int width, int font) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  const auto flush_word = [&]() {
+    if (word.empty())
+      return;
+    const std::string candidate = line.empty() ? word : line + " " + word;
+    if (!line.empty() && textWidth(candidate, font) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = candidate;
+    }
+    word.clear();
+  };
+  for (char c : text) {
+    if (c == ' ')
+      flush_word();
+    else
+      word += c;
+  }
+  flush_word();
+  if (!line.empty())
+    lines.push_back(line);
+  return lines;
+}
+
 void drawCaption(Image& image, const std::string& text, bool bottom, int font) {
   const int lh = lineHeight(font), pad = std::max(4, font / 3);
-  const int h = lh + 2 * pad;
+  const std::vector<std::string> lines = wrapText(text, image.width - 4 * pad, font);
+  const int h = lh * static_cast<int>(lines.size()) + 2 * pad;
   const int y = bottom ? image.height - h : 0;
-  fillRect(image, 0, y, image.width, h, {255, 255, 255, 200});
+  fillRect(image, 0, y, image.width, h, {255, 255, 255, 210});
   fillRect(image, 0, bottom ? y : y + h - 1, image.width, 1, {150, 150, 150, 255});
-  drawText(image, pad * 2, y + pad, text, {25, 25, 25, 255}, font);
+  for (size_t i = 0; i < lines.size(); ++i)
+    drawText(image, pad * 2, y + pad + lh * static_cast<int>(i), lines[i], {25, 25, 25, 255}, font);
 }
 
 void drawLabel(Image& image, int x, int y, const std::string& text, int font) {

@@ -22,7 +22,10 @@ PanelLayout panelLayout(int n, int width, int height, double content_aspect);
 Image composePanels(const std::vector<Image>& panels, const PanelLayout& layout, int width,
                     int height, const std::vector<std::string>& labels, int font);
 
-/// Text in a light band along the image's top (or bottom) edge.
+/// Words in lines no wider than width [pixels] (a word longer than that gets a line of its own).
+std::vector<std::string> wrapText(const std::string& text, int width, int font);
+
+/// Text in a light band along the image's top (or bottom) edge, wrapped to its width.
 void drawCaption(Image& image, const std::string& text, bool bottom, int font);
 
 /// Text in a small box with its top-left corner at (x, y).

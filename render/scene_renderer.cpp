@@ -80,7 +80,7 @@ float lit() {
   if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
   // One bilinear comparison: a 2x2 percentage-closer filter (softer edges cost 4x the lookups,
   // and the lookups are most of llvmpipe's time for this shader).
-  return texture(u_shadow_map, p);
+  return textureLod(u_shadow_map, p, 0.0);
 }
 
 void main() {
@@ -94,7 +94,7 @@ void main() {
     base *= 1.0 - 0.45 * gridLine(v_grid, 0.6);
     specular = 0.3;
   }
-  if (u_mode == 0 && n.z > 0.95 && v_position.z < u_ground_centre.z + u_ground_band) {
+  if (u_mode == 0 && n.z > 0.95 && abs(v_position.z - u_ground_centre.z) < u_ground_band) {
     vec2 g = v_position.xy / u_grid;
     base *= 1.0 - 0.18 * gridLine(g, 0.5) - 0.12 * gridLine(g / 5.0, 0.8);
   }
@@ -111,8 +111,11 @@ void main() {
   vec3 ambient = mix(bounce, sky, 0.5 + 0.5 * n.z);
   vec3 h = normalize(u_light_dir + v);
   float spec = specular * pow(max(dot(n, h), 0.0), shininess) * ndl;
-  vec3 key = vec3(1.0, 0.97, 0.92) * 1.9;
-  vec3 c = base * (0.62 * ambient + key * ndl * mix(0.3, 1.0, shadow)) + spec * shadow;
+  vec3 key = vec3(1.0, 0.97, 0.92) * 1.1;
+  vec3 c = base * (0.55 * ambient + key * ndl * mix(0.25, 1.0, shadow)) + spec * shadow;
+  // A soft shoulder instead of clipping: lit faces keep their colour and lines.
+  vec3 over = max(c - 0.75, 0.0);
+  c = min(c, 0.75) + 0.25 * (1.0 - exp(-over / 0.25));
   o_colour = vec4(sqrt(c), alpha);
 }
 )";
@@ -437,6 +440,8 @@ void SceneRenderer::setObstacles(const std::vector<SceneObstacle>& obstacles) {
 void SceneRenderer::setLattice(const Lattice& lattice) {
   impl_->lattice = &lattice;
   impl_->surface = latticeSurface(lattice);
+  for (GpuMesh& m : impl_->lattice_meshes)
+    m.indices = 0;  // another topology: every slot uploads its triangles again
 }
 
 double niceGridSpacing(const Eigen::AlignedBox3d& bounds) {
@@ -486,7 +491,7 @@ Image SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>&
   double near = 0.0, far = 0.0;
   Eigen::AlignedBox3d all = view.bounds;
   const double radius = 0.5 * all.sizes().norm();
-  const double ground_z = all.min().z() - 1e-3 * radius;
+  const double ground_z = view.ground_height ? *view.ground_height : all.min().z() - 1e-3 * radius;
   const Eigen::Vector3d centre = all.center();
   Eigen::AlignedBox3d depth_box = all;
   depth_box.extend(Eigen::Vector3d(centre.x() - 4 * radius, centre.y() - 4 * radius, ground_z));
@@ -572,7 +577,7 @@ Image SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>&
   r.setVec3(p, "u_ground_centre", Eigen::Vector3d(centre.x(), centre.y(), ground_z));
   gl.Uniform1f(r.uniform(p, "u_ground_fade0"), static_cast<float>(1.2 * radius));
   gl.Uniform1f(r.uniform(p, "u_ground_fade1"), static_cast<float>(3.5 * radius));
-  gl.Uniform1f(r.uniform(p, "u_ground_band"), static_cast<float>(0.05 * all.sizes().z() + 1e-3));
+  gl.Uniform1f(r.uniform(p, "u_ground_band"), static_cast<float>(1e-3 * radius));
   gl.Uniform1f(r.uniform(p, "u_grid"), static_cast<float>(grid));
   gl.Uniform1i(r.uniform(p, "u_lines"), view.lattice_lines ? 1 : 0);
   gl.Uniform1i(r.uniform(p, "u_shadows"), shadows ? 1 : 0);
@@ -651,9 +656,14 @@ Image SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>&
       r.draw(r.lattice_meshes[it.state]);
       gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       gl.DepthMask(GL_FALSE);
+      // Pulled a little towards the camera: llvmpipe's depth-only and colour passes need not
+      // round the same depth alike, and the colour pass must pass where the depth pass wrote.
+      gl.Enable(GL_POLYGON_OFFSET_FILL);
+      gl.PolygonOffset(-1.0f, -2.0f);
       gl.Uniform1i(mode, 1);
       gl.Uniform1f(opacity, states[it.state].opacity);
       r.draw(r.lattice_meshes[it.state]);
+      gl.Disable(GL_POLYGON_OFFSET_FILL);
       gl.DepthMask(GL_TRUE);
     }
   }

@@ -6,6 +6,7 @@
 // lattice states (earlier snapshots) draw their nearest layer only, blended back to front;
 // see-through obstacles blend every layer so that holes inside them show.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,10 @@ struct View {
   /// The scene's extent: the depth range, the shadow map and the ground are fitted to it. Keep
   /// it fixed over an animation so that nothing but the lattice moves.
   Eigen::AlignedBox3d bounds{Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1)};
-  bool ground = true;         ///< a grid plane under the scene
+  bool ground = true;  ///< a grid plane under the scene
+  /// Its height [m]; none: just under the bounds. Obstacle faces lying at this height facing up
+  /// (a floor slab's top) get the grid too.
+  std::optional<double> ground_height;
   double grid_spacing = 0.0;  ///< [m]; 0: a round number near a fifteenth of the scene's size
   /// > 0: lattices coloured by signed strain, saturating at ±strain_range (colour_map.h).
   double strain_range = 0.0;

@@ -38,6 +38,7 @@ limits:
 obstacles:
   - name: block
     mesh: ../assets/l_hole_block.obj
+    opacity: 0.35              # drawn see-through, so that the tunnel inside shows
 
 start:                         # above the tunnel's mouth, hanging straight down
   constraint: rest
@@ -70,7 +71,7 @@ planner:
 render:
   width: 1280
   height: 720
-  camera: {eye: [2.2, -2.0, 1.6], target: [0.2, 0, 0.2], up: [0, 0, 1], fov: 40}
+  camera: {eye: [1.9, -2.2, 1.25], target: [0.15, 0, 0.2], up: [0, 0, 1], fov: 38}
   frames: 150
   snapshots: 6
   snapshot_style: overlay
