@@ -29,7 +29,7 @@ gtest_discover_tests(defvol_planning_tests PROPERTIES LABELS planning DISCOVERY_
 
 # The binary end to end (exit codes, JSON, errors).
 add_executable(defvol_cli_tests test_cli.cpp)
-target_link_libraries(defvol_cli_tests PRIVATE defvol_options GTest::gtest_main
+target_link_libraries(defvol_cli_tests PRIVATE defvol_options defvol_render GTest::gtest_main
                                                nlohmann_json::nlohmann_json)
 target_compile_definitions(defvol_cli_tests PRIVATE
   DEFVOL_BINARY="$<TARGET_FILE:defvol>"
@@ -43,3 +43,10 @@ if(DEFVOL_BUILD_BENCHMARKS)
   add_executable(defvol_microbench micro_benchmarks.cpp)
   target_link_libraries(defvol_microbench PRIVATE defvol_sim defvol_options benchmark::benchmark)
 endif()
+
+# The renderer (OSMesa, headless): PNG files, comparison, projection, golden images.
+add_executable(defvol_render_tests test_render.cpp)
+target_link_libraries(defvol_render_tests PRIVATE defvol_render defvol_options GTest::gtest_main)
+target_compile_definitions(defvol_render_tests PRIVATE
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(defvol_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)

@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "render/png_io.h"
+
 namespace {
 
 struct CliRun {
@@ -85,7 +87,8 @@ TEST(Cli, BadArgumentsGetOneLineAndExitCode2) {
 
 TEST(Cli, EveryVerbHasHelp) {
   for (const std::string verb :
-       {"", "minimize", "check", "plan", "bench", "bench minimize", "bench plan"}) {
+       {"", "minimize", "check", "plan", "run", "render", "figures", "compare", "bench",
+        "bench minimize", "bench plan", "bench render"}) {
     const CliRun r = run(verb + " --help");
     EXPECT_EQ(r.code, 0) << verb;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << verb;
@@ -273,6 +276,168 @@ TEST(Cli, PlanInterruptedStopsCleanlyAndStillReports) {
   ASSERT_TRUE(WIFEXITED(status)) << "killed instead of stopping";
   EXPECT_EQ(WEXITSTATUS(status), 1);
   EXPECT_EQ(nlohmann::json::parse(slurp(out / "report.json"))["status"], "interrupted");
+}
+
+// ---- rendering ---------------------------------------------------------------------------------
+
+defvol::render::Image gradient(int w, int h) {
+  defvol::render::Image im(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x)
+      im.set(x, y, {std::uint8_t(4 * x), std::uint8_t(5 * y), 90, 255});
+  }
+  return im;
+}
+
+TEST(Cli, CompareExitsByToleranceAndSaysWhy) {
+  using defvol::render::writePng;
+  const auto a = scratch("cmp_a.png"), same = scratch("cmp_same.png"),
+             slight = scratch("cmp_slight.png"), very = scratch("cmp_very.png"),
+             small = scratch("cmp_small.png"), corrupt = scratch("cmp_corrupt.png"),
+             diff = scratch("cmp_diff.png");
+  defvol::render::Image im = gradient(60, 40);
+  ASSERT_TRUE(writePng(a.string(), im).ok());
+  ASSERT_TRUE(writePng(same.string(), im).ok());
+  defvol::render::Image s = im;
+  for (int x = 0; x < 60; ++x)
+    s.pixel(x, 10)[0] = static_cast<std::uint8_t>(s.pixel(x, 10)[0] + 4);
+  ASSERT_TRUE(writePng(slight.string(), s).ok());
+  defvol::render::Image v = im;
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 30; ++x)
+      v.set(x, y, {255, 255, 255, 255});
+  }
+  ASSERT_TRUE(writePng(very.string(), v).ok());
+  ASSERT_TRUE(writePng(small.string(), gradient(50, 40)).ok());
+  std::ofstream(corrupt, std::ios::binary) << slurp(a).substr(0, 60);
+
+  CliRun r = run("compare " + a.string() + " " + same.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("PSNR              inf"), std::string::npos) << r.out;
+  r = run("compare " + a.string() + " " + slight.string() + " --diff " + diff.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("max difference    4 / 255"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("within tolerance"), std::string::npos) << r.out;
+  EXPECT_TRUE(defvol::render::readPng(diff.string()).ok());
+  // The same 4-level change fails a threshold below it on a tight tolerance, or a PSNR floor.
+  EXPECT_EQ(
+      run("compare " + a.string() + " " + slight.string() + " --threshold 2 --tolerance 0").code,
+      1);
+  EXPECT_EQ(run("compare " + a.string() + " " + slight.string() + " --min-psnr 80").code, 1);
+  r = run("compare " + a.string() + " " + very.string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("OUTSIDE TOLERANCE"), std::string::npos) << r.out;
+  EXPECT_EQ(run("compare " + a.string() + " " + very.string() + " --tolerance 0.6").code, 0);
+  for (const std::string& bad : {small.string(), corrupt.string(), scratch("none.png").string()}) {
+    r = run("compare " + a.string() + " " + bad + " --diff " + scratch("never.png").string());
+    EXPECT_EQ(r.code, 2) << bad << "\n" << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_NE(r.out.find(bad), std::string::npos) << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(scratch("never.png")));
+  EXPECT_NE(run("compare " + a.string() + " " + small.string()).out.find("60x40 and 50x40"),
+            std::string::npos);
+}
+
+// `defvol run` on the small scenario, then `defvol render` of the path it wrote.
+TEST(Cli, RunPlansAndRendersFramesAndSnapshotsAndRenderRedoesThem) {
+  const auto out = scratch("run_small");
+  const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
+  CliRun r = run("run " + scenario + " --out " + out.string() + " --frames 6 --no-video");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("pictures: "), std::string::npos) << r.out;
+  for (const char* f : {"path.json", "report.json", "snapshots.png"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  for (int i = 0; i < 6; ++i) {
+    const auto frame = out / "frames" / ("frame_000" + std::to_string(i) + ".png");
+    auto im = defvol::render::readPng(frame.string());
+    ASSERT_TRUE(im.ok()) << frame;
+    EXPECT_EQ(im.value().width, 320);  // the scenario's render size
+    EXPECT_EQ(im.value().height, 240);
+  }
+  EXPECT_FALSE(std::filesystem::exists(out / "frames" / "frame_0006.png"));
+  const nlohmann::json path = nlohmann::json::parse(slurp(out / "path.json"));
+  EXPECT_TRUE(path.contains("scenario_file"));
+
+  // Fewer frames into the same folder: the stale ones go; panels for the figure.
+  const auto again = scratch("render_small");
+  r = run("render " + (out / "path.json").string() + " --out " + again.string() +
+          " --frames 3 --style panels --snapshots 3 --width 200 --height 150 --strain-colours");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("wrote 3 frames"), std::string::npos) << r.out;
+  auto snap = defvol::render::readPng((again / "snapshots.png").string());
+  ASSERT_TRUE(snap.ok());
+  EXPECT_EQ(snap.value().width, 200);
+  r = run("render " + (out / "path.json").string() + " --out " + out.string() +
+          " --frames 2 --no-video");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(out / "frames" / "frame_0001.png"));
+  EXPECT_FALSE(std::filesystem::exists(out / "frames" / "frame_0002.png"));
+}
+
+TEST(Cli, RenderWithBadInputExits2AndCreatesNothing) {
+  const auto broken = scratch("broken_path.json");
+  std::ofstream(broken) << "{\"lattice\": [10, 3, 3], \"spacing\": [0.05, 0.02, 0.02], "
+                           "\"states\": [{\"constraint\": {\"x\": 1}}]}";
+  const auto not_json = scratch("not_json.json");
+  std::ofstream(not_json) << "states: [";
+  const auto wrong_lattice = scratch("wrong_lattice.json");
+  std::ofstream(wrong_lattice)
+      << R"({"lattice": [4, 2, 2], "spacing": [0.1, 0.1, 0.1], "states": [{"constraint":
+         {"x": 0.3, "y": 0, "z": 0, "theta": 0, "phi": 0}, "position": [0, 0, 0],
+         "quaternion": [1, 0, 0, 0], "positions": [)";
+  for (int m = 0; m < 16; ++m)
+    std::ofstream(wrong_lattice, std::ios::app) << (m ? "," : "") << "[0, 0, 0]";
+  std::ofstream(wrong_lattice, std::ios::app) << "]}]}";
+  const std::string small = " --scenario " + std::string(SCENARIO_DIR) + "/small_post.yaml";
+  for (const auto& [file, expected] : std::vector<std::pair<std::string, std::string>>{
+           {broken.string() + small, "states[0].constraint: 'y' is missing"},
+           {not_json.string() + small, "not valid JSON"},
+           {wrong_lattice.string() + small, "holds a 4x2x2 lattice"},
+           {wrong_lattice.string(), "does not name its scenario file"},
+           {scratch("no_such_path.json").string(), "cannot read"}}) {
+    const auto out = scratch("render_never");
+    const CliRun r = run("render " + file + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << file << "\n" << r.out;
+    EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+}
+
+TEST(Cli, RunWithoutAPathExits1AndRendersNothing) {
+  const auto out = scratch("run_sealed");
+  const CliRun r = run("run " + std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml --out " +
+                       out.string() + " --time-limit 1");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(out / "report.json"));
+  EXPECT_FALSE(std::filesystem::exists(out / "frames"));
+  EXPECT_FALSE(std::filesystem::exists(out / "snapshots.png"));
+}
+
+TEST(Cli, FiguresOfShapesAndRunOfAShapesScenario) {
+  const auto out = scratch("figures");
+  CliRun r = run("figures --only 3,4 --width 320 --height 240 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"fig3_plate_poke.png", "fig4_pipe_compress.png"}) {
+    auto im = defvol::render::readPng((out / f).string());
+    ASSERT_TRUE(im.ok()) << f;
+    EXPECT_EQ(im.value().width, 320);
+  }
+  EXPECT_FALSE(std::filesystem::exists(out / "fig5_cable_frame.png"));
+  EXPECT_EQ(run("figures --only 7 --out " + out.string()).code, 2);
+  const auto shapes = scratch("run_shapes");
+  r = run("run " + std::string(SCENARIO_DIR) + "/plate_poke.yaml --width 160 --height 120 --out " +
+          shapes.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(shapes / "snapshots.png"));
+}
+
+TEST(Cli, BenchRenderReportsFramesPerSecond) {
+  const CliRun r = run("bench render --frames 4 --width 160 --height 120");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("frames/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("4x MSAA"), std::string::npos) << r.out;
 }
 
 }  // namespace
