@@ -64,6 +64,9 @@ render::View sceneView(const Scenario& sc, const std::vector<render::SceneObstac
   if (const auto floor = floorObstacle(sc)) {
     const Obstacle& f = sc.obstacles[*floor];
     view.ground_height = f.pose.translation().z() + 0.5 * f.size.z();
+    // The slab is the ground, gridded like it: no second plane under it (which would cost
+    // about a third of a frame's shading for the few pixels beyond the slab's edges).
+    view.ground = false;
     // Frame on what stands on the floor, not on the floor's whole extent.
     std::vector<render::SceneObstacle> rest;
     for (size_t i = 0; i < drawn.size(); ++i) {
@@ -90,6 +93,7 @@ std::vector<render::SceneObstacle> sceneObstacles(const Scenario& sc) {
       s.colour = o.colour->cast<float>();
     else if (floor && *floor == i)
       s.colour = Eigen::Vector3f(0.93f, 0.93f, 0.92f);
+    s.casts_shadow = !(floor && *floor == i);
     s.opacity = static_cast<float>(o.opacity);
     out.push_back(std::move(s));
   }

@@ -33,6 +33,9 @@ struct SceneObstacle {
   SceneMesh mesh;
   Eigen::Vector3f colour{0.62f, 0.67f, 0.74f};  ///< sRGB 0–1
   float opacity = 1.0f;                         ///< below 1: drawn see-through, casts no shadow
+  /// False for what nothing can lie under (a floor slab): it is left out of the shadow pass,
+  /// which then covers far fewer texels.
+  bool casts_shadow = true;
 };
 
 /// One state of the lattice to draw.

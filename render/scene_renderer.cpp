@@ -109,8 +109,11 @@ void main() {
   float shadow = ndl > 0.0 ? lit() : 1.0;
   vec3 sky = vec3(0.60, 0.66, 0.76), bounce = vec3(0.34, 0.32, 0.30);
   vec3 ambient = mix(bounce, sky, 0.5 + 0.5 * n.z);
-  vec3 h = normalize(u_light_dir + v);
-  float spec = specular * pow(max(dot(n, h), 0.0), shininess) * ndl;
+  float spec = 0.0;
+  if (specular > 0.0 && ndl > 0.0) {
+    vec3 h = normalize(u_light_dir + v);
+    spec = specular * pow(max(dot(n, h), 0.0), shininess) * ndl;
+  }
   vec3 key = vec3(1.0, 0.97, 0.92) * 1.1;
   vec3 c = base * (0.55 * ambient + key * ndl * mix(0.25, 1.0, shadow)) + spec * shadow;
   // A soft shoulder instead of clipping: lit faces keep their colour and lines.
@@ -175,6 +178,7 @@ struct SceneRenderer::Impl {
   struct Obstacle {
     GpuMesh mesh;
     float opacity = 1.0f;
+    bool casts_shadow = true;
     Eigen::AlignedBox3d box;
   };
   std::vector<Obstacle> obstacles;
@@ -431,6 +435,7 @@ void SceneRenderer::setObstacles(const std::vector<SceneObstacle>& obstacles) {
     g.mesh = r.makeMesh();
     r.upload(g.mesh, o.mesh.V, o.mesh.N, nullptr, o.colour, nullptr, &o.mesh.F);
     g.opacity = std::clamp(o.opacity, 0.0f, 1.0f);
+    g.casts_shadow = o.casts_shadow;
     for (Eigen::Index i = 0; i < o.mesh.V.rows(); ++i)
       g.box.extend(o.mesh.V.row(i).transpose().cast<double>());
     r.obstacles.push_back(g);
@@ -545,7 +550,7 @@ Image SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>&
     gl.UseProgram(r.depth_program);
     r.setMatrix(r.depth_program, "u_light_matrix", light_matrix);
     for (const auto& o : r.obstacles) {
-      if (o.opacity >= 0.999f)
+      if (o.opacity >= 0.999f && o.casts_shadow)
         r.draw(o.mesh);
     }
     for (size_t s = 0; s < states.size(); ++s) {
