@@ -97,15 +97,16 @@ int runBenchRender(const BenchRenderOptions& o) {
   const double warmup = seconds(tw);
   double draw = 0.0, readback = 0.0;
   std::vector<render::Image> kept;
+  render::Image image;
+  std::vector<render::LatticeDrawing> drawing(1);
   const auto t0 = Clock::now();
   for (int f = 0; f < o.frames; ++f) {
-    render::LatticeDrawing d;
-    d.X = states[size_t(f) % states.size()];
-    render::Image image = renderer.render(view, {d});
+    drawing[0].X = states[size_t(f) % states.size()];
+    renderer.render(view, drawing, image);
     draw += renderer.lastTimings().draw;
     readback += renderer.lastTimings().readback;
     if (int(kept.size()) < o.png_frames)
-      kept.push_back(std::move(image));
+      kept.push_back(image);
   }
   const double total = seconds(t0);
   fmt::print("  warm-up (shader compilation, first 3 frames) {:.2f} s\n", warmup);

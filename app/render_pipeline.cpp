@@ -170,10 +170,11 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
   const int font = labelFont(spec.height);
   render::PngOptions png;
   png.compression = 2;  // frames are many: speed over the last 10 % of size
+  render::Image image;
+  std::vector<render::LatticeDrawing> drawing(1);
   for (size_t f = 0; f < frames.size(); ++f) {
-    render::LatticeDrawing d;
-    d.X = frames[f];
-    render::Image image = renderer.render(view, {d});
+    drawing[0].X = frames[f];
+    renderer.render(view, drawing, image);
     if (spec.strain_range > 0.0)
       render::drawStrainLegend(image, spec.strain_range, image.width - font, font,
                                std::max(60, spec.height / 4), font);

@@ -460,7 +460,8 @@ double niceGridSpacing(const Eigen::AlignedBox3d& bounds) {
   return 10.0 * p;
 }
 
-Image SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>& states) {
+void SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>& states,
+                           Image& out) {
   Impl& r = *impl_;
   GlFunctions& gl = r.gl;
   const auto t0 = Clock::now();
@@ -571,6 +572,8 @@ Image SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>&
   gl.BindVertexArray(r.empty_vao);
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 
+  // The background wrote alpha 1; nothing after it changes alpha, so the image stays opaque.
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LEQUAL);
   const unsigned p = r.scene_program;
@@ -659,7 +662,7 @@ Image SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>&
       gl.Enable(GL_CULL_FACE);
       gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       r.draw(r.lattice_meshes[it.state]);
-      gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
       gl.DepthMask(GL_FALSE);
       // Pulled a little towards the camera: llvmpipe's depth-only and colour passes need not
       // round the same depth alike, and the colour pass must pass where the depth pass wrote.
@@ -673,6 +676,7 @@ Image SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>&
     }
   }
   gl.Disable(GL_BLEND);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl.Finish();
   timings_.draw = since(t0);
 
@@ -685,17 +689,19 @@ Image SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>&
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
   r.pixels.resize(std::size_t(w) * h * 4);
   gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, r.pixels.data());
-  Image image;
-  image.width = w;
-  image.height = h;
-  image.rgba.resize(r.pixels.size());
+  out.width = w;
+  out.height = h;
+  out.rgba.resize(r.pixels.size());  // reused between frames: no fresh pages to fault in
   const std::size_t row = std::size_t(w) * 4;
   for (int y = 0; y < h; ++y)
-    std::memcpy(image.rgba.data() + std::size_t(y) * row,
+    std::memcpy(out.rgba.data() + std::size_t(y) * row,
                 r.pixels.data() + std::size_t(h - 1 - y) * row, row);
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4)
-    image.rgba[i] = 255;  // the background is opaque; blending may have left alpha below 1
   timings_.readback = since(t1);
+}
+
+Image SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>& states) {
+  Image image;
+  render(view, states, image);
   return image;
 }
 

@@ -62,6 +62,8 @@ class SceneRenderer {
   /// Draws the obstacles and the given states of the lattice (setLattice first when any).
   ///   states  each #N by 3 world positions with its colour and opacity
   Image render(const View& view, const std::vector<LatticeDrawing>& states);
+  /// The same into an image whose buffer is reused (animation frames: no allocation per frame).
+  void render(const View& view, const std::vector<LatticeDrawing>& states, Image& out);
 
   const RenderTimings& lastTimings() const { return timings_; }
   /// The context's description and the MSAA samples in use.

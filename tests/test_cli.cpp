@@ -375,6 +375,56 @@ TEST(Cli, RunPlansAndRendersFramesAndSnapshotsAndRenderRedoesThem) {
   EXPECT_FALSE(std::filesystem::exists(out / "frames" / "frame_0002.png"));
 }
 
+// ffmpeg is not installed here (nor in CI): a stand-in on PATH that writes its last argument
+// checks how it is called, that the MP4 appears whole under its final name, and that a failing
+// ffmpeg is reported without failing the render.
+TEST(Cli, RenderMakesAnMp4WhenFfmpegIsOnPathAndSaysSoWhenNot) {
+  const auto out = scratch("mp4_run");
+  const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
+  ASSERT_EQ(run("plan " + scenario + " --out " + out.string()).code, 0);
+  const auto bin = scratch("fake_ffmpeg");
+  std::filesystem::create_directories(bin);
+  const auto write_tool = [&](const std::string& body) {
+    std::ofstream(bin / "ffmpeg") << "#!/bin/sh\n" << body;
+    std::filesystem::permissions(bin / "ffmpeg", std::filesystem::perms::owner_all);
+  };
+  write_tool("for a in \"$@\"; do last=\"$a\"; done\necho \"$@\" > \"$last\"\n");
+  const std::string path_env = "PATH=" + bin.string() + ":$PATH ";
+  CliRun r = run("render " + (out / "path.json").string() + " --out " + out.string() +
+                 " --frames 3 --width 64 --height 48");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("ffmpeg is not installed"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out / "animation.mp4"));
+  const std::string bare = std::string(DEFVOL_BINARY);
+  const auto with_fake = [&](const std::string& args) {
+    CliRun c;
+    const std::string cmd = path_env + bare + " " + args + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::array<char, 4096> buf{};
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+      c.out.append(buf.data(), n);
+    const int status = pclose(pipe);
+    c.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return c;
+  };
+  const std::string args = "render " + (out / "path.json").string() + " --out " + out.string() +
+                           " --frames 3 --width 64 --height 48";
+  r = with_fake(args);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("animation.mp4"), std::string::npos) << r.out;
+  const std::string call = slurp(out / "animation.mp4");
+  EXPECT_NE(call.find("frame_%04d.png"), std::string::npos) << call;
+  EXPECT_NE(call.find("-framerate 30"), std::string::npos) << call;
+  EXPECT_FALSE(std::filesystem::exists(out / "animation.tmp.mp4"));
+  write_tool("exit 3\n");
+  std::filesystem::remove(out / "animation.mp4");
+  r = with_fake(args);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("ffmpeg failed (exit status 3)"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out / "animation.mp4"));
+}
+
 TEST(Cli, RenderWithBadInputExits2AndCreatesNothing) {
   const auto broken = scratch("broken_path.json");
   std::ofstream(broken) << "{\"lattice\": [10, 3, 3], \"spacing\": [0.05, 0.02, 0.02], "

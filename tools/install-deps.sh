@@ -16,8 +16,9 @@ packages=(
   # planning: OMPL 1.5.2 and the boost dev packages its CMake config requires
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libboost-program-options-dev
-  # meshes and rendering
-  libassimp-dev libosmesa6-dev libpng-dev
+  # meshes and rendering (freetype and DejaVu only to regenerate render/glyph_data.inc,
+  # tools/make_glyphs.cpp; the build does not use them)
+  libassimp-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
   # input, output, logging
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   # tests and benchmarks

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fresh machine to first result: installs the Debian packages, builds (Release), and runs the main
-# job on its built-in default (the 21x3x3 pipe under a bent constraint), writing out/minimize.json,
-# then checks the paper's cable-and-frame scenario.
+# command on its built-in default: `defvol run` plans the paper's cable around the window frame and
+# renders it headlessly into out/cable_frame/ (snapshots.png, frames/, path.json, report.json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "$(id -u)" -eq 0 ]; then
@@ -12,5 +12,4 @@ fi
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release
 cmake --build build/release -j"$jobs" --target defvol
-build/release/bin/defvol minimize --json out/minimize.json
-build/release/bin/defvol check scenarios/cable_frame.yaml --json out/check.json
+build/release/bin/defvol run --out out/cable_frame
