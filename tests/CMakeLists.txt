@@ -45,8 +45,10 @@ if(DEFVOL_BUILD_BENCHMARKS)
 endif()
 
 # The renderer (OSMesa, headless): PNG files, comparison, projection, golden images.
-add_executable(defvol_render_tests test_render.cpp)
-target_link_libraries(defvol_render_tests PRIVATE defvol_render defvol_options GTest::gtest_main)
+add_executable(defvol_render_tests test_render.cpp test_render_pipeline.cpp)
+target_link_libraries(defvol_render_tests PRIVATE defvol_render defvol_app defvol_options
+                                                  GTest::gtest_main)
 target_compile_definitions(defvol_render_tests PRIVATE
-  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(defvol_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
