@@ -83,7 +83,15 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
     const double aspect =
         screen.isEmpty() ? 1.6
                          : std::max(0.1, screen.sizes().x() / std::max(1.0, screen.sizes().y()));
-    const render::PanelLayout layout = render::panelLayout(n, spec.width, spec.height, aspect);
+    // Panels fill what the legend (a column on the right) and the caption (a band along the
+    // bottom) leave, so that neither covers a panel.
+    const int legend_w =
+        spec.strain_range > 0.0 ? render::strainLegendWidth(spec.strain_range, font) + font : 0;
+    const int caption_h =
+        spec.caption.empty() ? 0 : render::captionHeight(spec.caption, spec.width, font);
+    const int area_w = std::max(16, spec.width - legend_w);
+    const int area_h = std::max(16, spec.height - caption_h);
+    const render::PanelLayout layout = render::panelLayout(n, area_w, area_h, aspect);
     view.width = layout.panel_width;
     view.height = layout.panel_height;
     view.camera = sceneCamera(sc, bounds, double(view.width) / double(view.height));
@@ -95,7 +103,9 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
       panels.push_back(renderer.render(view, {d}));
       labels.push_back(s.label);
     }
-    figure = render::composePanels(panels, layout, spec.width, spec.height, labels, font);
+    const render::Image grid = render::composePanels(panels, layout, area_w, area_h, labels, font);
+    figure = render::Image(spec.width, spec.height, {255, 255, 255, 255});
+    render::blit(grid, figure, 0, 0);
   } else {
     std::vector<render::LatticeDrawing> drawings;
     for (int i = 0; i < n; ++i) {

@@ -37,6 +37,11 @@ Eigen::Vector3f strainColour(double strain, double range) {
   return c;
 }
 
+int strainLegendWidth(double range, int font, const std::string& title) {
+  Image scratch;  // an empty image: drawing clips everything, only the size is computed
+  return drawStrainLegend(scratch, range, 0, 0, 10, font, title);
+}
+
 int drawStrainLegend(Image& image, double range, int right, int top, int bar_height, int font,
                      const std::string& title) {
   const int pad = std::max(6, font / 2), bar_w = std::max(10, font);

@@ -17,5 +17,7 @@ Eigen::Vector3f strainColour(double strain, double range);
 ///   font  pixel size of the labels (text.h)
 int drawStrainLegend(Image& image, double range, int right, int top, int bar_height, int font,
                      const std::string& title = "strain (l - l0) / l0");
+/// The legend's width, without drawing it.
+int strainLegendWidth(double range, int font, const std::string& title = "strain (l - l0) / l0");
 
 }  // namespace defvol::render

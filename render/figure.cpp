@@ -70,6 +70,11 @@ std::vector<std::string> wrapText(const std::string& text, int width, int font) 
   return lines;
 }
 
+int captionHeight(const std::string& text, int width, int font) {
+  const int lh = lineHeight(font), pad = std::max(4, font / 3);
+  return lh * static_cast<int>(wrapText(text, width - 4 * pad, font).size()) + 2 * pad;
+}
+
 void drawCaption(Image& image, const std::string& text, bool bottom, int font) {
   const int lh = lineHeight(font), pad = std::max(4, font / 3);
   const std::vector<std::string> lines = wrapText(text, image.width - 4 * pad, font);

@@ -27,6 +27,8 @@ std::vector<std::string> wrapText(const std::string& text, int width, int font);
 
 /// Text in a light band along the image's top (or bottom) edge, wrapped to its width.
 void drawCaption(Image& image, const std::string& text, bool bottom, int font);
+/// The height drawCaption takes in an image this wide.
+int captionHeight(const std::string& text, int width, int font);
 
 /// Text in a small box with its top-left corner at (x, y).
 void drawLabel(Image& image, int x, int y, const std::string& text, int font);
