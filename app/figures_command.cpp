@@ -154,7 +154,10 @@ int runFigures(const FiguresOptions& o) {
     }
     const std::string file =
         (fs::path(o.out) / fmt::format("fig{}_{}.png", fig, files[fig - 3])).string();
-    if (auto ok = render::writePng(file, drawFigure(renderer, sc, lattice, spec)); !ok)
+    const render::Image image = drawFigure(renderer, sc, lattice, spec);
+    if (image.empty())
+      return badInput(renderer.lastError());
+    if (auto ok = render::writePng(file, image); !ok)
       return badInput(ok.error().message);
     const double took =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -80,6 +80,8 @@ int renderPathOutputs(render::SceneRenderer& renderer, const Scenario& sc, const
   }
   const FigureSpec spec = pathSnapshots(sc, lattice, path, ro);
   const render::Image figure = drawFigure(renderer, sc, lattice, spec);
+  if (figure.empty())
+    return badInput(renderer.lastError());
   const std::string snapshot = (fs::path(out) / "snapshots.png").string();
   if (auto ok = render::writePng(snapshot, figure); !ok)
     return badInput(ok.error().message);
@@ -165,9 +167,10 @@ int runRun(const RunOptions& o, const CLI::App& cmd) {
     }
     fmt::print("[2/2] rendering the figure\n");
     const std::string snapshot = (fs::path(out) / "snapshots.png").string();
-    if (auto ok = render::writePng(
-            snapshot, drawFigure(*renderer.value(), sc, lattice.value(), spec.value()));
-        !ok)
+    const render::Image figure = drawFigure(*renderer.value(), sc, lattice.value(), spec.value());
+    if (figure.empty())
+      return badInput(renderer.value()->lastError());
+    if (auto ok = render::writePng(snapshot, figure); !ok)
       return badInput(ok.error().message);
     fmt::print("wrote {}\npictures: {} (a shapes scenario has no path, so no frames)\n", snapshot,
                snapshot);

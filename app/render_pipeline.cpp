@@ -101,6 +101,8 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
       render::LatticeDrawing d;
       d.X = s.X;
       panels.push_back(renderer.render(view, {d}));
+      if (panels.back().empty())
+        return {};
       labels.push_back(s.label);
     }
     const render::Image grid = render::composePanels(panels, layout, area_w, area_h, labels, font);
@@ -117,6 +119,8 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
       drawings.push_back(std::move(d));
     }
     figure = renderer.render(view, drawings);
+    if (figure.empty())
+      return {};
     if (spec.number_states && n > 1) {
       const render::Projection proj(view.camera, view.width, view.height, bounds);
       for (int i = 0; i < n; ++i) {
@@ -185,6 +189,8 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
   for (size_t f = 0; f < frames.size(); ++f) {
     drawing[0].X = frames[f];
     renderer.render(view, drawing, image);
+    if (image.empty())
+      return Error{renderer.lastError()};
     if (spec.strain_range > 0.0)
       render::drawStrainLegend(image, spec.strain_range, image.width - font, font,
                                std::max(60, spec.height / 4), font);

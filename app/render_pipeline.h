@@ -29,7 +29,8 @@ struct FigureSpec {
 };
 
 /// Draws the figure: panels side by side (all with one camera, framed on every state) or the
-/// states overlaid, earlier ones fainter.
+/// states overlaid, earlier ones fainter. Empty when the renderer cannot make the image
+/// (renderer.lastError() says why).
 render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& scenario,
                          const Lattice& lattice, const FigureSpec& spec);
 

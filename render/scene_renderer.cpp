@@ -253,9 +253,10 @@ struct SceneRenderer::Impl {
     msaa_fbo = msaa_colour = msaa_depth = resolve_fbo = resolve_colour = 0;
   }
 
-  void ensureFramebuffers(int w, int h) {
+  /// False when the driver cannot make them (too large for its memory).
+  bool ensureFramebuffers(int w, int h) {
     if (w == fb_width && h == fb_height && msaa_fbo)
-      return;
+      return true;
     releaseFramebuffers();
     fb_width = w;
     fb_height = h;
@@ -276,6 +277,17 @@ struct SceneRenderer::Impl {
     gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                resolve_colour);
+    const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    const GLenum msaa_status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    const GLenum error = gl.GetError();
+    if (status != GL_FRAMEBUFFER_COMPLETE || msaa_status != GL_FRAMEBUFFER_COMPLETE ||
+        error != GL_NO_ERROR) {
+      releaseFramebuffers();
+      fb_width = fb_height = 0;
+      return false;
+    }
+    return true;
   }
 
   void ensureShadowMap() {
@@ -467,7 +479,14 @@ void SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>& 
   const auto t0 = Clock::now();
   (void)r.context->makeCurrent();
   const int w = std::max(1, view.width), h = std::max(1, view.height);
-  r.ensureFramebuffers(w, h);
+  if (!r.ensureFramebuffers(w, h)) {
+    out = Image();
+    error_ = "cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer with " +
+             std::to_string(r.samples) +
+             " samples (out of memory?); use a smaller --width/--height or fewer --samples";
+    return;
+  }
+  error_.clear();
 
   // Lattice states: geometry and colours.
   const bool strain = view.strain_range > 0.0 && r.lattice;

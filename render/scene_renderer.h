@@ -59,13 +59,16 @@ class SceneRenderer {
   /// The lattice whose states render() draws (its surface topology is built here).
   void setLattice(const Lattice& lattice);
 
-  /// Draws the obstacles and the given states of the lattice (setLattice first when any).
+  /// Draws the obstacles and the given states of the lattice (setLattice first when any). An
+  /// empty image when the driver cannot make a framebuffer of that size (see lastError()).
   ///   states  each #N by 3 world positions with its colour and opacity
   Image render(const View& view, const std::vector<LatticeDrawing>& states);
   /// The same into an image whose buffer is reused (animation frames: no allocation per frame).
   void render(const View& view, const std::vector<LatticeDrawing>& states, Image& out);
 
   const RenderTimings& lastTimings() const { return timings_; }
+  /// Why the last render() gave an empty image ("" when it did not).
+  const std::string& lastError() const { return error_; }
   /// The context's description and the MSAA samples in use.
   std::string description() const;
   int samples() const;
@@ -75,6 +78,7 @@ class SceneRenderer {
   explicit SceneRenderer(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
   RenderTimings timings_;
+  std::string error_;
 };
 
 /// A round grid spacing (1, 2 or 5 × 10^k) near a fifteenth of the box's larger horizontal side.
