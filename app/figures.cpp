@@ -28,10 +28,8 @@ FigureSpec pathSnapshots(const Scenario& sc, const Lattice& lattice, const Dense
   }
   spec.caption =
       spec.style == RenderOptions::SnapshotStyle::kOverlay && n > 1
-          ? fmt::format(
-                "{}: {} states at even spacing along the path, earlier ones fainter "
-                "(numbers beside the free end)",
-                sc.name, n)
+          ? fmt::format("{}: {} states at even spacing along the path, earlier ones fainter",
+                        sc.name, n)
           : fmt::format("{}: {} states at even spacing along the path (s: fraction of its length)",
                         sc.name, n);
   return spec;

@@ -85,8 +85,9 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
                          : std::max(0.1, screen.sizes().x() / std::max(1.0, screen.sizes().y()));
     // Panels fill what the legend (a column on the right) and the caption (a band along the
     // bottom) leave, so that neither covers a panel.
-    const int legend_w =
-        spec.strain_range > 0.0 ? render::strainLegendWidth(spec.strain_range, font) + font : 0;
+    const int legend_w = spec.strain_range > 0.0
+                             ? render::strainLegendWidth(spec.strain_range, font, spec.width) + font
+                             : 0;
     const int caption_h =
         spec.caption.empty() ? 0 : render::captionHeight(spec.caption, spec.width, font);
     const int area_w = std::max(16, spec.width - legend_w);

@@ -37,9 +37,10 @@ Eigen::Vector3f strainColour(double strain, double range) {
   return c;
 }
 
-int strainLegendWidth(double range, int font, const std::string& title) {
-  Image scratch;  // an empty image: drawing clips everything, only the size is computed
-  return drawStrainLegend(scratch, range, 0, 0, 10, font, title);
+int strainLegendWidth(double range, int font, int image_width, const std::string& title) {
+  // Drawn off the left edge of a one-row image as wide as the real one: all clipped.
+  Image scratch(std::max(1, image_width), 1);
+  return drawStrainLegend(scratch, range, -1, 0, 1, font, title);
 }
 
 int drawStrainLegend(Image& image, double range, int right, int top, int bar_height, int font,
@@ -47,11 +48,15 @@ int drawStrainLegend(Image& image, double range, int right, int top, int bar_hei
   const int pad = std::max(6, font / 2), bar_w = std::max(10, font);
   const int lh = lineHeight(font);
   const std::string labels[3] = {tick(range), "0", tick(-range)};
-  const std::string notes[3] = {"stretched", "rest length", "compressed"};
+  // Small images get the numbers only: the notes would cover a third of the picture.
+  const bool notes_fit = image.width >= 600;
+  const std::string notes[3] = {notes_fit ? "stretched" : "", notes_fit ? "rest length" : "",
+                                notes_fit ? "compressed" : ""};
   int label_w = 0;
   for (int k = 0; k < 3; ++k)
-    label_w = std::max(label_w, textWidth(labels[k] + "  " + notes[k], font));
-  const int w = std::max(textWidth(title, font), bar_w + pad + label_w) + 2 * pad;
+    label_w = std::max(label_w, textWidth(labels[k] + (notes_fit ? "  " : "") + notes[k], font));
+  const std::string heading = notes_fit ? title : "strain";
+  const int w = std::max(textWidth(heading, font), bar_w + pad + label_w) + 2 * pad;
   const int h = lh + pad + bar_height + lh / 2 + 2 * pad;
   const int x = right - w, y = top;
   fillRect(image, x, y, w, h, {255, 255, 255, 215});
@@ -59,7 +64,7 @@ int drawStrainLegend(Image& image, double range, int right, int top, int bar_hei
   fillRect(image, x, y + h - 1, w, 1, {120, 120, 120, 255});
   fillRect(image, x, y, 1, h, {120, 120, 120, 255});
   fillRect(image, x + w - 1, y, 1, h, {120, 120, 120, 255});
-  drawText(image, x + pad, y + pad, title, {30, 30, 30, 255}, font);
+  drawText(image, x + pad, y + pad, heading, {30, 30, 30, 255}, font);
   const int bx = x + pad, by = y + pad + lh + pad / 2 + lh / 4;
   for (int row = 0; row < bar_height; ++row) {
     const double s = range * (1.0 - 2.0 * row / std::max(1, bar_height - 1));
@@ -72,8 +77,8 @@ int drawStrainLegend(Image& image, double range, int right, int top, int bar_hei
   for (int k = 0; k < 3; ++k) {
     const int ty = by + k * (bar_height - 1) / 2;
     fillRect(image, bx + bar_w, ty, pad / 2 + 1, 1, {60, 60, 60, 255});
-    drawText(image, bx + bar_w + pad, ty - lh / 2, labels[k] + "  " + notes[k], {30, 30, 30, 255},
-             font);
+    drawText(image, bx + bar_w + pad, ty - lh / 2, labels[k] + (notes_fit ? "  " : "") + notes[k],
+             {30, 30, 30, 255}, font);
   }
   return w;
 }

@@ -13,11 +13,13 @@ namespace defvol::render {
 Eigen::Vector3f strainColour(double strain, double range);
 
 /// A vertical colour bar with ticks at −range, 0 and +range, titled, in a white box whose
-/// top-right corner is at (right, top). Returns the box's width.
+/// top-right corner is at (right, top). Returns the box's width. In an image narrower than 600
+/// pixels, only the numbers and the word "strain".
 ///   font  pixel size of the labels (text.h)
 int drawStrainLegend(Image& image, double range, int right, int top, int bar_height, int font,
                      const std::string& title = "strain (l - l0) / l0");
 /// The legend's width, without drawing it.
-int strainLegendWidth(double range, int font, const std::string& title = "strain (l - l0) / l0");
+int strainLegendWidth(double range, int font, int image_width,
+                      const std::string& title = "strain (l - l0) / l0");
 
 }  // namespace defvol::render
