@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds defvol (Release) and runs the whole test suite through ctest.
 #   tools/test.sh             Release build in build/release, every test
-#   tools/test.sh --sanitize  unit and planning tests built with AddressSanitizer + UBSan, in build/asan
+#   tools/test.sh --sanitize  unit, planning and render tests built with AddressSanitizer + UBSan,
+#                             in build/asan (Mesa's own small leaks suppressed: lsan_suppressions.txt)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -9,10 +10,12 @@ jobs=$(nproc 2>/dev/null || echo 2)
 if [ "${1:-}" = "--sanitize" ]; then
   cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEFVOL_SANITIZE=ON \
     -DDEFVOL_BUILD_BENCHMARKS=OFF
-  cmake --build build/asan -j"$jobs" --target defvol_unit_tests defvol_planning_tests
+  cmake --build build/asan -j"$jobs" --target defvol_unit_tests defvol_planning_tests \
+    defvol_render_tests
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  ctest --test-dir build/asan --output-on-failure -j"$jobs" -L "unit|planning"
+  export LSAN_OPTIONS="suppressions=$PWD/tools/lsan_suppressions.txt"
+  ctest --test-dir build/asan --output-on-failure -j"$jobs" -L "unit|planning|render"
 else
   cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release
   cmake --build build/release -j"$jobs"
