@@ -59,11 +59,7 @@ int drawStrainLegend(Image& image, double range, int right, int top, int bar_hei
   const int w = std::max(textWidth(heading, font), bar_w + pad + label_w) + 2 * pad;
   const int h = lh + pad + bar_height + lh / 2 + 2 * pad;
   const int x = right - w, y = top;
-  fillRect(image, x, y, w, h, {255, 255, 255, 215});
-  fillRect(image, x, y, w, 1, {120, 120, 120, 255});
-  fillRect(image, x, y + h - 1, w, 1, {120, 120, 120, 255});
-  fillRect(image, x, y, 1, h, {120, 120, 120, 255});
-  fillRect(image, x + w - 1, y, 1, h, {120, 120, 120, 255});
+  framedBox(image, x, y, w, h, {255, 255, 255, 215}, {120, 120, 120, 255});
   drawText(image, x + pad, y + pad, heading, {30, 30, 30, 255}, font);
   const int bx = x + pad, by = y + pad + lh + pad / 2 + lh / 4;
   for (int row = 0; row < bar_height; ++row) {

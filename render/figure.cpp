@@ -89,11 +89,7 @@ void drawCaption(Image& image, const std::string& text, bool bottom, int font) {
 void drawLabel(Image& image, int x, int y, const std::string& text, int font) {
   const int pad = std::max(3, font / 4);
   const int w = textWidth(text, font) + 2 * pad, h = lineHeight(font) + 2 * pad;
-  fillRect(image, x, y, w, h, {255, 255, 255, 220});
-  fillRect(image, x, y, w, 1, {120, 120, 120, 255});
-  fillRect(image, x, y + h - 1, w, 1, {120, 120, 120, 255});
-  fillRect(image, x, y, 1, h, {120, 120, 120, 255});
-  fillRect(image, x + w - 1, y, 1, h, {120, 120, 120, 255});
+  framedBox(image, x, y, w, h, {255, 255, 255, 220}, {120, 120, 120, 255});
   drawText(image, x + pad, y + pad, text, {25, 25, 25, 255}, font);
 }
 

@@ -101,4 +101,12 @@ void fillRect(Image& image, int x, int y, int w, int h, Rgba colour) {
   }
 }
 
+void framedBox(Image& image, int x, int y, int w, int h, Rgba fill, Rgba border) {
+  fillRect(image, x, y, w, h, fill);
+  fillRect(image, x, y, w, 1, border);
+  fillRect(image, x, y + h - 1, w, 1, border);
+  fillRect(image, x, y, 1, h, border);
+  fillRect(image, x + w - 1, y, 1, h, border);
+}
+
 }  // namespace defvol::render

@@ -21,4 +21,7 @@ void drawText(Image& image, int x, int y, const std::string& text, Rgba colour, 
 /// Fills the rectangle, blending colour by its alpha.
 void fillRect(Image& image, int x, int y, int w, int h, Rgba colour);
 
+/// A label's or legend's box: filled with `fill`, outlined one pixel wide in `border`.
+void framedBox(Image& image, int x, int y, int w, int h, Rgba fill, Rgba border);
+
 }  // namespace defvol::render
