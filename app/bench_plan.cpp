@@ -12,11 +12,11 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/json_file.h"
 #include "app/plan_output.h"
 #include "app/scenario_loader.h"
 #include "app/scenario_world.h"
@@ -228,20 +228,10 @@ int runBenchPlan(const BenchPlanOptions& o) {
                    : "");
   }
 
-  std::error_code ec;
-  const auto parent = std::filesystem::path(log_path).parent_path();
-  if (!parent.empty())
-    std::filesystem::create_directories(parent, ec);
-  const std::string tmp = log_path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << benchmarkLog(sc, variants, base.time_limit, total, started);
-    if (!out)
-      return badInput("cannot write " + log_path);
-  }
-  std::filesystem::rename(tmp, log_path, ec);
-  if (ec)
-    return badInput("cannot write " + log_path + ": " + ec.message());
+  if (auto ok =
+          writeTextFile(log_path, benchmarkLog(sc, variants, base.time_limit, total, started));
+      !ok)
+    return badInput(ok.error().message);
   fmt::print("wrote {} (OMPL benchmark log: ompl_benchmark_statistics.py {} -d bench.db)\n",
              log_path, log_path);
   return 0;

@@ -9,6 +9,10 @@
 namespace defvol::app {
 
 Status writeJsonFile(const std::string& path, const nlohmann::json& j) {
+  return writeTextFile(path, j.dump(1) + '\n');
+}
+
+Status writeTextFile(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   std::error_code ec;
@@ -21,7 +25,7 @@ Status writeJsonFile(const std::string& path, const nlohmann::json& j) {
     std::ofstream out(tmp);
     if (!out)
       return Error{"cannot write " + tmp.string() + ": " + std::strerror(errno)};
-    out << j.dump(1) << '\n';
+    out << text;
     if (!out.flush()) {
       out.close();
       fs::remove(tmp, ec);

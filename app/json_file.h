@@ -11,4 +11,7 @@ namespace defvol::app {
 /// never sees a partial file and a failure leaves no file behind.
 Status writeJsonFile(const std::string& path, const nlohmann::json& j);
 
+/// The same for any text (the benchmark log).
+Status writeTextFile(const std::string& path, const std::string& text);
+
 }  // namespace defvol::app

@@ -118,10 +118,8 @@ bool DeformationSampler::sample(ob::State* state) {
   if (space_.anchored()) {
     cfg.pose = *ctx_.problem().anchor;
   } else if (laid_pose_) {
-    // Where it was laid first, then close by: the corridor fixed the pose with the shape.
-    const bool first = placements_left_ + 1 == ctx_.settings().nodes_per_deformation;
-    cfg.pose = first ? *laid_pose_
-                     : poseNear(*laid_pose_, 0.02 * ctx_.lattice().length(), 3.0 * M_PI / 180.0);
+    // Close to where it was laid: the corridor fixed the pose together with the shape.
+    cfg.pose = poseNear(*laid_pose_, 0.02 * ctx_.lattice().length(), 3.0 * M_PI / 180.0);
     if (!ctx_.problem().bounds.contains(Eigen::Vector3d(cfg.pose.translation())))
       return false;
   } else if (rng_.uniform01() >= ctx_.settings().bridge_fraction) {
