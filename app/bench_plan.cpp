@@ -79,6 +79,8 @@ int statusEnum(PlanStatus s) {
       return PlannerStatus::INVALID_START;
     case PlanStatus::kInvalidGoal:
       return PlannerStatus::INVALID_GOAL;
+    case PlanStatus::kFailedCheck:
+      return PlannerStatus::CRASH;
   }
   return PlannerStatus::UNKNOWN;
 }

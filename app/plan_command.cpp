@@ -5,6 +5,7 @@
 #include "app/commands.h"
 #include "app/plan_pipeline.h"
 #include "app/scenario_loader.h"
+#include "planning/planner_algorithms.h"
 
 namespace defvol::app {
 
@@ -15,6 +16,7 @@ struct PlanOptions {
   std::string out;
   std::uint64_t seed = 0;   ///< 0: the scenario's
   double time_limit = 0.0;  ///< 0: the scenario's
+  std::string algorithm;    ///< "": the scenario's
 };
 
 int runPlan(const PlanOptions& o, const CLI::App& cmd) {
@@ -29,6 +31,13 @@ int runPlan(const PlanOptions& o, const CLI::App& cmd) {
     settings.seed = o.seed;
   if (cmd.count("--time-limit"))
     settings.time_limit = o.time_limit;
+  if (cmd.count("--algorithm")) {
+    const std::optional<PlannerAlgorithm> a = plannerAlgorithm(o.algorithm);
+    if (!a)
+      return badInput("--algorithm: unknown planner '" + o.algorithm + "'; expected one of " +
+                      plannerAlgorithmNames());
+    settings.algorithm = *a;
+  }
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec)
@@ -52,6 +61,8 @@ Runner addPlanCommand(CLI::App& parent) {
       ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
   cmd->add_option("--time-limit", opts->time_limit, "seconds (default: the scenario's)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--algorithm", opts->algorithm,
+                  "the search: " + plannerAlgorithmNames() + " (default: the scenario's)");
   return [opts, cmd]() -> int { return runPlan(*opts, *cmd); };
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "planning/planner_algorithms.h"
+
 namespace defvol::app {
 
 namespace {
@@ -77,7 +79,9 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
   j["status"] = toString(r.status);
   if (!r.message.empty())
     j["message"] = r.message;
-  j["settings"] = {{"seed", settings.seed},
+  j["settings"] = {{"algorithm", toString(settings.algorithm)},
+                   {"range", settings.range},
+                   {"seed", settings.seed},
                    {"time_limit", settings.time_limit},
                    {"nodes_per_deformation", settings.nodes_per_deformation},
                    {"neighbours", settings.neighbours},
@@ -106,6 +110,8 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
                   {"deformations_laid_valid", st.deformations_laid_valid},
                   {"placements_laid_free", st.placements_laid_free},
                   {"corridor_length", st.corridor_length},
+                  {"corridor_outcome", st.corridor_outcome},
+                  {"corridor_cells", st.corridor_cells},
                   {"placements_tried", st.placements_tried},
                   {"placements_free", st.placements_free},
                   {"minimizations", st.minimizations},
@@ -116,12 +122,22 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
     rejected[toString(static_cast<Rejection>(k))] = st.edges_rejected[k];
   j["edges"] = {{"tried", st.edges_tried}, {"valid", st.edges_valid}, {"rejected", rejected}};
   if (r.status == PlanStatus::kSolved) {
+    nlohmann::json by_obstacle = nlohmann::json::array();
+    for (size_t o = 0; o < r.clearance_by_obstacle.size() && o < sc.obstacles.size(); ++o) {
+      const bool base = o < r.anchor_base.size() && r.anchor_base[o];
+      by_obstacle.push_back({{"name", sc.obstacles[o].name},
+                             {"min_clearance", r.clearance_by_obstacle[o]},
+                             {"anchor_base", base}});
+    }
     j["path"] = {{"waypoints", r.waypoints},
                  {"states", result.path.size()},
                  {"length", r.length},
                  {"max_energy", r.max_energy},
                  {"min_clearance", r.min_clearance},
+                 {"min_clearance_between_states", r.min_clearance_between},
+                 {"clearance_by_obstacle", by_obstacle},
                  {"max_step", r.max_step},
+                 {"step_bound", r.step_bound},
                  {"before_smoothing",
                   {{"waypoints", r.waypoints_before_smoothing},
                    {"length", r.length_before_smoothing},

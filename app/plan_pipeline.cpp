@@ -16,6 +16,23 @@ namespace defvol::app {
 
 namespace {
 
+/// Why there is no corridor, in words, from CorridorOutcome's name.
+std::string corridorWhy(const std::string& outcome) {
+  if (outcome == "blocked_end")
+    return "the start or the goal has no room for the pipe's section around its centroid";
+  if (outcome == "no_passage")
+    return "the free workspace does not join the start to the goal (searched all of it)";
+  if (outcome == "cell_budget")
+    return "the search expanded its cell budget before reaching the goal";
+  if (outcome == "stopped")
+    return "the search ran out of time";
+  return outcome;
+}
+
+}  // namespace
+
+namespace {
+
 std::atomic<bool> g_interrupted{false};
 
 extern "C" void onInterrupt(int) {
@@ -81,8 +98,9 @@ PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const 
         "valid, {} free\n",
         st.corridor_length, st.corridor_seconds, st.deformations_laid, st.deformations_laid_valid,
         st.placements_laid_free);
-  else if (st.corridor_seconds > 0.0)
-    fmt::print("  corridor none found between start and goal ({:.2f} s)\n", st.corridor_seconds);
+  else if (!st.corridor_outcome.empty())
+    fmt::print("  corridor none: {} ({} cells searched, {:.2f} s)\n",
+               corridorWhy(st.corridor_outcome), st.corridor_cells, st.corridor_seconds);
   fmt::print("  edges    {} tried, {} valid; rejected:", st.edges_tried, st.edges_valid);
   for (int k = 1; k < kRejectionCount; ++k) {
     if (st.edges_rejected[k])
@@ -94,10 +112,12 @@ PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const 
   if (r.status == PlanStatus::kSolved) {
     fmt::print(
         "  path     {} waypoints ({} before smoothing), {} states, length {:.4g} ({:.4g} before), "
-        "max energy {:.4g} J ({:.4g} before), min clearance {:.4g} m, largest step {:.3g} m\n",
+        "max energy {:.4g} J ({:.4g} before)\n"
+        "  clearance {:.4g} m at the states, at least {:.4g} m between them; largest step {:.3g} m "
+        "(bound {:.3g} m)\n",
         r.waypoints, r.waypoints_before_smoothing, result.path.size(), r.length,
         r.length_before_smoothing, r.max_energy, r.max_energy_before_smoothing, r.min_clearance,
-        r.max_step);
+        r.min_clearance_between, r.max_step, r.step_bound);
     fmt::print("wrote {} and {}\n", path_path, report_path);
     run.exit_code = 0;
     return run;

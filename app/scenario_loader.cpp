@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/yaml_fields.h"
+#include "planning/planner_algorithms.h"
 #include "sim/material.h"
 #include "sim/mesh_import.h"
 
@@ -296,8 +297,18 @@ void checkInBounds(const Field& config_field, const Configuration& cfg, const Sc
 // ---- planner and render -----------------------------------------------------------------------
 
 void readPlanner(const Field& field, PlannerSettings& p) {
-  const Fields f(field, {"nodes_per_deformation", "neighbours", "enhancement_nodes", "seed",
-                         "time_limit", "resolution", "bridge_fraction", "corridor_fraction"});
+  const Fields f(field,
+                 {"algorithm", "range", "nodes_per_deformation", "neighbours", "enhancement_nodes",
+                  "seed", "time_limit", "resolution", "bridge_fraction", "corridor_fraction"});
+  if (f.has("algorithm")) {
+    const Field a = f.get("algorithm");
+    const std::optional<PlannerAlgorithm> algorithm = plannerAlgorithm(a.string());
+    if (!algorithm)
+      a.fail("unknown planner algorithm '" + a.string() + "'", "one of " + plannerAlgorithmNames());
+    p.algorithm = *algorithm;
+  }
+  if (f.has("range"))
+    p.range = f.get("range").number(0.0, 100.0, true);
   if (f.has("nodes_per_deformation"))
     p.nodes_per_deformation = static_cast<int>(f.get("nodes_per_deformation").integer(1, 100000));
   if (f.has("neighbours"))

@@ -9,9 +9,13 @@ add_library(defvol_planning
   configuration_space.cpp
   local_planner.cpp
   ompl_glue.cpp
+  path_smoothing.cpp
+  path_states.cpp
   planner.cpp
+  planner_algorithms.cpp
   planning_context.cpp
   roadmap_planner.cpp
+  search.cpp
   workspace_corridor.cpp
 )
 target_include_directories(defvol_planning PUBLIC ${PROJECT_SOURCE_DIR})

@@ -27,9 +27,16 @@ struct Bounds {
   bool contains(const Eigen::Vector3d& position) const;
 };
 
+/// The search over configurations (planner_algorithms.h).
+enum class PlannerAlgorithm { kPRM, kLazyPRM, kRRTConnect, kKPIECE, kBiEST, kBITstar };
+
 /// The planner's knobs, named as in the paper (§3), and the switches that turn our additions off
 /// (the benchmark compares against the paper's unmodified scheme).
 struct PlannerSettings {
+  PlannerAlgorithm algorithm = PlannerAlgorithm::kPRM;
+  /// Tree planners: the largest extension per step, as a fraction of the pipe's length (the
+  /// state-space distance is about metres of mass motion).
+  double range = 0.25;
   int nodes_per_deformation = 20;  ///< N: rigid placements tried per valid deformation
   int neighbours = 5;              ///< K: nearest neighbours a new node is connected to
   /// M: extra nodes in difficult regions (OMPL's expandRoadmap) after every round of 10

@@ -1,5 +1,6 @@
 #include "planning/configuration_space.h"
 
+#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -69,6 +70,30 @@ class ConfigurationSampler : public ob::StateSampler {
   bool anchored_;
 };
 
+/// For planners that grid a projection of the space (KPIECE): where face A is for a free object,
+/// where face B is for an anchored one, in cells of a fifth of the pipe's length.
+class EndProjection : public ob::ProjectionEvaluator {
+ public:
+  EndProjection(const ob::StateSpace* space, bool anchored, double length)
+      : ob::ProjectionEvaluator(space), anchored_(anchored), length_(length) {}
+  unsigned int getDimension() const override { return 3; }
+  void defaultCellSizes() override { cellSizes_.assign(3, 0.2 * length_); }
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> out) const override {
+    const auto* c = state->as<ob::CompoundState>();
+    if (anchored_) {
+      const auto* xyz = c->as<R>(0);
+      out << xyz->values[0], xyz->values[1], xyz->values[2];
+    } else {
+      const auto* pose = c->as<SE3>(0);
+      out << pose->getX(), pose->getY(), pose->getZ();
+    }
+  }
+
+ private:
+  bool anchored_;
+  double length_;
+};
+
 }  // namespace
 
 ConfigurationSpace::ConfigurationSpace(const Lattice& lattice, const Bounds& bounds,
@@ -103,6 +128,8 @@ ConfigurationSpace::ConfigurationSpace(const Lattice& lattice, const Bounds& bou
   compound->addSubspace(xyz, 1.0);
   compound->addSubspace(angles, 0.5 * L);
   compound->lock();
+  compound->registerDefaultProjection(
+      std::make_shared<EndProjection>(compound.get(), anchor_.has_value(), L));
 
   const bool anchored = anchor_.has_value();
   // Each allocated sampler gets its own seed from the run's seed and its order of allocation.

@@ -13,7 +13,9 @@
 
 #include "planning/configuration_space.h"
 #include "planning/ompl_glue.h"
-#include "planning/roadmap_planner.h"
+#include "planning/path_smoothing.h"
+#include "planning/path_states.h"
+#include "planning/search.h"
 #include "planning/workspace_corridor.h"
 #include "sim/configuration_check.h"
 #include "sim/initial_guess.h"
@@ -93,11 +95,14 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
   const auto centroid = [&](const Configuration& c) -> Eigen::Vector3d {
     return c.pose * Eigen::Vector3d(ctx.deformation(c.constraint).shape.colwise().mean());
   };
-  std::optional<Corridor> corridor = findCorridor(ctx.world(), centroid(problem.start),
-                                                  centroid(problem.goal), box, settings, stop);
+  CorridorSearch search = findCorridor(ctx.world(), centroid(problem.start), centroid(problem.goal),
+                                       box, settings, stop);
   ctx.stats.corridor_seconds = since(t0);
-  if (!corridor)
+  ctx.stats.corridor_outcome = toString(search.outcome);
+  ctx.stats.corridor_cells = search.expanded;
+  if (!search.corridor)
     return std::nullopt;
+  std::optional<Corridor>& corridor = search.corridor;
   ctx.stats.corridor_length = corridor->length();
   // Which face leads along the corridor, at the start and at the goal.
   const auto leads = [&](const Configuration& c) {
@@ -122,6 +127,8 @@ const char* toString(PlanStatus s) {
       return "invalid_start";
     case PlanStatus::kInvalidGoal:
       return "invalid_goal";
+    case PlanStatus::kFailedCheck:
+      return "failed_check";
   }
   return "?";
 }
@@ -143,14 +150,18 @@ std::string configurationProblem(PlanningContext& ctx, const Configuration& c) {
   return "";
 }
 
-PlanResult plan(const PlanningProblem& problem, CollisionWorld& world,
+PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
                 const PlannerSettings& settings, const PlanCallbacks& callbacks) {
   const auto t0 = Clock::now();
   seedOmplOnce();
-  const Lattice lattice = Lattice::create(problem.object).value();
+  const Lattice lattice = Lattice::create(problem_in.object).value();
+  PlanningProblem problem = problem_in;
+  problem.anchor_base = anchorBase(problem, lattice, world);
   PlanningContext ctx(lattice, problem, world, settings);
   PlanResult result;
   PlanReport& report = result.report;
+  report.step_bound = ctx.stepBound();
+  report.anchor_base = problem.anchor_base;
   const auto finish = [&]() -> PlanResult& {
     report.seconds = since(t0);
     report.stats = ctx.stats;
@@ -193,95 +204,41 @@ PlanResult plan(const PlanningProblem& problem, CollisionWorld& world,
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(start, goal);
 
-  QuasiStaticPRM prm(si, subSeed(settings.seed, 3));
-  prm.setProblemDefinition(pdef);
-  prm.setMaxNearestNeighbors(static_cast<unsigned>(settings.neighbours));
-  prm.setup();
-
-  const auto startV = prm.addNode(start.get());
-  const auto goalV = prm.addNode(goal.get());
-  const auto progress = [&](bool solved) {
+  // ---- the search ----
+  const auto progress = [&](const SearchProgress& p) {
     if (!callbacks.progress)
       return;
-    PlanProgress p;
-    p.nodes = prm.milestoneCount();
-    p.edges = prm.edgeCount();
-    p.components = prm.components();
-    p.elapsed = since(t0);
-    p.closest = solved ? 0.0 : prm.closestInComponent(startV, goal.get());
-    callbacks.progress(p);
+    callbacks.progress({p.nodes, p.edges, p.components, since(t0), p.closest});
   };
-
-  // ---- the roadmap, in rounds: 10 sampled milestones, then M enhancement nodes ----
-  constexpr int kRoundMilestones = 10;
-  bool solved = prm.connected(startV, goalV);
-  while (!solved && !stopped()) {
-    for (int i = 0; i < kRoundMilestones && !solved && !stopped(); ++i) {
-      prm.grow(1, stopped);
-      solved = prm.connected(startV, goalV);
-    }
-    for (int i = 0; i < settings.enhancement_nodes && !solved && !stopped(); ++i) {
-      prm.enhance(1, stopped);
-      solved = prm.connected(startV, goalV);
-    }
-    progress(solved);
-  }
+  SearchResult found =
+      settings.algorithm == PlannerAlgorithm::kPRM
+          ? searchRoadmap(si, pdef, settings, subSeed(settings.seed, 3), stopped, progress)
+          : searchOmpl(si, pdef, settings, subSeed(settings.seed, 3), lattice.length(), stopped,
+                       progress);
   report.roadmap_seconds = since(t0);
-  report.nodes = prm.milestoneCount();
-  report.edges = prm.edgeCount();
-  report.components = prm.components();
-  if (!solved) {
+  report.nodes = found.nodes;
+  report.edges = found.edges;
+  report.components = found.components;
+  if (found.states.empty()) {
     report.status =
         callbacks.stop && callbacks.stop->load() ? PlanStatus::kInterrupted : PlanStatus::kNoPath;
     return finish();
   }
-  progress(true);
+  std::vector<ob::State*>& states = found.states;
 
   // ---- waypoints, then shortcut smoothing ----
-  std::vector<ob::State*> states = prm.path(startV, goalV);
-  const auto edgeRecord = [&](const ob::State* a, const ob::State* b) {
-    const MotionRecord* r = validator->record(space.key(a), space.key(b));
-    return r ? r : validator->record(space.key(b), space.key(a));
-  };
-  const auto metrics = [&](size_t from, size_t to) {
-    double length = 0.0, energy = 0.0;
-    for (size_t k = from; k < to; ++k) {
-      const MotionRecord* r = edgeRecord(states[k], states[k + 1]);
-      assert(r && "every roadmap edge was checked by the motion validator");
-      length += r->length;
-      energy = std::max(energy, r->max_energy);
-    }
-    return std::pair{length, energy};
-  };
+  const PathSmoother smoother(si, space, *validator);
+  const auto before = smoother.measure(states, 0, states.size() - 1);
   report.waypoints_before_smoothing = static_cast<int>(states.size());
-  std::tie(report.length_before_smoothing, report.max_energy_before_smoothing) =
-      metrics(0, states.size() - 1);
-
-  // Greedy shortcuts, farthest first, at most three tries per waypoint: a fixed budget, so the
-  // result does not depend on the machine's speed. A shortcut must be a valid motion, shorter,
-  // and reach no higher energy than the stretch it replaces.
+  report.length_before_smoothing = before.length;
+  report.max_energy_before_smoothing = before.max_energy;
   const auto t_smooth = Clock::now();
-  constexpr int kTriesPerWaypoint = 3;
-  for (size_t i = 0; i + 2 < states.size() && !stopped(); ++i) {
-    int tries = 0;
-    for (size_t j = states.size() - 1; j >= i + 2 && tries < kTriesPerWaypoint && !stopped();
-         --j, ++tries) {
-      const auto [old_length, old_energy] = metrics(i, j);
-      if (!si->checkMotion(states[i], states[j]))
-        continue;
-      const MotionRecord* r = validator->record(space.key(states[i]), space.key(states[j]));
-      if (r->length < old_length && r->max_energy <= old_energy * (1.0 + 1e-9)) {
-        for (size_t k = i + 1; k < j; ++k)
-          si->freeState(states[k]);
-        states.erase(states.begin() + static_cast<long>(i) + 1,
-                     states.begin() + static_cast<long>(j));
-        break;
-      }
-    }
-  }
+  smoother.shortcut(states, stopped);
   report.smoothing_seconds = since(t_smooth);
+  const auto after = smoother.measure(states, 0, states.size() - 1);
   report.waypoints = static_cast<int>(states.size());
-  std::tie(report.length, report.max_energy) = metrics(0, states.size() - 1);
+  report.length = after.length;
+  report.max_energy = after.max_energy;
 
   // ---- the dense path: every accepted step, recomputed exactly ----
   const auto t_path = Clock::now();
@@ -295,33 +252,30 @@ PlanResult plan(const PlanningProblem& problem, CollisionWorld& world,
       segment = replayLocally(ctx, a, ctx.deformation(a.constraint), r->to, r->steps);
     } else {
       r = validator->record(kb, ka);
+      assert(r && "every edge of the path was checked by the motion validator");
       const Configuration b = space.configuration(states[k + 1]);
       segment = replayLocally(ctx, b, ctx.deformation(b.constraint), r->to, r->steps);
       std::reverse(segment.begin(), segment.end());
     }
-    for (PathState& s : segment) {
-      // At a waypoint the arriving continuation and the node's own shape are kept both unless
-      // identical: they share a configuration and lie within one step bound of each other.
-      if (!result.path.empty() && result.path.back().shape == s.shape)
-        continue;
-      result.path.push_back(std::move(s));
-    }
+    // At a waypoint the arriving continuation and the node's own shape are both kept unless
+    // identical: they share a configuration and lie within one step bound of each other.
+    appendSegment(result.path, std::move(segment));
   }
   for (ob::State* s : states)
     si->freeState(s);
 
-  report.min_clearance = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < result.path.size(); ++k) {
-    const PathState& s = result.path[k];
-    report.min_clearance =
-        std::min(report.min_clearance, ctx.clearance(s.shape, s.configuration.pose, kClearanceCap));
-    if (k > 0) {
-      const PathState& p = result.path[k - 1];
-      report.max_step = std::max(report.max_step, maxMassMotion(p.shape, p.configuration.pose,
-                                                                s.shape, s.configuration.pose));
-    }
-  }
+  const PathMeasures measures = measurePath(ctx, result.path, kClearanceCap);
+  report.min_clearance = measures.min_clearance;
+  report.min_clearance_between = measures.min_clearance_between;
+  report.clearance_by_obstacle = measures.clearance_by_obstacle;
+  report.max_step = measures.max_step;
   report.path_seconds = since(t_path);
+  if (const std::string why = pathProblem(ctx, result.path, measures); !why.empty()) {
+    report.status = PlanStatus::kFailedCheck;
+    report.message =
+        "internal error, please report it: the path found fails the planner's own check: " + why;
+    return finish();
+  }
   report.status = PlanStatus::kSolved;
   return finish();
 }

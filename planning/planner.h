@@ -13,7 +13,8 @@
 
 namespace defvol {
 
-enum class PlanStatus { kSolved, kNoPath, kInterrupted, kInvalidStart, kInvalidGoal };
+/// kFailedCheck: the path found broke a promise of the planner (a bug; said in the message).
+enum class PlanStatus { kSolved, kNoPath, kInterrupted, kInvalidStart, kInvalidGoal, kFailedCheck };
 const char* toString(PlanStatus s);
 
 struct PlanProgress {
@@ -37,8 +38,15 @@ struct PlanReport {
   int waypoints_before_smoothing = 0, waypoints = 0;
   double length_before_smoothing = 0.0, length = 0.0;  ///< state-space distance
   double max_energy_before_smoothing = 0.0, max_energy = 0.0;
-  double min_clearance = 0.0;  ///< over the dense path [m], at most 0.25 (the measuring cap)
-  double max_step = 0.0;       ///< largest mass motion between consecutive states [m]
+  /// Over the dense path [m], at most 0.25 (the measuring cap); an anchored object's base left
+  /// out (PlanningProblem::anchor_base).
+  double min_clearance = 0.0;
+  /// A lower bound of the clearance between consecutive states (path_states.h) [m].
+  double min_clearance_between = 0.0;
+  std::vector<double> clearance_by_obstacle;  ///< per obstacle, over the dense path [m]
+  std::vector<bool> anchor_base;              ///< per obstacle (PlanningProblem::anchor_base)
+  double max_step = 0.0;    ///< largest mass motion between consecutive states [m]
+  double step_bound = 0.0;  ///< the largest allowed [m]
 };
 
 struct PlanResult {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "planning/configuration.h"
 #include "sim/collision_world.h"
@@ -51,6 +52,8 @@ struct PlanningStats {
   long placements_laid_free = 0;
   double corridor_seconds = 0.0;  ///< finding the corridor
   double corridor_length = 0.0;   ///< [m]; 0 when there is none
+  std::string corridor_outcome;   ///< toString(CorridorOutcome), "" when none was searched for
+  long corridor_cells = 0;        ///< cells the corridor search expanded
   long placements_tried = 0;      ///< rigid transforms of valid deformations
   long placements_free = 0;
   long edges_tried = 0;
@@ -66,6 +69,9 @@ struct PlanningProblem {
   std::optional<Eigen::Isometry3d> anchor;
   Configuration start, goal;
   Bounds bounds;
+  /// Per obstacle: is it the base an anchored face A rests against? Its clearance is fixed by
+  /// the anchor, not by the path, so the path's clearance leaves it out (plan() fills it in).
+  std::vector<bool> anchor_base;
 };
 
 class PlanningContext {

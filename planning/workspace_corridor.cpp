@@ -116,39 +116,65 @@ long entryCell(ClearanceGrid& grid, const Eigen::Vector3d& p) {
 
 }  // namespace
 
-std::optional<Corridor> findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
-                                     const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
-                                     const CorridorSettings& settings,
-                                     const std::function<bool()>& stop) {
+const char* toString(CorridorOutcome outcome) {
+  switch (outcome) {
+    case CorridorOutcome::kFound:
+      return "found";
+    case CorridorOutcome::kBlockedEnd:
+      return "blocked_end";
+    case CorridorOutcome::kNoPassage:
+      return "no_passage";
+    case CorridorOutcome::kCellBudget:
+      return "cell_budget";
+    case CorridorOutcome::kStopped:
+      return "stopped";
+  }
+  return "?";
+}
+
+CorridorSearch findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
+                            const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
+                            const CorridorSettings& settings, const std::function<bool()>& stop) {
+  CorridorSearch search;
   ClearanceGrid grid(world, box, settings);
   const long source = entryCell(grid, from), target = entryCell(grid, to);
-  if (source < 0 || target < 0)
-    return std::nullopt;
+  if (source < 0 || target < 0) {
+    search.outcome = CorridorOutcome::kBlockedEnd;
+    return search;
+  }
 
   // A* with the straight-line distance as heuristic (admissible: every move costs at least its
-  // length).
+  // length). Each queue entry carries the cost it was pushed with, compared exactly with the
+  // cell's best: an entry is stale only when a cheaper one was pushed since.
   const double c0 = 2.0 * settings.min_clearance;
   const Eigen::Vector3d goal_centre = grid.centre(grid.cellOf(target));
-  std::vector<float> cost(grid.size(), std::numeric_limits<float>::infinity());
+  std::vector<double> cost(grid.size(), std::numeric_limits<double>::infinity());
   std::vector<long> parent(grid.size(), -1);
-  using Entry = std::pair<double, long>;  // f, cell
+  struct Entry {
+    double f, g;
+    long id;
+    bool operator>(const Entry& o) const { return f != o.f ? f > o.f : id > o.id; }
+  };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  cost[source] = 0.0f;
-  open.push({(grid.centre(grid.cellOf(source)) - goal_centre).norm(), source});
-  long expanded = 0;
+  cost[source] = 0.0;
+  open.push({(grid.centre(grid.cellOf(source)) - goal_centre).norm(), 0.0, source});
+  long& expanded = search.expanded;
   bool reached = false;
   while (!open.empty() && expanded < settings.max_cells) {
-    const auto [f, id] = open.top();
+    const Entry top = open.top();
     open.pop();
-    const Eigen::Vector3i c = grid.cellOf(id);
-    if (f - (grid.centre(c) - goal_centre).norm() > cost[id] + 1e-9)
+    const long id = top.id;
+    if (top.g > cost[id])
       continue;  // a stale entry
+    const Eigen::Vector3i c = grid.cellOf(id);
     if (id == target) {
       reached = true;
       break;
     }
-    if (++expanded % 1000 == 0 && stop && stop())
-      return std::nullopt;
+    if (++expanded % 1000 == 0 && stop && stop()) {
+      search.outcome = CorridorOutcome::kStopped;
+      return search;
+    }
     for (int dk = -1; dk <= 1; ++dk)
       for (int dj = -1; dj <= 1; ++dj)
         for (int di = -1; di <= 1; ++di) {
@@ -163,14 +189,16 @@ std::optional<Corridor> findCorridor(CollisionWorld& world, const Eigen::Vector3
                               (1.0 + (c0 / room) * (c0 / room));
           const double g = cost[id] + step;
           if (g < cost[nid]) {
-            cost[nid] = static_cast<float>(g);
+            cost[nid] = g;
             parent[nid] = id;
-            open.push({g + (grid.centre(n) - goal_centre).norm(), nid});
+            open.push({g + (grid.centre(n) - goal_centre).norm(), g, nid});
           }
         }
   }
-  if (!reached)
-    return std::nullopt;
+  if (!reached) {
+    search.outcome = open.empty() ? CorridorOutcome::kNoPassage : CorridorOutcome::kCellBudget;
+    return search;
+  }
 
   std::vector<Eigen::Vector3d> cells;
   for (long id = target; id >= 0; id = parent[id])
@@ -191,9 +219,17 @@ std::optional<Corridor> findCorridor(CollisionWorld& world, const Eigen::Vector3
   for (const Eigen::Vector3d& p : cells)
     if (points.empty() || (p - points.back()).norm() > 1e-9)
       points.push_back(p);
-  if (points.size() < 2)
-    return std::nullopt;
-  return Corridor(std::move(points));
+  if (points.size() < 2) {
+    // Start and goal share a cell: a straight corridor between them, when they differ at all.
+    if ((to - from).norm() <= 1e-9) {
+      search.outcome = CorridorOutcome::kNoPassage;
+      return search;
+    }
+    points = {from, to};
+  }
+  search.outcome = CorridorOutcome::kFound;
+  search.corridor = Corridor(std::move(points));
+  return search;
 }
 
 PipeEnds layAlong(const Corridor& corridor, double s, double length, bool forward) {

@@ -48,14 +48,29 @@ class Corridor {
   std::vector<double> arc_;  ///< arc_[i]: length up to points_[i]
 };
 
-/// The corridor from `from` to `to` inside `box`, or nullopt when the grid holds none (either
-/// end too near an obstacle, or the free cells do not join them) or `stop` returns true (it is
-/// asked every thousand cells). The world's obstacles are queried with points only; its lattice
-/// is left as it is.
-std::optional<Corridor> findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
-                                     const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
-                                     const CorridorSettings& settings,
-                                     const std::function<bool()>& stop = {});
+/// How a corridor search ended.
+enum class CorridorOutcome {
+  kFound,
+  kBlockedEnd,  ///< the start or the goal has no admitted cell within two cells of it
+  kNoPassage,   ///< every admitted cell reachable from the start was searched: none joins them
+  kCellBudget,  ///< CorridorSettings::max_cells expanded before reaching the goal
+  kStopped,     ///< `stop` returned true (the time limit, or Ctrl-C)
+};
+const char* toString(CorridorOutcome outcome);
+
+struct CorridorSearch {
+  CorridorOutcome outcome = CorridorOutcome::kNoPassage;
+  std::optional<Corridor> corridor;  ///< set when outcome is kFound
+  long expanded = 0;                 ///< cells expanded by A*
+};
+
+/// The corridor from `from` to `to` inside `box`, or why there is none. `stop` is asked every
+/// thousand cells. The world's obstacles are queried with points only; its lattice is left as it
+/// is.
+CorridorSearch findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
+                            const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
+                            const CorridorSettings& settings,
+                            const std::function<bool()>& stop = {});
 
 /// A corridor and which way the pipe lies along it: direction +1 when face B leads (is further
 /// along the curve than face A) at both start and goal, −1 when A leads at both, 0 when they

@@ -46,6 +46,26 @@ struct MinDistance : btCollisionWorld::ContactResultCallback {
   }
 };
 
+// The smallest reported distance per obstacle; obstacles carry their index as user index.
+struct MinDistancePerObstacle : btCollisionWorld::ContactResultCallback {
+  std::vector<double> min;
+  explicit MinDistancePerObstacle(size_t obstacles)
+      : min(obstacles, std::numeric_limits<double>::infinity()) {
+    m_collisionFilterGroup = kCellGroup;
+    m_collisionFilterMask = kObstacleGroup;
+  }
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                           const btCollisionObjectWrapper* b, int, int) override {
+    // contactTest(cell) puts the cell first; the obstacle is the other one.
+    const int index = b->getCollisionObject()->getUserIndex();
+    const int other = a->getCollisionObject()->getUserIndex();
+    const int obstacle = index >= 0 ? index : other;
+    if (obstacle >= 0 && static_cast<size_t>(obstacle) < min.size())
+      min[obstacle] = std::min(min[obstacle], static_cast<double>(cp.getDistance()));
+    return 0;
+  }
+};
+
 }  // namespace
 
 struct CollisionWorld::Impl {
@@ -83,6 +103,7 @@ struct CollisionWorld::Impl {
     o.object = std::make_unique<btCollisionObject>();
     o.object->setCollisionShape(o.shape.get());
     o.object->setWorldTransform(bt(at));
+    o.object->setUserIndex(static_cast<int>(obstacles.size()));
     world.addCollisionObject(o.object.get(), kObstacleGroup, kCellGroup);
     obstacles.push_back(std::move(o));
     return static_cast<int>(obstacles.size()) - 1;
@@ -119,10 +140,13 @@ struct CollisionWorld::Impl {
   }
 
   // Is point p inside a closed mesh: the parity of a ray's surface crossings.
-  bool insideClosedMesh(const Eigen::Vector3d& p) {
+  bool insideClosedMesh(const Eigen::Vector3d& p) { return insideClosedMesh(p, -1); }
+
+  // The same for one obstacle (only >= 0) or any.
+  bool insideClosedMesh(const Eigen::Vector3d& p, int only) {
     bool any_closed = false;
-    for (const Obstacle& o : obstacles)
-      any_closed = any_closed || o.closed;
+    for (size_t i = 0; i < obstacles.size(); ++i)
+      any_closed = any_closed || (obstacles[i].closed && (only < 0 || int(i) == only));
     if (!any_closed)
       return false;
     // A direction unlikely to graze an edge or a vertex of a hand-made mesh.
@@ -131,13 +155,14 @@ struct CollisionWorld::Impl {
     hits.m_collisionFilterGroup = kCellGroup;
     hits.m_collisionFilterMask = kObstacleGroup;
     world.rayTest(hits.m_rayFromWorld, hits.m_rayToWorld, hits);
-    for (const Obstacle& o : obstacles) {
-      if (!o.closed)
+    for (size_t i = 0; i < obstacles.size(); ++i) {
+      const Obstacle& o = obstacles[i];
+      if (!o.closed || (only >= 0 && int(i) != only))
         continue;
       std::vector<double> fractions;
-      for (int i = 0; i < hits.m_collisionObjects.size(); ++i)
-        if (hits.m_collisionObjects[i] == o.object.get())
-          fractions.push_back(hits.m_hitFractions[i]);
+      for (int h = 0; h < hits.m_collisionObjects.size(); ++h)
+        if (hits.m_collisionObjects[h] == o.object.get())
+          fractions.push_back(hits.m_hitFractions[h]);
       std::sort(fractions.begin(), fractions.end());
       // A crossing through a shared edge is reported by both triangles: count it once.
       fractions.erase(std::unique(fractions.begin(), fractions.end(),
@@ -216,6 +241,7 @@ void CollisionWorld::setLattice(const Lattice& lattice) {
         hull->recalcLocalAabb();
         auto object = std::make_unique<btCollisionObject>();
         object->setCollisionShape(hull.get());
+        object->setUserIndex(-1);  // not an obstacle
         w.world.addCollisionObject(object.get(), kCellGroup, kObstacleGroup);
         w.hulls.push_back(std::move(hull));
         w.cells.push_back(std::move(object));
@@ -262,6 +288,26 @@ double CollisionWorld::pointClearance(const Eigen::Vector3d& p, double max_dista
     return std::isfinite(result.min) ? -(result.min + max_distance) : -max_distance;
   return std::isfinite(result.min) ? std::min(result.min + max_distance, max_distance)
                                    : max_distance;
+}
+
+std::vector<double> CollisionWorld::clearances(double max_distance) {
+  assert(max_distance > 0.0);
+  Impl& w = *impl_;
+  w.setCellMargin(max_distance);
+  MinDistancePerObstacle result(w.obstacles.size());
+  for (auto& c : w.cells)
+    w.world.contactTest(c.get(), result);
+  std::vector<double> out(w.obstacles.size());
+  const Eigen::Vector3d mass0 =
+      w.X.rows() > 0 ? Eigen::Vector3d(w.pose * Eigen::Vector3d(w.X.row(0).transpose()))
+                     : Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < out.size(); ++i) {
+    const double reported = result.min[i];
+    const bool inside = w.X.rows() > 0 && w.insideClosedMesh(mass0, static_cast<int>(i));
+    out[i] = !std::isfinite(reported) ? (inside ? -max_distance : max_distance)
+                                      : std::min(reported + max_distance, max_distance);
+  }
+  return out;
 }
 
 double CollisionWorld::clearance(double max_distance) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <vector>
 
 #include "sim/lattice.h"
 #include "sim/triangle_mesh.h"
@@ -39,6 +40,8 @@ class CollisionWorld {
   /// The smallest distance between a cell and an obstacle [m], negative for penetration depth,
   /// and at most max_distance (returned when nothing is nearer).
   double clearance(double max_distance);
+  /// clearance(max_distance) per obstacle, in the order they were added (#obstacles).
+  std::vector<double> clearances(double max_distance);
   /// The distance from point p [world] to the nearest obstacle [m], at most max_distance;
   /// negative (at least -max_distance) inside a closed mesh or a solid primitive.
   double pointClearance(const Eigen::Vector3d& p, double max_distance);

@@ -1,0 +1,113 @@
+#include "planning/planner_algorithms.h"
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include <array>
+#include <cassert>
+
+namespace defvol {
+
+namespace og = ompl::geometric;
+
+namespace {
+
+struct Named {
+  PlannerAlgorithm algorithm;
+  const char* name;
+};
+constexpr std::array<Named, 6> kAlgorithms = {{{PlannerAlgorithm::kPRM, "prm"},
+                                               {PlannerAlgorithm::kLazyPRM, "lazy_prm"},
+                                               {PlannerAlgorithm::kRRTConnect, "rrt_connect"},
+                                               {PlannerAlgorithm::kKPIECE, "kpiece"},
+                                               {PlannerAlgorithm::kBiEST, "biest"},
+                                               {PlannerAlgorithm::kBITstar, "bit_star"}}};
+
+// OMPL's planners draw from an RNG member seeded from a process-wide sequence; reseeding it
+// makes a run a function of its own seed, whatever ran before in the process.
+class SeededRRTConnect : public og::RRTConnect {
+ public:
+  SeededRRTConnect(const ompl::base::SpaceInformationPtr& si, std::uint32_t seed)
+      : og::RRTConnect(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededKPIECE : public og::KPIECE1 {
+ public:
+  SeededKPIECE(const ompl::base::SpaceInformationPtr& si, std::uint32_t seed) : og::KPIECE1(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededBiEST : public og::BiEST {
+ public:
+  SeededBiEST(const ompl::base::SpaceInformationPtr& si, std::uint32_t seed) : og::BiEST(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+}  // namespace
+
+const char* toString(PlannerAlgorithm a) {
+  for (const Named& n : kAlgorithms)
+    if (n.algorithm == a)
+      return n.name;
+  return "?";
+}
+
+std::optional<PlannerAlgorithm> plannerAlgorithm(const std::string& s) {
+  for (const Named& n : kAlgorithms)
+    if (s == n.name)
+      return n.algorithm;
+  return std::nullopt;
+}
+
+std::string plannerAlgorithmNames() {
+  std::string out;
+  for (const Named& n : kAlgorithms)
+    out += (out.empty() ? "" : ", ") + std::string(n.name);
+  return out;
+}
+
+ompl::base::PlannerPtr makeOmplPlanner(PlannerAlgorithm a,
+                                       const ompl::base::SpaceInformationPtr& si,
+                                       std::uint32_t seed, double range) {
+  switch (a) {
+    case PlannerAlgorithm::kLazyPRM: {
+      auto p = std::make_shared<og::LazyPRM>(si);
+      p->setRange(range);
+      return p;
+    }
+    case PlannerAlgorithm::kRRTConnect: {
+      auto p = std::make_shared<SeededRRTConnect>(si, seed);
+      p->setRange(range);
+      return p;
+    }
+    case PlannerAlgorithm::kKPIECE: {
+      auto p = std::make_shared<SeededKPIECE>(si, seed);
+      p->setRange(range);
+      return p;
+    }
+    case PlannerAlgorithm::kBiEST: {
+      auto p = std::make_shared<SeededBiEST>(si, seed);
+      p->setRange(range);
+      return p;
+    }
+    case PlannerAlgorithm::kBITstar: {
+      auto p = std::make_shared<og::BITstar>(si);
+      p->setStopOnSolnImprovement(true);  // the first solution: smoothing follows
+      return p;
+    }
+    case PlannerAlgorithm::kPRM:
+      break;
+  }
+  assert(false && "prm is driven by QuasiStaticPRM, not made here");
+  return nullptr;
+}
+
+}  // namespace defvol

@@ -1,0 +1,90 @@
+#include "planning/search.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <chrono>
+
+#include "planning/planner_algorithms.h"
+#include "planning/roadmap_planner.h"
+
+namespace defvol {
+
+namespace ob = ompl::base;
+
+SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
+                           const PlannerSettings& settings, std::uint32_t seed,
+                           const StopCondition& stop, const SearchProgressCallback& progress) {
+  QuasiStaticPRM prm(si, seed);
+  prm.setProblemDefinition(pdef);
+  prm.setMaxNearestNeighbors(static_cast<unsigned>(settings.neighbours));
+  prm.setup();
+
+  const ob::State* goal = pdef->getGoal()->as<ob::GoalState>()->getState();
+  const auto startV = prm.addNode(pdef->getStartState(0));
+  const auto goalV = prm.addNode(goal);
+  const auto report = [&](bool solved) {
+    if (progress)
+      progress({prm.milestoneCount(), prm.edgeCount(), prm.components(),
+                solved ? 0.0 : prm.closestInComponent(startV, goal)});
+  };
+
+  constexpr int kRoundMilestones = 10;
+  bool solved = prm.connected(startV, goalV);
+  while (!solved && !stop()) {
+    for (int i = 0; i < kRoundMilestones && !solved && !stop(); ++i) {
+      prm.grow(1, stop);
+      solved = prm.connected(startV, goalV);
+    }
+    for (int i = 0; i < settings.enhancement_nodes && !solved && !stop(); ++i) {
+      prm.enhance(1, stop);
+      solved = prm.connected(startV, goalV);
+    }
+    report(solved);
+  }
+  SearchResult result;
+  result.nodes = prm.milestoneCount();
+  result.edges = prm.edgeCount();
+  result.components = prm.components();
+  if (solved) {
+    report(true);
+    result.states = prm.path(startV, goalV);
+  }
+  return result;
+}
+
+SearchResult searchOmpl(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
+                        const PlannerSettings& settings, std::uint32_t seed, double length,
+                        const StopCondition& stop, const SearchProgressCallback& progress) {
+  const ob::PlannerPtr planner =
+      makeOmplPlanner(settings.algorithm, si, seed, settings.range * length);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  // A progress line once a second, from the termination condition OMPL polls.
+  auto last = std::chrono::steady_clock::now();
+  const ob::PlannerTerminationCondition ptc([&] {
+    if (progress && std::chrono::steady_clock::now() - last > std::chrono::seconds(1)) {
+      last = std::chrono::steady_clock::now();
+      progress({0, 0, 0, 0.0});
+    }
+    return stop();
+  });
+  const ob::PlannerStatus status = planner->solve(ptc);
+  SearchResult result;
+  ob::PlannerData data(si);
+  planner->getPlannerData(data);
+  result.nodes = data.numVertices();
+  result.edges = data.numEdges();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
+    return result;
+  auto& path = static_cast<ompl::geometric::PathGeometric&>(*pdef->getSolutionPath());
+  for (const ob::State* s : path.getStates())
+    result.states.push_back(si->cloneState(s));
+  if (progress)
+    progress({result.nodes, result.edges, 0, 0.0});
+  return result;
+}
+
+}  // namespace defvol

@@ -1,0 +1,43 @@
+#pragma once
+// The search for a sequence of waypoints from start to goal, by the chosen algorithm
+// (planner_algorithms.h): either our deterministic PRM rounds or one of OMPL's planners. Every
+// consecutive pair of waypoints is a motion the validator accepted (and recorded).
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "planning/configuration.h"
+
+namespace defvol {
+
+struct SearchProgress {
+  unsigned long nodes = 0, edges = 0, components = 0;
+  double closest = 0.0;  ///< distance from the goal to the start's component (0 once solved)
+};
+
+struct SearchResult {
+  std::vector<ompl::base::State*> states;  ///< start to goal, owned by the caller; empty: none
+  unsigned long nodes = 0, edges = 0, components = 0;
+};
+
+using StopCondition = std::function<bool()>;
+using SearchProgressCallback = std::function<void(const SearchProgress&)>;
+
+/// PRM in rounds: 10 sampled milestones, then settings.enhancement_nodes enhancement nodes,
+/// querying after every node, until start and goal are connected or stop() is true.
+SearchResult searchRoadmap(const ompl::base::SpaceInformationPtr& si,
+                           const ompl::base::ProblemDefinitionPtr& pdef,
+                           const PlannerSettings& settings, std::uint32_t seed,
+                           const StopCondition& stop, const SearchProgressCallback& progress);
+
+/// One of OMPL's planners, run until it finds an exact solution or stop() is true.
+///   length  the pipe's rest length [m] (the range is settings.range × length)
+SearchResult searchOmpl(const ompl::base::SpaceInformationPtr& si,
+                        const ompl::base::ProblemDefinitionPtr& pdef,
+                        const PlannerSettings& settings, std::uint32_t seed, double length,
+                        const StopCondition& stop, const SearchProgressCallback& progress);
+
+}  // namespace defvol
