@@ -94,10 +94,10 @@ PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const 
       st.placements_free, st.placements_tried);
   if (st.corridor_length > 0.0)
     fmt::print(
-        "  corridor {:.2f} m through the workspace ({:.2f} s); {} deformations laid along it, {} "
-        "valid, {} free\n",
-        st.corridor_length, st.corridor_seconds, st.deformations_laid, st.deformations_laid_valid,
-        st.placements_laid_free);
+        "  corridor {} route(s), the first {:.2f} m ({:.2f} s); {} deformations laid along them, "
+        "{} valid, {} free; {} end shapes re-placed\n",
+        st.corridor_routes, st.corridor_length, st.corridor_seconds, st.deformations_laid,
+        st.deformations_laid_valid, st.placements_laid_free, st.end_shapes_placed);
   else if (!st.corridor_outcome.empty())
     fmt::print("  corridor none: {} ({} cells searched, {:.2f} s)\n",
                corridorWhy(st.corridor_outcome), st.corridor_cells, st.corridor_seconds);

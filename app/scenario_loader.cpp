@@ -313,6 +313,10 @@ void readPlanner(const Field& field, PlannerSettings& p) {
     p.nodes_per_deformation = static_cast<int>(f.get("nodes_per_deformation").integer(1, 100000));
   if (f.has("neighbours"))
     p.neighbours = static_cast<int>(f.get("neighbours").integer(1, 10000));
+  if (f.has("rigid_neighbours"))
+    p.rigid_neighbours = static_cast<int>(f.get("rigid_neighbours").integer(0, 10000));
+  if (f.has("connect_within_components"))
+    p.connect_within_components = f.get("connect_within_components").boolean();
   if (f.has("enhancement_nodes"))
     p.enhancement_nodes = static_cast<int>(f.get("enhancement_nodes").integer(0, 10000000));
   if (f.has("seed")) {
@@ -328,6 +332,16 @@ void readPlanner(const Field& field, PlannerSettings& p) {
     p.bridge_fraction = f.get("bridge_fraction").number(0.0, 1.0);
   if (f.has("corridor_fraction"))
     p.corridor_fraction = f.get("corridor_fraction").number(0.0, 1.0);
+  if (f.has("end_shape_fraction")) {
+    const Field e = f.get("end_shape_fraction");
+    p.end_shape_fraction = e.number(0.0, 1.0);
+    if (p.corridor_fraction + p.end_shape_fraction > 1.0 + 1e-12)
+      e.fail("corridor_fraction + end_shape_fraction is " +
+                 formatNumber(p.corridor_fraction + p.end_shape_fraction) + ", above 1",
+             "fractions of the deformations that add up to at most 1");
+  }
+  if (f.has("corridors"))
+    p.corridors = static_cast<int>(f.get("corridors").integer(0, 20));
 }
 
 void readRender(const Field& field, RenderOptions& r) {

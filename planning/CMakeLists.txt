@@ -7,6 +7,7 @@ find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 add_library(defvol_planning
   configuration.cpp
   configuration_space.cpp
+  deformation_sampler.cpp
   local_planner.cpp
   ompl_glue.cpp
   path_smoothing.cpp

@@ -39,6 +39,12 @@ struct PlannerSettings {
   double range = 0.25;
   int nodes_per_deformation = 20;  ///< N: rigid placements tried per valid deformation
   int neighbours = 5;              ///< K: nearest neighbours a new node is connected to
+  /// PRM: also connect a new node to this many nearest nodes of the same shape (rigid motions,
+  /// collision checks only; roadmap_planner.h). 0: the paper's K nearest only.
+  int rigid_neighbours = 10;
+  /// PRM: also try edges between nodes already connected (the paper's PRM does; they add
+  /// cycles, not connectivity, and smoothing shortens the path anyway).
+  bool connect_within_components = false;
   /// M: extra nodes in difficult regions (OMPL's expandRoadmap) after every round of 10
   /// sampled milestones.
   int enhancement_nodes = 10;
@@ -52,6 +58,11 @@ struct PlannerSettings {
   /// Free objects: the fraction of deformations laid along the workspace corridor from start
   /// to goal (workspace_corridor.h) instead of drawn uniformly; 0 turns the corridor off.
   double corridor_fraction = 0.5;
+  /// Free objects: the fraction of deformations that re-place the start's or the goal's own
+  /// shape (deformation_sampler.h); corridor_fraction + end_shape_fraction ≤ 1.
+  double end_shape_fraction = 0.2;
+  /// Corridors searched: each the next-best route avoiding the ones before (at most).
+  int corridors = 3;
 
   SolverKind solver = SolverKind::kNewton;
   bool warm_start = true;  ///< continuation from the previous step's shape (else the guess)

@@ -114,6 +114,8 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
     return plan;
   };
   while (path.t() < 1.0) {
+    if (ctx.stopRequested())
+      return done(Rejection::kStopped);
     const double t_next = std::min(1.0, path.t() + dt);
     const Configuration next = interpolate(a, b, t_next);
     Deformation d = path.trial(t_next);

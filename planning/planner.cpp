@@ -12,6 +12,7 @@
 #include <mutex>
 
 #include "planning/configuration_space.h"
+#include "planning/deformation_sampler.h"
 #include "planning/ompl_glue.h"
 #include "planning/path_smoothing.h"
 #include "planning/path_states.h"
@@ -73,12 +74,13 @@ std::string describe(PlanningContext& ctx, const Deformation& d) {
   }
 }
 
-/// The start-to-goal corridor for a free object, with the way the pipe lies along it; nullopt
-/// for an anchored object, with the corridor off, or when the workspace holds none.
+/// The corridors from start to goal: for a free object, of the shape's centroid, with the way
+/// the pipe lies along each; for an anchored one, of face B's centre, with the way B faces.
+/// nullopt with the corridor off or when the workspace holds none.
 std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
                                            const std::function<bool()>& stop) {
   const PlanningProblem& problem = ctx.problem();
-  if (problem.anchor || ctx.settings().corridor_fraction <= 0.0)
+  if (ctx.settings().corridor_fraction <= 0.0 || ctx.settings().corridors <= 0)
     return std::nullopt;
   const auto t0 = Clock::now();
   const Lattice& lattice = ctx.lattice();
@@ -88,29 +90,58 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
   // The centre line must keep the section's half-diagonal plus the margin from the walls.
   settings.min_clearance = 0.5 * std::hypot(extent.y(), extent.z()) + problem.clearance;
   settings.cell = std::clamp(settings.min_clearance, 0.02, 0.1);
-  // Face A stays in the position bounds; the pipe reaches at most its length beyond them.
-  const Eigen::Vector3d reach = Eigen::Vector3d::Constant(lattice.length());
-  const Eigen::AlignedBox3d box(problem.bounds.position_min - reach,
-                                problem.bounds.position_max + reach);
-  const auto centroid = [&](const Configuration& c) -> Eigen::Vector3d {
-    return c.pose * Eigen::Vector3d(ctx.deformation(c.constraint).shape.colwise().mean());
-  };
-  CorridorSearch search = findCorridor(ctx.world(), centroid(problem.start), centroid(problem.goal),
-                                       box, settings, stop);
+  settings.avoid_radius = std::max(2.0 * settings.min_clearance, 2.0 * settings.cell);
+  Eigen::AlignedBox3d box;
+  Eigen::Vector3d from, to;
+  if (problem.anchor) {
+    // Face B stays in the constraint bounds, in A's frame.
+    const Bounds& b = problem.bounds;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d local(corner & 1 ? b.constraint_max[0] : b.constraint_min[0],
+                                  corner & 2 ? b.constraint_max[1] : b.constraint_min[1],
+                                  corner & 4 ? b.constraint_max[2] : b.constraint_min[2]);
+      box.extend(*problem.anchor * local);
+    }
+    from = *problem.anchor * problem.start.constraint.centre();
+    to = *problem.anchor * problem.goal.constraint.centre();
+  } else {
+    // Face A stays in the position bounds; the pipe reaches at most its length beyond them.
+    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(lattice.length());
+    box = Eigen::AlignedBox3d(problem.bounds.position_min - reach,
+                              problem.bounds.position_max + reach);
+    const auto centroid = [&](const Configuration& c) -> Eigen::Vector3d {
+      return c.pose * Eigen::Vector3d(ctx.deformation(c.constraint).shape.colwise().mean());
+    };
+    from = centroid(problem.start);
+    to = centroid(problem.goal);
+  }
+  CorridorSet set =
+      findCorridors(ctx.world(), from, to, box, settings, ctx.settings().corridors, stop);
   ctx.stats.corridor_seconds = since(t0);
-  ctx.stats.corridor_outcome = toString(search.outcome);
-  ctx.stats.corridor_cells = search.expanded;
-  if (!search.corridor)
+  ctx.stats.corridor_outcome = toString(set.outcome);
+  ctx.stats.corridor_cells = set.expanded;
+  ctx.stats.corridor_routes = static_cast<long>(set.corridors.size());
+  if (set.corridors.empty())
     return std::nullopt;
-  std::optional<Corridor>& corridor = search.corridor;
-  ctx.stats.corridor_length = corridor->length();
-  // Which face leads along the corridor, at the start and at the goal.
-  const auto leads = [&](const Configuration& c) {
-    const Eigen::Vector3d b = c.pose * c.constraint.centre();
-    return corridor->project(b) > corridor->project(c.pose.translation()) ? 1 : -1;
-  };
-  const int at_start = leads(problem.start), at_goal = leads(problem.goal);
-  return CorridorGuide{std::move(*corridor), at_start == at_goal ? at_start : 0};
+  ctx.stats.corridor_length = set.corridors.front().length();
+  CorridorGuide guide;
+  guide.anchored = problem.anchor.has_value();
+  guide.min_clearance = settings.min_clearance;
+  for (Corridor& corridor : set.corridors) {
+    // Free: which face leads along the corridor. Anchored: does B face the way it travels.
+    const auto leads = [&](const Configuration& c) {
+      const Eigen::Vector3d b = c.pose * c.constraint.centre();
+      if (guide.anchored) {
+        const double s = corridor.project(b);
+        const Eigen::Vector3d axis = c.pose.linear() * c.constraint.axis();
+        return axis.dot(corridor.tangent(s, 2.0 * lattice.spacing()[0])) >= 0.0 ? 1 : -1;
+      }
+      return corridor.project(b) > corridor.project(c.pose.translation()) ? 1 : -1;
+    };
+    const int at_start = leads(problem.start), at_goal = leads(problem.goal);
+    guide.routes.push_back({std::move(corridor), at_start == at_goal ? at_start : 0});
+  }
+  return guide;
 }
 
 }  // namespace
@@ -189,6 +220,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   const auto stopped = [&] {
     return (callbacks.stop && callbacks.stop->load()) || since(t0) > settings.time_limit;
   };
+  ctx.setStop(stopped);
   const std::optional<CorridorGuide> guide = corridorGuide(ctx, stopped);
   const std::uint32_t sampler_seed = subSeed(settings.seed, 2);
   const CorridorGuide* guide_ptr = guide ? &*guide : nullptr;
@@ -212,7 +244,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   };
   SearchResult found =
       settings.algorithm == PlannerAlgorithm::kPRM
-          ? searchRoadmap(si, pdef, settings, subSeed(settings.seed, 3), stopped, progress)
+          ? searchRoadmap(si, pdef, settings, subSeed(settings.seed, 3), space, stopped, progress)
           : searchOmpl(si, pdef, settings, subSeed(settings.seed, 3), lattice.length(), stopped,
                        progress);
   report.roadmap_seconds = since(t0);
@@ -241,6 +273,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   report.max_energy = after.max_energy;
 
   // ---- the dense path: every accepted step, recomputed exactly ----
+  ctx.setStop({});  // replays do not stop: their steps were all accepted
   const auto t_path = Clock::now();
   for (const ob::State* s : states)
     result.waypoints.push_back(space.configuration(s));

@@ -1,6 +1,7 @@
 #include "planning/planner_algorithms.h"
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/samplers/informed/RejectionInfSampler.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
@@ -51,7 +52,27 @@ class SeededBiEST : public og::BiEST {
   }
 };
 
+// Path length, any path good enough (the planners stop at their first solution; smoothing
+// follows), with rejection sampling for informed planners: OMPL's direct informed sampler knows
+// only R^n, SE(2) and SE(3), not our compound space.
+class FirstSolutionPathLength : public ompl::base::PathLengthOptimizationObjective {
+ public:
+  explicit FirstSolutionPathLength(const ompl::base::SpaceInformationPtr& si)
+      : ompl::base::PathLengthOptimizationObjective(si) {
+    setCostThreshold(infiniteCost());
+  }
+  ompl::base::InformedSamplerPtr allocInformedStateSampler(
+      const ompl::base::ProblemDefinitionPtr& problem, unsigned int max_calls) const override {
+    return std::make_shared<ompl::base::RejectionInfSampler>(problem, max_calls);
+  }
+};
+
 }  // namespace
+
+ompl::base::OptimizationObjectivePtr firstSolutionObjective(
+    const ompl::base::SpaceInformationPtr& si) {
+  return std::make_shared<FirstSolutionPathLength>(si);
+}
 
 const char* toString(PlannerAlgorithm a) {
   for (const Named& n : kAlgorithms)

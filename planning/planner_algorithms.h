@@ -10,6 +10,7 @@
 // - lazy_prm, rrt_connect, kpiece, biest, bit_star: OMPL's planners as they come, their own
 //   random generators seeded from the run's seed. Tree planners extend by `range` (state-space
 //   distance, about metres of mass motion) per step.
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/Planner.h>
 
 #include <cstdint>
@@ -25,6 +26,10 @@ const char* toString(PlannerAlgorithm a);
 std::optional<PlannerAlgorithm> plannerAlgorithm(const std::string& s);
 /// Every algorithm's name, for messages: "prm, lazy_prm, …".
 std::string plannerAlgorithmNames();
+
+/// The objective OMPL's planners are given: path length, the first solution good enough.
+ompl::base::OptimizationObjectivePtr firstSolutionObjective(
+    const ompl::base::SpaceInformationPtr& si);
 
 /// One of OMPL's planners (not kPRM, which roadmap_planner.h drives), its randomness seeded.
 ///   range  the largest state-space distance a tree planner extends by in one step

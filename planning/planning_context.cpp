@@ -43,6 +43,8 @@ const char* toString(Rejection r) {
       return "snap_through";
     case Rejection::kOtherEndShape:
       return "other_end_shape";
+    case Rejection::kStopped:
+      return "stopped";
   }
   return "?";
 }

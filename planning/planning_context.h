@@ -4,6 +4,7 @@
 // and the collision world it wraps. Every query is timed so that a report can split the time
 // into minimization, collision and graph work.
 #include <array>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -28,8 +29,9 @@ enum class Rejection {
   kCollision,         ///< nearer to an obstacle than the clearance margin
   kSnapThrough,       ///< the shape jumps between steps, however small the step
   kOtherEndShape,     ///< continuation arrives at another equilibrium than the end node's
+  kStopped,           ///< the planner's time ran out (or Ctrl-C) during the motion
 };
-constexpr int kRejectionCount = 9;
+constexpr int kRejectionCount = 10;
 const char* toString(Rejection r);
 
 /// An equilibrium shape for one constraint, in face A's frame.
@@ -48,12 +50,14 @@ struct PlanningStats {
   long deformations_sampled = 0;  ///< random constraints minimized for new nodes
   long deformations_valid = 0;
   long deformations_laid = 0;  ///< of those sampled, laid along the corridor
+  long end_shapes_placed = 0;  ///< deformations that re-place the start's or the goal's shape
   long deformations_laid_valid = 0;
   long placements_laid_free = 0;
   double corridor_seconds = 0.0;  ///< finding the corridor
   double corridor_length = 0.0;   ///< [m]; 0 when there is none
   std::string corridor_outcome;   ///< toString(CorridorOutcome), "" when none was searched for
   long corridor_cells = 0;        ///< cells the corridor search expanded
+  long corridor_routes = 0;       ///< corridors found (the first, then next-best routes)
   long placements_tried = 0;      ///< rigid transforms of valid deformations
   long placements_free = 0;
   long edges_tried = 0;
@@ -87,6 +91,10 @@ class PlanningContext {
   CollisionWorld& world() { return world_; }
   /// Largest allowed mass motion between consecutive states [m].
   double stepBound() const { return step_bound_; }
+  /// The planner's stop condition (time limit, Ctrl-C), asked between local-planner steps so
+  /// that a long motion does not run past the limit; none by default.
+  void setStop(std::function<bool()> stop) { stop_ = std::move(stop); }
+  bool stopRequested() const { return stop_ && stop_(); }
 
   /// The node shape for a constraint: one a continuation reached (remember()), else the cached
   /// minimum from the Hermite guess, minimized now when not cached (or the cache is off).
@@ -123,6 +131,7 @@ class PlanningContext {
   std::map<Key, Deformation> continued_;  ///< reached by continuation
   std::set<Key> nodes_;
   Deformation scratch_;  ///< the last uncached lookup (cache off)
+  std::function<bool()> stop_;
 };
 
 }  // namespace defvol

@@ -5,7 +5,10 @@
 // expandRoadmap around poorly connected nodes), and the query runs between rounds.
 #include <ompl/geometric/planners/prm/PRM.h>
 
+#include <array>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <vector>
 
 namespace defvol {
@@ -14,6 +17,16 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
  public:
   QuasiStaticPRM(const ompl::base::SpaceInformationPtr& si, std::uint32_t seed);
 
+  /// Connects every new milestone to its K nearest neighbours (setMaxNearestNeighbors) and also
+  /// to the `rigid` nearest milestones of the same shape (`shape` gives a state's constraint):
+  /// an edge between two placements of one equilibrium is a rigid motion, checked for collision
+  /// only, so these are cheap and make each shape's placements a rigid-body roadmap of their own.
+  /// Call after setup().
+  void connectSameShape(unsigned rigid,
+                        std::function<std::array<double, 5>(const ompl::base::State*)> shape);
+  /// Tries no edge between two milestones already in one component: such an edge adds a cycle,
+  /// not connectivity, and each costs a continuation of minimizations.
+  void skipSameComponent();
   /// Adds a milestone (connecting it to its K nearest neighbours); returns its vertex.
   Vertex addNode(const ompl::base::State* state);
   /// Grows by `milestones` sampled milestones, or until stop() is true.
@@ -26,6 +39,10 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   unsigned long components();
   /// The vertex of a's component nearest to b, and its distance.
   double closestInComponent(Vertex a, const ompl::base::State* b);
+
+ private:
+  std::map<std::array<double, 5>, std::vector<Vertex>> by_shape_;
+  std::vector<Vertex> neighbours_;
 };
 
 }  // namespace defvol

@@ -1,12 +1,13 @@
 #include "planning/search.h"
 
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include <chrono>
 
+#include "planning/configuration_space.h"
 #include "planning/planner_algorithms.h"
 #include "planning/roadmap_planner.h"
 
@@ -16,11 +17,21 @@ namespace ob = ompl::base;
 
 SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
                            const PlannerSettings& settings, std::uint32_t seed,
-                           const StopCondition& stop, const SearchProgressCallback& progress) {
+                           const ConfigurationSpace& space, const StopCondition& stop,
+                           const SearchProgressCallback& progress) {
   QuasiStaticPRM prm(si, seed);
   prm.setProblemDefinition(pdef);
   prm.setMaxNearestNeighbors(static_cast<unsigned>(settings.neighbours));
   prm.setup();
+  if (!settings.connect_within_components)
+    prm.skipSameComponent();
+  if (settings.rigid_neighbours > 0) {
+    prm.connectSameShape(static_cast<unsigned>(settings.rigid_neighbours),
+                         [&space](const ob::State* s) {
+                           const PipeConstraint c = space.configuration(s).constraint;
+                           return std::array<double, 5>{c.x, c.y, c.z, c.theta, c.phi};
+                         });
+  }
 
   const ob::State* goal = pdef->getGoal()->as<ob::GoalState>()->getState();
   const auto startV = prm.addNode(pdef->getStartState(0));
@@ -60,6 +71,7 @@ SearchResult searchOmpl(const ob::SpaceInformationPtr& si, const ob::ProblemDefi
                         const StopCondition& stop, const SearchProgressCallback& progress) {
   const ob::PlannerPtr planner =
       makeOmplPlanner(settings.algorithm, si, seed, settings.range * length);
+  pdef->setOptimizationObjective(firstSolutionObjective(si));
   planner->setProblemDefinition(pdef);
   planner->setup();
   // A progress line once a second, from the termination condition OMPL polls.

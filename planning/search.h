@@ -12,6 +12,10 @@
 #include "planning/configuration.h"
 
 namespace defvol {
+class ConfigurationSpace;
+}
+
+namespace defvol {
 
 struct SearchProgress {
   unsigned long nodes = 0, edges = 0, components = 0;
@@ -31,7 +35,8 @@ using SearchProgressCallback = std::function<void(const SearchProgress&)>;
 SearchResult searchRoadmap(const ompl::base::SpaceInformationPtr& si,
                            const ompl::base::ProblemDefinitionPtr& pdef,
                            const PlannerSettings& settings, std::uint32_t seed,
-                           const StopCondition& stop, const SearchProgressCallback& progress);
+                           const ConfigurationSpace& space, const StopCondition& stop,
+                           const SearchProgressCallback& progress);
 
 /// One of OMPL's planners, run until it finds an exact solution or stop() is true.
 ///   length  the pipe's rest length [m] (the range is settings.range × length)

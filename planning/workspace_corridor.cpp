@@ -8,13 +8,51 @@
 
 namespace defvol {
 
-Corridor::Corridor(std::vector<Eigen::Vector3d> points) : points_(std::move(points)) {
+Corridor::Corridor(std::vector<Eigen::Vector3d> points, std::vector<double> room)
+    : points_(std::move(points)), room_(std::move(room)) {
   assert(points_.size() >= 2);
+  assert(room_.empty() || room_.size() == points_.size());
   arc_.assign(points_.size(), 0.0);
   for (size_t i = 1; i < points_.size(); ++i) {
     arc_[i] = arc_[i - 1] + (points_[i] - points_[i - 1]).norm();
     assert(arc_[i] > arc_[i - 1]);
   }
+  narrow_cdf_.assign(points_.size(), 0.0);
+  double total = 0.0;
+  for (size_t i = 0; i < points_.size(); ++i) {
+    // Unknown room weighs every point alike; a point touching an obstacle is capped.
+    const double r = room_.empty() ? 1.0 : std::max(room_[i], 1e-4);
+    total += 1.0 / (r * r);
+    narrow_cdf_[i] = total;
+  }
+  for (double& c : narrow_cdf_)
+    c /= total;
+}
+
+size_t Corridor::segmentAt(double s) const {
+  if (s <= 0.0)
+    return 0;
+  if (s >= length())
+    return points_.size() - 2;
+  return static_cast<size_t>(std::upper_bound(arc_.begin(), arc_.end(), s) - arc_.begin()) - 1;
+}
+
+double Corridor::room(double s) const {
+  if (room_.empty())
+    return std::numeric_limits<double>::infinity();
+  const size_t i = segmentAt(s);
+  const double t = std::clamp((s - arc_[i]) / (arc_[i + 1] - arc_[i]), 0.0, 1.0);
+  return (1.0 - t) * room_[i] + t * room_[i + 1];
+}
+
+double Corridor::narrowArc(double u, double v) const {
+  const size_t i =
+      std::min(static_cast<size_t>(std::lower_bound(narrow_cdf_.begin(), narrow_cdf_.end(), u) -
+                                   narrow_cdf_.begin()),
+               points_.size() - 1);
+  const double before = i > 0 ? arc_[i] - arc_[i - 1] : 0.0;
+  const double after = i + 1 < arc_.size() ? arc_[i + 1] - arc_[i] : 0.0;
+  return std::clamp(arc_[i] - 0.5 * before + v * 0.5 * (before + after), 0.0, length());
 }
 
 Eigen::Vector3d Corridor::at(double s) const {
@@ -132,11 +170,40 @@ const char* toString(CorridorOutcome outcome) {
   return "?";
 }
 
+namespace {
+
+double distanceToPolyline(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < points.size(); ++i) {
+    const Eigen::Vector3d d = points[i + 1] - points[i];
+    const double t = std::clamp((p - points[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (points[i] + t * d - p).squaredNorm());
+  }
+  return std::sqrt(best);
+}
+
+}  // namespace
+
 CorridorSearch findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
                             const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
-                            const CorridorSettings& settings, const std::function<bool()>& stop) {
+                            const CorridorSettings& settings, const std::function<bool()>& stop,
+                            const std::vector<Corridor>& avoid) {
   CorridorSearch search;
   ClearanceGrid grid(world, box, settings);
+  // Cost factor per cell: avoid_factor near an earlier route, else 1 (computed once per cell).
+  std::vector<float> factor(avoid.empty() ? 0 : static_cast<size_t>(grid.size()), 0.0f);
+  const auto costFactor = [&](long id, const Eigen::Vector3d& centre) -> double {
+    if (avoid.empty())
+      return 1.0;
+    float& f = factor[static_cast<size_t>(id)];
+    if (f == 0.0f) {
+      f = 1.0f;
+      for (const Corridor& c : avoid)
+        if (distanceToPolyline(c.points(), centre) < settings.avoid_radius)
+          f = static_cast<float>(settings.avoid_factor);
+    }
+    return f;
+  };
   const long source = entryCell(grid, from), target = entryCell(grid, to);
   if (source < 0 || target < 0) {
     search.outcome = CorridorOutcome::kBlockedEnd;
@@ -186,7 +253,7 @@ CorridorSearch findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
             continue;
           const double room = grid.clearance(nid);
           const double step = settings.cell * std::sqrt(double(di * di + dj * dj + dk * dk)) *
-                              (1.0 + (c0 / room) * (c0 / room));
+                              (1.0 + (c0 / room) * (c0 / room)) * costFactor(nid, grid.centre(n));
           const double g = cost[id] + step;
           if (g < cost[nid]) {
             cost[nid] = g;
@@ -227,9 +294,40 @@ CorridorSearch findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
     }
     points = {from, to};
   }
+  std::vector<double> room;
+  for (const Eigen::Vector3d& p : points)
+    room.push_back(world.pointClearance(p, settings.max_clearance));
   search.outcome = CorridorOutcome::kFound;
-  search.corridor = Corridor(std::move(points));
+  search.corridor = Corridor(std::move(points), std::move(room));
   return search;
+}
+
+CorridorSet findCorridors(CollisionWorld& world, const Eigen::Vector3d& from,
+                          const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
+                          const CorridorSettings& settings, int count,
+                          const std::function<bool()>& stop) {
+  CorridorSet set;
+  for (int k = 0; k < count; ++k) {
+    CorridorSearch search = findCorridor(world, from, to, box, settings, stop, set.corridors);
+    set.expanded += search.expanded;
+    if (k == 0)
+      set.outcome = search.outcome;
+    if (!search.corridor)
+      break;
+    // New only if at least a third of it lies away from every earlier route.
+    const Corridor& c = *search.corridor;
+    int away = 0, samples = 0;
+    for (double s = 0.0; s <= c.length(); s += 0.5 * settings.cell, ++samples) {
+      bool near = false;
+      for (const Corridor& old : set.corridors)
+        near = near || distanceToPolyline(old.points(), c.at(s)) < settings.avoid_radius;
+      away += near ? 0 : 1;
+    }
+    if (k > 0 && 3 * away < samples)
+      break;
+    set.corridors.push_back(std::move(*search.corridor));
+  }
+  return set;
 }
 
 PipeEnds layAlong(const Corridor& corridor, double s, double length, bool forward) {

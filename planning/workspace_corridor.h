@@ -27,13 +27,16 @@ struct CorridorSettings {
   double min_clearance = 0.03;  ///< a centre-line point's least distance to an obstacle [m]
   double max_clearance = 0.25;  ///< clearances are measured up to this [m]
   long max_cells = 400000;      ///< give up after expanding this many cells
+  double avoid_radius = 0.1;    ///< findCorridors: the neighbourhood of an earlier route [m]
+  double avoid_factor = 5.0;    ///< findCorridors: its cost factor
 };
 
 /// A polyline with arc-length parametrization, extended straight beyond both ends.
 class Corridor {
  public:
   /// points  #P by 3 (P ≥ 2), consecutive points distinct
-  explicit Corridor(std::vector<Eigen::Vector3d> points);
+  /// room    #P clearances at the points [m], or empty when unknown
+  explicit Corridor(std::vector<Eigen::Vector3d> points, std::vector<double> room = {});
   double length() const { return arc_.back(); }
   /// The point at arc length s (any real s: straight extrapolation before 0 and after length).
   Eigen::Vector3d at(double s) const;
@@ -42,10 +45,19 @@ class Corridor {
   /// Arc length of the curve point nearest to p.
   double project(const Eigen::Vector3d& p) const;
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
+  /// The clearance at arc length s, interpolated between points (+inf when unknown) [m].
+  double room(double s) const;
+  /// An arc length where the corridor squeezes through: point i drawn with probability
+  /// proportional to 1 / room_i², then moved uniformly within half a segment either side.
+  ///   u, v  two uniform numbers in [0, 1)
+  double narrowArc(double u, double v) const;
 
  private:
+  size_t segmentAt(double s) const;
   std::vector<Eigen::Vector3d> points_;
-  std::vector<double> arc_;  ///< arc_[i]: length up to points_[i]
+  std::vector<double> arc_;         ///< arc_[i]: length up to points_[i]
+  std::vector<double> room_;        ///< room_[i]: clearance at points_[i], or empty
+  std::vector<double> narrow_cdf_;  ///< cumulative 1 / room², normalized
 };
 
 /// How a corridor search ended.
@@ -67,17 +79,39 @@ struct CorridorSearch {
 /// The corridor from `from` to `to` inside `box`, or why there is none. `stop` is asked every
 /// thousand cells. The world's obstacles are queried with points only; its lattice is left as it
 /// is.
+///   avoid  corridors found before: cells within settings.avoid_radius of them cost
+///          settings.avoid_factor times as much, so the search returns the next-best route
 CorridorSearch findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
                             const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
                             const CorridorSettings& settings,
-                            const std::function<bool()>& stop = {});
+                            const std::function<bool()>& stop = {},
+                            const std::vector<Corridor>& avoid = {});
 
-/// A corridor and which way the pipe lies along it: direction +1 when face B leads (is further
+/// Up to `count` corridors, each the next-best route avoiding those before it; a route that
+/// keeps within settings.avoid_radius of an earlier one for most of its length adds nothing
+/// and ends the list. The outcome is the first search's.
+struct CorridorSet {
+  CorridorOutcome outcome = CorridorOutcome::kNoPassage;
+  std::vector<Corridor> corridors;
+  long expanded = 0;  ///< over all searches
+};
+CorridorSet findCorridors(CollisionWorld& world, const Eigen::Vector3d& from,
+                          const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
+                          const CorridorSettings& settings, int count,
+                          const std::function<bool()>& stop = {});
+
+/// Corridors and which way the pipe lies along each: direction +1 when face B leads (is further
 /// along the curve than face A) at both start and goal, −1 when A leads at both, 0 when they
-/// disagree.
+/// disagree. For an anchored object the corridors are face B's (from where B starts to where it
+/// ends).
 struct CorridorGuide {
-  Corridor corridor;
-  int direction = 0;
+  struct Route {
+    Corridor corridor;
+    int direction = 0;
+  };
+  std::vector<Route> routes;  ///< at least one
+  bool anchored = false;
+  double min_clearance = 0.0;  ///< the clearance the routes were searched with [m]
 };
 
 /// Face A and face B centres, and their axes (A's pointing towards B, B's outward), in the world.

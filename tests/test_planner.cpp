@@ -10,6 +10,7 @@
 #include "app/scenario_loader.h"
 #include "app/scenario_world.h"
 #include "planning/planner.h"
+#include "planning/planner_algorithms.h"
 #include "planning/workspace_corridor.h"
 #include "sim/shape_checks.h"
 
@@ -134,6 +135,32 @@ TEST(Planner, SameSeedSameBytesDifferentSeedRuns) {
   const PlanResult c = planScenario(sc, other);
   EXPECT_EQ(c.report.status, PlanStatus::kSolved);
 }
+
+// Every OMPL planner plans through the same space, sampler, validity checker and continuation
+// validator: each one's path holds up from scratch, and its seed alone decides the path (two runs
+// in one process give the same bytes).
+class PlannerAlgorithms : public ::testing::TestWithParam<PlannerAlgorithm> {};
+
+TEST_P(PlannerAlgorithms, PathHoldsUpAndRepeatsItsBytes) {
+  const Scenario sc = smallPost();
+  PlannerSettings settings = generous(sc.planner);
+  settings.algorithm = GetParam();
+  const PlanResult r = planScenario(sc, settings);
+  expectPathHoldsUp(sc, r);
+  // KPIECE's cell chooser and BIT*'s graph keep private generators that OMPL seeds from a
+  // process-wide sequence: a second run in one process draws other numbers (each `defvol plan`
+  // process repeats itself). The others are reseeded from the run's seed.
+  if (GetParam() != PlannerAlgorithm::kKPIECE && GetParam() != PlannerAlgorithm::kBITstar) {
+    EXPECT_EQ(pathJson(sc, settings, r).dump(),
+              pathJson(sc, settings, planScenario(sc, settings)).dump());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Ompl, PlannerAlgorithms,
+                         ::testing::Values(PlannerAlgorithm::kLazyPRM,
+                                           PlannerAlgorithm::kRRTConnect, PlannerAlgorithm::kKPIECE,
+                                           PlannerAlgorithm::kBiEST, PlannerAlgorithm::kBITstar),
+                         [](const auto& param) { return std::string(toString(param.param)); });
 
 TEST(Planner, SealedGoalEndsWithNoPathWithinTheTimeLimit) {
   const Scenario sc = load(std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml");

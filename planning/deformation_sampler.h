@@ -1,0 +1,71 @@
+#pragma once
+// The sampler of roadmap nodes (OMPL's ValidStateSampler): where the physics meets the search.
+// Each call yields one collision-free placement of a valid equilibrium shape. A new deformation
+// is one of
+// - uniform: a random constraint, minimized once (the paper's sampling), then N rigid placements
+//   of it, uniform or, for bridge_fraction of them, by the bridge test (narrow passages);
+// - laid along a workspace corridor (corridor_fraction; workspace_corridor.h): the constraint and
+//   pose that put the pipe along the route, half the time centred where the route squeezes
+//   through (a hole, a slot), with noise scaled by the room there; placed near where it was laid;
+// - an end shape (end_shape_fraction, free objects): the start's or the goal's own equilibrium,
+//   placed N times — half of them straddling a narrow point of a route with the shape's axis
+//   along the route (a pipe proposed end-on into a hole) — so that the rigid edges between
+//   placements of one shape (roadmap_planner.h) make a rigid-body roadmap for it.
+// For an anchored object the corridors are face B's, and a laid deformation puts B on the route.
+#include <ompl/base/ValidStateSampler.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <optional>
+
+#include "planning/configuration_space.h"
+#include "planning/planning_context.h"
+#include "planning/workspace_corridor.h"
+
+namespace defvol {
+
+class DeformationSampler : public ompl::base::ValidStateSampler {
+ public:
+  ///   guide  the corridors, or nullptr (none found, or turned off); must outlive the sampler
+  DeformationSampler(const ompl::base::SpaceInformation* si, const ConfigurationSpace& space,
+                     PlanningContext& ctx, std::uint32_t seed,
+                     const CorridorGuide* guide = nullptr);
+  /// One collision-free placement of a valid deformation, or false after a few failed tries
+  /// (PRM then checks its termination condition and asks again).
+  bool sample(ompl::base::State* state) override;
+  /// Not used by PRM; samples near by pulling a sample towards `near`.
+  bool sampleNear(ompl::base::State* state, const ompl::base::State* near,
+                  double distance) override;
+
+ private:
+  enum class Kind { kUniform, kLaid, kEndShape };
+  bool newDeformation();
+  /// A constraint and pose laid along a route, or nullopt outside the bounds.
+  std::optional<Configuration> alongCorridor();
+  std::optional<Configuration> alongFaceBCorridor();
+  /// The current shape straddling a narrow point of a route, its chord along the route.
+  std::optional<Eigen::Isometry3d> straddlingNarrowPoint();
+  Eigen::Isometry3d uniformPose(ompl::base::State* scratch);
+  /// pose moved by N(0, σ²) per axis and turned by N(0, σ_angle²) about a random axis.
+  Eigen::Isometry3d poseNear(const Eigen::Isometry3d& pose, double sigma, double sigma_angle);
+  /// v turned by N(0, σ_angle²) about a random axis.
+  Eigen::Vector3d turned(const Eigen::Vector3d& v, double sigma_angle);
+  /// Position and angle noise for a point of a route with this much room [m].
+  std::pair<double, double> noiseFor(double room) const;
+  const CorridorGuide::Route& randomRoute();
+  /// Arc length on the route: where it squeezes half the time, uniform otherwise.
+  double randomArc(const Corridor& corridor);
+
+  const ConfigurationSpace& space_;
+  PlanningContext& ctx_;
+  ompl::base::StateSamplerPtr uniform_;
+  PipeConstraint current_;
+  Positions current_shape_;  ///< the deformation's shape, placed N times
+  int placements_left_ = 0;
+  Kind kind_ = Kind::kUniform;
+  const CorridorGuide* guide_;
+  std::optional<Eigen::Isometry3d> laid_pose_;  ///< set while the deformation was laid
+  double laid_sigma_ = 0.0, laid_sigma_angle_ = 0.0;
+  ompl::RNG rng_;
+};
+
+}  // namespace defvol
