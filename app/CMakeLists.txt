@@ -22,6 +22,8 @@ add_executable(defvol
   bench_minimize.cpp
   bench_plan.cpp
   bench_render.cpp
+  bench_suite.cpp
+  benchmark_log.cpp
   check_command.cpp
   compare_command.cpp
   figures_command.cpp

@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
@@ -99,6 +100,26 @@ int runCheck(const CheckOptions& o) {
       "scenario '{}' ({}): {}, {}x{}x{} masses, {} obstacles{}\n", sc.name, sc.path,
       sc.kind == Scenario::Kind::kPlan ? "plan" : "shapes", d[0], d[1], d[2], sc.obstacles.size(),
       sc.kind == Scenario::Kind::kPlan ? (sc.anchored() ? ", anchored" : ", free-flying") : "");
+  // The frame each mesh file was read in: a COLLADA file turned or scaled on import explains
+  // a world that looks rotated or a thousand times too large before any shape is blamed.
+  nlohmann::json meshes = nlohmann::json::array();
+  for (const Obstacle& ob : sc.obstacles) {
+    if (ob.kind != Obstacle::Kind::kMesh)
+      continue;
+    const std::string file = std::filesystem::path(ob.mesh_path).filename().string();
+    std::string then;
+    if (ob.scale != Eigen::Vector3d::Ones()) {
+      then = ob.scale.x() == ob.scale.y() && ob.scale.y() == ob.scale.z()
+                 ? fmt::format("; then the scenario's scale {:g}", ob.scale.x())
+                 : fmt::format("; then the scenario's scale [{:g}, {:g}, {:g}]", ob.scale.x(),
+                               ob.scale.y(), ob.scale.z());
+    }
+    fmt::print("mesh {}: {}{}\n", file, describe(ob.mesh_frame), then);
+    meshes.push_back({{"file", ob.mesh_path},
+                      {"frame", describe(ob.mesh_frame)},
+                      {"unit", ob.mesh_frame.unit},
+                      {"scale", {ob.scale.x(), ob.scale.y(), ob.scale.z()}}});
+  }
   std::vector<Checked> checked;
   if (sc.kind == Scenario::Kind::kPlan) {
     for (const auto* cfg : {&sc.start, &sc.goal}) {
@@ -128,6 +149,7 @@ int runCheck(const CheckOptions& o) {
     j["name"] = sc.name;
     j["kind"] = sc.kind == Scenario::Kind::kPlan ? "plan" : "shapes";
     j["valid"] = all_valid;
+    j["meshes"] = meshes;
     j["checked"] = nlohmann::json::array();
     for (const Checked& c : checked)
       j["checked"].push_back(reportJson(c));

@@ -15,6 +15,7 @@ Runner addCheckCommand(CLI::App& parent);
 Runner addPlanCommand(CLI::App& parent);
 Runner addBenchMinimizeCommand(CLI::App& bench);
 Runner addBenchPlanCommand(CLI::App& bench);
+Runner addBenchSuiteCommand(CLI::App& bench);
 Runner addRenderCommand(CLI::App& parent);
 Runner addRunCommand(CLI::App& parent);
 Runner addFiguresCommand(CLI::App& parent);

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   bench->require_subcommand(1);
   const Runner bench_minimize = addBenchMinimizeCommand(*bench);
   const Runner bench_plan = addBenchPlanCommand(*bench);
+  const Runner bench_suite = addBenchSuiteCommand(*bench);
   const Runner bench_render = addBenchRenderCommand(*bench);
 
   try {
@@ -65,6 +66,8 @@ int main(int argc, char** argv) {
     return bench_minimize();
   if (bench->got_subcommand("plan"))
     return bench_plan();
+  if (bench->got_subcommand("suite"))
+    return bench_suite();
   if (bench->got_subcommand("render"))
     return bench_render();
   return badInput("no command given (run with --help)");

@@ -93,6 +93,8 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
                    {"corridor_fraction", settings.corridor_fraction},
                    {"end_shape_fraction", settings.end_shape_fraction},
                    {"corridors", settings.corridors},
+                   {"face_b_corridor", settings.face_b_corridor},
+                   {"narrow_laying", settings.narrow_laying},
                    {"solver", toString(settings.solver)},
                    {"warm_start", settings.warm_start},
                    {"cache", settings.cache}};

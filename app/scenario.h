@@ -14,6 +14,7 @@
 #include "planning/configuration.h"
 #include "sim/fixed_masses.h"
 #include "sim/lattice.h"
+#include "sim/mesh_frame.h"
 #include "sim/pipe_constraint.h"
 #include "sim/shape_checks.h"
 #include "sim/triangle_mesh.h"
@@ -35,7 +36,9 @@ struct Obstacle {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< in the world
   // kMesh
   std::string mesh_path;  ///< as resolved (relative to the scenario file)
-  TriangleMesh mesh;      ///< in the mesh file's own coordinates, before scale
+  TriangleMesh mesh;      ///< in defvol's frame (+Z up, metres, as loadMesh turns it), before
+                          ///< scale
+  MeshFrame mesh_frame;   ///< the frame the file stated, and what loadMesh did to it
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   // kBox: full size; kSphere, kCylinder: radius; kCylinder: height along the pose's z
   Eigen::Vector3d size = Eigen::Vector3d::Zero();

@@ -155,14 +155,23 @@ Obstacle readObstacle(const Field& field, const fs::path& folder) {
     o.mesh_path = resolved.lexically_normal().string();
     std::error_code ec;
     if (!fs::is_regular_file(resolved, ec)) {
+      // OMPL.app's meshes may not be redistributed, so they are not shipped: say how to get them.
+      const fs::path parent = resolved.lexically_normal().parent_path();
+      const std::string hint =
+          parent.filename() == "ompl_app" && parent.parent_path().filename() == "assets"
+              ? "; OMPL.app's meshes are not shipped (their licence forbids redistribution): "
+                "copy them from your checkout of OMPL.app with tools/copy_ompl_app_meshes.sh "
+                "OMPLAPP_DIR (see assets/ompl_app/README.md)"
+              : "";
       file.fail("mesh file '" + relative.string() + "' not found (looked for " +
-                    fs::absolute(resolved).lexically_normal().string() + ")",
+                    fs::absolute(resolved).lexically_normal().string() + ")" + hint,
                 "a path relative to the scenario file");
     }
-    Result<TriangleMesh> mesh = loadMesh(o.mesh_path);
+    Result<ImportedMesh> mesh = loadMesh(o.mesh_path);
     if (!mesh)
-      file.fail(mesh.error().message, "an OBJ, STL, PLY or glTF file with triangles");
-    o.mesh = std::move(mesh).value();
+      file.fail(mesh.error().message, "an OBJ, STL, PLY, COLLADA or glTF file with triangles");
+    o.mesh = std::move(mesh.value().mesh);
+    o.mesh_frame = std::move(mesh.value().frame);
     if (f.has("scale")) {
       const Field sc = f.get("scale");
       if (sc.isScalar())
@@ -340,6 +349,10 @@ void readPlanner(const Field& field, PlannerSettings& p) {
                  formatNumber(p.corridor_fraction + p.end_shape_fraction) + ", above 1",
              "fractions of the deformations that add up to at most 1");
   }
+  if (f.has("face_b_corridor"))
+    p.face_b_corridor = f.get("face_b_corridor").boolean();
+  if (f.has("narrow_laying"))
+    p.narrow_laying = f.get("narrow_laying").boolean();
   if (f.has("corridors"))
     p.corridors = static_cast<int>(f.get("corridors").integer(0, 20));
 }

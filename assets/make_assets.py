@@ -122,6 +122,131 @@ def window_frame():
     return boundary([xs, ys, zs], lambda i, j, k: not (i == 1 and k == 1))
 
 
+def square_hole_wall():
+    """A wall in the y-z plane, 2.4 x 2.4 and 0.1 thick (x in [-0.05, 0.05], y, z in [-1.2, 1.2]),
+    with a square hole of side 0.14 through its centre: the suite's end-on scene."""
+    xs = [-0.05, 0.05]
+    yz = [-1.2, -0.07, 0.07, 1.2]
+    return boundary([xs, yz, yz], lambda i, j, k: not (j == 1 and k == 1))
+
+
+def joggle_wall():
+    """A wall 2.6 wide (x), 0.8 thick (y in [-0.4, 0.4]) and 2.6 high (z), centred on the origin,
+    with a Z-shaped tunnel of square section 0.22 (z in [-0.11, 0.11]): in through the -y face at
+    x in [-0.51, -0.29], along +x at y in [-0.11, 0.11] from x = -0.51 to 0.51, out through the +y
+    face at x in [0.29, 0.51]. Two right-angled corners, 0.8 apart."""
+    xs = [-1.3, -0.51, -0.29, 0.29, 0.51, 1.3]
+    ys = [-0.4, -0.11, 0.11, 0.4]
+    zs = [-1.3, -0.11, 0.11, 1.3]
+
+    def solid(i, j, k):
+        if k != 1:
+            return True
+        leg_in = i == 1 and j <= 1
+        middle = j == 1 and 1 <= i <= 3
+        leg_out = i == 3 and j >= 1
+        return not (leg_in or middle or leg_out)
+
+    return boundary([xs, ys, zs], solid)
+
+
+def clip():
+    """A square cable clip in the y-z plane: 0.2 x 0.2 outside, a 0.1 x 0.1 opening, 0.04 deep
+    (x in [-0.02, 0.02]), centred on the origin."""
+    xs = [-0.02, 0.02]
+    yz = [-0.1, -0.05, 0.05, 0.1]
+    return boundary([xs, yz, yz], lambda i, j, k: not (j == 1 and k == 1))
+
+
+def apartment():
+    """A three-room flat under a ceiling, one closed shell: inside x in [-2.0, 2.0], y in
+    [-1.0, 1.0], z in [0, 1.2], walls, floor and ceiling 0.1 thick. Two partitions, 0.1 thick at
+    x in [-0.55, -0.45] and [0.45, 0.55], split it into a west room, a hall 0.9 wide (x in
+    [-0.45, 0.45]) and an east room. Each partition has one doorway 0.5 wide and 0.9 high (z in
+    [0, 0.9]): the west one at the north end (y in [0.3, 0.8]), the east one at the south end
+    (y in [-0.8, -0.3])."""
+    xs = [-2.1, -2.0, -0.55, -0.45, 0.45, 0.55, 2.0, 2.1]
+    ys = [-1.1, -1.0, -0.8, -0.3, 0.3, 0.8, 1.0, 1.1]
+    zs = [-0.1, 0.0, 0.9, 1.2, 1.3]
+
+    def solid(i, j, k):
+        if i in (0, 6) or j in (0, 6) or k in (0, 3):
+            return True  # the shell
+        if i == 2:
+            return not (j == 4 and k == 1)  # west partition, doorway at y in [0.3, 0.8]
+        if i == 4:
+            return not (j == 2 and k == 1)  # east partition, doorway at y in [-0.8, -0.3]
+        return False
+
+    return boundary([xs, ys, zs], solid)
+
+
+def cranked_duct():
+    """A block x in [-0.5, 1.2], y in [-0.9, 0.5], z in [-0.5, 1.2] with a blind tunnel of square
+    section 0.22 and two right-angled bends in perpendicular planes: in through the -y face at
+    x, z in [-0.11, 0.11], along +y to the first bend (centre y = 0), up +z to the second
+    (centre z = 0.8), then along +x (y in [-0.11, 0.11], z in [0.69, 0.91]) to a closed end at
+    x = 1.0."""
+    xs = [-0.5, -0.11, 0.11, 1.0, 1.2]
+    ys = [-0.9, -0.11, 0.11, 0.5]
+    zs = [-0.5, -0.11, 0.11, 0.69, 0.91, 1.2]
+
+    def solid(i, j, k):
+        leg_in = i == 1 and k == 1 and j <= 1
+        riser = i == 1 and j == 1 and 1 <= k <= 3
+        leg_out = j == 1 and k == 3 and 1 <= i <= 2
+        return not (leg_in or riser or leg_out)
+
+    return boundary([xs, ys, zs], solid)
+
+
+def rack():
+    """A shelving rack, 1.26 long (x in [-0.63, 0.63]), 0.66 deep (y in [-0.33, 0.33]), 1.23
+    high (z in [0, 1.23]): posts 0.06 square at x = -0.6, -0.2, 0.2, 0.6 and y = -0.3, 0.3;
+    beams 0.06 square along x and along y at z = 0.4, 0.8 and 1.2 (centres), joining the posts.
+    Each cross frame (a pair of posts with its three y beams) leaves a window y in [-0.27, 0.27],
+    z in [0.43, 0.77] at the middle level."""
+    px = [-0.6, -0.2, 0.2, 0.6]
+    py = [-0.3, 0.3]
+    bz = [0.4, 0.8, 1.2]
+    h = 0.03
+    xs = sorted({c + d for c in px for d in (-h, h)})
+    ys = sorted({c + d for c in py for d in (-h, h)})
+    zs = sorted({0.0} | {c + d for c in bz for d in (-h, h)})
+
+    def on(v, centres, cuts, idx):
+        lo, hi = cuts[idx], cuts[idx + 1]
+        return any(abs((lo + hi) / 2 - c) < h for c in centres)
+
+    def solid(i, j, k):
+        post_x, post_y, beam_z = on(0, px, xs, i), on(0, py, ys, j), on(0, bz, zs, k)
+        in_x = xs[0] <= xs[i] and xs[i + 1] <= xs[-1]
+        post = post_x and post_y
+        beam_along_x = post_y and beam_z
+        beam_along_y = post_x and beam_z
+        return in_x and (post or beam_along_x or beam_along_y)
+
+    return boundary([xs, ys, zs], solid)
+
+
+def grommet_plate():
+    """A plate in the y-z plane, 1.6 x 1.6 and 0.04 thick (x in [-0.02, 0.02]), centred on the
+    origin, with a square hole of side 0.12 through its centre."""
+    xs = [-0.02, 0.02]
+    yz = [-0.8, -0.06, 0.06, 0.8]
+    return boundary([xs, yz, yz], lambda i, j, k: not (j == 1 and k == 1))
+
+
+def slot_wall():
+    """A wall in the y-z plane, 2.4 x 2.4 and 0.1 thick (x in [-0.05, 0.05]), centred on the
+    origin, with a slot 0.3 long (y in [-0.15, 0.15]) and 0.07 high (z in [-0.035, 0.035])
+    through its centre."""
+    xs = [-0.05, 0.05]
+    ys = [-1.2, -0.15, 0.15, 1.2]
+    zs = [-1.2, -0.035, 0.035, 1.2]
+    return boundary([xs, ys, zs], lambda i, j, k: not (j == 1 and k == 1))
+
+
 def main():
     verts, tris = l_hole_block()
     write_obj(os.path.join(HERE, "l_hole_block.obj"), verts, tris,
@@ -130,6 +255,24 @@ def main():
                " top at z = 0.45; metres"])
     verts, tris = window_frame()
     write_stl(os.path.join(HERE, "window_frame.stl"), verts, tris, "window_frame")
+    for name, make, header in [
+            ("square_hole_wall.obj", square_hole_wall,
+             "wall 0.1 x 2.4 x 2.4 centred on the origin, normal along x; square hole 0.14"),
+            ("joggle_wall.obj", joggle_wall,
+             "wall 2.6 x 0.8 x 2.6 centred on the origin; Z-shaped tunnel of section 0.22"),
+            ("clip.obj", clip, "square clip 0.04 x 0.2 x 0.2, opening 0.1 x 0.1, normal along x"),
+            ("apartment.obj", apartment,
+             "three rooms inside 4.0 x 2.0 x 1.2 under a ceiling; two doorways 0.5 x 0.9"),
+            ("cranked_duct.obj", cranked_duct,
+             "block 1.7 x 1.4 x 1.7 with a blind tunnel of section 0.22, two bends"),
+            ("rack.obj", rack, "shelving rack 1.26 x 0.66 x 1.23 of posts and beams 0.06 square"),
+            ("grommet_plate.obj", grommet_plate,
+             "plate 0.04 x 1.6 x 1.6 centred on the origin, normal along x; square hole 0.12"),
+            ("slot_wall.obj", slot_wall,
+             "wall 0.1 x 2.4 x 2.4 centred on the origin, normal along x; slot 0.3 x 0.07")]:
+        verts, tris = make()
+        write_obj(os.path.join(HERE, name), verts, tris,
+                  ["defvol: %s (assets/make_assets.py)" % header.split(";")[0], header + "; metres"])
 
 
 if __name__ == "__main__":

@@ -63,6 +63,12 @@ struct PlannerSettings {
   double end_shape_fraction = 0.2;
   /// Corridors searched: each the next-best route avoiding the ones before (at most).
   int corridors = 3;
+  /// Anchored objects: lay deformations along a corridor for face B as well.
+  bool face_b_corridor = true;
+  /// Laying along a corridor: half the samples where it squeezes, noise scaled by the room
+  /// there, a few placements near the laid pose. Off: uniform along it, the fixed noise of 5 %
+  /// of the length and 10°, one placement (the planner before the suite).
+  bool narrow_laying = true;
 
   SolverKind solver = SolverKind::kNewton;
   bool warm_start = true;  ///< continuation from the previous step's shape (else the guess)

@@ -34,7 +34,7 @@ const CorridorGuide::Route& DeformationSampler::randomRoute() {
 }
 
 double DeformationSampler::randomArc(const Corridor& corridor) {
-  if (rng_.uniform01() < 0.5)
+  if (ctx_.settings().narrow_laying && rng_.uniform01() < 0.5)
     return corridor.narrowArc(rng_.uniform01(), rng_.uniform01());
   return rng_.uniformReal(0.0, corridor.length());
 }
@@ -44,6 +44,8 @@ std::pair<double, double> DeformationSampler::noiseFor(double room) const {
   // third of it keeps most samples inside, and the open workspace caps it at the old 5 % of L
   // and 10°.
   const double L = ctx_.lattice().length();
+  if (!ctx_.settings().narrow_laying)
+    return {0.05 * L, 10.0 * kDegree};
   const double slack = std::max(0.0, room - guide_->min_clearance);
   const double sigma = std::clamp(0.3 * slack, 0.002, 0.05 * L);
   const double sigma_angle = std::clamp(std::atan2(slack, 0.25 * L), 1.0 * kDegree, 10.0 * kDegree);
@@ -100,7 +102,7 @@ bool DeformationSampler::newDeformation() {
     // A laid deformation comes with its pose: a few placements near it (joined to each other
     // by rigid edges), not elsewhere, which would waste the corridor.
     const int n = space_.anchored() ? 1 : settings.nodes_per_deformation;
-    placements_left_ = kind_ == Kind::kLaid ? std::min(n, 3) : n;
+    placements_left_ = kind_ == Kind::kLaid ? std::min(n, settings.narrow_laying ? 3 : 1) : n;
     found = true;
   }
   si_->freeState(scratch);

@@ -80,7 +80,8 @@ std::string describe(PlanningContext& ctx, const Deformation& d) {
 std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
                                            const std::function<bool()>& stop) {
   const PlanningProblem& problem = ctx.problem();
-  if (ctx.settings().corridor_fraction <= 0.0 || ctx.settings().corridors <= 0)
+  if (ctx.settings().corridor_fraction <= 0.0 || ctx.settings().corridors <= 0 ||
+      (problem.anchor && !ctx.settings().face_b_corridor))
     return std::nullopt;
   const auto t0 = Clock::now();
   const Lattice& lattice = ctx.lattice();

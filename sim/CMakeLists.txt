@@ -11,6 +11,7 @@ add_library(defvol_sim
   lattice.cpp
   line_search.cpp
   material.cpp
+  mesh_frame.cpp
   mesh_import.cpp
   minimize.cpp
   minimize_cg.cpp

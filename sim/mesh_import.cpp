@@ -3,7 +3,9 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <utility>
@@ -26,10 +28,40 @@ bool isClosed(const TriangleMesh& mesh) {
   return true;
 }
 
-Result<TriangleMesh> loadMesh(const std::string& path) {
+namespace {
+
+/// What the file states about its frame, from its extension and, for COLLADA, its header.
+Result<MeshFrame> statedFrame(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty())
+    ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == "dae")
+    return readColladaFrame(path);
+  MeshFrame frame;
+  if (ext == "gltf" || ext == "glb") {
+    frame.format = "glTF";
+    frame.up = UpAxis::kY;
+    frame.up_by_default = true;
+    return frame;
+  }
+  for (char c : ext)
+    frame.format += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (frame.format.empty())
+    frame.format = "mesh";
+  return frame;
+}
+
+}  // namespace
+
+Result<ImportedMesh> loadMesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
     return Error{"mesh file " + path + " does not exist (paths are relative to the scenario file)"};
   }
+  Result<MeshFrame> frame = statedFrame(path);
+  if (!frame)
+    return frame.error();
   Assimp::Importer importer;
   // Only positions matter here. Dropping the rest first lets JoinIdenticalVertices weld the
   // corners that STL's per-facet normals (or OBJ's texture coordinates) keep apart, so that a
@@ -50,7 +82,14 @@ Result<TriangleMesh> loadMesh(const std::string& path) {
       return Error{"mesh " + path + " has no triangles (assimp: " + why + ")"};
     return Error{"cannot read mesh " + path + ": " + why};
   }
-  TriangleMesh out;
+  // assimp 5.2 brings every COLLADA file to Y up (it turns the root node of a Z_UP or X_UP file)
+  // and applies <unit meter>, and leaves glTF in its Y up. It keeps no record of what the file
+  // said (the scene metadata holds no up axis or unit for COLLADA), hence readColladaFrame. So
+  // both formats arrive Y up, and one turn, +90 degrees about x, makes them Z up: a Z_UP file
+  // comes back exactly as written, since assimp's turn and ours are signed permutations.
+  const bool y_up = frame.value().up != UpAxis::kUnstated;
+  ImportedMesh out;
+  out.frame = std::move(frame).value();
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3i> faces;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -58,7 +97,10 @@ Result<TriangleMesh> loadMesh(const std::string& path) {
     const int base = static_cast<int>(vertices.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
-      vertices.emplace_back(p.x, p.y, p.z);
+      if (y_up)
+        vertices.emplace_back(p.x, -p.z, p.y);
+      else
+        vertices.emplace_back(p.x, p.y, p.z);
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
@@ -71,12 +113,13 @@ Result<TriangleMesh> loadMesh(const std::string& path) {
   }
   if (faces.empty())
     return Error{"mesh " + path + " has no triangles"};
-  out.V.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+  TriangleMesh& mesh = out.mesh;
+  mesh.V.resize(static_cast<Eigen::Index>(vertices.size()), 3);
   for (size_t i = 0; i < vertices.size(); ++i)
-    out.V.row(static_cast<Eigen::Index>(i)) = vertices[i];
-  out.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+    mesh.V.row(static_cast<Eigen::Index>(i)) = vertices[i];
+  mesh.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
   for (size_t i = 0; i < faces.size(); ++i)
-    out.F.row(static_cast<Eigen::Index>(i)) = faces[i];
+    mesh.F.row(static_cast<Eigen::Index>(i)) = faces[i];
   return out;
 }
 

@@ -1,15 +1,30 @@
 #pragma once
-// Mesh files (OBJ, STL, PLY, glTF, …) through assimp. The only file that includes assimp.
+// Mesh files (OBJ, STL, PLY, COLLADA, glTF, …) through assimp. The only file that includes
+// assimp.
 
 #include <string>
 
+#include "sim/mesh_frame.h"
 #include "sim/result.h"
 #include "sim/triangle_mesh.h"
 
 namespace defvol {
 
-/// Every mesh in the file, node transforms applied, triangulated, identical vertices joined.
-/// Errors: the file is missing, assimp cannot read it, or it holds no triangles.
-Result<TriangleMesh> loadMesh(const std::string& path);
+struct ImportedMesh {
+  TriangleMesh mesh;  ///< in defvol's frame: +Z up, metres (see loadMesh)
+  MeshFrame frame;    ///< the frame the file was read in, and what was done to it
+};
+
+/// Every mesh in the file, node transforms applied, triangulated, identical vertices joined, in
+/// defvol's frame (+Z up, metres):
+///   - COLLADA: as the file states it. A Z_UP file is taken as is; a Y_UP file (or one without
+///     <up_axis>) is turned by +90° about x, so that +Y becomes +Z; an X_UP file is turned so
+///     that +X becomes +Z (and the spec's right axis, -Y, becomes +X). <unit meter="s"> scales
+///     the coordinates by s.
+///   - glTF (.gltf, .glb): +Y up and metres by its spec: turned by +90° about x, like Y_UP.
+///   - OBJ, STL, PLY and the rest state no frame: taken as is.
+/// Errors: the file is missing, assimp cannot read it, it holds no triangles, or a COLLADA header
+/// states an unknown up axis or unit.
+Result<ImportedMesh> loadMesh(const std::string& path);
 
 }  // namespace defvol

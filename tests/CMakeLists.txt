@@ -6,6 +6,7 @@ add_executable(defvol_unit_tests
   test_bad_input.cpp
   test_collision_world.cpp
   test_energy.cpp
+  test_mesh_frames.cpp
   test_scenario.cpp
   test_shape_checks.cpp
   test_solvers.cpp

@@ -13,7 +13,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "render/png_io.h"
 
@@ -88,7 +90,7 @@ TEST(Cli, BadArgumentsGetOneLineAndExitCode2) {
 TEST(Cli, EveryVerbHasHelp) {
   for (const std::string verb :
        {"", "minimize", "check", "plan", "run", "render", "figures", "compare", "bench",
-        "bench minimize", "bench plan", "bench render"}) {
+        "bench minimize", "bench plan", "bench render", "bench suite"}) {
     const CliRun r = run(verb + " --help");
     EXPECT_EQ(r.code, 0) << verb;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << verb;
@@ -250,6 +252,111 @@ TEST(Cli, BenchPlanWritesAnOmplBenchmarkLog) {
     EXPECT_EQ(fields, 12u) << row;
   }
   EXPECT_EQ(*(runs + 3), ".");
+}
+
+TEST(Cli, BenchPlanPrintsNoLengthOrEnergyForAPlannerThatSolvedNothing) {
+  // A millisecond is too short for any plan: the row's times are lower bounds, and it has no
+  // path length or energy to show.
+  const auto log = scratch("bench_unsolved.log");
+  const CliRun r = run("bench plan " + std::string(SCENARIO_DIR) +
+                       "/small_post.yaml --runs 1 --time-limit 0.001 --log " + log.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const size_t row = r.out.find("\ndefvol ");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  const std::string line = r.out.substr(row + 1, r.out.find('\n', row + 1) - row - 1);
+  EXPECT_NE(line.find("0/1"), std::string::npos) << line;
+  EXPECT_NE(line.find(">="), std::string::npos) << line;
+  EXPECT_EQ(line.find(" 0 "), std::string::npos) << line;  // no zero standing in for a length
+  EXPECT_NE(line.find(" - "), std::string::npos) << line;
+}
+
+/// The table row of `bench suite` for one scenario, split at whitespace.
+std::vector<std::string> suiteRow(const std::string& out, const std::string& name) {
+  std::vector<std::string> cells;
+  const size_t at = out.find("\n" + name + " ");
+  if (at == std::string::npos)
+    return cells;
+  std::istringstream line(out.substr(at + 1, out.find('\n', at + 1) - at - 1));
+  for (std::string cell; line >> cell;)
+    cells.push_back(cell);
+  return cells;
+}
+
+TEST(Cli, BenchSuitePlansEveryScenarioOfAFolderAndWritesOneLogEach) {
+  const auto dir = scratch("suite");
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(std::string(SCENARIO_DIR) + "/small_post.yaml",
+                             dir / "small_post.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  const auto logs = scratch("suite_logs");
+  const CliRun r =
+      run("bench suite --dir " + dir.string() + " --runs 2 --seed 3 --log-dir " + logs.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("scenario"), std::string::npos) << r.out;
+  for (const char* column : {"solved", "median s", "p95 s", "worst s", "median length"})
+    EXPECT_NE(r.out.find(column), std::string::npos) << column << "\n" << r.out;
+  // small_post solves in a few seconds with these seeds (as bench plan's test relies on).
+  const std::vector<std::string> row = suiteRow(r.out, "small_post");
+  ASSERT_EQ(row.size(), 6u) << r.out;
+  EXPECT_EQ(row[1], "2/2") << r.out;
+  for (int c = 2; c <= 4; ++c) {
+    EXPECT_EQ(row[c].find(">="), std::string::npos) << row[c];  // all solved: exact times
+    EXPECT_GT(std::stod(row[c]), 0.0) << row[c];
+  }
+  EXPECT_LE(std::stod(row[2]), std::stod(row[3]));  // median <= p95 <= worst
+  EXPECT_LE(std::stod(row[3]), std::stod(row[4]));
+  EXPECT_GT(std::stod(row[5]), 0.0);  // a median path length
+  std::ifstream in(logs / "small_post.log");
+  std::string first, second;
+  std::getline(in, first);
+  std::getline(in, second);
+  EXPECT_EQ(first, "OMPL version 1.5.2");
+  EXPECT_EQ(second, "Experiment defvol_small_post");
+
+  // Nothing solved: times are lower bounds and there is no length.
+  const CliRun none = run("bench suite --dir " + dir.string() +
+                          " --runs 1 --time-limit 0.001 --log-dir " + logs.string());
+  ASSERT_EQ(none.code, 0) << none.out;
+  const std::vector<std::string> unsolved = suiteRow(none.out, "small_post");
+  ASSERT_EQ(unsolved.size(), 6u) << none.out;
+  EXPECT_EQ(unsolved[1], "0/1");
+  EXPECT_EQ(unsolved[2].rfind(">=", 0), 0u) << unsolved[2];
+  EXPECT_EQ(unsolved[5], "-");
+
+  EXPECT_EQ(run("bench suite --dir /nonexistent/suite").code, 2);
+}
+
+TEST(Cli, CheckSaysWhichFrameEachMeshWasReadIn) {
+  const CliRun stl = run("check " + std::string(SCENARIO_DIR) + "/cable_frame.yaml");
+  EXPECT_NE(stl.out.find("mesh window_frame.stl: STL, no frame in the file: taken as is"),
+            std::string::npos)
+      << stl.out;
+}
+
+// OMPL.app's meshes are not shipped (assets/ompl_app/README.md): with them copied in, check
+// reads Home as COLLADA; without them, it says the mesh is missing and how to get it.
+TEST(Cli, CheckOnAnOmplAppSceneReadsColladaOrPointsAtTheCopyScript) {
+  const std::string home = std::string(SCENARIO_DIR) + "/ompl_app/home_door.yaml";
+  const auto copy = scratch("ompl_app_missing") / "scenarios" / "home_door.yaml";
+  std::filesystem::create_directories(copy.parent_path());
+  std::filesystem::copy_file(home, copy, std::filesystem::copy_options::overwrite_existing);
+  const CliRun missing = run("check " + copy.string());  // ../../assets/ompl_app: absent there
+  EXPECT_EQ(missing.code, 2) << missing.out;
+  EXPECT_NE(missing.out.find("Home_env.dae' not found"), std::string::npos) << missing.out;
+  EXPECT_NE(missing.out.find("tools/copy_ompl_app_meshes.sh OMPLAPP_DIR"), std::string::npos)
+      << missing.out;
+
+  if (!std::filesystem::is_regular_file(std::string(SCENARIO_DIR) +
+                                        "/../assets/ompl_app/Home_env.dae"))
+    GTEST_SKIP() << "OMPL.app's meshes are not in assets/ompl_app/ (not shipped: their licence "
+                    "forbids redistribution); copy them with tools/copy_ompl_app_meshes.sh "
+                    "OMPLAPP_DIR to check the COLLADA frame message";
+  const CliRun r = run("check " + home);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("mesh Home_env.dae: COLLADA, Z_UP, unit 1 m (as read); then the "
+                       "scenario's scale 0.01"),
+            std::string::npos)
+      << r.out;
 }
 
 // Ctrl-C: the planner stops at its next check, and the report is still written.

@@ -168,10 +168,10 @@ TEST(MeshImport, ObjLoadsAsAClosedMesh) {
            std::to_string(box.F(f, 2) + 1) + "\n";
   const auto mesh = loadMesh(scratchFile("box.obj", obj).string());
   ASSERT_TRUE(mesh.ok()) << mesh.error().message;
-  EXPECT_EQ(mesh.value().F.rows(), 12);
-  EXPECT_EQ(mesh.value().V.rows(), 8);
-  EXPECT_TRUE(isClosed(mesh.value()));
-  EXPECT_NEAR(mesh.value().V.maxCoeff(), 0.5, 1e-12);
+  EXPECT_EQ(mesh.value().mesh.F.rows(), 12);
+  EXPECT_EQ(mesh.value().mesh.V.rows(), 8);
+  EXPECT_TRUE(isClosed(mesh.value().mesh));
+  EXPECT_NEAR(mesh.value().mesh.V.maxCoeff(), 0.5, 1e-12);
 }
 
 TEST(MeshImport, BadFilesAreErrors) {

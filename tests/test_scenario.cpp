@@ -3,6 +3,7 @@
 // are valid, their straight-line motions collide), and the project's meshes.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -207,12 +208,12 @@ Loaded loadShipped(const std::string& name) {
   return {std::move(r).value(), std::move(lattice)};
 }
 
-TEST(ShippedScenarios, EachLoadsAndItsConfigurationsAreValid) {
-  const auto files = yamlFiles(SCENARIO_DIR);
-  ASSERT_GE(files.size(), 5u);
-  for (const fs::path& file : files) {
-    SCOPED_TRACE(file.string());
-    const Loaded l = loadShipped(file.filename().string());
+/// Loads each scenario (names relative to scenarios/) and checks that its start and goal (or its
+/// shapes) are valid, with at least the margin's clearance.
+void expectEachLoadsAndIsValid(const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    SCOPED_TRACE(name);
+    const Loaded l = loadShipped(name);
     const Scenario& sc = l.scenario;
     CollisionWorld world;
     addObstacles(sc, world);
@@ -244,6 +245,66 @@ TEST(ShippedScenarios, EachLoadsAndItsConfigurationsAreValid) {
   }
 }
 
+TEST(ShippedScenarios, EachLoadsAndItsConfigurationsAreValid) {
+  std::vector<std::string> names;
+  for (const fs::path& file : yamlFiles(SCENARIO_DIR))
+    names.push_back(file.filename().string());
+  ASSERT_GE(names.size(), 5u);
+  // The benchmark suite (defvol bench suite): every scene's start and goal valid too. It uses
+  // only the project's own meshes, so it never depends on scenarios/ompl_app/.
+  const auto suite = yamlFiles(std::string(SCENARIO_DIR) + "/suite");
+  EXPECT_GE(suite.size(), 8u);
+  for (const fs::path& file : suite)
+    names.push_back("suite/" + file.filename().string());
+  expectEachLoadsAndIsValid(names);
+}
+
+/// OMPL.app's meshes are not shipped (tools/copy_ompl_app_meshes.sh copies them from a local
+/// checkout of OMPL.app): are they here?
+bool omplAppMeshesPresent() {
+  for (const char* f : {"Home_env.dae", "Abstract_env.dae"})
+    if (!fs::is_regular_file(fs::path(ASSET_DIR) / "ompl_app" / f))
+      return false;
+  return true;
+}
+
+constexpr const char* kOmplAppSkip =
+    "OMPL.app's meshes are not in assets/ompl_app/ (they may not be redistributed, so they are "
+    "not shipped); copy them with tools/copy_ompl_app_meshes.sh OMPLAPP_DIR to run this test";
+
+TEST(OmplAppScenarios, EachLoadsAndItsConfigurationsAreValid) {
+  if (!omplAppMeshesPresent())
+    GTEST_SKIP() << kOmplAppSkip;
+  std::vector<std::string> names;
+  for (const fs::path& file : yamlFiles(std::string(SCENARIO_DIR) + "/ompl_app"))
+    names.push_back("ompl_app/" + file.filename().string());
+  EXPECT_EQ(names.size(), 6u);
+  expectEachLoadsAndIsValid(names);
+}
+
+TEST(OmplAppScenarios, WithoutTheMeshTheLoaderPointsAtTheCopyScript) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("defvol_ompl_app_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "a" / "scenes");
+  const fs::path file = dir / "a" / "scenes" / "home.yaml";
+  {
+    std::ifstream in(std::string(SCENARIO_DIR) + "/ompl_app/home_door.yaml");
+    std::ofstream out(file);
+    out << in.rdbuf();  // its mesh, ../../assets/ompl_app/Home_env.dae: dir/assets/, absent
+  }
+  const Result<Scenario> r = loadScenario(file.string());
+  fs::remove_all(dir);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("not found"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("tools/copy_ompl_app_meshes.sh"), std::string::npos)
+      << r.error().message;
+  // Other missing meshes get no such hint (the broken-file corpus has one: mesh_missing.yaml).
+  const Result<Scenario> other =
+      loadScenario(std::string(TEST_DATA_DIR) + "/bad_scenarios/mesh_missing.yaml");
+  ASSERT_FALSE(other.ok());
+  EXPECT_EQ(other.error().message.find("copy_ompl_app"), std::string::npos);
+}
+
 /// Along the straight line from start to goal in constraint space (warm-started, as a local
 /// planner would), is some shape in collision?
 bool straightLineCollides(const std::string& name) {
@@ -272,6 +333,15 @@ bool straightLineCollides(const std::string& name) {
 TEST(ShippedScenarios, StraightLineMotionCollidesSoPlanningIsNeeded) {
   EXPECT_TRUE(straightLineCollides("cable_frame.yaml"));
   EXPECT_TRUE(straightLineCollides("small_post.yaml"));
+  // The suite's anchored scenes say so in their comments.
+  EXPECT_TRUE(straightLineCollides("suite/cable_clips.yaml"));
+  EXPECT_TRUE(straightLineCollides("suite/grommet_plate.yaml"));
+}
+
+TEST(OmplAppScenarios, HomeCablesStraightLineMotionCollides) {
+  if (!omplAppMeshesPresent())
+    GTEST_SKIP() << kOmplAppSkip;
+  EXPECT_TRUE(straightLineCollides("ompl_app/home_cable.yaml"));
 }
 
 TEST(ShippedScenarios, TheLHoleIsTheOnlyWayAndTooTightForTheRigidPipe) {
@@ -309,6 +379,215 @@ TEST(ShippedScenarios, TheLHoleIsTheOnlyWayAndTooTightForTheRigidPipe) {
   EXPECT_GT(r.clearance, 2.0 * sc.clearance);
 }
 
+TEST(ShippedScenarios, TheJoggleWallsCornersAreTooTightForTheRigidPipeButBentItFits) {
+  const Loaded l = loadShipped("suite/joggle_wall.yaml");
+  const Scenario& sc = l.scenario;
+  const double w = 0.22, t = sc.object.spacing[1] * (sc.object.dims[1] - 1);
+  EXPECT_GT(l.lattice.length(), std::hypot(2.0 * (std::sqrt(2.0) * w - t), w - t) * 1.04);
+  // Face A's bounds keep the pipe from reaching round the wall's edges (1.3 from the centre).
+  for (int a : {0, 2}) {
+    EXPECT_LT(std::max(std::abs(sc.bounds.position_min[a]), std::abs(sc.bounds.position_max[a])) +
+                  l.lattice.length(),
+              1.3 - 0.05);
+  }
+  // l_hole's corner configuration, carried to each of the two corners: there the pipe comes down
+  // -z and leaves along +x round the corner at the origin; here it comes along +y and leaves
+  // along +x round (-0.4, 0, 0), then comes along +x and leaves along +y round (0.4, 0, 0).
+  Eigen::Isometry3d l_hole_corner = Eigen::Isometry3d::Identity();
+  l_hole_corner.linear() = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  l_hole_corner.translation() << -0.075, 0.0, 0.284;
+  Eigen::Matrix3d first, second;
+  first << 1, 0, 0, 0, 0, -1, 0, 1, 0;    // (x, y, z) -> (x, -z, y): -z to +y, x to x
+  second << 0, 0, -1, 1, 0, 0, 0, -1, 0;  // (x, y, z) -> (-z, x, -y): -z to +x, x to +y
+  CollisionWorld world;
+  addObstacles(sc, world);
+  world.setLattice(l.lattice);
+  ShapeSolver solver(l.lattice, SolverSettings{});
+  const PipeConstraint bent{0.359, 0.0, 0.359, 0.0, kPi / 2};
+  for (const auto& [turn, centre] : {std::pair{first, Eigen::Vector3d(-0.4, 0, 0)},
+                                     std::pair{second, Eigen::Vector3d(0.4, 0, 0)}}) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = turn * l_hole_corner.linear();
+    pose.translation() = centre + turn * l_hole_corner.translation();
+    const ConfigurationReport r =
+        checkConfiguration(solver, bent.fixedMasses(l.lattice), hermiteGuess(l.lattice, bent), pose,
+                           &world, sc.limits, sc.clearance, 1.0);
+    std::string why;
+    for (const auto& p : r.problems)
+      why += p + "; ";
+    EXPECT_TRUE(r.valid) << "corner at x = " << centre.x() << ": " << why;
+    EXPECT_GT(r.clearance, 2.0 * sc.clearance);
+  }
+}
+
+TEST(ShippedScenarios, TheEndOnHolePassesTheStraightPipeEndOn) {
+  const Loaded l = loadShipped("suite/end_on_hole.yaml");
+  const Scenario& sc = l.scenario;
+  // Face A's bounds keep the pipe from reaching round the wall's edges (1.2 from the hole).
+  for (int a : {1, 2}) {
+    EXPECT_LT(std::max(std::abs(sc.bounds.position_min[a]), std::abs(sc.bounds.position_max[a])) +
+                  l.lattice.length() + 0.035,
+              1.2);
+  }
+  // Straight and end-on, centred in the hole: valid, with room to spare.
+  CollisionWorld world;
+  addObstacles(sc, world);
+  world.setLattice(l.lattice);
+  ShapeSolver solver(l.lattice, SolverSettings{});
+  const PipeConstraint rest = PipeConstraint::rest(l.lattice);
+  Eigen::Isometry3d through = Eigen::Isometry3d::Identity();
+  through.translation() << -0.4, 0.0, 0.0;
+  const ConfigurationReport r =
+      checkConfiguration(solver, rest.fixedMasses(l.lattice), hermiteGuess(l.lattice, rest),
+                         through, &world, sc.limits, sc.clearance, 1.0);
+  EXPECT_TRUE(r.valid);
+  EXPECT_GT(r.clearance, 0.04);  // (0.14 - 0.05) / 2 = 0.045 on every side
+}
+
+// ---- the suite's key passage configurations ---------------------------------------------------
+
+/// The report on one configuration of a shipped scenario (the shape minimized from the Hermite
+/// guess), against all its obstacles, or only those named in `only`.
+ConfigurationReport checkAt(const Loaded& l, const PipeConstraint& c, const Eigen::Isometry3d& pose,
+                            const std::vector<std::string>& only = {}) {
+  Scenario sc = l.scenario;
+  if (!only.empty()) {
+    std::vector<Obstacle> kept;
+    for (const Obstacle& o : sc.obstacles)
+      if (std::find(only.begin(), only.end(), o.name) != only.end())
+        kept.push_back(o);
+    sc.obstacles = kept;
+  }
+  CollisionWorld world;
+  addObstacles(sc, world);
+  world.setLattice(l.lattice);
+  ShapeSolver solver(l.lattice, SolverSettings{});
+  return checkConfiguration(solver, c.fixedMasses(l.lattice), hermiteGuess(l.lattice, c), pose,
+                            &world, sc.limits, sc.clearance, 1.0);
+}
+
+std::string problems(const ConfigurationReport& r) {
+  std::string why;
+  for (const auto& p : r.problems)
+    why += p + "; ";
+  return why;
+}
+
+Eigen::Isometry3d placed(const Eigen::Vector3d& position, double yaw_deg) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() =
+      Eigen::AngleAxisd(yaw_deg * kPi / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  pose.translation() = position;
+  return pose;
+}
+
+TEST(SuiteScenes, TheCrankedDuctsCornersAreTooTightForTheRigidPipeButBentItFits) {
+  const Loaded l = loadShipped("suite/cranked_duct.yaml");
+  const Scenario& sc = l.scenario;
+  const double w = 0.22, t = sc.object.spacing[1] * (sc.object.dims[1] - 1);
+  EXPECT_GT(l.lattice.length(), std::hypot(2.0 * (std::sqrt(2.0) * w - t), w - t) * 1.04);
+  // l_hole's corner configuration turned to each bend: in along +y and up +z round the origin,
+  // then up +z and out along +x round (0, 0, 0.8) (the file's comments give both poses).
+  const PipeConstraint bent{0.359, 0.0, 0.359, 0.0, kPi / 2};
+  Eigen::Isometry3d second = Eigen::Isometry3d::Identity();
+  second.linear() = Eigen::Quaterniond(0, std::sqrt(0.5), 0, std::sqrt(0.5)).toRotationMatrix();
+  second.translation() << -0.075, 0.0, 0.516;
+  for (const Eigen::Isometry3d& pose : {placed({0.0, -0.284, -0.075}, 90), second}) {
+    const ConfigurationReport r = checkAt(l, bent, pose);
+    EXPECT_TRUE(r.valid) << "corner with face A at " << pose.translation().transpose() << ": "
+                         << problems(r);
+    EXPECT_GT(r.clearance, 2.0 * sc.clearance);
+  }
+  // The straight pipe across the first bend at 45 degrees (along +y and +z), centred on the
+  // corner, collides: it does not simply turn there.
+  Eigen::Isometry3d diagonal = Eigen::Isometry3d::Identity();
+  diagonal.linear() = Eigen::AngleAxisd(kPi / 4, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+                      Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  diagonal.translation() = -0.3 * (diagonal.linear() * Eigen::Vector3d::UnitX());
+  EXPECT_NEAR((diagonal.linear() * Eigen::Vector3d::UnitX()).y(), std::sqrt(0.5), 1e-9);
+  EXPECT_FALSE(checkAt(l, PipeConstraint::rest(l.lattice), diagonal).valid);
+}
+
+TEST(SuiteScenes, TheApartmentsDoorwaysAndHallPassTheStraightPipe) {
+  const Loaded l = loadShipped("suite/apartment_doors.yaml");
+  const PipeConstraint rest = PipeConstraint::rest(l.lattice);
+  for (const Eigen::Isometry3d& pose : {placed({-1.0, 0.55, 0.45}, 0), placed({0.0, -0.5, 0.6}, 90),
+                                        placed({0.0, -0.55, 0.45}, 0)}) {
+    const ConfigurationReport r = checkAt(l, rest, pose);
+    EXPECT_TRUE(r.valid) << "face A at " << pose.translation().transpose() << ": " << problems(r);
+    EXPECT_GT(r.clearance, 0.2);  // (0.5 - 0.05) / 2 = 0.225 in a doorway
+  }
+  // Level along x the pipe does not fit in the 0.9 m hall, nor standing up in a doorway (0.9 m).
+  EXPECT_FALSE(checkAt(l, rest, placed({-0.5, 0.0, 0.6}, 0)).valid);
+  Eigen::Isometry3d standing = Eigen::Isometry3d::Identity();
+  standing.linear() = Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  standing.translation() << -0.5, 0.55, 0.05;
+  EXPECT_FALSE(checkAt(l, rest, standing).valid);
+}
+
+TEST(SuiteScenes, TheRackIsThreadedEndOnThroughItsFrames) {
+  const Loaded l = loadShipped("suite/rack_thread.yaml");
+  const PipeConstraint rest = PipeConstraint::rest(l.lattice);
+  // Half threaded (through the frames at x = 0.2 and 0.6) and lined up east of the rack.
+  for (const Eigen::Isometry3d& pose : {placed({0.0, 0.0, 0.6}, 0), placed({0.7, 0.0, 0.6}, 0)}) {
+    const ConfigurationReport r = checkAt(l, rest, pose);
+    EXPECT_TRUE(r.valid) << "face A at " << pose.translation().transpose() << ": " << problems(r);
+    EXPECT_GT(r.clearance, 0.1);  // (0.34 - 0.05) / 2 = 0.145 in a window
+  }
+  // On the straight translation from the start (in front) to the goal (threaded), in the plane
+  // of the front posts: collides.
+  EXPECT_FALSE(checkAt(l, rest, placed({-0.75, -0.3, 0.6}, 0)).valid);
+  // Tilted 15 degrees in the vertical plane (over the 12.9 of the comments), centred in the rack.
+  Eigen::Isometry3d tilted = Eigen::Isometry3d::Identity();
+  tilted.linear() = Eigen::AngleAxisd(-15 * kPi / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  tilted.translation() =
+      Eigen::Vector3d(0, 0, 0.6) - 0.75 * (tilted.linear() * Eigen::Vector3d::UnitX());
+  EXPECT_FALSE(checkAt(l, rest, tilted).valid);
+}
+
+TEST(SuiteScenes, TheGrommetPlatesGoalPassesItsHole) {
+  const Loaded l = loadShipped("suite/grommet_plate.yaml");
+  const Scenario& sc = l.scenario;
+  // Against the plate alone (the base is 0.01 behind face A): 0.03 on each side in the hole.
+  const ConfigurationReport r = checkAt(l, sc.goal.constraint, sc.goal.pose, {"plate"});
+  EXPECT_TRUE(r.valid) << problems(r);
+  EXPECT_GT(r.clearance, 0.02);
+  // The start is on the anchor's side of the plate, clear of it.
+  EXPECT_TRUE(checkAt(l, sc.start.constraint, sc.start.pose, {"plate"}).valid);
+  // On the way in: the end pushed s through the hole (centre c, axis at yaw a0), face B turned
+  // from the hole's axis towards the goal's 60 degrees in proportion; valid, with room.
+  const Eigen::Vector2d c(0.9062, 0.4457);
+  const double a0 = 52.77, s_goal = 0.15;
+  for (double s : {0.02, 0.05, 0.08, 0.11}) {
+    const double tb = a0 + s / s_goal * (60.0 - a0), m = (a0 + tb) / 2 * kPi / 180;
+    const PipeConstraint in{c.x() + s * std::cos(m), c.y() + s * std::sin(m), 0.0, tb * kPi / 180,
+                            0.0};
+    const ConfigurationReport w = checkAt(l, in, sc.goal.pose, {"plate"});
+    EXPECT_TRUE(w.valid) << "pushed " << s << " through: " << problems(w);
+    EXPECT_GT(w.clearance, 0.02) << "pushed " << s << " through";
+  }
+}
+
+TEST(SuiteScenes, TheFlatSlotPassesTheStripOnlyRolledFlat) {
+  const Loaded l = loadShipped("suite/flat_slot.yaml");
+  const PipeConstraint rest = PipeConstraint::rest(l.lattice);
+  // Straight, flat and end-on, centred in the slot: 0.05 beside it and 0.02 above and below.
+  const ConfigurationReport r = checkAt(l, rest, placed({-0.4, 0.0, 0.0}, 0));
+  EXPECT_TRUE(r.valid) << problems(r);
+  EXPECT_GT(r.clearance, 0.015);
+  // Rolled 15 degrees about its axis (over the 11.7 of the comments): collides.
+  Eigen::Isometry3d rolled = placed({-0.4, 0.0, 0.0}, 0);
+  rolled.linear() = Eigen::AngleAxisd(15 * kPi / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_FALSE(checkAt(l, rest, rolled).valid);
+  // Face A's bounds keep the strip from reaching round the wall's edges (1.2 from the slot).
+  const Scenario& sc = l.scenario;
+  for (int a : {1, 2}) {
+    EXPECT_LT(std::max(std::abs(sc.bounds.position_min[a]), std::abs(sc.bounds.position_max[a])) +
+                  std::hypot(l.lattice.length(), 0.1, 0.015),
+              1.2 - 0.05);
+  }
+}
+
 // ---- the project's meshes ---------------------------------------------------------------------
 
 TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
@@ -317,19 +596,48 @@ TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
     Eigen::Vector3d min, max;
   };
   for (const Expected& e : {Expected{"l_hole_block.obj", {-1.3, -1.3, -0.4}, {1.3, 1.3, 0.45}},
-                            Expected{"window_frame.stl", {0, 0, 0}, {1.0, 0.06, 0.9}}}) {
+                            Expected{"window_frame.stl", {0, 0, 0}, {1.0, 0.06, 0.9}},
+                            Expected{"square_hole_wall.obj", {-0.05, -1.2, -1.2}, {0.05, 1.2, 1.2}},
+                            Expected{"joggle_wall.obj", {-1.3, -0.4, -1.3}, {1.3, 0.4, 1.3}},
+                            Expected{"clip.obj", {-0.02, -0.1, -0.1}, {0.02, 0.1, 0.1}},
+                            Expected{"apartment.obj", {-2.1, -1.1, -0.1}, {2.1, 1.1, 1.3}},
+                            Expected{"cranked_duct.obj", {-0.5, -0.9, -0.5}, {1.2, 0.5, 1.2}},
+                            Expected{"rack.obj", {-0.63, -0.33, 0}, {0.63, 0.33, 1.23}},
+                            Expected{"grommet_plate.obj", {-0.02, -0.8, -0.8}, {0.02, 0.8, 0.8}},
+                            Expected{"slot_wall.obj", {-0.05, -1.2, -1.2}, {0.05, 1.2, 1.2}}}) {
     SCOPED_TRACE(e.file);
-    const Result<TriangleMesh> m = loadMesh(std::string(ASSET_DIR) + "/" + e.file);
+    const Result<ImportedMesh> m = loadMesh(std::string(ASSET_DIR) + "/" + e.file);
     ASSERT_TRUE(m.ok()) << m.error().message;
-    EXPECT_TRUE(isClosed(m.value()));
+    const TriangleMesh& mesh = m.value().mesh;
+    EXPECT_TRUE(isClosed(mesh));
     // assimp keeps vertices in single precision: 1e-6 m is a few float ulps at 1 m.
-    EXPECT_LT((m.value().V.colwise().minCoeff().transpose() - e.min).norm(), 1e-6);
-    EXPECT_LT((m.value().V.colwise().maxCoeff().transpose() - e.max).norm(), 1e-6);
+    EXPECT_LT((mesh.V.colwise().minCoeff().transpose() - e.min).norm(), 1e-6);
+    EXPECT_LT((mesh.V.colwise().maxCoeff().transpose() - e.max).norm(), 1e-6);
   }
 }
 
+// OMPL.app's worlds state Z_UP, yet their height runs along the file's -y: they were modelled
+// for assimp's Z_UP -> Y_UP turn, (x, y, z) -> (x, z, -y), whose output OMPL.app reads as z up.
+// The suite's scenarios therefore give them rpy [-90, 0, 0]; this pins down why.
+TEST(Assets, OmplAppHomeStandsOnItsFloorOnlyAfterAssimpsTurn) {
+  if (!omplAppMeshesPresent())
+    GTEST_SKIP() << kOmplAppSkip;
+  const Result<ImportedMesh> m = loadMesh(std::string(ASSET_DIR) + "/ompl_app/Home_env.dae");
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  EXPECT_EQ(m.value().frame.up, UpAxis::kZ);
+  const Eigen::MatrixX3d& V = m.value().mesh.V;
+  // As the file states it: 142 units deep along -y, flat in z.
+  EXPECT_NEAR(V.col(1).minCoeff(), -142.33, 0.01);
+  EXPECT_NEAR(V.col(1).maxCoeff(), 0.197, 0.01);
+  EXPECT_GT(V.col(2).maxCoeff() - V.col(2).minCoeff(), 700.0);
+  // rpy [-90, 0, 0] maps y to -z: floor at z = -0.2, walls up to 142, as in OMPL.app's Home.cfg.
+  const Eigen::VectorXd z = -V.col(1);
+  EXPECT_NEAR(z.minCoeff(), -0.197, 0.01);
+  EXPECT_NEAR(z.maxCoeff(), 142.33, 0.01);
+}
+
 TEST(Assets, TheTunnelIsOpenAndTheCubeSolid) {
-  const TriangleMesh block = loadMesh(std::string(ASSET_DIR) + "/l_hole_block.obj").value();
+  const TriangleMesh block = loadMesh(std::string(ASSET_DIR) + "/l_hole_block.obj").value().mesh;
   LatticeSettings s;
   s.dims = {2, 2, 2};
   s.spacing = {0.02, 0.02, 0.02};

@@ -1,0 +1,176 @@
+// `defvol bench suite [--dir DIR] [--runs R]`: every scenario of a folder (the shipped
+// scenarios/suite by default) planned with R seeds, one OMPL benchmark log per scenario, and one
+// table row per scenario: how many runs solved, the time's median, 95th percentile and worst, and
+// the median path length.
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/benchmark_log.h"
+#include "app/commands.h"
+#include "app/json_file.h"
+#include "app/plan_output.h"
+#include "app/render_options.h"
+#include "app/scenario_loader.h"
+#include "app/scenario_world.h"
+
+namespace defvol::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchSuiteOptions {
+  std::string dir;  ///< empty: the shipped scenarios/suite
+  int runs = 3;
+  std::uint64_t first_seed = 1;
+  double time_limit = 0.0;  ///< 0: each scenario's
+  std::string log_dir = "out/bench_suite";
+};
+
+/// The q-quantile of the run times, and whether it is only a lower bound: unsolved runs count at
+/// the time limit and sort last, so the quantile is exact only when the order statistics it
+/// interpolates between are all solved runs.
+std::string timeCell(const std::vector<double>& times, int solved, double q) {
+  const double at = q * static_cast<double>(times.size() - 1);
+  const bool bound = static_cast<int>(std::ceil(at)) >= solved;
+  return fmt::format("{}{:.2f}", bound ? ">=" : "", quantile(times, q));
+}
+
+struct Row {
+  std::string name;
+  int solved = 0, runs = 0;
+  std::string median, p95, worst, length;
+};
+
+Row summarize(const std::string& name, const BenchmarkVariant& v, double limit) {
+  Row row;
+  row.name = name;
+  row.runs = static_cast<int>(v.runs.size());
+  std::vector<double> times, lengths;
+  for (const BenchmarkRun& r : v.runs) {
+    times.push_back(runTime(r, limit));
+    if (r.report.status == PlanStatus::kSolved) {
+      ++row.solved;
+      lengths.push_back(r.report.length);
+    }
+  }
+  row.median = timeCell(times, row.solved, 0.5);
+  row.p95 = timeCell(times, row.solved, 0.95);
+  row.worst = timeCell(times, row.solved, 1.0);
+  // No solved run, no path: nothing to measure, and a 0 would read as a measurement.
+  row.length = row.solved ? fmt::format("{:.4g}", median(lengths)) : "-";
+  return row;
+}
+
+int runBenchSuite(const BenchSuiteOptions& o) {
+  std::string dir = o.dir;
+  if (dir.empty()) {
+    const std::string shipped = shippedScenarioDir();
+    if (shipped.empty())
+      return badInput("no shipped scenarios/suite found; give one with --dir DIR");
+    dir = (fs::path(shipped) / "suite").string();
+  }
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    return badInput("--dir " + dir + " is not a folder; expected a folder of scenario files");
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string ext = entry.path().extension().string();
+    if (entry.is_regular_file() && (ext == ".yaml" || ext == ".yml"))
+      files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  // Every file is read before any planning, so that a typo in the last one does not cost the
+  // hours spent on the others.
+  std::vector<Scenario> scenarios;
+  for (const std::string& file : files) {
+    Result<Scenario> loaded = loadScenario(file);
+    if (!loaded)
+      return badInput(loaded.error().message);
+    if (loaded.value().kind != Scenario::Kind::kPlan) {
+      fmt::print("skipping {}: a 'kind: shapes' scenario has nothing to plan\n", file);
+      continue;
+    }
+    scenarios.push_back(std::move(loaded).value());
+  }
+  if (scenarios.empty())
+    return badInput(dir + " holds no plan scenarios (*.yaml)");
+
+  fmt::print("bench suite {}: {} scenarios, {} runs each from seed {}, time limit per run: {}\n",
+             dir, scenarios.size(), o.runs, o.first_seed,
+             o.time_limit > 0.0 ? fmt::format("{:g} s", o.time_limit) : "each scenario's");
+  std::vector<Row> rows;
+  std::vector<std::string> logs;
+  for (const Scenario& sc : scenarios) {
+    BenchmarkVariant v{"QuasiStaticPRM", "defvol", sc.planner, {}};
+    if (o.time_limit > 0.0)
+      v.settings.time_limit = o.time_limit;
+    const double limit = v.settings.time_limit;
+    const std::string started = utcTimestamp();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < o.runs; ++i) {
+      PlannerSettings s = v.settings;
+      s.seed = o.first_seed + static_cast<std::uint64_t>(i);
+      CollisionWorld world;
+      addObstacles(sc, world);
+      const PlanResult r = plan(planningProblem(sc), world, s);
+      v.runs.push_back({s.seed, r.report});
+      fmt::print("  {:<24} seed {:<4} {:<12} {:8.2f} s  {:6} nodes\n", sc.name, s.seed,
+                 toString(r.report.status), r.report.seconds, r.report.nodes);
+      std::fflush(stdout);
+    }
+    const double total =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::string log = (fs::path(o.log_dir) / (sc.name + ".log")).string();
+    if (auto ok = writeTextFile(log, benchmarkLog(sc, {v}, limit, total, started)); !ok)
+      return badInput(ok.error().message);
+    logs.push_back(log);
+    rows.push_back(summarize(sc.name, v, limit));
+  }
+
+  size_t width = 8;
+  for (const Row& r : rows)
+    width = std::max(width, r.name.size());
+  fmt::print("{:<{}} {:>7} {:>10} {:>10} {:>10} {:>14}\n", "scenario", width, "solved", "median s",
+             "p95 s", "worst s", "median length");
+  for (const Row& r : rows) {
+    fmt::print("{:<{}} {:>7} {:>10} {:>10} {:>10} {:>14}\n", r.name, width,
+               fmt::format("{}/{}", r.solved, r.runs), r.median, r.p95, r.worst, r.length);
+  }
+  fmt::print("unsolved runs count at the time limit; '>=' marks times that are lower bounds\n");
+  fmt::print("wrote {} OMPL benchmark logs in {} (ompl_benchmark_statistics.py LOG -d bench.db)\n",
+             logs.size(), o.log_dir);
+  return 0;
+}
+
+}  // namespace
+
+Runner addBenchSuiteCommand(CLI::App& bench) {
+  auto opts = std::make_shared<BenchSuiteOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "suite",
+      "Plan every scenario of a folder (default: the shipped scenarios/suite) with R seeds; write "
+      "one OMPL benchmark log per scenario and print per scenario the runs solved, the median, "
+      "95th percentile and worst time (unsolved runs at the time limit) and the median path "
+      "length.");
+  cmd->add_option("--dir", opts->dir, "folder of scenario files (default: scenarios/suite)");
+  cmd->add_option("--runs", opts->runs, "seeds per scenario")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed", opts->first_seed, "first seed (then +1 per run)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
+  cmd->add_option("--time-limit", opts->time_limit, "seconds per run (default: each scenario's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--log-dir", opts->log_dir, "folder for the benchmark logs, one NAME.log each")
+      ->capture_default_str();
+  return [opts]() -> int { return runBenchSuite(*opts); };
+}
+
+}  // namespace defvol::app

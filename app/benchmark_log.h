@@ -1,0 +1,50 @@
+#pragma once
+// Planner runs as `bench plan` and `bench suite` collect them, their statistics, and the OMPL
+// benchmark log they write (the format ompl_benchmark_statistics.py reads into a Planner Arena
+// database).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/scenario.h"
+#include "planning/planner.h"
+
+namespace defvol::app {
+
+struct BenchmarkRun {
+  std::uint64_t seed = 0;
+  PlanReport report;
+};
+
+/// One planner configuration and its runs, in seed order.
+struct BenchmarkVariant {
+  std::string name;   ///< in the log: geometric_<name>
+  std::string label;  ///< in the printed summary
+  PlannerSettings settings;
+  std::vector<BenchmarkRun> runs;
+};
+
+/// A run's time, counting an unsolved run at the time limit (so statistics that include one are
+/// lower bounds).
+double runTime(const BenchmarkRun& run, double limit);
+
+/// The median of v (0 for an empty v).
+double median(std::vector<double> v);
+
+/// The q-quantile of v, q in [0, 1], by linear interpolation between order statistics (0 for an
+/// empty v).
+double quantile(std::vector<double> v, double q);
+
+/// The current UTC time as the log's "Starting at" wants it: 2026-01-31T12:00:00.
+std::string utcTimestamp();
+
+/// OMPL's benchmark log, as ompl::tools::Benchmark::saveResultsToStream writes it, for the
+/// variants' runs on one scenario.
+///   limit          seconds per run
+///   total_seconds  wall time spent on all runs
+///   started        utcTimestamp() taken before the first run
+std::string benchmarkLog(const Scenario& scenario, const std::vector<BenchmarkVariant>& variants,
+                         double limit, double total_seconds, const std::string& started);
+
+}  // namespace defvol::app
