@@ -306,9 +306,10 @@ void checkInBounds(const Field& config_field, const Configuration& cfg, const Sc
 // ---- planner and render -----------------------------------------------------------------------
 
 void readPlanner(const Field& field, PlannerSettings& p) {
-  const Fields f(field,
-                 {"algorithm", "range", "nodes_per_deformation", "neighbours", "enhancement_nodes",
-                  "seed", "time_limit", "resolution", "bridge_fraction", "corridor_fraction"});
+  const Fields f(field, {"algorithm", "range", "nodes_per_deformation", "neighbours",
+                         "rigid_neighbours", "connect_within_components", "enhancement_nodes",
+                         "seed", "time_limit", "resolution", "bridge_fraction", "corridor_fraction",
+                         "end_shape_fraction", "corridors", "face_b_corridor", "narrow_laying"});
   if (f.has("algorithm")) {
     const Field a = f.get("algorithm");
     const std::optional<PlannerAlgorithm> algorithm = plannerAlgorithm(a.string());
