@@ -306,10 +306,11 @@ void checkInBounds(const Field& config_field, const Configuration& cfg, const Sc
 // ---- planner and render -----------------------------------------------------------------------
 
 void readPlanner(const Field& field, PlannerSettings& p) {
-  const Fields f(field, {"algorithm", "range", "nodes_per_deformation", "neighbours",
-                         "rigid_neighbours", "connect_within_components", "enhancement_nodes",
-                         "seed", "time_limit", "resolution", "bridge_fraction", "corridor_fraction",
-                         "end_shape_fraction", "corridors", "face_b_corridor", "narrow_laying"});
+  const Fields f(field,
+                 {"algorithm", "range", "nodes_per_deformation", "neighbours", "rigid_neighbours",
+                  "connect_within_components", "max_deforming_edge", "enhancement_nodes", "seed",
+                  "time_limit", "resolution", "bridge_fraction", "corridor_fraction",
+                  "end_shape_fraction", "corridors", "face_b_corridor", "narrow_laying"});
   if (f.has("algorithm")) {
     const Field a = f.get("algorithm");
     const std::optional<PlannerAlgorithm> algorithm = plannerAlgorithm(a.string());
@@ -325,6 +326,8 @@ void readPlanner(const Field& field, PlannerSettings& p) {
     p.neighbours = static_cast<int>(f.get("neighbours").integer(1, 10000));
   if (f.has("rigid_neighbours"))
     p.rigid_neighbours = static_cast<int>(f.get("rigid_neighbours").integer(0, 10000));
+  if (f.has("max_deforming_edge"))
+    p.max_deforming_edge = f.get("max_deforming_edge").number(0.0, 1e3);
   if (f.has("connect_within_components"))
     p.connect_within_components = f.get("connect_within_components").boolean();
   if (f.has("enhancement_nodes"))

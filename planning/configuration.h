@@ -45,6 +45,9 @@ struct PlannerSettings {
   /// PRM: also try edges between nodes already connected (the paper's PRM does; they add
   /// cycles, not connectivity, and smoothing shortens the path anyway).
   bool connect_within_components = false;
+  /// PRM: the K nearest are tried only within this state-space distance, as a multiple of the
+  /// pipe's length (0: any distance; rigid edges to the same shape are not limited).
+  double max_deforming_edge = 0.0;
   /// M: extra nodes in difficult regions (OMPL's expandRoadmap) after every round of 10
   /// sampled milestones.
   int enhancement_nodes = 10;

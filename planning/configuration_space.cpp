@@ -98,7 +98,7 @@ class EndProjection : public ob::ProjectionEvaluator {
 
 ConfigurationSpace::ConfigurationSpace(const Lattice& lattice, const Bounds& bounds,
                                        std::optional<Eigen::Isometry3d> anchor, std::uint64_t seed)
-    : anchor_(anchor), bounds_(bounds) {
+    : anchor_(anchor), bounds_(bounds), length_(lattice.length()) {
   const double L = lattice.length();
   auto compound = std::make_shared<ob::CompoundStateSpace>();
   if (!anchor_) {

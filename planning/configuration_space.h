@@ -27,6 +27,7 @@ class ConfigurationSpace {
 
   const ompl::base::StateSpacePtr& space() const { return space_; }
   bool anchored() const { return anchor_.has_value(); }
+  double length() const { return length_; }  ///< the pipe's rest length L [m]
   const Bounds& bounds() const { return bounds_; }
 
   Configuration configuration(const ompl::base::State* state) const;
@@ -38,6 +39,7 @@ class ConfigurationSpace {
  private:
   std::optional<Eigen::Isometry3d> anchor_;
   Bounds bounds_;
+  double length_ = 0.0;
   ompl::base::StateSpacePtr space_;
 };
 

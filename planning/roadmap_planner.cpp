@@ -40,7 +40,9 @@ void QuasiStaticPRM::connectSameShape(
         for (size_t i = 0; i < n; ++i)
           neighbours_.push_back(candidates[i].second);
         for (Vertex u : (*nearest)(v))
-          if (std::find(neighbours_.begin(), neighbours_.end(), u) == neighbours_.end())
+          if (std::find(neighbours_.begin(), neighbours_.end(), u) == neighbours_.end() &&
+              (max_deforming_edge_ <= 0.0 ||
+               si_->distance(stateProperty_[u], stateProperty_[v]) <= max_deforming_edge_))
             neighbours_.push_back(u);
         same.push_back(v);
         return neighbours_;

@@ -24,6 +24,9 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   /// Call after setup().
   void connectSameShape(unsigned rigid,
                         std::function<std::array<double, 5>(const ompl::base::State*)> shape);
+  /// With connectSameShape: the K nearest are tried only within this state-space distance
+  /// (0: no limit); a long deforming edge costs many minimizations and mostly fails.
+  void setMaxDeformingEdge(double d) { max_deforming_edge_ = d; }
   /// Tries no edge between two milestones already in one component: such an edge adds a cycle,
   /// not connectivity, and each costs a continuation of minimizations.
   void skipSameComponent();
@@ -43,6 +46,7 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
  private:
   std::map<std::array<double, 5>, std::vector<Vertex>> by_shape_;
   std::vector<Vertex> neighbours_;
+  double max_deforming_edge_ = 0.0;
 };
 
 }  // namespace defvol

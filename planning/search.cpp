@@ -25,6 +25,7 @@ SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemD
   prm.setup();
   if (!settings.connect_within_components)
     prm.skipSameComponent();
+  prm.setMaxDeformingEdge(settings.max_deforming_edge * space.length());
   if (settings.rigid_neighbours > 0) {
     prm.connectSameShape(static_cast<unsigned>(settings.rigid_neighbours),
                          [&space](const ob::State* s) {
