@@ -1,7 +1,7 @@
 // `defvol bench plan SCENARIO --runs R`: R seeds of the planner, an OMPL benchmark log (the
 // format ompl_benchmark_statistics.py reads into a Planner Arena database), and a summary;
-// with --compare-paper, the paper's unmodified scheme (no warm start, no deformation cache, CG)
-// on the same seeds in the same run, and the ratio of median times.
+// with --compare-paper, the paper's unmodified scheme (its model, no warm start, no deformation
+// cache, CG) on the same seeds in the same run, and the ratio of median times.
 
 #include <fmt/core.h>
 
@@ -21,9 +21,10 @@ namespace defvol::app {
 
 namespace {
 
-/// The planner as it was before the suite (defvol 13c3fc9): the paper's PRM with K nearest
-/// neighbours and edges within components, the bridge test and one workspace corridor for free
-/// objects; no rigid edges, no end shapes re-placed, no corridor for face B.
+/// The planner as it was before the suite (defvol 13c3fc9), run with the paper's spring model:
+/// the paper's PRM with K nearest neighbours and edges within components, the bridge test and
+/// one workspace corridor for free objects; no rigid edges, no end shapes re-placed, no corridor
+/// for face B, laying noise fixed.
 PlannerSettings classicSettings(PlannerSettings s) {
   s.algorithm = PlannerAlgorithm::kPRM;
   s.rigid_neighbours = 0;
@@ -89,7 +90,7 @@ int runBenchPlan(const BenchPlanOptions& o) {
 
   std::vector<BenchmarkVariant> variants;
   if (o.algorithms.empty()) {
-    variants.push_back({"QuasiStaticPRM", "defvol", base, {}});
+    variants.push_back({"QuasiStaticPRM", "defvol", base, {}, false});
   } else {
     for (const std::string& name : o.algorithms) {
       const std::optional<PlannerAlgorithm> a = plannerAlgorithm(name);
@@ -98,17 +99,18 @@ int runBenchPlan(const BenchPlanOptions& o) {
                         plannerAlgorithmNames());
       PlannerSettings s = base;
       s.algorithm = *a;
-      variants.push_back({std::string("defvol_") + name, std::string("defvol ") + name, s, {}});
+      variants.push_back(
+          {std::string("defvol_") + name, std::string("defvol ") + name, s, {}, false});
     }
   }
   if (o.compare_classic)
-    variants.push_back({"ClassicPRM", "classic PRM", classicSettings(base), {}});
+    variants.push_back({"ClassicPRM", "classic PRM", classicSettings(base), {}, true});
   if (o.compare_paper) {
     PlannerSettings paper = classicSettings(base);
     paper.solver = SolverKind::kConjugateGradient;
     paper.warm_start = false;
     paper.cache = false;
-    variants.push_back({"PaperPRM", "paper scheme", paper, {}});
+    variants.push_back({"PaperPRM", "paper scheme", paper, {}, true});
   }
 
   const std::string started = utcTimestamp();
@@ -122,7 +124,10 @@ int runBenchPlan(const BenchPlanOptions& o) {
       s.seed = seed;
       CollisionWorld world;
       addObstacles(sc, world);
-      const PlanResult r = plan(planningProblem(sc), world, s);
+      PlanningProblem problem = planningProblem(sc);
+      if (v.paper_model)
+        (void)problem.object.setModel("paper");
+      const PlanResult r = plan(problem, world, s);
       v.runs.push_back({seed, r.report});
       fmt::print("  seed {:<4} {:<14} {:<12} {:8.3f} s  {:5} nodes\n", seed, v.label,
                  toString(r.report.status), r.report.seconds, r.report.nodes);
@@ -192,7 +197,8 @@ Runner addBenchPlanCommand(CLI::App& bench) {
                       "scenario's, interleaved")
       ->delimiter(',');
   cmd->add_flag("--compare-paper", opts->compare_paper,
-                "also run the paper's scheme: no warm start, no cache, CG");
+                "also run the paper's scheme: its model (angular springs, Eq. 11), no warm start, "
+                "no cache, CG");
   return [opts]() -> int { return runBenchPlan(*opts); };
 }
 

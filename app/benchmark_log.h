@@ -23,6 +23,7 @@ struct BenchmarkVariant {
   std::string label;  ///< in the printed summary
   PlannerSettings settings;
   std::vector<BenchmarkRun> runs;
+  bool paper_model = false;  ///< the paper's angular springs and Eq. 11 (LatticeSettings::paper)
 };
 
 /// A run's time, counting an unsolved run at the time limit (so statistics that include one are

@@ -23,6 +23,10 @@ void PipeOptions::add(CLI::App& cmd) {
   cmd.add_option("--zeta", zeta,
                  "cos^2 threshold of the extra bending energy (Eq. 11), 0 <= zeta < 1")
       ->capture_default_str();
+  cmd.add_option("--model", model,
+                 "default, or paper: the paper's angular springs and Eq. 11 as printed (README "
+                 "\"Model\")")
+      ->capture_default_str();
   cmd.add_option("--solver", solver, "newton or cg")->capture_default_str();
   cmd.add_option(
          "--psd-model", psd_model,
@@ -121,6 +125,8 @@ Result<LatticeSettings> PipeOptions::latticeSettings() const {
     return material.error();
   s.material = material.value();
   s.zeta = zeta;
+  if (auto m = s.setModel(model); !m)
+    return Error{"--model: " + m.error().message};
   return s;
 }
 

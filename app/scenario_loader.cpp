@@ -71,7 +71,7 @@ Eigen::Vector3d positiveTriple(const Field& field, const std::string& expected) 
 // ---- object and limits ------------------------------------------------------------------------
 
 LatticeSettings readObject(const Field& field) {
-  const Fields f(field, {"lattice", "size", "spacing", "material", "zeta"});
+  const Fields f(field, {"lattice", "size", "spacing", "material", "zeta", "model"});
   LatticeSettings s;
   const Field dims = f.get("lattice");
   if (!dims.isSequence())
@@ -110,6 +110,11 @@ LatticeSettings readObject(const Field& field) {
   s.material = material.value();
   if (f.has("zeta"))
     s.zeta = f.get("zeta").number(0.0, 1.0, false, true);
+  if (f.has("model")) {
+    const Field model = f.get("model");
+    if (!s.setModel(model.node().Scalar()))
+      model.fail("got '" + model.node().Scalar() + "'", "paper or default");
+  }
   return s;
 }
 

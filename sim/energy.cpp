@@ -15,10 +15,11 @@ double energy(const Lattice& lattice, const Positions& X) {
     e += detail::straightTerm(d, s.rest, s.k, nullptr, nullptr, false);
   }
   const double zeta = lattice.zeta();
+  const bool smooth = lattice.smoothExtraBending();
   for (const auto& s : lattice.angularSprings()) {
     const Vector3d u = X.row(s.a) - X.row(s.p);
     const Vector3d v = X.row(s.b) - X.row(s.p);
-    e += detail::angularTerm(u, v, s.k, zeta, nullptr, nullptr);
+    e += detail::angularTerm(u, v, s.k, s.k_extra, zeta, smooth, nullptr, nullptr);
   }
   return e;
 }
@@ -38,11 +39,12 @@ double energyAndGradient(const Lattice& lattice, const Positions& X, Positions& 
     G.row(s.p) -= g;
   }
   const double zeta = lattice.zeta();
+  const bool smooth = lattice.smoothExtraBending();
   detail::Vector6d g6;
   for (const auto& s : lattice.angularSprings()) {
     const Vector3d u = X.row(s.a) - X.row(s.p);
     const Vector3d v = X.row(s.b) - X.row(s.p);
-    const double t = detail::angularTerm(u, v, s.k, zeta, &g6, nullptr);
+    const double t = detail::angularTerm(u, v, s.k, s.k_extra, zeta, smooth, &g6, nullptr);
     if (!std::isfinite(t))
       return detail::kInf;
     e += t;

@@ -14,6 +14,24 @@ std::array<double, 3> LatticeSettings::spacingForSize(const std::array<int, 3>& 
   return s;
 }
 
+LatticeSettings LatticeSettings::paper() {
+  LatticeSettings s;
+  s.angular_springs = AngularSpringSet::kPaper;
+  s.extra_bending = ExtraBending::kPaper;
+  return s;
+}
+
+Status LatticeSettings::setModel(const std::string& name) {
+  const LatticeSettings defaults;
+  const LatticeSettings& m = name == "paper" ? paper() : defaults;
+  if (name != "paper" && name != "default")
+    return Error{"unknown model '" + name + "'; expected 'paper' or 'default'"};
+  angular_springs = m.angular_springs;
+  extra_bending = m.extra_bending;
+  extra_bending_factor = m.extra_bending_factor;
+  return Ok{};
+}
+
 Result<Lattice> Lattice::create(const LatticeSettings& s) {
   static const char* kAxis = "xyz";
   for (int a = 0; a < 3; ++a) {
@@ -38,6 +56,11 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
         "zeta must satisfy 0 <= zeta < 1 (it is a threshold on cos^2 of a spring angle), got " +
         formatNumber(s.zeta)};
   }
+  if (!std::isfinite(s.extra_bending_factor) || s.extra_bending_factor < 0.0) {
+    return Error{
+        "the extra bending factor (beta of Eq. 11's scaled term) must be finite and >= 0, got " +
+        formatNumber(s.extra_bending_factor)};
+  }
 
   Lattice lat(s);
   const auto& l = s.spacing;
@@ -54,21 +77,30 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
       }
 
   const int stride[3] = {lat.ny() * lat.nz(), lat.nz(), 1};
-  const double k_angular = 0.5 * l[0] * l[1] * l[2] * mu;
+  const bool opposite = s.angular_springs == AngularSpringSet::kOppositeQuadrants;
+  // Each of the two quadrants carries half: an interior mass then holds the paper's one
+  // constant, and a uniform shear (both quadrants' c² equal) has the paper's energy.
+  const double k_angular = 0.5 * l[0] * l[1] * l[2] * mu * (opposite ? 0.5 : 1.0);
+  const double k_extra =
+      s.extra_bending == ExtraBending::kPaper ? 1.0 : s.extra_bending_factor * k_angular;
   for (int p = 0; p < n; ++p) {
     const auto c = lat.coords(p);
-    bool has[3];
+    bool ahead[3], behind[3];  // a neighbour at +e_a, at −e_a
     for (int a = 0; a < 3; ++a) {
-      has[a] = c[a] + 1 < s.dims[a];
-      if (!has[a])
+      ahead[a] = c[a] + 1 < s.dims[a];
+      behind[a] = c[a] > 0;
+      if (!ahead[a])
         continue;
       const double lb = l[(a + 1) % 3], lc = l[(a + 2) % 3];
       lat.straight_.push_back({p, p + stride[a], a, l[a], (lb * lc / l[a]) * (mu + 0.5 * lam)});
     }
     for (int a = 0; a < 3; ++a)
-      for (int b = a + 1; b < 3; ++b)
-        if (has[a] && has[b])
-          lat.angular_.push_back({p, p + stride[a], p + stride[b], a, b, k_angular});
+      for (int b = a + 1; b < 3; ++b) {
+        if (ahead[a] && ahead[b])
+          lat.angular_.push_back({p, p + stride[a], p + stride[b], a, b, k_angular, k_extra});
+        if (opposite && behind[a] && behind[b])
+          lat.angular_.push_back({p, p - stride[a], p - stride[b], a, b, k_angular, k_extra});
+      }
   }
   return lat;
 }

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "sim/material.h"
@@ -22,11 +23,48 @@ inline Eigen::Map<const Eigen::VectorXd> flat(const Positions& x) {
   return Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
 }
 
+/// Which angles carry Eq. 10's angular springs.
+enum class AngularSpringSet {
+  /// The paper's: at each mass, one angle per axis pair, between its springs to the +a and +b
+  /// neighbours, constant ½ lx ly lz μ. Nothing measures the angle between a spring arriving
+  /// from −a and the cross-section it arrives at, so a cross-section can turn against it at no
+  /// angular cost: on cells shorter along the pipe than across it (the cable refined to 63×3×3)
+  /// a bend folds into a few hinged stations at half the energy of the smooth bend (README
+  /// "Model").
+  kPaper,
+  /// Two opposite quadrants at each mass, (+a, +b) and (−a, −b), half the constant each: every
+  /// cell face then has two diagonal corners held, the same energy for every uniform shear (and
+  /// so the same rest stiffness), and the Hessian the same envelope as the paper's. (All four
+  /// quadrants at a quarter each gave the same shapes on the cable at 2.7× the cost per
+  /// minimization: twice the springs and a wider envelope.)
+  kOppositeQuadrants,
+};
+
+/// How Eq. 11's extra term, (c² − ζ)/(1 − c²) where c² > ζ, is weighted.
+enum class ExtraBending {
+  /// As printed: in joules with no factor, whatever the material and the cell size.
+  kPaper,
+  /// Times β × the angular spring's own constant (½ lx ly lz μ, or its half): an energy
+  /// density integrated over the cell, like every other term, so it keeps its weight when the
+  /// lattice is refined. Less its tangent at ζ, so that the energy is C¹ there:
+  /// β k ((c² − ζ)/(1 − c²) − (c² − ζ)/(1 − ζ)) = β k (c² − ζ)²/((1 − ζ)(1 − c²)).
+  kScaled,
+};
+
 struct LatticeSettings {
   std::array<int, 3> dims{21, 3, 3};                ///< masses along x (the pipe), y, z; each ≥ 2
   std::array<double, 3> spacing{0.05, 0.05, 0.05};  ///< rest spring lengths lx, ly, lz [m]
   Material material{};                              ///< Lamé constants
   double zeta = 0.5;  ///< ζ in Eq. 11: c² above it adds the extra bending energy; 0 ≤ ζ < 1
+  AngularSpringSet angular_springs = AngularSpringSet::kOppositeQuadrants;  ///< Eq. 10's angles
+  ExtraBending extra_bending = ExtraBending::kScaled;  ///< Eq. 11's weight and form
+  double extra_bending_factor = 1.0;  ///< β of ExtraBending::kScaled (dimensionless), ≥ 0
+
+  /// The paper's model exactly: its angular spring set and Eq. 11 in bare joules.
+  static LatticeSettings paper();
+  /// Sets the model by name, keeping everything else: "paper" (as paper()) or "default"
+  /// (opposite quadrants, scaled smooth Eq. 11 with β = 1).
+  Status setModel(const std::string& name);
 
   /// Spacing from the overall rest size (length, width, height) of the volume: size/(dims−1).
   static std::array<double, 3> spacingForSize(const std::array<int, 3>& dims,
@@ -41,12 +79,16 @@ struct StraightSpring {
   double k;
 };
 
-/// Eq. 10 + 11 at mass p between the springs to a = p + e_α and b = p + e_β (α < β):
-/// E = k c² + [c² > ζ] (c² − ζ)/(1 − c²), c = cos of the angle, k = ½ lx ly lz μ.
+/// Eq. 10 + 11 at mass p between the springs to a = p + s e_α and b = p + s e_β (α < β, s = 1,
+/// or also −1 for AngularSpringSet::kOppositeQuadrants):
+/// E = k c² + [c² > ζ] k_extra f(c²), c = cos of the angle; k = ½ lx ly lz μ for the paper's
+/// set, half of it per quadrant otherwise; f and k_extra = 1 J as in the paper's Eq. 11, or
+/// its smooth form and β·k when scaled (see AngularSpringSet, ExtraBending).
 struct AngularSpring {
   int p, a, b;
   int axis_a, axis_b;
   double k;
+  double k_extra;  ///< [J]
 };
 
 class Lattice {
@@ -61,6 +103,8 @@ class Lattice {
   int nz() const { return settings_.dims[2]; }
   int massCount() const { return nx() * ny() * nz(); }
   double zeta() const { return settings_.zeta; }
+  /// Eq. 11 in its smooth form (ExtraBending::kScaled) rather than the paper's.
+  bool smoothExtraBending() const { return settings_.extra_bending == ExtraBending::kScaled; }
   const std::array<double, 3>& spacing() const { return settings_.spacing; }
 
   /// DESIGN.md's index: idx(i,j,k) = (i*ny + j)*nz + k.

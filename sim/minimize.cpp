@@ -187,6 +187,9 @@ SolveResult ShapeSolver::solve(const FixedMasses& fixed, const Positions& start)
 
   r.iterations = it.iterations;
   r.evaluations = it.evaluations;
+  r.indefinite_iterations = it.indefinite_iterations;
+  r.trust_region_steps = it.trust_region_steps;
+  r.chord_steps = it.chord_steps;
   r.energy = it.energy;
   r.grad_norm = std::isfinite(it.energy) ? detail::freeForceNorm(ws.reduced, it.G) : it.energy;
   r.positions = std::move(it.X);

@@ -57,6 +57,12 @@ struct SolveResult {
   int iterations = 0;      ///< Newton steps or CG iterations, over all saddle escapes
   int evaluations = 0;     ///< energy evaluations (with or without gradient)
   int saddle_escapes = 0;  ///< negative-curvature steps taken
+  /// Newton only, over all saddle escapes: iterations whose exact Hessian was not positive
+  /// definite (or skipped as surely indefinite), of those the trust-region steps, and the
+  /// chord steps that reused the previous factorization. They tell where a solve's time goes.
+  int indefinite_iterations = 0;
+  int trust_region_steps = 0;
+  int chord_steps = 0;
   double energy = 0.0;     ///< [J]
   double grad_norm = 0.0;  ///< max |∂E/∂x_free| [N]
   double seconds = 0.0;    ///< wall time of the solve

@@ -34,6 +34,9 @@ struct Iterate {
   double energy = 0.0;
   int iterations = 0;
   int evaluations = 0;
+  int indefinite_iterations = 0;  // Newton: exact Hessian not positive definite
+  int trust_region_steps = 0;     // Newton: of those, steps taken by the trust region
+  int chord_steps = 0;            // Newton: steps on the previous iterate's factorization
 };
 
 enum class DescentOutcome { kConverged, kIterationLimit, kLineSearchFailed };

@@ -173,6 +173,7 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
           reduced.scatterAdd(step, 1.0, it.X);
           it.energy = energyAndGradient(lattice, it.X, it.G);
           ++it.evaluations;
+          ++it.chord_steps;
           chord = freeForceNorm(reduced, it.G) <= 0.5 * force;
           continue;
         }
@@ -183,6 +184,8 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
     // too: skip the factorization that would only find that out.
     const bool exact = !skip_exact && ws.ldlt.factorize(ws.H);
     skip_exact = false;
+    if (!exact)
+      ++it.indefinite_iterations;
     if (exact) {
       indefinite_streak = 0;
       step = -ws.ldlt.solve(g);
@@ -194,6 +197,7 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
       if (ok) {
         if (!trustRegionStep(lattice, ws, g, radius, skip_exact, it, trial))
           return DescentOutcome::kLineSearchFailed;
+        ++it.trust_region_steps;
         continue;
       }
     } else {

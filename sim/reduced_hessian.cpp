@@ -120,6 +120,7 @@ void ReducedHessian::assemble(const Lattice& lattice, const Positions& X, Hessia
   }
 
   const double zeta = lattice.zeta();
+  const bool smooth = lattice.smoothExtraBending();
   const auto& angular = lattice.angularSprings();
   detail::Matrix6d h6;
   for (size_t i = 0; i < angular.size(); ++i) {
@@ -129,7 +130,7 @@ void ReducedHessian::assemble(const Lattice& lattice, const Positions& X, Hessia
       continue;
     const Vector3d u = X.row(s.a) - X.row(s.p);
     const Vector3d v = X.row(s.b) - X.row(s.p);
-    detail::angularTerm(u, v, s.k, zeta, nullptr, &h6, model);
+    detail::angularTerm(u, v, s.k, s.k_extra, zeta, smooth, nullptr, &h6, model);
     const auto huu = h6.topLeftCorner<3, 3>();
     const auto huv = h6.topRightCorner<3, 3>();
     const auto hvu = h6.bottomLeftCorner<3, 3>();

@@ -40,8 +40,27 @@ inline double straightTerm(const Eigen::Vector3d& d, double rest, double k, Eige
   return k * s * s;
 }
 
-/// g(c) = k c² + [c² > ζ](c² − ζ)/(1 − c²) and its first two derivatives in c. +∞ for c² ≥ 1.
-inline double angularProfile(double c, double k, double zeta, double* g1, double* g2) {
+/// Eq. 11's extra term as a function of s = c² > ζ, per unit k_extra, and its derivatives in s.
+/// The paper's is (s − ζ)/(1 − s): continuous at ζ but not its slope, so a minimum can sit on the
+/// kink with a gradient no step removes (measured: Newton stalls at its cap with two angles at
+/// c² = ζ to 8 digits). The smooth one subtracts its tangent at ζ, (s − ζ)/(1 − s) − (s − ζ)/(1 −
+/// ζ) = (s − ζ)²/((1 − ζ)(1 − s)): zero value and slope at ζ, the same second derivative 2(1 −
+/// ζ)/(1 − s)³ and the same growth to s → 1.
+inline double extraBendingProfile(double s, double zeta, bool smooth, double* f1, double* f2) {
+  const double w = 1.0 - s, d = s - zeta;
+  *f2 = 2.0 * (1.0 - zeta) / (w * w * w);
+  if (!smooth) {
+    *f1 = (1.0 - zeta) / (w * w);
+    return d / w;
+  }
+  *f1 = d * (2.0 - s - zeta) / ((1.0 - zeta) * w * w);
+  return d * d / ((1.0 - zeta) * w);
+}
+
+/// g(c) = k c² + [c² > ζ] k_extra f(c²) and its first two derivatives in c, with f Eq. 11's term
+/// (extraBendingProfile; `smooth` picks its form). +∞ for c² ≥ 1.
+inline double angularProfile(double c, double k, double k_extra, double zeta, bool smooth,
+                             double* g1, double* g2) {
   const double c2 = c * c;
   const double w = 1.0 - c2;
   if (!(w > 0.0))
@@ -50,9 +69,11 @@ inline double angularProfile(double c, double k, double zeta, double* g1, double
   double d1 = 2.0 * k * c;
   double d2 = 2.0 * k;
   if (c2 > zeta) {
-    e += (c2 - zeta) / w;
-    d1 += 2.0 * c * (1.0 - zeta) / (w * w);
-    d2 += 2.0 * (1.0 - zeta) * (1.0 + 3.0 * c2) / (w * w * w);
+    double f1, f2;
+    e += k_extra * extraBendingProfile(c2, zeta, smooth, &f1, &f2);
+    // d/dc f(c²) = 2c f'; d²/dc² = 2 f' + 4c² f''.
+    d1 += k_extra * 2.0 * c * f1;
+    d2 += k_extra * (2.0 * f1 + 4.0 * c2 * f2);
   }
   if (g1)
     *g1 = d1;
@@ -115,16 +136,17 @@ inline Matrix6d projectedAngularHessian(const Eigen::Vector3d& uh, const Eigen::
   return Qp * plane_psd * Qp.transpose() + Qn * normal * Qn.transpose();
 }
 
-/// Eq. 10 + 11 as a function of the two edge vectors u = x_a − x_p, v = x_b − x_p.
+/// Eq. 10 + 11 as a function of the two edge vectors u = x_a − x_p, v = x_b − x_p; k, k_extra
+/// as in AngularSpring, smooth as in angularProfile.
 /// grad = (∂E/∂u, ∂E/∂v); hess is the 6×6 Hessian in (u, v). +∞ outside the domain.
 /// hess follows model (see HessianModel in energy.h).
-inline double angularTerm(const Eigen::Vector3d& u, const Eigen::Vector3d& v, double k, double zeta,
-                          Vector6d* grad, Matrix6d* hess,
+inline double angularTerm(const Eigen::Vector3d& u, const Eigen::Vector3d& v, double k,
+                          double k_extra, double zeta, bool smooth, Vector6d* grad, Matrix6d* hess,
                           HessianModel model = HessianModel::kExact) {
   const double a = u.norm(), b = v.norm();
   const double c = (a > 0.0 && b > 0.0) ? u.dot(v) / (a * b) : 1.0;
   double g1 = 0.0, g2 = 0.0;
-  const double e = angularProfile(c, k, zeta, &g1, &g2);
+  const double e = angularProfile(c, k, k_extra, zeta, smooth, &g1, &g2);
   if (!std::isfinite(e)) {
     if (grad)
       grad->setZero();

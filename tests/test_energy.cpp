@@ -20,6 +20,7 @@
 #include "sim/energy.h"
 #include "sim/lattice.h"
 #include "sim/material.h"
+#include "sim/spring_terms.h"
 
 namespace defvol {
 namespace {
@@ -34,9 +35,11 @@ Material testMaterial() {
   return m.value();
 }
 
+// `paper`: the paper's angular spring set and Eq. 11 as printed (LatticeSettings::paper()),
+// otherwise the default model (opposite quadrants, scaled smooth Eq. 11).
 Lattice makeLattice(std::array<int, 3> dims, std::array<double, 3> spacing, double zeta = 0.5,
-                    Material material = testMaterial()) {
-  LatticeSettings s;
+                    Material material = testMaterial(), bool paper = false) {
+  LatticeSettings s = paper ? LatticeSettings::paper() : LatticeSettings{};
   s.dims = dims;
   s.spacing = spacing;
   s.material = material;
@@ -195,44 +198,48 @@ double oneBoxStretchEnergy(const Lattice& lattice, int axis, double a) {
 }
 
 TEST(EnergyStretch, OneBoxIsFourTimesTheSquareTermOfEq6) {
-  const Lattice lattice = makeLattice({2, 2, 2}, kBoxSpacing);
-  // The derivation below counts springs: 3 axes × 4 straight springs, 3 axis pairs × 2 angles.
-  ASSERT_EQ(lattice.straightSprings().size(), 12u);
-  ASSERT_EQ(lattice.angularSprings().size(), 6u);
-  const Material mat = lattice.settings().material;
-  const double volume = kBoxSpacing[0] * kBoxSpacing[1] * kBoxSpacing[2];
-  const double stiffness = mat.lambda / 2.0 + mat.mu;
+  for (bool paper : {true, false}) {
+    SCOPED_TRACE(paper ? "paper's spring set" : "opposite quadrants");
+    const Lattice lattice = makeLattice({2, 2, 2}, kBoxSpacing, 0.5, testMaterial(), paper);
+    // The derivation below counts springs: 3 axes × 4 straight springs, 3 axis pairs × 2 angles
+    // (the paper's set; twice that with the opposite quadrants, none of which a stretch loads).
+    ASSERT_EQ(lattice.straightSprings().size(), 12u);
+    ASSERT_EQ(lattice.angularSprings().size(), paper ? 6u : 12u);
+    const Material mat = lattice.settings().material;
+    const double volume = kBoxSpacing[0] * kBoxSpacing[1] * kBoxSpacing[2];
+    const double stiffness = mat.lambda / 2.0 + mat.mu;
 
-  for (int axis = 0; axis < 3; ++axis) {
-    SCOPED_TRACE(testing::Message() << "stretch along axis " << axis);
-    // γ scales coordinate `axis` by 1 + a. Springs along the other two axes keep their length
-    // and every angle stays square (c = 0), so only the 4 springs along `axis` (one per corner
-    // of the 2×2 cross-section) carry energy, each Eq. 7:
-    //   (l_b l_c / l_a)(μ + λ/2)(a l_a)² = l_x l_y l_z (λ/2 + μ) a²,
-    // exactly the a² term of the paper's one-box energy, Eq. 6. The paper gives each box only
-    // the springs at its base corner; the model keeps a spring between every neighbour pair, so
-    // the box's three other edges along `axis` (base springs of boxes this lattice does not
-    // have) add theirs: the single box's energy is exactly 4 times the a² term. (In a long
-    // lattice the edges are shared and the ratio tends to 1; see the next test.)
-    auto expected = [&](double a) { return 4.0 * volume * stiffness * a * a; };
-    // Eq. 6 in full, with the a³ and a⁴ terms the paper dropped to get a constant k₁.
-    auto eq6 = [&](double a) {
-      return volume * stiffness * (0.25 * a * a * a * a + a * a * a + a * a);
-    };
-    for (double a : {1e-4, -1e-4, 1e-2}) {
-      // Hookean springs are exactly quadratic in the length change, so the relation is exact up
-      // to rounding: |x_q − x_p| − l_a loses about eps/|a| ≈ 1e-12 relative to cancellation,
-      // and squaring doubles that.
-      EXPECT_NEAR(oneBoxStretchEnergy(lattice, axis, a), expected(a), 1e-9 * expected(a));
+    for (int axis = 0; axis < 3; ++axis) {
+      SCOPED_TRACE(testing::Message() << "stretch along axis " << axis);
+      // γ scales coordinate `axis` by 1 + a. Springs along the other two axes keep their length
+      // and every angle stays square (c = 0), so only the 4 springs along `axis` (one per corner
+      // of the 2×2 cross-section) carry energy, each Eq. 7:
+      //   (l_b l_c / l_a)(μ + λ/2)(a l_a)² = l_x l_y l_z (λ/2 + μ) a²,
+      // exactly the a² term of the paper's one-box energy, Eq. 6. The paper gives each box only
+      // the springs at its base corner; the model keeps a spring between every neighbour pair, so
+      // the box's three other edges along `axis` (base springs of boxes this lattice does not
+      // have) add theirs: the single box's energy is exactly 4 times the a² term. (In a long
+      // lattice the edges are shared and the ratio tends to 1; see the next test.)
+      auto expected = [&](double a) { return 4.0 * volume * stiffness * a * a; };
+      // Eq. 6 in full, with the a³ and a⁴ terms the paper dropped to get a constant k₁.
+      auto eq6 = [&](double a) {
+        return volume * stiffness * (0.25 * a * a * a * a + a * a * a + a * a);
+      };
+      for (double a : {1e-4, -1e-4, 1e-2}) {
+        // Hookean springs are exactly quadratic in the length change, so the relation is exact up
+        // to rounding: |x_q − x_p| − l_a loses about eps/|a| ≈ 1e-12 relative to cancellation,
+        // and squaring doubles that.
+        EXPECT_NEAR(oneBoxStretchEnergy(lattice, axis, a), expected(a), 1e-9 * expected(a));
+      }
+      // Against the full Eq. 6 the relative error is −(a + a²/4)/(1 + a + a²/4) ≈ −a: first
+      // order in a, shrinking tenfold when a does.
+      auto relError = [&](double a) {
+        return std::abs(oneBoxStretchEnergy(lattice, axis, a) / (4.0 * eq6(a)) - 1.0);
+      };
+      const double err4 = relError(1e-4), err5 = relError(1e-5);
+      EXPECT_LT(err4, 1e-3);
+      EXPECT_NEAR(err4 / err5, 10.0, 0.5);
     }
-    // Against the full Eq. 6 the relative error is −(a + a²/4)/(1 + a + a²/4) ≈ −a: first
-    // order in a, shrinking tenfold when a does.
-    auto relError = [&](double a) {
-      return std::abs(oneBoxStretchEnergy(lattice, axis, a) / (4.0 * eq6(a)) - 1.0);
-    };
-    const double err4 = relError(1e-4), err5 = relError(1e-5);
-    EXPECT_LT(err4, 1e-3);
-    EXPECT_NEAR(err4 / err5, 10.0, 0.5);
   }
 }
 
@@ -395,13 +402,23 @@ struct DerivativeCase {
   std::array<double, 3> spacing;
   double zeta;
   bool sheared;  // shearedShape (angles beyond ζ) instead of a ±10 % perturbation of the rest
+  bool paper;    // the paper's spring set and Eq. 11, else the default (smooth scaled Eq. 11)
 };
 
 const DerivativeCase kDerivativeCases[] = {
-    {"pipe 21x3x3 perturbed", {21, 3, 3}, {0.05, 0.05, 0.05}, 0.5, false},
-    {"block 5x4x3 perturbed", {5, 4, 3}, {0.1, 0.2, 0.3}, 0.5, false},
-    {"pipe 21x3x3 sheared past zeta", {21, 3, 3}, {0.05, 0.05, 0.05}, kShearZeta, true},
-    {"block 5x4x3 sheared past zeta", {5, 4, 3}, {0.1, 0.2, 0.3}, kShearZeta, true},
+    {"pipe 21x3x3 perturbed", {21, 3, 3}, {0.05, 0.05, 0.05}, 0.5, false, false},
+    {"block 5x4x3 perturbed", {5, 4, 3}, {0.1, 0.2, 0.3}, 0.5, false, false},
+    {"pipe 21x3x3 sheared past zeta", {21, 3, 3}, {0.05, 0.05, 0.05}, kShearZeta, true, false},
+    {"block 5x4x3 sheared past zeta", {5, 4, 3}, {0.1, 0.2, 0.3}, kShearZeta, true, false},
+    {"paper: pipe 21x3x3 perturbed", {21, 3, 3}, {0.05, 0.05, 0.05}, 0.5, false, true},
+    {"paper: block 5x4x3 perturbed", {5, 4, 3}, {0.1, 0.2, 0.3}, 0.5, false, true},
+    {"paper: pipe 21x3x3 sheared past zeta",
+     {21, 3, 3},
+     {0.05, 0.05, 0.05},
+     kShearZeta,
+     true,
+     true},
+    {"paper: block 5x4x3 sheared past zeta", {5, 4, 3}, {0.1, 0.2, 0.3}, kShearZeta, true, true},
 };
 
 Positions derivativeShape(const Lattice& lattice, const DerivativeCase& c, std::mt19937& rng) {
@@ -410,7 +427,7 @@ Positions derivativeShape(const Lattice& lattice, const DerivativeCase& c, std::
 
 TEST(EnergyGradient, MatchesCentralDifferences) {
   for (const DerivativeCase& c : kDerivativeCases) {
-    const Lattice lattice = makeLattice(c.dims, c.spacing, c.zeta);
+    const Lattice lattice = makeLattice(c.dims, c.spacing, c.zeta, testMaterial(), c.paper);
     const double h = kRelativeStep * minSpacing(lattice);
     for (std::uint32_t seed : {1u, 2u, 3u}) {
       SCOPED_TRACE(testing::Message() << c.name << " seed " << seed);
@@ -429,7 +446,7 @@ TEST(EnergyGradient, MatchesCentralDifferences) {
 
 TEST(EnergyHessian, MatchesDifferencesOfTheGradient) {
   for (const DerivativeCase& c : kDerivativeCases) {
-    const Lattice lattice = makeLattice(c.dims, c.spacing, c.zeta);
+    const Lattice lattice = makeLattice(c.dims, c.spacing, c.zeta, testMaterial(), c.paper);
     const double h = kRelativeStep * minSpacing(lattice);
     for (std::uint32_t seed : {4u, 5u}) {
       SCOPED_TRACE(testing::Message() << c.name << " seed " << seed);
@@ -641,12 +658,13 @@ TEST(EnergyScale, StretchedShapeScalesWithVolume) {
   }
 }
 
+// The paper's Eq. 11, as printed (LatticeSettings::paper()).
 TEST(EnergyScale, ExtraBendingTermDoesNotScale) {
   // Cells of 1-2 cm (volume 3e-6 m³, so μ·volume ≈ 1 J) so that at s = 1 the elastic energy and
   // Eq. 11's dimensionless extra term are of similar size; ζ = 0.1 and the sheared shape put the
   // xy angles beyond ζ. Then E(s) = s³ (E(1) − B) + B with B the extra term, computed here.
   const std::array<double, 3> spacing{0.02, 0.015, 0.01};
-  const Lattice unit = makeLattice({5, 3, 3}, spacing, kShearZeta);
+  const Lattice unit = makeLattice({5, 3, 3}, spacing, kShearZeta, testMaterial(), true);
   std::mt19937 rng1(10);
   const Positions X1 = shearedShape(unit, rng1);
   const double extra = extraBendingEnergy(unit, X1);
@@ -660,8 +678,8 @@ TEST(EnergyScale, ExtraBendingTermDoesNotScale) {
 
   for (double s : {1e3, 1e-3}) {
     SCOPED_TRACE(testing::Message() << "scale " << s);
-    const Lattice scaled =
-        makeLattice({5, 3, 3}, {s * spacing[0], s * spacing[1], s * spacing[2]}, kShearZeta);
+    const Lattice scaled = makeLattice({5, 3, 3}, {s * spacing[0], s * spacing[1], s * spacing[2]},
+                                       kShearZeta, testMaterial(), true);
     std::mt19937 rng(10);
     const Positions Xs = shearedShape(scaled, rng);
     const double expected = s * s * s * elastic + extra;
@@ -669,6 +687,67 @@ TEST(EnergyScale, ExtraBendingTermDoesNotScale) {
     // elastic part shrinks ×1e-9): each scale checks one part's law, to rounding (≈ 1e-13).
     EXPECT_NEAR(energy(scaled, Xs), expected, 1e-10 * expected);
   }
+}
+
+// The default model weights Eq. 11 by the angular spring's own constant (ExtraBending::kScaled):
+// with angles beyond ζ, every term is energy density × volume, so the whole energy grows as s³.
+TEST(EnergyScale, ScaledExtraBendingScalesWithVolume) {
+  const std::array<double, 3> spacing{0.02, 0.015, 0.01};
+  const Lattice unit = makeLattice({5, 3, 3}, spacing, kShearZeta);
+  std::mt19937 rng1(10);
+  const Positions X1 = shearedShape(unit, rng1);
+  const auto c2 = angularCos2(unit, X1);
+  ASSERT_GT(*std::max_element(c2.begin(), c2.end()), unit.zeta());  // the extra term is on
+  const double e1 = energy(unit, X1);
+  for (double s : {1e3, 1e-3}) {
+    SCOPED_TRACE(testing::Message() << "scale " << s);
+    const Lattice scaled =
+        makeLattice({5, 3, 3}, {s * spacing[0], s * spacing[1], s * spacing[2]}, kShearZeta);
+    std::mt19937 rng(10);
+    const Positions Xs = shearedShape(scaled, rng);
+    EXPECT_NEAR(energy(scaled, Xs), s * s * s * e1, 1e-10 * s * s * s * e1);
+  }
+}
+
+// The two opposite quadrants at half the constant each hold the same energy as the paper's one
+// quadrant for any affine shear below ζ (every angle of a plane then has the same c²), and the
+// same rest stiffness.
+TEST(EnergyShear, OppositeQuadrantsMatchThePaperUnderUniformShear) {
+  const Lattice ours = makeLattice({6, 4, 3}, {0.05, 0.03, 0.02});
+  const Lattice paper = makeLattice({6, 4, 3}, {0.05, 0.03, 0.02}, 0.5, testMaterial(), true);
+  ASSERT_EQ(ours.angularSprings().size(), 2 * paper.angularSprings().size());
+  const Positions X = mapRest(ours, [](const Eigen::Vector3d& p) {
+    return Eigen::Vector3d(1.01 * p.x() + 0.1 * p.z(), p.y() + 0.2 * p.x(), p.z() + 0.15 * p.y());
+  });
+  const auto c2 = angularCos2(ours, X);
+  ASSERT_LT(*std::max_element(c2.begin(), c2.end()), ours.zeta());
+  const double e = energy(paper, X);
+  ASSERT_GT(e, 0.0);
+  EXPECT_NEAR(energy(ours, X), e, 1e-12 * e);
+  const Eigen::MatrixXd Hp(hessian(paper, paper.rest())), Ho(hessian(ours, ours.rest()));
+  // Not the same matrix (the springs couple other masses), but the same quadratic form on an
+  // affine displacement field, which the energy above already checks to second order; at rest
+  // both are semidefinite with the same six rigid-motion null directions.
+  EXPECT_GE(smallestEigenvalue(Ho), -1e-9 * spectralNorm(Ho));
+  EXPECT_GE(smallestEigenvalue(Hp), -1e-9 * spectralNorm(Hp));
+}
+
+// The smooth form of Eq. 11 is the paper's term less its tangent at ζ: zero value and slope at
+// ζ, the paper's second derivative, and the paper's blow-up as c² → 1.
+TEST(EnergyExtraBending, SmoothFormIsThePaperTermLessItsTangent) {
+  const double zeta = 0.5;
+  for (double s : {0.5 + 1e-9, 0.6, 0.9, 0.999}) {
+    SCOPED_TRACE(testing::Message() << "c^2 " << s);
+    double p1, p2, q1, q2;
+    const double paper = detail::extraBendingProfile(s, zeta, false, &p1, &p2);
+    const double smooth = detail::extraBendingProfile(s, zeta, true, &q1, &q2);
+    EXPECT_NEAR(smooth, paper - (s - zeta) / (1.0 - zeta), 1e-12 * std::max(1.0, paper));
+    EXPECT_NEAR(q1, p1 - 1.0 / (1.0 - zeta), 1e-12 * std::max(1.0, p1));
+    EXPECT_DOUBLE_EQ(q2, p2);
+  }
+  double q1, q2;
+  EXPECT_LT(detail::extraBendingProfile(zeta + 1e-9, zeta, true, &q1, &q2), 1e-17);
+  EXPECT_LT(q1, 1e-8);
 }
 
 }  // namespace

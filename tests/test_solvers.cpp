@@ -148,8 +148,12 @@ TEST(Solvers, NewtonAndConjugateGradientAgree) {
   for (const PipeConstraint& c : cases) {
     const FixedMasses fixed = c.fixedMasses(lattice);
     const Positions guess = hermiteGuess(lattice, c);
-    const SolveResult n = minimize(lattice, fixed, guess, solver(SolverKind::kNewton));
-    const SolveResult g = minimize(lattice, fixed, guess, solver(SolverKind::kConjugateGradient));
+    // 3e-8, not 1e-8: on two of these bends CG's line search meets the round-off floor of the
+    // energy (≈ 1e-14 relative) at 1.9× the 1e-8 force (measured), with the energy already
+    // equal to Newton's to 10 digits.
+    const SolveResult n = minimize(lattice, fixed, guess, solver(SolverKind::kNewton, 3e-8));
+    const SolveResult g =
+        minimize(lattice, fixed, guess, solver(SolverKind::kConjugateGradient, 3e-8));
     ASSERT_TRUE(n.converged() && g.converged()) << toString(n.status) << " " << toString(g.status);
     EXPECT_NEAR(n.energy, g.energy, 1e-6 * n.energy) << "constraint x=" << c.x << " y=" << c.y;
     EXPECT_LT(n.iterations, g.iterations);
@@ -187,7 +191,10 @@ TEST(Solvers, WarmStartFromANearbyShape) {
   const SolveResult cold = solver_.solve(b.fixedMasses(lattice), hermiteGuess(lattice, b));
   const SolveResult warm = solver_.solve(b.fixedMasses(lattice), ra.positions);
   ASSERT_TRUE(cold.converged() && warm.converged());
-  EXPECT_LT(warm.iterations, cold.iterations);
+  // Fewer Hessian factorizations (iterations that are not chord steps): the warm start's one
+  // factorization then serves chord steps that each at least halve the force, which may be
+  // more iterations than the cold solve's (measured 19 against 8) at a fraction of the cost.
+  EXPECT_LT(warm.iterations - warm.chord_steps, cold.iterations - cold.chord_steps);
   EXPECT_NEAR(warm.energy, cold.energy, 1e-8 * cold.energy);
 }
 
@@ -258,10 +265,14 @@ TEST(Projection, StructuredEqualsFullEigenClamp) {
     if (t % 2)
       v = 0.3 * v + u;  // sharper angles, c² above ζ
     const double zeta = t % 3 ? 0.5 : 0.05;
+    const bool smooth = t % 4 < 2;  // both forms of Eq. 11 (k_extra 1 J or 3 J)
+    const double k_extra = smooth ? 3.0 : 1.0;
     detail::Matrix6d exact, projected;
-    if (!std::isfinite(detail::angularTerm(u, v, 2.0, zeta, nullptr, &exact, HessianModel::kExact)))
+    if (!std::isfinite(detail::angularTerm(u, v, 2.0, k_extra, zeta, smooth, nullptr, &exact,
+                                           HessianModel::kExact)))
       continue;
-    detail::angularTerm(u, v, 2.0, zeta, nullptr, &projected, HessianModel::kEigenClamped);
+    detail::angularTerm(u, v, 2.0, k_extra, zeta, smooth, nullptr, &projected,
+                        HessianModel::kEigenClamped);
     Eigen::SelfAdjointEigenSolver<detail::Matrix6d> eig(exact);
     const detail::Matrix6d clamped = eig.eigenvectors() *
                                      eig.eigenvalues().cwiseMax(0.0).asDiagonal() *
@@ -270,6 +281,68 @@ TEST(Projection, StructuredEqualsFullEigenClamp) {
     ++checked;
   }
   EXPECT_GT(checked, 1900);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Resolution: the same physical cable (cable_frame's: 1.55 m, 0.06 m section, E 2 MPa) at
+// 32×3×3 and refined along its length to 63×3×3, so that station i of the first is station 2i
+// of the second.
+
+Lattice cable(int nx, bool paper) {
+  LatticeSettings s = paper ? LatticeSettings::paper() : LatticeSettings{};
+  s.dims = {nx, 3, 3};
+  s.spacing = LatticeSettings::spacingForSize(s.dims, {1.55, 0.06, 0.06});
+  s.material = materialFromYoungPoisson(2e6, 0.3).value();
+  return Lattice::create(s).value();
+}
+
+Eigen::Vector3d stationCentre(const Lattice& lattice, const Positions& X, int i) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int m : lattice.face(i))
+    c += X.row(m).transpose();
+  return c / static_cast<double>(lattice.face(i).size());
+}
+
+struct Refined {
+  double energy_coarse = 0.0, energy_fine = 0.0;
+  double centre_gap = 0.0;  ///< largest distance between matching stations' centres [m]
+};
+
+Refined solveAtBothResolutions(const PipeConstraint& c, bool paper) {
+  const Lattice coarse = cable(32, paper), fine = cable(63, paper);
+  const SolveResult a = minimize(coarse, c.fixedMasses(coarse), hermiteGuess(coarse, c));
+  const SolveResult b = minimize(fine, c.fixedMasses(fine), hermiteGuess(fine, c));
+  EXPECT_TRUE(a.converged() && b.converged()) << toString(a.status) << " " << toString(b.status);
+  Refined r{a.energy, b.energy, 0.0};
+  for (int i = 0; i < coarse.nx(); ++i)
+    r.centre_gap = std::max(
+        r.centre_gap,
+        (stationCentre(coarse, a.positions, i) - stationCentre(fine, b.positions, 2 * i)).norm());
+  return r;
+}
+
+// cable_frame's goal, a 90° bend through the window: the refined cable's centre line lies
+// within 2 % of the section of the coarse one's (measured 0.7 %) and its energy within 15 %
+// (measured 12 % lower: the opposite quadrants also measure the angle between a spring and the
+// cross-section it arrives at, which a bend turns by κ·lx/2 at each end, a parasitic shear
+// energy of O(lx²) that refining shrinks fourfold).
+TEST(Resolution, RefinedCableBendsTheSameWay) {
+  const Refined r = solveAtBothResolutions({0.75, 0.9, 0.0, 90 * kDeg, 0}, false);
+  EXPECT_LT(r.centre_gap, 0.02 * 0.06);
+  EXPECT_NEAR(r.energy_fine, r.energy_coarse, 0.15 * r.energy_coarse);
+}
+
+// A tight bend (B's centre 0.56 m from A, turned 153°): the paper's spring set folds the refined
+// cable into two hinged stations at half the energy of the coarse cable's smooth bend (measured
+// 37.5 J against 75.3 J), the diagnosis behind AngularSpringSet; the default set bends both
+// smoothly, within 15 % in energy (measured 90.8 J and 79.8 J) and 5 % of the section.
+TEST(Resolution, PaperSpringSetFoldsWhenRefined) {
+  const PipeConstraint tight{0.273, 0.486, 0.008, 152.8 * kDeg, -34.7 * kDeg};
+  const Refined paper = solveAtBothResolutions(tight, true);
+  EXPECT_LT(paper.energy_fine, 0.6 * paper.energy_coarse);
+  const Refined ours = solveAtBothResolutions(tight, false);
+  EXPECT_NEAR(ours.energy_fine, ours.energy_coarse, 0.15 * ours.energy_coarse);
+  EXPECT_LT(ours.centre_gap, 0.05 * 0.06);
 }
 
 }  // namespace
