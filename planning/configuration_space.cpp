@@ -171,7 +171,9 @@ void ConfigurationSpace::setState(const Configuration& cfg, ob::State* state) co
     auto* pose = c->as<SE3>(0);
     const Eigen::Vector3d p = cfg.pose.translation();
     pose->setXYZ(p.x(), p.y(), p.z());
-    const Eigen::Quaterniond q(cfg.pose.linear());
+    // Normalized: a pose composed of many rotations drifts off unit length by round-off, and
+    // OMPL's SO(3) asserts unit quaternions.
+    const Eigen::Quaterniond q = Eigen::Quaterniond(cfg.pose.linear()).normalized();
     auto& r = pose->rotation();
     r.w = q.w();
     r.x = q.x();

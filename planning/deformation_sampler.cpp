@@ -179,8 +179,11 @@ std::optional<Eigen::Isometry3d> DeformationSampler::straddlingNarrowPoint() {
   const double h = std::max(2.0 * ctx_.lattice().spacing()[0], 0.02);
   const Eigen::Vector3d dir = (rng_.uniform01() < 0.5 ? 1.0 : -1.0) * corridor.tangent(s, h);
   const Eigen::Quaterniond onto = Eigen::Quaterniond::FromTwoVectors(chord.normalized(), dir);
-  const Eigen::Matrix3d R =
-      (Eigen::AngleAxisd(rng_.uniformReal(-M_PI, M_PI), dir) * onto).toRotationMatrix();
+  // FromTwoVectors loses orthonormality near antiparallel vectors (1e-6): renormalized, since
+  // OMPL's SO(3) insists on unit quaternions.
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(rng_.uniformReal(-M_PI, M_PI), dir) * onto)
+                                .normalized()
+                                .toRotationMatrix();
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = R;
   // Half of them slid along that direction by up to ¾ of the chord either way: aligned with the
