@@ -21,21 +21,6 @@ namespace defvol::app {
 
 namespace {
 
-/// The planner as it was before the suite (defvol 13c3fc9), run with the paper's spring model:
-/// the paper's PRM with K nearest neighbours and edges within components, the bridge test and
-/// one workspace corridor for free objects; no rigid edges, no end shapes re-placed, no corridor
-/// for face B, laying noise fixed.
-PlannerSettings classicSettings(PlannerSettings s) {
-  s.algorithm = PlannerAlgorithm::kPRM;
-  s.rigid_neighbours = 0;
-  s.connect_within_components = true;
-  s.end_shape_fraction = 0.0;
-  s.corridors = 1;
-  s.face_b_corridor = false;
-  s.narrow_laying = false;
-  return s;
-}
-
 struct BenchPlanOptions {
   std::string scenario;
   int runs = 10;

@@ -31,6 +31,7 @@ struct BenchSuiteOptions {
   std::uint64_t first_seed = 1;
   double time_limit = 0.0;  ///< 0: each scenario's
   std::string log_dir = "out/bench_suite";
+  bool classic = false;  ///< the classic PRM and the paper's model (classicSettings)
 };
 
 /// The q-quantile of the run times, and whether it is only a lower bound: unsolved runs count at
@@ -108,7 +109,9 @@ int runBenchSuite(const BenchSuiteOptions& o) {
   std::vector<Row> rows;
   std::vector<std::string> logs;
   for (const Scenario& sc : scenarios) {
-    BenchmarkVariant v{"QuasiStaticPRM", "defvol", sc.planner, {}};
+    BenchmarkVariant v{"QuasiStaticPRM", "defvol", sc.planner, {}, false};
+    if (o.classic)
+      v = {"ClassicPRM", "classic PRM", classicSettings(sc.planner), {}, true};
     if (o.time_limit > 0.0)
       v.settings.time_limit = o.time_limit;
     const double limit = v.settings.time_limit;
@@ -119,7 +122,10 @@ int runBenchSuite(const BenchSuiteOptions& o) {
       s.seed = o.first_seed + static_cast<std::uint64_t>(i);
       CollisionWorld world;
       addObstacles(sc, world);
-      const PlanResult r = plan(planningProblem(sc), world, s);
+      PlanningProblem problem = planningProblem(sc);
+      if (v.paper_model)
+        (void)problem.object.setModel("paper");
+      const PlanResult r = plan(problem, world, s);
       v.runs.push_back({s.seed, r.report});
       fmt::print("  {:<24} seed {:<4} {:<12} {:8.2f} s  {:6} nodes\n", sc.name, s.seed,
                  toString(r.report.status), r.report.seconds, r.report.nodes);
@@ -168,6 +174,9 @@ Runner addBenchSuiteCommand(CLI::App& bench) {
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
   cmd->add_option("--time-limit", opts->time_limit, "seconds per run (default: each scenario's)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--classic", opts->classic,
+                "plan with the classic PRM and the paper's spring model instead (the planner "
+                "before the suite: bench plan --compare-classic)");
   cmd->add_option("--log-dir", opts->log_dir, "folder for the benchmark logs, one NAME.log each")
       ->capture_default_str();
   return [opts]() -> int { return runBenchSuite(*opts); };

@@ -130,4 +130,19 @@ std::string benchmarkLog(const Scenario& sc, const std::vector<BenchmarkVariant>
   return out.str();
 }
 
+/// The planner as it was before the suite (defvol 13c3fc9), run with the paper's spring model:
+/// the paper's PRM with K nearest neighbours and edges within components, the bridge test and
+/// one workspace corridor for free objects; no rigid edges, no end shapes re-placed, no corridor
+/// for face B, laying noise fixed.
+PlannerSettings classicSettings(PlannerSettings s) {
+  s.algorithm = PlannerAlgorithm::kPRM;
+  s.rigid_neighbours = 0;
+  s.connect_within_components = true;
+  s.end_shape_fraction = 0.0;
+  s.corridors = 1;
+  s.face_b_corridor = false;
+  s.narrow_laying = false;
+  return s;
+}
+
 }  // namespace defvol::app

@@ -48,4 +48,9 @@ std::string utcTimestamp();
 std::string benchmarkLog(const Scenario& scenario, const std::vector<BenchmarkVariant>& variants,
                          double limit, double total_seconds, const std::string& started);
 
+/// The planner as it was before the scene suite (defvol 13c3fc9), to be run with the paper's
+/// spring model: K nearest only, edges within components, one corridor for free objects, no
+/// rigid edges, no end shapes, no face-B corridor, laying noise fixed.
+PlannerSettings classicSettings(PlannerSettings s);
+
 }  // namespace defvol::app
