@@ -73,6 +73,10 @@ planner:
   time_limit: 600              # [s]
   resolution: 0.5              # a step moves no mass more than 1 cm
   corridor_fraction: 0.5       # deformations laid along the start-to-goal corridor
+  end_shape_fraction: 0        # the start's and goal's shapes are straight, and a straight pipe
+                               # cannot round the corner (the bound above): re-placing them adds
+                               # nodes that cannot help (seeds 1-5: 4-53 s, median 10 s, without
+                               # them; seed 2 took 114 s with the default 0.2)
 
 render:
   width: 1280

@@ -110,7 +110,7 @@ TEST(Planner, ThreadsTheLHole) {
 #endif
   const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
   PlannerSettings settings = sc.planner;
-  settings.seed = 3;
+  settings.seed = 2;
   const PlanResult r = planScenario(sc, settings);
   expectPathHoldsUp(sc, r);
   // It went through the tunnel: some state has the whole pipe inside the cube (below the plate,
