@@ -90,11 +90,16 @@ SearchResult searchOmpl(const ob::SpaceInformationPtr& si, const ob::ProblemDefi
   planner->getPlannerData(data);
   result.nodes = data.numVertices();
   result.edges = data.numEdges();
-  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
+  if (status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution()) {
+    auto& path = static_cast<ompl::geometric::PathGeometric&>(*pdef->getSolutionPath());
+    for (const ob::State* s : path.getStates())
+      result.states.push_back(si->cloneState(s));
+  }
+  // LazyPRM's destructor leaves its roadmap's states allocated (OMPL 1.5.2); clear() frees them.
+  planner->clear();
+  pdef->clearSolutionPaths();
+  if (result.states.empty())
     return result;
-  auto& path = static_cast<ompl::geometric::PathGeometric&>(*pdef->getSolutionPath());
-  for (const ob::State* s : path.getStates())
-    result.states.push_back(si->cloneState(s));
   if (progress)
     progress({result.nodes, result.edges, 0, 0.0});
   return result;
