@@ -10,17 +10,13 @@
 #include "app/scenario_loader.h"
 #include "app/scenario_world.h"
 #include "planning/workspace_corridor.h"
+#include "tests/load_scenario_or_abort.h"
 
 namespace defvol::app {
 namespace {
 
 Scenario load(const std::string& path) {
-  Result<Scenario> r = loadScenario(path);
-  if (!r.ok()) {
-    ADD_FAILURE() << r.error().message;
-    std::abort();
-  }
-  return std::move(r).value();
+  return loadOrAbort(path);
 }
 
 TEST(Corridor, ArcLengthTangentAndProjection) {

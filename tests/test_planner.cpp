@@ -13,17 +13,13 @@
 #include "planning/planner_algorithms.h"
 #include "planning/workspace_corridor.h"
 #include "sim/shape_checks.h"
+#include "tests/load_scenario_or_abort.h"
 
 namespace defvol::app {
 namespace {
 
 Scenario load(const std::string& path) {
-  Result<Scenario> r = loadScenario(path);
-  if (!r.ok()) {
-    ADD_FAILURE() << r.error().message;
-    std::abort();
-  }
-  return std::move(r).value();
+  return loadOrAbort(path);
 }
 
 Scenario smallPost() {

@@ -1,0 +1,21 @@
+#pragma once
+// Tests' scenario loading: a shipped scenario that does not load is a failed test, not a value.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "app/scenario_loader.h"
+
+namespace defvol::app {
+
+inline Scenario loadOrAbort(const std::string& path) {
+  Result<Scenario> r = loadScenario(path);
+  if (!r.ok()) {
+    ADD_FAILURE() << r.error().message;
+    std::abort();
+  }
+  return std::move(r).value();
+}
+
+}  // namespace defvol::app
