@@ -13,6 +13,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(DEFVOL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DEFVOL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(DEFVOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DEFVOL_SANITIZE_THREAD "Build with ThreadSanitizer (the parallel edge checks)" OFF)
 
 # Third-party packages, all from Debian 12 (tools/install-deps.sh). Imported targets carry their
 # include directories as SYSTEM, so their warnings stay out of ours.
@@ -35,6 +36,13 @@ if(DEFVOL_SANITIZE)
   # inline templates instantiated here then free memory that the prebuilt libompl allocated
   # (and vice versa) with the other scheme. glibc's and ASan's allocators both align to 16.
   target_compile_definitions(defvol_options INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+if(DEFVOL_SANITIZE_THREAD)
+  if(DEFVOL_SANITIZE)
+    message(FATAL_ERROR "ThreadSanitizer and AddressSanitizer cannot be combined: pick one")
+  endif()
+  target_compile_options(defvol_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(defvol_options INTERFACE -fsanitize=thread)
 endif()
 
 add_subdirectory(sim)

@@ -30,6 +30,7 @@ struct BenchPlanOptions {
   bool compare_paper = false;
   bool compare_classic = false;
   std::vector<std::string> algorithms;  ///< empty: the scenario's
+  int threads = 0;                      ///< 0: every core (the classic and paper runs: 1)
 };
 
 double mean(const std::vector<double>& v) {
@@ -71,6 +72,7 @@ int runBenchPlan(const BenchPlanOptions& o) {
   PlannerSettings base = sc.planner;
   if (o.time_limit > 0.0)
     base.time_limit = o.time_limit;
+  base.threads = threadCount(o.threads);
   const std::string log_path = o.log.empty() ? "out/bench_plan_" + sc.name + ".log" : o.log;
 
   std::vector<BenchmarkVariant> variants;
@@ -100,8 +102,8 @@ int runBenchPlan(const BenchPlanOptions& o) {
 
   const std::string started = utcTimestamp();
   const auto t0 = std::chrono::steady_clock::now();
-  fmt::print("bench plan {}: {} runs from seed {}, time limit {:g} s per run\n", sc.name, o.runs,
-             o.first_seed, base.time_limit);
+  fmt::print("bench plan {}: {} runs from seed {}, time limit {:g} s per run, {} thread(s)\n",
+             sc.name, o.runs, o.first_seed, base.time_limit, base.threads);
   for (int i = 0; i < o.runs; ++i) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
     for (BenchmarkVariant& v : variants) {  // interleaved, so drifts in machine load hit both alike
@@ -184,6 +186,7 @@ Runner addBenchPlanCommand(CLI::App& bench) {
   cmd->add_flag("--compare-paper", opts->compare_paper,
                 "also run the paper's scheme: its model (angular springs, Eq. 11), no warm start, "
                 "no cache, CG");
+  addThreadsOption(*cmd, opts->threads);
   return [opts]() -> int { return runBenchPlan(*opts); };
 }
 

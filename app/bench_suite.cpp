@@ -32,6 +32,7 @@ struct BenchSuiteOptions {
   double time_limit = 0.0;  ///< 0: each scenario's
   std::string log_dir = "out/bench_suite";
   bool classic = false;  ///< the classic PRM and the paper's model (classicSettings)
+  int threads = 0;       ///< 0: every core (--classic: 1)
 };
 
 /// The q-quantile of the run times, and whether it is only a lower bound: unsolved runs count at
@@ -110,6 +111,7 @@ int runBenchSuite(const BenchSuiteOptions& o) {
   std::vector<std::string> logs;
   for (const Scenario& sc : scenarios) {
     BenchmarkVariant v{"QuasiStaticPRM", "defvol", sc.planner, {}, false};
+    v.settings.threads = threadCount(o.threads);
     if (o.classic)
       v = {"ClassicPRM", "classic PRM", classicSettings(sc.planner), {}, true};
     if (o.time_limit > 0.0)
@@ -179,6 +181,7 @@ Runner addBenchSuiteCommand(CLI::App& bench) {
                 "before the suite: bench plan --compare-classic)");
   cmd->add_option("--log-dir", opts->log_dir, "folder for the benchmark logs, one NAME.log each")
       ->capture_default_str();
+  addThreadsOption(*cmd, opts->threads);
   return [opts]() -> int { return runBenchSuite(*opts); };
 }
 

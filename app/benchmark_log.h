@@ -50,7 +50,7 @@ std::string benchmarkLog(const Scenario& scenario, const std::vector<BenchmarkVa
 
 /// The planner as it was before the scene suite (defvol 13c3fc9), to be run with the paper's
 /// spring model: K nearest only, edges within components, one corridor for free objects, no
-/// rigid edges, no end shapes, no face-B corridor, laying noise fixed.
+/// rigid edges, no end shapes, no face-B corridor, laying noise fixed, one thread.
 PlannerSettings classicSettings(PlannerSettings s);
 
 }  // namespace defvol::app

@@ -25,4 +25,9 @@ Runner addBenchRenderCommand(CLI::App& bench);
 /// One line on stderr, "defvol: error: ...", and the exit code for bad input.
 int badInput(const std::string& message);
 
+/// `--threads N` for the planning commands: threads checking roadmap edges. `threads` starts
+/// at 0, which threadCount() turns into every core; the plan does not depend on it.
+void addThreadsOption(CLI::App& cmd, int& threads);
+int threadCount(int threads);
+
 }  // namespace defvol::app

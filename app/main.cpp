@@ -4,6 +4,8 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <thread>
 
 #include "app/commands.h"
 
@@ -12,6 +14,17 @@ namespace defvol::app {
 int badInput(const std::string& message) {
   fmt::print(stderr, "defvol: error: {}\n", message);
   return 2;
+}
+
+void addThreadsOption(CLI::App& cmd, int& threads) {
+  cmd.add_option("--threads", threads,
+                 "threads checking roadmap edges (default: every core); the path is the same "
+                 "for any number")
+      ->check(CLI::Range(1, 256));
+}
+
+int threadCount(int threads) {
+  return threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
 }  // namespace defvol::app

@@ -17,6 +17,7 @@ struct PlanOptions {
   std::uint64_t seed = 0;   ///< 0: the scenario's
   double time_limit = 0.0;  ///< 0: the scenario's
   std::string algorithm;    ///< "": the scenario's
+  int threads = 0;          ///< 0: every core
 };
 
 int runPlan(const PlanOptions& o, const CLI::App& cmd) {
@@ -31,6 +32,7 @@ int runPlan(const PlanOptions& o, const CLI::App& cmd) {
     settings.seed = o.seed;
   if (cmd.count("--time-limit"))
     settings.time_limit = o.time_limit;
+  settings.threads = threadCount(o.threads);
   if (cmd.count("--algorithm")) {
     const std::optional<PlannerAlgorithm> a = plannerAlgorithm(o.algorithm);
     if (!a)
@@ -63,6 +65,7 @@ Runner addPlanCommand(CLI::App& parent) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--algorithm", opts->algorithm,
                   "the search: " + plannerAlgorithmNames() + " (default: the scenario's)");
+  addThreadsOption(*cmd, opts->threads);
   return [opts, cmd]() -> int { return runPlan(*opts, *cmd); };
 }
 

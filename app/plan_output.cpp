@@ -98,7 +98,8 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
                    {"narrow_laying", settings.narrow_laying},
                    {"solver", toString(settings.solver)},
                    {"warm_start", settings.warm_start},
-                   {"cache", settings.cache}};
+                   {"cache", settings.cache},
+                   {"threads", settings.threads}};
   const double graph = std::max(0.0, r.seconds - st.minimization_seconds - st.collision_seconds);
   j["time"] = {{"total", r.seconds},
                {"corridor", st.corridor_seconds},
@@ -129,7 +130,12 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
   nlohmann::json rejected;
   for (int k = 1; k < kRejectionCount; ++k)
     rejected[toString(static_cast<Rejection>(k))] = st.edges_rejected[k];
-  j["edges"] = {{"tried", st.edges_tried}, {"valid", st.edges_valid}, {"rejected", rejected}};
+  // With several threads, edges checked ahead and then not needed count as tried (and in the
+  // minimization and collision times, which are summed over threads).
+  j["edges"] = {{"tried", st.edges_tried},
+                {"valid", st.edges_valid},
+                {"discarded", st.edges_discarded},
+                {"rejected", rejected}};
   if (r.status == PlanStatus::kSolved) {
     nlohmann::json by_obstacle = nlohmann::json::array();
     for (size_t o = 0; o < r.clearance_by_obstacle.size() && o < sc.obstacles.size(); ++o) {

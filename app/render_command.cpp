@@ -33,6 +33,7 @@ struct RunOptions {
   std::string out;
   std::uint64_t seed = 0;
   double time_limit = 0.0;
+  int threads = 0;  ///< 0: every core
   RenderFlags flags;
 };
 
@@ -182,6 +183,7 @@ int runRun(const RunOptions& o, const CLI::App& cmd) {
     settings.seed = o.seed;
   if (cmd.count("--time-limit"))
     settings.time_limit = o.time_limit;
+  settings.threads = threadCount(o.threads);
   fmt::print("[1/2] planning {} (time limit {:g} s, seed {})\n", sc.name, settings.time_limit,
              settings.seed);
   std::fflush(stdout);
@@ -238,6 +240,7 @@ Runner addRunCommand(CLI::App& parent) {
       ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
   cmd->add_option("--time-limit", opts->time_limit, "planning seconds (default: the scenario's)")
       ->check(CLI::PositiveNumber);
+  addThreadsOption(*cmd, opts->threads);
   addRenderFlags(*cmd, opts->flags, true);
   return [opts, cmd]() -> int { return runRun(*opts, *cmd); };
 }

@@ -3,6 +3,7 @@
 # OMPL; knows nothing of OpenGL.
 find_package(ompl REQUIRED)  # OMPL 1.5.2 on Debian: variables, not targets (DESIGN.md)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+find_package(Threads REQUIRED)  # parallel edge checks (planning_workers.h)
 
 add_library(defvol_planning
   configuration.cpp
@@ -10,11 +11,13 @@ add_library(defvol_planning
   deformation_sampler.cpp
   local_planner.cpp
   ompl_glue.cpp
+  ordered_speculation.cpp
   path_smoothing.cpp
   path_states.cpp
   planner.cpp
   planner_algorithms.cpp
   planning_context.cpp
+  planning_workers.cpp
   roadmap_planner.cpp
   search.cpp
   workspace_corridor.cpp
@@ -22,6 +25,6 @@ add_library(defvol_planning
 target_include_directories(defvol_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(defvol_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(defvol_planning PUBLIC defvol_sim ${OMPL_LIBRARIES} Boost::serialization
-                                             Boost::filesystem Boost::system
+                                             Boost::filesystem Boost::system Threads::Threads
                                       PRIVATE defvol_options)
 target_compile_options(defvol_planning PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -73,6 +73,10 @@ struct PlannerSettings {
   /// of the length and 10°, one placement (the planner before the suite).
   bool narrow_laying = true;
 
+  /// Threads checking the PRM's edges (1: the calling thread only). The roadmap, the path and
+  /// path.json are the same for any number; only the time is not.
+  int threads = 1;
+
   SolverKind solver = SolverKind::kNewton;
   bool warm_start = true;  ///< continuation from the previous step's shape (else the guess)
   bool cache = true;       ///< the deformation cache (else every lookup minimizes again)

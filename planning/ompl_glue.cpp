@@ -2,6 +2,8 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include <cassert>
+
 namespace defvol {
 
 namespace ob = ompl::base;
@@ -83,6 +85,19 @@ const MotionRecord* ContinuationMotionValidator::record(const std::vector<double
                                                         const std::vector<double>& b) const {
   const auto it = records_.find({a, b});
   return it == records_.end() ? nullptr : &it->second;
+}
+
+MotionRecord ContinuationMotionValidator::takeRecord(const ob::State* s1, const ob::State* s2) {
+  const auto it = records_.find({space_.key(s1), space_.key(s2)});
+  assert(it != records_.end() && "only accepted motions have records");
+  MotionRecord r = std::move(it->second);
+  records_.erase(it);
+  return r;
+}
+
+void ContinuationMotionValidator::addRecord(const ob::State* s1, const ob::State* s2,
+                                            MotionRecord r) {
+  records_[{space_.key(s1), space_.key(s2)}] = std::move(r);
 }
 
 }  // namespace defvol

@@ -46,6 +46,10 @@ class ContinuationMotionValidator : public ompl::base::MotionValidator {
 
   /// The record of the motion from a to b as accepted (forward), or nullptr.
   const MotionRecord* record(const std::vector<double>& a, const std::vector<double>& b) const;
+  /// Takes the record of the accepted motion from s1 to s2 out of this validator (a worker's),
+  /// for addRecord on the planner's, so that the path can be recomputed from that one alone.
+  MotionRecord takeRecord(const ompl::base::State* s1, const ompl::base::State* s2);
+  void addRecord(const ompl::base::State* s1, const ompl::base::State* s2, MotionRecord r);
 
  private:
   bool check(const ompl::base::State* s1, const ompl::base::State* s2,

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "planning/planning_workers.h"
 #include "sim/configuration_check.h"
 #include "sim/shape_checks.h"
 
@@ -52,25 +53,29 @@ void appendSegment(std::vector<PathState>& path, std::vector<PathState> segment)
   }
 }
 
-PathMeasures measurePath(PlanningContext& ctx, const std::vector<PathState>& path, double cap) {
+PathMeasures measurePath(PlanningContext& ctx, const std::vector<PathState>& path, double cap,
+                         PlanningWorkers* workers) {
   PathMeasures m;
   const std::vector<bool>& base = ctx.problem().anchor_base;
   const size_t obstacles = static_cast<size_t>(ctx.world().obstacleCount());
+  // Per state, its clearance to each obstacle (the costly part: hulls grown by the cap).
+  std::vector<std::vector<double>> clearances(path.size());
+  if (obstacles > 0)
+    forEach(workers, ctx, path.size(), [&](PlanningContext& c, size_t k) {
+      c.world().updateLattice(path[k].shape, path[k].configuration.pose);
+      clearances[k] = c.world().clearances(cap);
+    });
   m.clearance_by_obstacle.assign(obstacles, cap);
   m.min_clearance = cap;
   m.min_clearance_between = cap;
   double previous = cap;
   for (size_t k = 0; k < path.size(); ++k) {
     const PathState& s = path[k];
-    ctx.world().updateLattice(s.shape, s.configuration.pose);
     double here = cap;
-    if (obstacles > 0) {
-      const std::vector<double> c = ctx.world().clearances(cap);
-      for (size_t o = 0; o < obstacles; ++o) {
-        m.clearance_by_obstacle[o] = std::min(m.clearance_by_obstacle[o], c[o]);
-        if (o >= base.size() || !base[o])
-          here = std::min(here, c[o]);
-      }
+    for (size_t o = 0; o < clearances[k].size(); ++o) {
+      m.clearance_by_obstacle[o] = std::min(m.clearance_by_obstacle[o], clearances[k][o]);
+      if (o >= base.size() || !base[o])
+        here = std::min(here, clearances[k][o]);
     }
     m.min_clearance = std::min(m.min_clearance, here);
     if (k > 0) {
@@ -85,8 +90,31 @@ PathMeasures measurePath(PlanningContext& ctx, const std::vector<PathState>& pat
   return m;
 }
 
+namespace {
+
+/// Why one state of a path breaks a promise of the planner, or "".
+std::string stateProblem(PlanningContext& ctx, const PathState& s) {
+  const PlanningProblem& problem = ctx.problem();
+  if (!problem.bounds.contains(s.configuration.constraint))
+    return "its constraint is outside the bounds";
+  if (!problem.anchor &&
+      !problem.bounds.contains(Eigen::Vector3d(s.configuration.pose.translation())))
+    return "its position is outside the bounds";
+  if (!s.shape.allFinite() || !std::isfinite(s.energy))
+    return "its shape or energy is not finite";
+  const std::vector<std::string> problems =
+      shapeProblems(checkShape(ctx.lattice(), s.shape), problem.limits);
+  if (!problems.empty())
+    return problems.front();
+  if (!ctx.collisionFree(s.shape, s.configuration.pose))
+    return collisionProblem(ctx.clearance(s.shape, s.configuration.pose, 1.0), problem.clearance);
+  return "";
+}
+
+}  // namespace
+
 std::string pathProblem(PlanningContext& ctx, const std::vector<PathState>& path,
-                        const PathMeasures& measures) {
+                        const PathMeasures& measures, PlanningWorkers* workers) {
   if (path.size() < 2)
     return words("the path has ", path.size(), " state(s)");
   const PlanningProblem& problem = ctx.problem();
@@ -103,26 +131,12 @@ std::string pathProblem(PlanningContext& ctx, const std::vector<PathState>& path
   if (!same(last.configuration.constraint, problem.goal.constraint) ||
       (!problem.anchor && !samePose(last.configuration.pose, problem.goal.pose)))
     return "the path does not end at the goal";
-  for (size_t k = 0; k < path.size(); ++k) {
-    const PathState& s = path[k];
-    const auto at = [&](const std::string& what) {
-      return words("state ", k, " of ", path.size(), ": ", what);
-    };
-    if (!problem.bounds.contains(s.configuration.constraint))
-      return at("its constraint is outside the bounds");
-    if (!problem.anchor &&
-        !problem.bounds.contains(Eigen::Vector3d(s.configuration.pose.translation())))
-      return at("its position is outside the bounds");
-    if (!s.shape.allFinite() || !std::isfinite(s.energy))
-      return at("its shape or energy is not finite");
-    const std::vector<std::string> problems =
-        shapeProblems(checkShape(ctx.lattice(), s.shape), problem.limits);
-    if (!problems.empty())
-      return at(problems.front());
-    if (!ctx.collisionFree(s.shape, s.configuration.pose))
-      return at(
-          collisionProblem(ctx.clearance(s.shape, s.configuration.pose, 1.0), problem.clearance));
-  }
+  std::vector<std::string> problems(path.size());
+  forEach(workers, ctx, path.size(),
+          [&](PlanningContext& c, size_t k) { problems[k] = stateProblem(c, path[k]); });
+  for (size_t k = 0; k < path.size(); ++k)
+    if (!problems[k].empty())
+      return words("state ", k, " of ", path.size(), ": ", problems[k]);
   return "";
 }
 

@@ -9,6 +9,8 @@
 
 namespace defvol {
 
+class PlanningWorkers;
+
 /// Appends an edge's replayed states to a dense path. The first state of a segment repeats the
 /// last one already on the path when both are the same waypoint in the same shape at the same
 /// place; it is dropped then, and only then: a state with the same shape elsewhere (a rigid move
@@ -34,14 +36,18 @@ struct PathMeasures {
   std::vector<double> clearance_by_obstacle;  ///< smallest over the states, per obstacle [m]
 };
 
-/// Measures the path with clearances capped at `cap` [m].
-PathMeasures measurePath(PlanningContext& ctx, const std::vector<PathState>& path, double cap);
+/// Measures the path with clearances capped at `cap` [m], the states' clearances on the workers
+/// when there are some (the same numbers either way).
+PathMeasures measurePath(PlanningContext& ctx, const std::vector<PathState>& path, double cap,
+                         PlanningWorkers* workers = nullptr);
 
 /// Why the path breaks a promise of the planner — a step longer than the step bound, a state
 /// whose shape breaks the limits or has inverted or self-intersecting cells, a state nearer
 /// than the margin to an obstacle, a constraint or position outside the bounds, ends that are not
 /// the start and the goal — or "" when it keeps them all.
+/// The states are checked on the workers when there are some; the first problem in path order is
+/// reported either way.
 std::string pathProblem(PlanningContext& ctx, const std::vector<PathState>& path,
-                        const PathMeasures& measures);
+                        const PathMeasures& measures, PlanningWorkers* workers = nullptr);
 
 }  // namespace defvol

@@ -16,6 +16,7 @@
 #include "planning/ompl_glue.h"
 #include "planning/path_smoothing.h"
 #include "planning/path_states.h"
+#include "planning/planning_workers.h"
 #include "planning/search.h"
 #include "planning/workspace_corridor.h"
 #include "sim/configuration_check.h"
@@ -145,6 +146,25 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
   return guide;
 }
 
+/// The states of the accepted motion between two consecutive waypoints, recomputed from its
+/// record (checked in either direction), from s1 to s2.
+std::vector<PathState> replayEdge(PlanningContext& ctx, const ConfigurationSpace& space,
+                                  const ContinuationMotionValidator& validator, const ob::State* s1,
+                                  const ob::State* s2) {
+  const auto k1 = space.key(s1), k2 = space.key(s2);
+  if (const MotionRecord* r = validator.record(k1, k2)) {
+    const Configuration a = space.configuration(s1);
+    return replayLocally(ctx, a, ctx.deformation(a.constraint), r->to, r->steps);
+  }
+  const MotionRecord* r = validator.record(k2, k1);
+  assert(r && "every edge of the path was checked by the motion validator");
+  const Configuration b = space.configuration(s2);
+  std::vector<PathState> segment =
+      replayLocally(ctx, b, ctx.deformation(b.constraint), r->to, r->steps);
+  std::reverse(segment.begin(), segment.end());
+  return segment;
+}
+
 }  // namespace
 
 const char* toString(PlanStatus s) {
@@ -194,8 +214,11 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   PlanReport& report = result.report;
   report.step_bound = ctx.stepBound();
   report.anchor_base = problem.anchor_base;
+  std::unique_ptr<PlanningWorkers> workers;  // from the search on, with threads > 1
   const auto finish = [&]() -> PlanResult& {
     report.seconds = since(t0);
+    if (workers)
+      workers->addStatsTo(ctx.stats);
     report.stats = ctx.stats;
     return result;
   };
@@ -243,11 +266,13 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
       return;
     callbacks.progress({p.nodes, p.edges, p.components, since(t0), p.closest});
   };
-  SearchResult found =
-      settings.algorithm == PlannerAlgorithm::kPRM
-          ? searchRoadmap(si, pdef, settings, subSeed(settings.seed, 3), space, stopped, progress)
-          : searchOmpl(si, pdef, settings, subSeed(settings.seed, 3), lattice.length(), stopped,
-                       progress);
+  if (settings.threads > 1)
+    workers = std::make_unique<PlanningWorkers>(settings.threads, si, space, ctx, *validator);
+  SearchResult found = settings.algorithm == PlannerAlgorithm::kPRM
+                           ? searchRoadmap(si, pdef, settings, subSeed(settings.seed, 3), space,
+                                           workers.get(), stopped, progress)
+                           : searchOmpl(si, pdef, settings, subSeed(settings.seed, 3),
+                                        lattice.length(), stopped, progress);
   report.roadmap_seconds = since(t0);
   report.nodes = found.nodes;
   report.edges = found.edges;
@@ -278,19 +303,13 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   const auto t_path = Clock::now();
   for (const ob::State* s : states)
     result.waypoints.push_back(space.configuration(s));
-  for (size_t k = 0; k + 1 < states.size(); ++k) {
-    const auto ka = space.key(states[k]), kb = space.key(states[k + 1]);
-    std::vector<PathState> segment;
-    if (const MotionRecord* r = validator->record(ka, kb)) {
-      const Configuration a = space.configuration(states[k]);
-      segment = replayLocally(ctx, a, ctx.deformation(a.constraint), r->to, r->steps);
-    } else {
-      r = validator->record(kb, ka);
-      assert(r && "every edge of the path was checked by the motion validator");
-      const Configuration b = space.configuration(states[k + 1]);
-      segment = replayLocally(ctx, b, ctx.deformation(b.constraint), r->to, r->steps);
-      std::reverse(segment.begin(), segment.end());
-    }
+  // Each edge's states are recomputed on their own (from the validator's records, which no
+  // one writes now), then joined in order.
+  std::vector<std::vector<PathState>> segments(states.size() - 1);
+  forEach(workers.get(), ctx, segments.size(), [&](PlanningContext& c, size_t k) {
+    segments[k] = replayEdge(c, space, *validator, states[k], states[k + 1]);
+  });
+  for (std::vector<PathState>& segment : segments) {
     // At a waypoint the arriving continuation and the node's own shape are both kept unless
     // identical: they share a configuration and lie within one step bound of each other.
     appendSegment(result.path, std::move(segment));
@@ -298,13 +317,14 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   for (ob::State* s : states)
     si->freeState(s);
 
-  const PathMeasures measures = measurePath(ctx, result.path, kClearanceCap);
+  const PathMeasures measures = measurePath(ctx, result.path, kClearanceCap, workers.get());
   report.min_clearance = measures.min_clearance;
   report.min_clearance_between = measures.min_clearance_between;
   report.clearance_by_obstacle = measures.clearance_by_obstacle;
   report.max_step = measures.max_step;
   report.path_seconds = since(t_path);
-  if (const std::string why = pathProblem(ctx, result.path, measures); !why.empty()) {
+  if (const std::string why = pathProblem(ctx, result.path, measures, workers.get());
+      !why.empty()) {
     report.status = PlanStatus::kFailedCheck;
     report.message =
         "internal error, please report it: the path found fails the planner's own check: " + why;

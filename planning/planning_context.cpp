@@ -49,19 +49,49 @@ const char* toString(Rejection r) {
   return "?";
 }
 
+void PlanningStats::addWork(const PlanningStats& w) {
+  minimization_seconds += w.minimization_seconds;
+  collision_seconds += w.collision_seconds;
+  minimizations += w.minimizations;
+  collision_checks += w.collision_checks;
+  edges_tried += w.edges_tried;
+  edges_valid += w.edges_valid;
+  for (int r = 0; r < kRejectionCount; ++r)
+    edges_rejected[r] += w.edges_rejected[r];
+  local_steps += w.local_steps;
+}
+
+namespace {
+
+SolverSettings solverSettings(const PlannerSettings& settings) {
+  SolverSettings s;
+  s.kind = settings.solver;
+  return s;
+}
+
+}  // namespace
+
 PlanningContext::PlanningContext(const Lattice& lattice, const PlanningProblem& problem,
                                  CollisionWorld& world, const PlannerSettings& settings)
     : lattice_(lattice),
       problem_(problem),
       world_(world),
       settings_(settings),
-      solver_(lattice, [&] {
-        SolverSettings s;
-        s.kind = settings.solver;
-        return s;
-      }()) {
+      solver_(lattice, solverSettings(settings)),
+      shapes_(std::make_shared<Shapes>()) {
   const auto& sp = lattice.spacing();
   step_bound_ = settings.resolution * std::min({sp[0], sp[1], sp[2]});
+  world_.setLattice(lattice_);
+}
+
+PlanningContext::PlanningContext(const PlanningContext& parent, CollisionWorld& world)
+    : lattice_(parent.lattice_),
+      problem_(parent.problem_),
+      world_(world),
+      settings_(parent.settings_),
+      solver_(parent.lattice_, solverSettings(parent.settings_)),
+      step_bound_(parent.step_bound_),
+      shapes_(parent.shapes_) {
   world_.setLattice(lattice_);
 }
 
@@ -96,24 +126,39 @@ Deformation PlanningContext::solve(const PipeConstraint& c, const Positions& sta
 
 const Deformation& PlanningContext::deformation(const PipeConstraint& c) {
   const Key key = keyOf(c);
-  if (auto it = continued_.find(key); it != continued_.end())
-    return it->second;
-  if (settings_.cache) {
-    if (auto it = cache_.find(key); it != cache_.end())
+  {
+    std::lock_guard<std::mutex> lock(shapes_->mutex);
+    if (auto it = shapes_->continued.find(key); it != shapes_->continued.end())
       return it->second;
-    return cache_.emplace(key, solve(c, hermiteGuess(lattice_, c))).first->second;
+    if (settings_.cache)
+      if (auto it = shapes_->cache.find(key); it != shapes_->cache.end())
+        return it->second;
   }
-  scratch_ = solve(c, hermiteGuess(lattice_, c));
-  return scratch_;
+  // Minimized outside the lock: a sibling missing the same key computes the same shape, and the
+  // first to store it wins.
+  Deformation d = solve(c, hermiteGuess(lattice_, c));
+  if (!settings_.cache) {
+    scratch_ = std::move(d);
+    return scratch_;
+  }
+  std::lock_guard<std::mutex> lock(shapes_->mutex);
+  return shapes_->cache.emplace(key, std::move(d)).first->second;
 }
 
 void PlanningContext::remember(const PipeConstraint& c, Deformation d) {
-  continued_[keyOf(c)] = std::move(d);
+  std::lock_guard<std::mutex> lock(shapes_->mutex);
+  shapes_->continued[keyOf(c)] = std::move(d);
+}
+
+void PlanningContext::markNode(const PipeConstraint& c) {
+  std::lock_guard<std::mutex> lock(shapes_->mutex);
+  shapes_->nodes.insert(keyOf(c));
 }
 
 bool PlanningContext::known(const PipeConstraint& c) const {
   const Key key = keyOf(c);
-  return continued_.count(key) > 0 || nodes_.count(key) > 0;
+  std::lock_guard<std::mutex> lock(shapes_->mutex);
+  return shapes_->continued.count(key) > 0 || shapes_->nodes.count(key) > 0;
 }
 
 bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d& pose) {

@@ -1,11 +1,14 @@
 #pragma once
 // The physics and geometry the OMPL glue asks about, in one place: equilibrium shapes (with the
-// deformation cache), their validity, and where they collide. Single-threaded, like the solver
-// and the collision world it wraps. Every query is timed so that a report can split the time
-// into minimization, collision and graph work.
+// deformation cache), their validity, and where they collide. A context answers one query at a
+// time, like the solver and the collision world it wraps; for parallel edge checks each worker
+// thread has a sibling context (its own solver and world clone) sharing the node shapes. Every
+// query is timed so that a report can split the time into minimization, collision and graph work.
 #include <array>
 #include <functional>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -64,6 +67,11 @@ struct PlanningStats {
   long edges_valid = 0;
   std::array<long, kRejectionCount> edges_rejected{};  ///< by Rejection
   long local_steps = 0;                                ///< accepted continuation steps
+  long edges_discarded = 0;  ///< checked ahead on another thread, then not needed
+  int threads = 1;           ///< edge-checking threads
+
+  /// Adds the work counted by a worker's context (minimizations, collisions, edges, steps).
+  void addWork(const PlanningStats& worker);
 };
 
 struct PlanningProblem {
@@ -83,6 +91,9 @@ class PlanningContext {
   /// The world holds the obstacles; the context gives it the lattice.
   PlanningContext(const Lattice& lattice, const PlanningProblem& problem, CollisionWorld& world,
                   const PlannerSettings& settings);
+  /// A sibling for another thread: the same problem and node shapes (deformation(), known()),
+  /// its own solver, statistics and stop condition, and `world` (a clone of parent's).
+  PlanningContext(const PlanningContext& parent, CollisionWorld& world);
 
   const Lattice& lattice() const { return lattice_; }
   const PlanningProblem& problem() const { return problem_; }
@@ -100,10 +111,10 @@ class PlanningContext {
   /// minimum from the Hermite guess, minimized now when not cached (or the cache is off).
   const Deformation& deformation(const PipeConstraint& c);
   /// A continuation's shape for a node it created (kept even with the cache off: it cannot be
-  /// recomputed from the guess).
+  /// recomputed from the guess). Only while no sibling is checking: it may replace a shape.
   void remember(const PipeConstraint& c, Deformation d);
   /// Marks a constraint as a roadmap node's (its shape is deformation(c)).
-  void markNode(const PipeConstraint& c) { nodes_.insert(keyOf(c)); }
+  void markNode(const PipeConstraint& c);
   /// Is c a node's constraint (marked, or reached by a continuation)? Independent of the cache.
   bool known(const PipeConstraint& c) const;
 
@@ -121,15 +132,21 @@ class PlanningContext {
   static Key keyOf(const PipeConstraint& c) { return {c.x, c.y, c.z, c.theta, c.phi}; }
   Rejection judge(const SolveResult& r) const;
 
+  /// Shared by siblings. Entries are never erased, so references to them stay valid.
+  struct Shapes {
+    std::mutex mutex;
+    std::map<Key, Deformation> cache;      ///< minimized from the guess
+    std::map<Key, Deformation> continued;  ///< reached by continuation
+    std::set<Key> nodes;
+  };
+
   const Lattice& lattice_;
   PlanningProblem problem_;
   CollisionWorld& world_;
   PlannerSettings settings_;
   ShapeSolver solver_;
   double step_bound_;
-  std::map<Key, Deformation> cache_;      ///< minimized from the guess
-  std::map<Key, Deformation> continued_;  ///< reached by continuation
-  std::set<Key> nodes_;
+  std::shared_ptr<Shapes> shapes_;
   Deformation scratch_;  ///< the last uncached lookup (cache off)
   std::function<bool()> stop_;
 };

@@ -1,17 +1,28 @@
 #include "planning/roadmap_planner.h"
 
-#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/datastructures/PDF.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/prm/ConnectionStrategy.h>
+#include <ompl/tools/config/MagicConstants.h>
 
 #include <algorithm>
 #include <cassert>
 #include <limits>
 #include <set>
 
+#include "planning/planning_workers.h"
+
 namespace defvol {
 
 namespace ob = ompl::base;
+
+namespace {
+
+/// Steps of a random bounce motion (PRM's expansion uses 5).
+constexpr unsigned kBounceSteps = 5;
+
+}  // namespace
 
 QuasiStaticPRM::QuasiStaticPRM(const ob::SpaceInformationPtr& si, std::uint32_t seed)
     : ompl::geometric::PRM(si, false) {
@@ -58,19 +69,137 @@ void QuasiStaticPRM::skipSameComponent() {
 QuasiStaticPRM::Vertex QuasiStaticPRM::addNode(const ob::State* state) {
   if (!isSetup())
     setup();
-  return addMilestone(si_->cloneState(state));
+  return insertMilestone(si_->cloneState(state));
 }
 
-void QuasiStaticPRM::grow(unsigned milestones, const std::function<bool()>& stop) {
-  const unsigned long target = milestoneCount() + milestones;
-  growRoadmap(
-      ob::PlannerTerminationCondition([&] { return milestoneCount() >= target || stop(); }));
+QuasiStaticPRM::Vertex QuasiStaticPRM::insertMilestone(ob::State* state) {
+  std::vector<std::pair<Vertex, Vertex>> edges;
+  const Vertex m = addVertex(state, edges);
+  connectInOrder(edges, [] { return false; });
+  return m;
+}
+
+QuasiStaticPRM::Vertex QuasiStaticPRM::addVertex(ob::State* state,
+                                                 std::vector<std::pair<Vertex, Vertex>>& edges) {
+  const Vertex m = boost::add_vertex(g_);
+  stateProperty_[m] = state;
+  totalConnectionAttemptsProperty_[m] = 1;
+  successfulConnectionAttemptsProperty_[m] = 0;
+  disjointSets_.make_set(m);
+  for (Vertex n : connectionStrategy_(m))
+    edges.emplace_back(n, m);
+  nn_->add(m);
+  return m;
+}
+
+void QuasiStaticPRM::connectInOrder(const std::vector<std::pair<Vertex, Vertex>>& edges,
+                                    const std::function<bool()>& enough) {
+  // Each candidate is tried if the filter lets it once the edges before it are in (PRM's
+  // addMilestone), unless enough() says the roadmap has what it needs.
+  const auto needed = [&](std::size_t i) {
+    return !enough() && connectionFilter_(edges[i].first, edges[i].second);
+  };
+  const auto commit = [&](std::size_t i, bool accepted) {
+    const auto [n, m] = edges[i];
+    ++totalConnectionAttemptsProperty_[m];
+    ++totalConnectionAttemptsProperty_[n];
+    if (!accepted)
+      return;
+    ++successfulConnectionAttemptsProperty_[m];
+    ++successfulConnectionAttemptsProperty_[n];
+    boost::add_edge(
+        n, m, Graph::edge_property_type(opt_->motionCost(stateProperty_[n], stateProperty_[m])),
+        g_);
+    uniteComponents(n, m);
+  };
+  if (workers_) {
+    std::vector<PlanningWorkers::Edge> motions;
+    for (const auto& [n, m] : edges)
+      motions.push_back({stateProperty_[n], stateProperty_[m]});
+    workers_->checkInOrder(
+        motions, needed, [&](std::size_t i) { return disjointSets_.find_set(edges[i].first); },
+        commit);
+  } else {
+    for (std::size_t i = 0; i < edges.size(); ++i)
+      if (needed(i))
+        commit(i,
+               si_->checkMotion(stateProperty_[edges[i].first], stateProperty_[edges[i].second]));
+  }
+}
+
+void QuasiStaticPRM::grow(unsigned milestones, const std::function<bool()>& stop,
+                          const std::function<bool()>& enough) {
+  if (!sampler_)
+    sampler_ = si_->allocValidStateSampler();
+  // Sampling does not depend on the roadmap's edges, so the round's milestones are sampled
+  // first and their candidate edges then checked as one ordered loop (more of them at once for
+  // the workers), with the roadmap that milestone-by-milestone insertion gives.
+  std::vector<std::pair<Vertex, Vertex>> edges;
+  ob::State* work = si_->allocState();
+  for (unsigned added = 0; added < milestones && !stop();) {
+    ++iterations_;
+    bool found = false;
+    for (unsigned attempt = 0;
+         attempt < ompl::magic::FIND_VALID_STATE_ATTEMPTS_WITHOUT_TERMINATION_CHECK && !found;
+         ++attempt)
+      found = sampler_->sample(work);
+    if (found) {
+      addVertex(si_->cloneState(work), edges);
+      ++added;
+    }
+  }
+  si_->freeState(work);
+  connectInOrder(edges, [&] { return stop() || enough(); });
 }
 
 void QuasiStaticPRM::enhance(unsigned nodes, const std::function<bool()>& stop) {
   const unsigned long target = milestoneCount() + nodes;
-  expandRoadmap(
-      ob::PlannerTerminationCondition([&] { return milestoneCount() >= target || stop(); }));
+  const auto done = [&] { return milestoneCount() >= target || stop(); };
+  if (!simpleSampler_)
+    simpleSampler_ = si_->allocStateSampler();
+  // Bounce from milestones in proportion to their failed connection attempts (Kavraki et al.).
+  ompl::PDF<Vertex> pdf;
+  for (auto [it, end] = boost::vertices(g_); it != end; ++it) {
+    const double total = static_cast<double>(totalConnectionAttemptsProperty_[*it]);
+    pdf.add(*it, (total - static_cast<double>(successfulConnectionAttemptsProperty_[*it])) / total);
+  }
+  if (pdf.empty())
+    return;
+  std::vector<ob::State*> work(kBounceSteps);
+  si_->allocStates(work);
+  while (!done()) {
+    ++iterations_;
+    const Vertex v = pdf.sample(rng_.uniform01());
+    const unsigned reached =
+        si_->randomBounceMotion(simpleSampler_, stateProperty_[v], kBounceSteps, work, false);
+    if (reached > 0) {
+      const Vertex last = insertMilestone(si_->cloneState(work[reached - 1]));
+      addBounceChain(v, last, work, reached - 1);
+    }
+  }
+  si_->freeStates(work);
+}
+
+void QuasiStaticPRM::addBounceChain(Vertex v, Vertex last, const std::vector<ob::State*>& states,
+                                    unsigned count) {
+  const auto connect = [&](Vertex a, Vertex b) {
+    boost::add_edge(
+        a, b, Graph::edge_property_type(opt_->motionCost(stateProperty_[a], stateProperty_[b])),
+        g_);
+    uniteComponents(a, b);
+  };
+  for (unsigned i = 0; i < count; ++i) {
+    const Vertex m = boost::add_vertex(g_);
+    stateProperty_[m] = si_->cloneState(states[i]);
+    totalConnectionAttemptsProperty_[m] = 1;
+    successfulConnectionAttemptsProperty_[m] = 0;
+    disjointSets_.make_set(m);
+    connect(v, m);
+    nn_->add(m);
+    v = m;
+  }
+  if (count > 0 || !sameComponent(v, last))
+    connect(v, last);
 }
 
 std::vector<ob::State*> QuasiStaticPRM::path(Vertex a, Vertex b) {

@@ -1,8 +1,11 @@
 #pragma once
 // OMPL's PRM, driven so that the same seed gives the same roadmap: PRM::solve grows the roadmap
 // in one thread while another looks for a solution, so when it stops depends on timing. Here the
-// roadmap grows in rounds to milestone counts (growRoadmap, then the paper's enhancement with
-// expandRoadmap around poorly connected nodes), and the query runs between rounds.
+// roadmap grows in rounds to milestone counts (sampled milestones, then the paper's enhancement
+// around poorly connected nodes, as PRM's growRoadmap and expandRoadmap do), and the query runs
+// between rounds. A new milestone's edges may be checked on several threads (planning_workers.h)
+// with the roadmap of one thread: that needs our own milestone insertion, since PRM's is not
+// virtual, and so our own grow and enhance steps that call it.
 #include <ompl/geometric/planners/prm/PRM.h>
 
 #include <array>
@@ -12,6 +15,8 @@
 #include <vector>
 
 namespace defvol {
+
+class PlanningWorkers;
 
 class QuasiStaticPRM : public ompl::geometric::PRM {
  public:
@@ -30,10 +35,15 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   /// Tries no edge between two milestones already in one component: such an edge adds a cycle,
   /// not connectivity, and each costs a continuation of minimizations.
   void skipSameComponent();
+  /// Checks new milestones' edges on these workers (nullptr, the default: on this thread). The
+  /// roadmap is the same either way.
+  void setWorkers(PlanningWorkers* workers) { workers_ = workers; }
   /// Adds a milestone (connecting it to its K nearest neighbours); returns its vertex.
   Vertex addNode(const ompl::base::State* state);
-  /// Grows by `milestones` sampled milestones, or until stop() is true.
-  void grow(unsigned milestones, const std::function<bool()>& stop);
+  /// Grows by `milestones` sampled milestones, or until stop() is true; their edges are tried
+  /// until enough() is true (e.g. start and goal connected).
+  void grow(unsigned milestones, const std::function<bool()>& stop,
+            const std::function<bool()>& enough);
   /// Adds about `nodes` vertices around poorly connected milestones (random bounce motions).
   void enhance(unsigned nodes, const std::function<bool()>& stop);
   bool connected(Vertex a, Vertex b) { return sameComponent(a, b); }
@@ -44,9 +54,26 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   double closestInComponent(Vertex a, const ompl::base::State* b);
 
  private:
+  /// PRM::addMilestone's contract (the candidates from the connection strategy, in order, each
+  /// tried if the connection filter lets it, components united as edges are accepted), with the
+  /// checks on the edge workers when there are some. Takes ownership of state.
+  Vertex insertMilestone(ompl::base::State* state);
+  /// A new vertex (owning state) with no edges yet; appends its candidate edges (neighbour,
+  /// vertex) from the connection strategy to `edges`.
+  Vertex addVertex(ompl::base::State* state, std::vector<std::pair<Vertex, Vertex>>& edges);
+  /// Tries the candidate edges in order, each if the connection filter lets it once the ones
+  /// before are in, until enough() is true; on the edge workers when there are some.
+  void connectInOrder(const std::vector<std::pair<Vertex, Vertex>>& edges,
+                      const std::function<bool()>& enough);
+  /// Adds the motion's intermediate states of a random bounce from v to last as a chain of
+  /// vertices (their motions were checked by the bounce), as PRM's expansion does.
+  void addBounceChain(Vertex v, Vertex last, const std::vector<ompl::base::State*>& states,
+                      unsigned count);
+
   std::map<std::array<double, 5>, std::vector<Vertex>> by_shape_;
   std::vector<Vertex> neighbours_;
   double max_deforming_edge_ = 0.0;
+  PlanningWorkers* workers_ = nullptr;
 };
 
 }  // namespace defvol

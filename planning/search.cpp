@@ -17,9 +17,10 @@ namespace ob = ompl::base;
 
 SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
                            const PlannerSettings& settings, std::uint32_t seed,
-                           const ConfigurationSpace& space, const StopCondition& stop,
-                           const SearchProgressCallback& progress) {
+                           const ConfigurationSpace& space, PlanningWorkers* workers,
+                           const StopCondition& stop, const SearchProgressCallback& progress) {
   QuasiStaticPRM prm(si, seed);
+  prm.setWorkers(workers);
   prm.setProblemDefinition(pdef);
   prm.setMaxNearestNeighbors(static_cast<unsigned>(settings.neighbours));
   prm.setup();
@@ -46,10 +47,8 @@ SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemD
   constexpr int kRoundMilestones = 10;
   bool solved = prm.connected(startV, goalV);
   while (!solved && !stop()) {
-    for (int i = 0; i < kRoundMilestones && !solved && !stop(); ++i) {
-      prm.grow(1, stop);
-      solved = prm.connected(startV, goalV);
-    }
+    prm.grow(kRoundMilestones, stop, [&] { return prm.connected(startV, goalV); });
+    solved = prm.connected(startV, goalV);
     for (int i = 0; i < settings.enhancement_nodes && !solved && !stop(); ++i) {
       prm.enhance(1, stop);
       solved = prm.connected(startV, goalV);

@@ -13,7 +13,8 @@
 
 namespace defvol {
 class ConfigurationSpace;
-}
+class PlanningWorkers;
+}  // namespace defvol
 
 namespace defvol {
 
@@ -32,11 +33,12 @@ using SearchProgressCallback = std::function<void(const SearchProgress&)>;
 
 /// PRM in rounds: 10 sampled milestones, then settings.enhancement_nodes enhancement nodes,
 /// querying after every node, until start and goal are connected or stop() is true.
+///   workers  checks the edges on several threads (nullptr: on this one); same roadmap
 SearchResult searchRoadmap(const ompl::base::SpaceInformationPtr& si,
                            const ompl::base::ProblemDefinitionPtr& pdef,
                            const PlannerSettings& settings, std::uint32_t seed,
-                           const ConfigurationSpace& space, const StopCondition& stop,
-                           const SearchProgressCallback& progress);
+                           const ConfigurationSpace& space, PlanningWorkers* workers,
+                           const StopCondition& stop, const SearchProgressCallback& progress);
 
 /// One of OMPL's planners, run until it finds an exact solution or stop() is true.
 ///   length  the pipe's rest length [m] (the range is settings.range × length)

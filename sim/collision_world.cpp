@@ -76,8 +76,9 @@ struct CollisionWorld::Impl {
   btCollisionWorld world{&dispatcher, &broadphase, &configuration};
 
   struct Obstacle {
-    std::unique_ptr<btTriangleMesh> triangles;  // meshes only
-    std::unique_ptr<btCollisionShape> shape;
+    // Shared with clones: Bullet's shapes are read-only during queries.
+    std::shared_ptr<btTriangleMesh> triangles;  // meshes only
+    std::shared_ptr<btCollisionShape> shape;
     std::unique_ptr<btCollisionObject> object;
     bool closed = false;
   };
@@ -98,11 +99,14 @@ struct CollisionWorld::Impl {
       world.removeCollisionObject(o.object.get());
   }
 
-  int add(Obstacle o, const Eigen::Isometry3d& at) {
-    o.shape->setMargin(0.0);
+  int add(Obstacle o, const Eigen::Isometry3d& at) { return add(std::move(o), bt(at)); }
+
+  int add(Obstacle o, const btTransform& at) {
+    if (o.shape->getMargin() != 0.0)  // a clone's shared shape already has none
+      o.shape->setMargin(0.0);
     o.object = std::make_unique<btCollisionObject>();
     o.object->setCollisionShape(o.shape.get());
-    o.object->setWorldTransform(bt(at));
+    o.object->setWorldTransform(at);
     o.object->setUserIndex(static_cast<int>(obstacles.size()));
     world.addCollisionObject(o.object.get(), kObstacleGroup, kCellGroup);
     obstacles.push_back(std::move(o));
@@ -180,19 +184,19 @@ CollisionWorld::~CollisionWorld() = default;
 
 int CollisionWorld::addBox(const Eigen::Vector3d& half_extents, const Eigen::Isometry3d& pose) {
   Impl::Obstacle o;
-  o.shape = std::make_unique<btBoxShape>(bt(half_extents));
+  o.shape = std::make_shared<btBoxShape>(bt(half_extents));
   return impl_->add(std::move(o), pose);
 }
 
 int CollisionWorld::addSphere(double radius, const Eigen::Isometry3d& pose) {
   Impl::Obstacle o;
-  o.shape = std::make_unique<btSphereShape>(static_cast<btScalar>(radius));
+  o.shape = std::make_shared<btSphereShape>(static_cast<btScalar>(radius));
   return impl_->add(std::move(o), pose);
 }
 
 int CollisionWorld::addCylinder(double radius, double half_height, const Eigen::Isometry3d& pose) {
   Impl::Obstacle o;
-  o.shape = std::make_unique<btCylinderShapeZ>(btVector3(radius, radius, half_height));
+  o.shape = std::make_shared<btCylinderShapeZ>(btVector3(radius, radius, half_height));
   return impl_->add(std::move(o), pose);
 }
 
@@ -200,16 +204,30 @@ int CollisionWorld::addMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& p
                             const Eigen::Vector3d& scale) {
   Impl::Obstacle o;
   o.triangles =
-      std::make_unique<btTriangleMesh>(/*use32bitIndices=*/true, /*use4componentVertices=*/false);
+      std::make_shared<btTriangleMesh>(/*use32bitIndices=*/true, /*use4componentVertices=*/false);
   for (int f = 0; f < mesh.F.rows(); ++f) {
     btVector3 v[3];
     for (int k = 0; k < 3; ++k)
       v[k] = bt(Eigen::Vector3d(mesh.V.row(mesh.F(f, k)).transpose().cwiseProduct(scale)));
     o.triangles->addTriangle(v[0], v[1], v[2]);
   }
-  o.shape = std::make_unique<btBvhTriangleMeshShape>(o.triangles.get(), true);
+  o.shape = std::make_shared<btBvhTriangleMeshShape>(o.triangles.get(), true);
   o.closed = isClosed(mesh);
   return impl_->add(std::move(o), pose);
+}
+
+std::unique_ptr<CollisionWorld> CollisionWorld::clone() const {
+  auto copy = std::make_unique<CollisionWorld>();
+  for (const Impl::Obstacle& o : impl_->obstacles) {
+    Impl::Obstacle shared;
+    shared.triangles = o.triangles;
+    shared.shape = o.shape;
+    shared.closed = o.closed;
+    copy->impl_->add(std::move(shared), o.object->getWorldTransform());
+  }
+  if (impl_->lattice)
+    copy->setLattice(*impl_->lattice);
+  return copy;
 }
 
 int CollisionWorld::obstacleCount() const {

@@ -29,6 +29,10 @@ class CollisionWorld {
   int addMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& pose,
               const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
   int obstacleCount() const;
+  /// A world with the same obstacles (sharing their read-only shapes) and the same lattice, for
+  /// another thread: a world answers one query at a time, but clones answer in parallel, and
+  /// exactly as the original would.
+  std::unique_ptr<CollisionWorld> clone() const;
 
   /// One hull per cell of this lattice (the lattice must outlive the world's use of it).
   void setLattice(const Lattice& lattice);

@@ -20,7 +20,8 @@ target_compile_definitions(defvol_unit_tests PRIVATE
 gtest_discover_tests(defvol_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The planner end to end on the small scenario (a few seconds per plan).
-add_executable(defvol_planning_tests test_planner.cpp test_corridor.cpp test_path_states.cpp)
+add_executable(defvol_planning_tests test_planner.cpp test_corridor.cpp test_path_states.cpp
+                                      test_ordered_speculation.cpp)
 target_link_libraries(defvol_planning_tests PRIVATE defvol_app defvol_planning defvol_options
                                                     GTest::gtest_main)
 target_compile_definitions(defvol_planning_tests PRIVATE

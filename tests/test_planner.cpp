@@ -132,6 +132,30 @@ TEST(Planner, SameSeedSameBytesDifferentSeedRuns) {
   EXPECT_EQ(c.report.status, PlanStatus::kSolved);
 }
 
+// Edge checks on worker threads change the time, never the plan: the same path.json bytes for
+// one, two and four threads, on a free pipe (small_post) and an anchored cable (cable_frame).
+// The name matches tools/test.sh --tsan, which runs these under ThreadSanitizer.
+TEST(PlannerThreads, SameBytesForOneTwoAndFourThreads) {
+  for (const char* name : {"small_post.yaml", "cable_frame.yaml"}) {
+    SCOPED_TRACE(name);
+    const Scenario sc = load(std::string(SCENARIO_DIR) + "/" + name);
+    PlannerSettings settings = generous(sc.planner);
+    const PlanResult one = planScenario(sc, settings);
+    ASSERT_EQ(one.report.status, PlanStatus::kSolved) << one.report.message;
+    const std::string bytes = pathJson(sc, settings, one).dump();
+    for (int threads : {2, 4}) {
+      settings.threads = threads;
+      const PlanResult r = planScenario(sc, settings);
+      EXPECT_EQ(r.report.stats.threads, threads);
+      EXPECT_EQ(r.report.nodes, one.report.nodes);
+      EXPECT_EQ(r.report.edges, one.report.edges);
+      EXPECT_EQ(pathJson(sc, settings, r).dump(), bytes) << threads << " threads";
+    }
+    if (std::string(name) == "small_post.yaml")
+      expectPathHoldsUp(sc, planScenario(sc, settings));
+  }
+}
+
 // Every OMPL planner plans through the same space, sampler, validity checker and continuation
 // validator: each one's path holds up from scratch, and its seed alone decides the path (two runs
 // in one process give the same bytes).

@@ -3,6 +3,8 @@
 #   tools/test.sh             Release build in build/release, every test
 #   tools/test.sh --sanitize  unit, planning and render tests built with AddressSanitizer + UBSan,
 #                             in build/asan (Mesa's own small leaks suppressed: lsan_suppressions.txt)
+#   tools/test.sh --tsan      the tests that plan on several threads, built with ThreadSanitizer
+#                             in build/tsan
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -16,6 +18,12 @@ if [ "${1:-}" = "--sanitize" ]; then
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   export LSAN_OPTIONS="suppressions=$PWD/tools/lsan_suppressions.txt"
   ctest --test-dir build/asan --output-on-failure -j"$jobs" -L "unit|planning|render"
+elif [ "${1:-}" = "--tsan" ]; then
+  cmake -S . -B build/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEFVOL_SANITIZE_THREAD=ON \
+    -DDEFVOL_BUILD_BENCHMARKS=OFF
+  cmake --build build/tsan -j"$jobs" --target defvol_planning_tests
+  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+  ctest --test-dir build/tsan --output-on-failure -j1 -L planning -R "PlannerThreads|OrderedSpeculationThreads"
 else
   cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release
   cmake --build build/release -j"$jobs"

@@ -1,0 +1,93 @@
+#include "planning/planning_workers.h"
+
+#include <algorithm>
+
+namespace defvol {
+
+PlanningWorkers::PlanningWorkers(int threads, const ompl::base::SpaceInformationPtr& si,
+                                 const ConfigurationSpace& space, PlanningContext& ctx,
+                                 ContinuationMotionValidator& validator)
+    : space_(space), ctx_(ctx), validator_(validator), runner_(threads) {
+  for (int w = 0; w < runner_.workers(); ++w) {
+    auto worker = std::make_unique<Worker>();
+    worker->world = ctx.world().clone();
+    worker->ctx = std::make_unique<PlanningContext>(ctx, *worker->world);
+    // A cancelled check stops like one at the time limit; its result is dropped.
+    worker->ctx->setStop([w = worker.get(), &ctx] {
+      return (w->cancel && w->cancel->load(std::memory_order_relaxed)) || ctx.stopRequested();
+    });
+    worker->validator = std::make_shared<ContinuationMotionValidator>(si, space, *worker->ctx);
+    workers_.push_back(std::move(worker));
+  }
+}
+
+PlanningWorkers::~PlanningWorkers() = default;
+
+void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
+                                   const std::function<bool(std::size_t)>& needed,
+                                   const std::function<std::size_t(std::size_t)>& group,
+                                   const std::function<void(std::size_t, bool)>& commit) {
+  const bool to_nodes = std::all_of(edges.begin(), edges.end(), [&](const Edge& e) {
+    return ctx_.known(space_.configuration(e.to).constraint);
+  });
+  if (!to_nodes) {
+    for (std::size_t i = 0; i < edges.size(); ++i)
+      if (needed(i))
+        commit(i, validator_.checkMotion(edges[i].from, edges[i].to));
+    return;
+  }
+  // Each accepted motion's record is taken from the worker's validator on the worker's thread
+  // (it may be checking another edge by the time the result commits).
+  std::vector<std::optional<MotionRecord>> records(edges.size());
+  OrderedSpeculation::Loop loop;
+  loop.n = edges.size();
+  loop.needed = needed;
+  loop.group = group;
+  loop.check = [&](int w, std::size_t i, const std::atomic<bool>& cancel) {
+    Worker& worker = *workers_[static_cast<std::size_t>(w)];
+    worker.cancel = &cancel;
+    const bool ok = worker.validator->checkMotion(edges[i].from, edges[i].to);
+    worker.cancel = nullptr;
+    if (ok)
+      records[i] = worker.validator->takeRecord(edges[i].from, edges[i].to);
+    return ok;
+  };
+  loop.commit = [&](std::size_t i, bool ok) {
+    if (ok)
+      validator_.addRecord(edges[i].from, edges[i].to, std::move(*records[i]));
+    commit(i, ok);
+  };
+  runner_.run(loop);
+}
+
+void PlanningWorkers::forEach(std::size_t n,
+                              const std::function<void(PlanningContext&, std::size_t)>& fn) {
+  OrderedSpeculation::Loop loop;
+  loop.n = n;
+  loop.needed = [](std::size_t) { return true; };
+  loop.check = [&](int w, std::size_t i, const std::atomic<bool>&) {
+    fn(*workers_[static_cast<std::size_t>(w)]->ctx, i);
+    return true;
+  };
+  loop.commit = [](std::size_t, bool) {};
+  runner_.run(loop);
+}
+
+void forEach(PlanningWorkers* workers, PlanningContext& ctx, std::size_t n,
+             const std::function<void(PlanningContext&, std::size_t)>& fn) {
+  if (workers) {
+    workers->forEach(n, fn);
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    fn(ctx, i);
+}
+
+void PlanningWorkers::addStatsTo(PlanningStats& stats) const {
+  for (const auto& worker : workers_)
+    stats.addWork(worker->ctx->stats);
+  stats.edges_discarded += runner_.counts().discarded;
+  stats.threads = threads();
+}
+
+}  // namespace defvol
