@@ -73,6 +73,19 @@ void PlanningWorkers::forEach(std::size_t n,
   runner_.run(loop);
 }
 
+void PlanningWorkers::forEachMotion(
+    std::size_t n, const std::function<void(ContinuationMotionValidator&, std::size_t)>& fn) {
+  OrderedSpeculation::Loop loop;
+  loop.n = n;
+  loop.needed = [](std::size_t) { return true; };
+  loop.check = [&](int w, std::size_t i, const std::atomic<bool>&) {
+    fn(*workers_[static_cast<std::size_t>(w)]->validator, i);
+    return true;
+  };
+  loop.commit = [](std::size_t, bool) {};
+  runner_.run(loop);
+}
+
 void forEach(PlanningWorkers* workers, PlanningContext& ctx, std::size_t n,
              const std::function<void(PlanningContext&, std::size_t)>& fn) {
   if (workers) {

@@ -35,6 +35,8 @@ class PlanningWorkers {
   ~PlanningWorkers();
 
   int threads() const { return runner_.workers(); }
+  /// The planner's validator, which the path is recomputed from.
+  ContinuationMotionValidator& plannerValidator() { return validator_; }
 
   /// The outcome of
   ///     for i in order: if needed(i): commit(i, validator.checkMotion(edges[i].from, .to))
@@ -49,6 +51,11 @@ class PlanningWorkers {
   /// fn(ctx, i) for i in [0, n), on the workers' contexts; fn must write only to item i's own
   /// output.
   void forEach(std::size_t n, const std::function<void(PlanningContext&, std::size_t)>& fn);
+
+  /// fn(validator, i) for i in [0, n), with the workers' motion validators (each checks through
+  /// its worker's context); fn must write only to item i's own output.
+  void forEachMotion(std::size_t n,
+                     const std::function<void(ContinuationMotionValidator&, std::size_t)>& fn);
 
   /// Adds the workers' work to stats (and the checks run ahead and dropped).
   void addStatsTo(PlanningStats& stats) const;

@@ -152,9 +152,32 @@ void QuasiStaticPRM::grow(unsigned milestones, const std::function<bool()>& stop
   connectInOrder(edges, [&] { return stop() || enough(); });
 }
 
-void QuasiStaticPRM::enhance(unsigned nodes, const std::function<bool()>& stop) {
-  const unsigned long target = milestoneCount() + nodes;
-  const auto done = [&] { return milestoneCount() >= target || stop(); };
+namespace {
+
+/// OMPL's random bounce motion (SpaceInformation::randomBounceMotion) from `from` through the
+/// given samples, with a chosen validator: each sample is moved towards from the last state
+/// reached, and kept (as far as the motion got) when the motion made any progress. Returns how
+/// many of `states` (the samples, overwritten where cut short) were kept.
+unsigned bounce(const ob::SpaceInformation& si, const ob::MotionValidator& validator,
+                const ob::State* from, const std::vector<ob::State*>& states) {
+  const ob::State* prev = from;
+  unsigned kept = 0;
+  for (ob::State* sample : states) {
+    ob::State* target = states[kept];
+    if (target != sample)
+      si.copyState(target, sample);
+    std::pair<ob::State*, double> last_valid{target, 0.0};
+    if (validator.checkMotion(prev, target, last_valid) ||
+        last_valid.second > std::numeric_limits<double>::epsilon())
+      prev = states[kept++];
+  }
+  return kept;
+}
+
+}  // namespace
+
+void QuasiStaticPRM::enhance(unsigned nodes, const std::function<bool()>& stop,
+                             const std::function<bool()>& enough) {
   if (!simpleSampler_)
     simpleSampler_ = si_->allocStateSampler();
   // Bounce from milestones in proportion to their failed connection attempts (Kavraki et al.).
@@ -165,19 +188,49 @@ void QuasiStaticPRM::enhance(unsigned nodes, const std::function<bool()>& stop) 
   }
   if (pdf.empty())
     return;
-  std::vector<ob::State*> work(kBounceSteps);
-  si_->allocStates(work);
-  while (!done()) {
-    ++iterations_;
-    const Vertex v = pdf.sample(rng_.uniform01());
-    const unsigned reached =
-        si_->randomBounceMotion(simpleSampler_, stateProperty_[v], kBounceSteps, work, false);
-    if (reached > 0) {
-      const Vertex last = insertMilestone(si_->cloneState(work[reached - 1]));
-      addBounceChain(v, last, work, reached - 1);
+  // Where a bounce starts and the states it bounces towards do not depend on other bounces, so
+  // a batch is drawn first, its motions run on the workers, and its milestones are then added
+  // in order: the roadmap is the one of bounces run one after the other.
+  for (unsigned added = 0; added < nodes && !stop() && !enough();) {
+    std::vector<Bounce> batch(nodes - added);
+    for (Bounce& b : batch) {
+      ++iterations_;
+      b.from = pdf.sample(rng_.uniform01());
+      b.states.resize(kBounceSteps);
+      si_->allocStates(b.states);
+      for (ob::State* s : b.states)
+        simpleSampler_->sampleUniform(s);
+    }
+    runBounces(batch);
+    for (Bounce& b : batch) {
+      if (b.kept > 0 && !stop() && !enough()) {
+        for (unsigned i = 0; i < b.records.size(); ++i)
+          workers_->plannerValidator().addRecord(i == 0 ? stateProperty_[b.from] : b.states[i - 1],
+                                                 b.states[i], std::move(b.records[i]));
+        const Vertex last = insertMilestone(si_->cloneState(b.states[b.kept - 1]));
+        addBounceChain(b.from, last, b.states, b.kept - 1);
+        ++added;
+      }
+      si_->freeStates(b.states);
     }
   }
-  si_->freeStates(work);
+}
+
+void QuasiStaticPRM::runBounces(std::vector<Bounce>& batch) {
+  if (!workers_) {
+    for (Bounce& b : batch)
+      b.kept = bounce(*si_, *si_->getMotionValidator(), stateProperty_[b.from], b.states);
+    return;
+  }
+  // On a worker, the accepted motions' records are taken from its validator at once (it goes on
+  // to other work) and handed to the planner's when the bounce's milestone is added.
+  workers_->forEachMotion(batch.size(), [&](ContinuationMotionValidator& v, std::size_t i) {
+    Bounce& b = batch[i];
+    b.kept = bounce(*si_, v, stateProperty_[b.from], b.states);
+    for (unsigned k = 0; k < b.kept; ++k)
+      b.records.push_back(
+          v.takeRecord(k == 0 ? stateProperty_[b.from] : b.states[k - 1], b.states[k]));
+  });
 }
 
 void QuasiStaticPRM::addBounceChain(Vertex v, Vertex last, const std::vector<ob::State*>& states,

@@ -14,6 +14,8 @@
 #include <map>
 #include <vector>
 
+#include "planning/ompl_glue.h"
+
 namespace defvol {
 
 class PlanningWorkers;
@@ -35,8 +37,8 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   /// Tries no edge between two milestones already in one component: such an edge adds a cycle,
   /// not connectivity, and each costs a continuation of minimizations.
   void skipSameComponent();
-  /// Checks new milestones' edges on these workers (nullptr, the default: on this thread). The
-  /// roadmap is the same either way.
+  /// Checks new milestones' edges and bounce motions on these workers (nullptr, the default: on
+  /// this thread). The roadmap is the same either way.
   void setWorkers(PlanningWorkers* workers) { workers_ = workers; }
   /// Adds a milestone (connecting it to its K nearest neighbours); returns its vertex.
   Vertex addNode(const ompl::base::State* state);
@@ -44,8 +46,10 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   /// until enough() is true (e.g. start and goal connected).
   void grow(unsigned milestones, const std::function<bool()>& stop,
             const std::function<bool()>& enough);
-  /// Adds about `nodes` vertices around poorly connected milestones (random bounce motions).
-  void enhance(unsigned nodes, const std::function<bool()>& stop);
+  /// Adds `nodes` random bounce motions' milestones (with the states along them) around poorly
+  /// connected milestones, as PRM's expansion does, or fewer when stop() or enough() turns true.
+  void enhance(unsigned nodes, const std::function<bool()>& stop,
+               const std::function<bool()>& enough);
   bool connected(Vertex a, Vertex b) { return sameComponent(a, b); }
   /// The shortest roadmap path from a to b (they must be connected): copies of its states.
   std::vector<ompl::base::State*> path(Vertex a, Vertex b);
@@ -67,6 +71,14 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
                       const std::function<bool()>& enough);
   /// Adds the motion's intermediate states of a random bounce from v to last as a chain of
   /// vertices (their motions were checked by the bounce), as PRM's expansion does.
+  struct Bounce {
+    Vertex from = 0;
+    std::vector<ompl::base::State*> states;  ///< the samples, then the states kept
+    unsigned kept = 0;
+    std::vector<MotionRecord> records;  ///< of the kept motions, when run on a worker
+  };
+  /// The batch's bounce motions, on the workers when there are some.
+  void runBounces(std::vector<Bounce>& batch);
   void addBounceChain(Vertex v, Vertex last, const std::vector<ompl::base::State*>& states,
                       unsigned count);
 

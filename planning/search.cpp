@@ -49,8 +49,9 @@ SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemD
   while (!solved && !stop()) {
     prm.grow(kRoundMilestones, stop, [&] { return prm.connected(startV, goalV); });
     solved = prm.connected(startV, goalV);
-    for (int i = 0; i < settings.enhancement_nodes && !solved && !stop(); ++i) {
-      prm.enhance(1, stop);
+    if (!solved && settings.enhancement_nodes > 0) {
+      prm.enhance(static_cast<unsigned>(settings.enhancement_nodes), stop,
+                  [&] { return prm.connected(startV, goalV); });
       solved = prm.connected(startV, goalV);
     }
     report(solved);
