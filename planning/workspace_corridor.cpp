@@ -182,14 +182,27 @@ double distanceToPolyline(const std::vector<Eigen::Vector3d>& points, const Eige
   return std::sqrt(best);
 }
 
+CorridorSearch searchGrid(ClearanceGrid& grid, CollisionWorld& world, const Eigen::Vector3d& from,
+                          const Eigen::Vector3d& to, const CorridorSettings& settings,
+                          const std::function<bool()>& stop, const std::vector<Corridor>& avoid);
+
 }  // namespace
 
 CorridorSearch findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
                             const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
                             const CorridorSettings& settings, const std::function<bool()>& stop,
                             const std::vector<Corridor>& avoid) {
-  CorridorSearch search;
   ClearanceGrid grid(world, box, settings);
+  return searchGrid(grid, world, from, to, settings, stop, avoid);
+}
+
+namespace {
+
+/// findCorridor on a grid whose clearances may already be known (from an earlier search).
+CorridorSearch searchGrid(ClearanceGrid& grid, CollisionWorld& world, const Eigen::Vector3d& from,
+                          const Eigen::Vector3d& to, const CorridorSettings& settings,
+                          const std::function<bool()>& stop, const std::vector<Corridor>& avoid) {
+  CorridorSearch search;
   // Cost factor per cell: avoid_factor near an earlier route, else 1 (computed once per cell).
   std::vector<float> factor(avoid.empty() ? 0 : static_cast<size_t>(grid.size()), 0.0f);
   const auto costFactor = [&](long id, const Eigen::Vector3d& centre) -> double {
@@ -302,13 +315,16 @@ CorridorSearch findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
   return search;
 }
 
+}  // namespace
+
 CorridorSet findCorridors(CollisionWorld& world, const Eigen::Vector3d& from,
                           const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
                           const CorridorSettings& settings, int count,
                           const std::function<bool()>& stop) {
   CorridorSet set;
+  ClearanceGrid grid(world, box, settings);  // shared: each cell's clearance is computed once
   for (int k = 0; k < count; ++k) {
-    CorridorSearch search = findCorridor(world, from, to, box, settings, stop, set.corridors);
+    CorridorSearch search = searchGrid(grid, world, from, to, settings, stop, set.corridors);
     set.expanded += search.expanded;
     if (k == 0)
       set.outcome = search.outcome;
