@@ -79,6 +79,11 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
   j["status"] = toString(r.status);
   if (!r.message.empty())
     j["message"] = r.message;
+  // The object as planned: a report read on its own says which energy its shapes minimize.
+  j["object"] = {{"model", sc.object.modelName()},
+                 {"lattice", {sc.object.dims[0], sc.object.dims[1], sc.object.dims[2]}},
+                 {"spacing", {sc.object.spacing[0], sc.object.spacing[1], sc.object.spacing[2]}},
+                 {"zeta", sc.object.zeta}};
   j["settings"] = {{"algorithm", toString(settings.algorithm)},
                    {"range", settings.range},
                    {"seed", settings.seed},

@@ -32,6 +32,16 @@ Status LatticeSettings::setModel(const std::string& name) {
   return Ok{};
 }
 
+std::string LatticeSettings::modelName() const {
+  for (const char* name : {"default", "paper"}) {
+    const LatticeSettings m = std::string(name) == "paper" ? paper() : LatticeSettings{};
+    if (angular_springs == m.angular_springs && extra_bending == m.extra_bending &&
+        extra_bending_factor == m.extra_bending_factor)
+      return name;
+  }
+  return "custom";
+}
+
 Result<Lattice> Lattice::create(const LatticeSettings& s) {
   static const char* kAxis = "xyz";
   for (int a = 0; a < 3; ++a) {

@@ -65,6 +65,8 @@ struct LatticeSettings {
   /// Sets the model by name, keeping everything else: "paper" (as paper()) or "default"
   /// (opposite quadrants, scaled smooth Eq. 11 with β = 1).
   Status setModel(const std::string& name);
+  /// The model's name as setModel takes it, or "custom" when its terms match neither.
+  std::string modelName() const;
 
   /// Spacing from the overall rest size (length, width, height) of the volume: size/(dims−1).
   static std::array<double, 3> spacingForSize(const std::array<int, 3>& dims,

@@ -184,6 +184,8 @@ TEST(Cli, PlanWritesPathAndReportAndRepeatsByteForByte) {
   EXPECT_EQ(path["states"][0]["positions"].size(), 10u * 3u * 3u);
   const nlohmann::json report = nlohmann::json::parse(slurp(a / "report.json"));
   EXPECT_EQ(report["status"], "solved");
+  EXPECT_EQ(report["object"]["model"], "default");
+  EXPECT_EQ(report["settings"]["threads"].get<int>() >= 1, true);
   for (const char* key : {"time", "roadmap", "edges", "path"})
     EXPECT_TRUE(report.contains(key));
   for (const char* key : {"minimization", "collision", "graph_and_other"})

@@ -750,5 +750,17 @@ TEST(EnergyExtraBending, SmoothFormIsThePaperTermLessItsTangent) {
   EXPECT_LT(q1, 1e-8);
 }
 
+TEST(LatticeModel, NamesTheModelItsTermsMake) {
+  LatticeSettings s;
+  EXPECT_EQ(s.modelName(), "default");
+  ASSERT_TRUE(s.setModel("paper").ok());
+  EXPECT_EQ(s.modelName(), "paper");
+  EXPECT_EQ(LatticeSettings::paper().modelName(), "paper");
+  ASSERT_TRUE(s.setModel("default").ok());
+  s.extra_bending_factor = 2.0;
+  EXPECT_EQ(s.modelName(), "custom");
+  EXPECT_FALSE(s.setModel("springy").ok());
+}
+
 }  // namespace
 }  // namespace defvol
