@@ -113,7 +113,10 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
                {"graph_and_other", graph},
                {"roadmap", r.roadmap_seconds},
                {"smoothing", r.smoothing_seconds},
-               {"dense_path", r.path_seconds}};
+               {"dense_path", r.path_seconds},
+               {"threads", st.threads},
+               {"parallel", st.parallel_seconds},
+               {"worker_busy", st.worker_busy_seconds}};
   j["roadmap"] = {{"nodes", r.nodes},
                   {"edges", r.edges},
                   {"components", r.components},

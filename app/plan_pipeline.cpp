@@ -109,6 +109,10 @@ PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const 
   fmt::print("\n  time     minimization {:.2f} s, collision {:.2f} s, graph and other {:.2f} s\n",
              st.minimization_seconds, st.collision_seconds,
              std::max(0.0, r.seconds - st.minimization_seconds - st.collision_seconds));
+  if (st.threads > 1 && st.parallel_seconds > 0.0)
+    fmt::print("  threads  {}: {:.2f} s in parallel loops, workers busy {:.0f} % of it\n",
+               st.threads, st.parallel_seconds,
+               100.0 * st.worker_busy_seconds / (st.threads * st.parallel_seconds));
   if (r.status == PlanStatus::kSolved) {
     fmt::print(
         "  path     {} waypoints ({} before smoothing), {} states, length {:.4g} ({:.4g} before), "

@@ -1,6 +1,7 @@
 #include "planning/ordered_speculation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <set>
 
 namespace defvol {
@@ -32,9 +33,13 @@ void OrderedSpeculation::work(int worker) {
     const std::size_t index = slot.index;
     const Check& check = *check_;
     lock.unlock();
+    const auto t0 = std::chrono::steady_clock::now();
     const bool result = check(worker, index, slot.cancel);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     lock.lock();
     slot.result = result;
+    slot.seconds = seconds;
     slot.running = false;
     slot.done = true;
     done_cv_.notify_one();
@@ -81,13 +86,26 @@ bool OrderedSpeculation::launch(const Loop& loop, std::size_t next, std::vector<
   return true;
 }
 
-void OrderedSpeculation::collect(std::size_t next, std::vector<signed char>& results) {
+void OrderedSpeculation::collect(const Loop& loop, std::size_t next,
+                                 std::vector<signed char>& results, std::vector<char>& launched) {
   for (Slot& s : slots_) {
     if (!s.busy || !s.done)
       continue;
-    // A cancelled check's result is not the check's own (it stopped early): never keep it.
-    if (s.index >= next && !s.cancel)
+    // A cancelled check's result is not the check's own (it stopped early): never keep it, and
+    // let it run again should the cursor find it needed after all.
+    if (s.cancel)
+      launched[s.index] = 0;
+    if (s.index >= next && !s.cancel) {
       results[s.index] = s.result ? 1 : 0;
+      // A passed check of a group settles the group's later candidates: if it commits they
+      // are made unneeded, and if it turns out unneeded itself, so are they. Stop them now.
+      if (s.result && loop.group)
+        for (Slot& other : slots_)
+          if (other.busy && !other.done && other.index > s.index &&
+              loop.group(other.index) == loop.group(s.index))
+            other.cancel.store(true);
+    }
+    counts_.busy_seconds += s.seconds;
     s.busy = false;
     s.done = false;
   }
@@ -96,6 +114,8 @@ void OrderedSpeculation::collect(std::size_t next, std::vector<signed char>& res
 void OrderedSpeculation::run(const Loop& loop) {
   if (loop.n == 0)
     return;
+  const auto t0 = std::chrono::steady_clock::now();
+  const long checks_before = counts_.checks;
   std::vector<char> launched(loop.n, 0);
   std::vector<signed char> results(loop.n, -1);
   long commits = 0;
@@ -103,7 +123,7 @@ void OrderedSpeculation::run(const Loop& loop) {
   check_ = &loop.check;
   std::size_t next = 0;
   while (next < loop.n) {
-    collect(next, results);
+    collect(loop, next, results, launched);
     if (!loop.needed(next)) {
       for (Slot& s : slots_)
         if (s.busy && s.index == next)
@@ -139,9 +159,11 @@ void OrderedSpeculation::run(const Loop& loop) {
     return std::none_of(slots_.begin(), slots_.end(),
                         [](const Slot& s) { return s.busy && !s.done; });
   });
-  collect(loop.n, results);
+  collect(loop, loop.n, results, launched);
   check_ = nullptr;
-  counts_.discarded += std::count(launched.begin(), launched.end(), 1) - commits;
+  counts_.discarded += counts_.checks - checks_before - commits;
+  counts_.run_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace defvol

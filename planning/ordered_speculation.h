@@ -32,16 +32,20 @@ class OrderedSpeculation {
   struct Loop {
     std::size_t n = 0;
     std::function<bool(std::size_t)> needed;  ///< called on the calling thread only
-    /// Checks of one group tend to make each other unneeded (PRM: candidates in one component),
-    /// so idle workers prefer a candidate whose group no running check shares. Optional.
+    /// Checks of one group make each other unneeded once one passes (PRM: candidate edges
+    /// between the same two components): idle workers prefer a candidate whose group no running
+    /// check shares, and a passed check stops the running later ones of its group. A check's
+    /// success must make every later check of its group unneeded. Optional.
     std::function<std::size_t(std::size_t)> group;
     Check check;
     std::function<void(std::size_t, bool)> commit;  ///< in order, on the calling thread
   };
 
   struct Counts {
-    long checks = 0;     ///< checks run (committed or not)
-    long discarded = 0;  ///< run ahead and then not needed (cancelled or finished unneeded)
+    long checks = 0;            ///< checks run (committed or not)
+    long discarded = 0;         ///< run ahead and then not needed (cancelled or finished unneeded)
+    double run_seconds = 0.0;   ///< wall time inside run()
+    double busy_seconds = 0.0;  ///< summed over workers: time spent checking
   };
 
   /// workers ≥ 1 threads of its own (the calling thread only schedules and commits).
@@ -61,11 +65,13 @@ class OrderedSpeculation {
     bool done = false;
     std::size_t index = 0;
     bool result = false;
+    double seconds = 0.0;  ///< the check's time, collected under the mutex
     std::atomic<bool> cancel{false};
   };
   void work(int worker);
   bool launch(const Loop& loop, std::size_t next, std::vector<char>& launched);
-  void collect(std::size_t next, std::vector<signed char>& results);
+  void collect(const Loop& loop, std::size_t next, std::vector<signed char>& results,
+               std::vector<char>& launched);
 
   std::vector<Slot> slots_;
   std::vector<std::thread> threads_;

@@ -69,6 +69,9 @@ struct PlanningStats {
   long local_steps = 0;                                ///< accepted continuation steps
   long edges_discarded = 0;  ///< checked ahead on another thread, then not needed
   int threads = 1;           ///< edge-checking threads
+  /// With threads > 1: the wall time of the parallel loops, and the workers' busy time in them
+  /// (their ratio over threads is how well the workers were used).
+  double parallel_seconds = 0.0, worker_busy_seconds = 0.0;
 
   /// Adds the work counted by a worker's context (minimizations, collisions, edges, steps).
   void addWork(const PlanningStats& worker);

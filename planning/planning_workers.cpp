@@ -100,6 +100,8 @@ void PlanningWorkers::addStatsTo(PlanningStats& stats) const {
   for (const auto& worker : workers_)
     stats.addWork(worker->ctx->stats);
   stats.edges_discarded += runner_.counts().discarded;
+  stats.parallel_seconds += runner_.counts().run_seconds;
+  stats.worker_busy_seconds += runner_.counts().busy_seconds;
   stats.threads = threads();
 }
 

@@ -116,9 +116,13 @@ void QuasiStaticPRM::connectInOrder(const std::vector<std::pair<Vertex, Vertex>>
     std::vector<PlanningWorkers::Edge> motions;
     for (const auto& [n, m] : edges)
       motions.push_back({stateProperty_[n], stateProperty_[m]});
-    workers_->checkInOrder(
-        motions, needed, [&](std::size_t i) { return disjointSets_.find_set(edges[i].first); },
-        commit);
+    // Candidates joining the same two components: one accepted makes the others unneeded.
+    const auto components = [&](std::size_t i) {
+      const std::size_t a = disjointSets_.find_set(edges[i].first);
+      const std::size_t b = disjointSets_.find_set(edges[i].second);
+      return (std::min(a, b) << 32) | std::max(a, b);
+    };
+    workers_->checkInOrder(motions, needed, components, commit);
   } else {
     for (std::size_t i = 0; i < edges.size(); ++i)
       if (needed(i))

@@ -58,7 +58,10 @@ Commits sequential(const Round& r) {
   return out;
 }
 
-Commits speculative(const Round& r, OrderedSpeculation& runner) {
+/// pair_groups: candidates joining the same two components form a group (the runner's
+/// contract); otherwise only the candidate's own end (a group that breaks it: slower, never
+/// wrong).
+Commits speculative(const Round& r, OrderedSpeculation& runner, bool pair_groups = true) {
   UnionFind uf(r.vertices);
   Commits out;
   OrderedSpeculation::Loop loop;
@@ -66,7 +69,10 @@ Commits speculative(const Round& r, OrderedSpeculation& runner) {
   loop.needed = [&](std::size_t i) {
     return uf.find(r.edges[i].first) != uf.find(r.edges[i].second);
   };
-  loop.group = [&](std::size_t i) { return uf.find(r.edges[i].first); };
+  loop.group = [&](std::size_t i) {
+    const std::size_t a = uf.find(r.edges[i].first), b = uf.find(r.edges[i].second);
+    return pair_groups ? std::min(a, b) * r.vertices + std::max(a, b) : a;
+  };
   loop.check = [&](int, std::size_t i, const std::atomic<bool>& cancel) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(r.micros[i]);
     while (std::chrono::steady_clock::now() < until)
@@ -96,6 +102,15 @@ TEST(OrderedSpeculationThreads, CommitsWhatTheSequentialLoopWouldForAnyWorkerCou
       EXPECT_EQ(runner.counts().discarded, 0);
     else
       EXPECT_GT(runner.counts().checks, 0);
+  }
+}
+
+TEST(OrderedSpeculationThreads, AGroupingThatBreaksTheContractCostsTimeNotCorrectness) {
+  std::mt19937 rng(11);
+  OrderedSpeculation runner(2);
+  for (int round = 0; round < 20; ++round) {
+    const Round r = randomRound(rng);
+    EXPECT_EQ(speculative(r, runner, false), sequential(r)) << "round " << round;
   }
 }
 
