@@ -32,7 +32,7 @@ using StopCondition = std::function<bool()>;
 using SearchProgressCallback = std::function<void(const SearchProgress&)>;
 
 /// PRM in rounds: 10 sampled milestones, then settings.enhancement_nodes enhancement nodes,
-/// querying after every node, until start and goal are connected or stop() is true.
+/// until start and goal are connected (asked after every accepted edge) or stop() is true.
 ///   workers  checks the edges on several threads (nullptr: on this one); same roadmap
 SearchResult searchRoadmap(const ompl::base::SpaceInformationPtr& si,
                            const ompl::base::ProblemDefinitionPtr& pdef,
