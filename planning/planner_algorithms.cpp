@@ -120,7 +120,8 @@ ompl::base::PlannerPtr makeOmplPlanner(PlannerAlgorithm a,
       return p;
     }
     case PlannerAlgorithm::kBITstar: {
-      auto p = std::make_shared<og::BITstar>(si);
+      // OMPL names its default k-nearest BIT* "kBITstar" (and warns at setup when it is not).
+      auto p = std::make_shared<og::BITstar>(si, "kBITstar");
       p->setStopOnSolnImprovement(true);  // the first solution: smoothing follows
       return p;
     }
