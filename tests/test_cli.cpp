@@ -223,6 +223,17 @@ TEST(Cli, PlanWithABrokenScenarioExits2AndCreatesNothing) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+TEST(Cli, PlanRejectsAThreadCountOutOfRange) {
+  const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
+  for (const char* threads : {"0", "-1", "257", "two"}) {
+    const auto out = scratch("plan_threads");
+    const CliRun r = run("plan " + scenario + " --out " + out.string() + " --threads " + threads);
+    EXPECT_EQ(r.code, 2) << threads << "\n" << r.out;
+    EXPECT_NE(r.out.find("--threads"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << threads;
+  }
+}
+
 TEST(Cli, BenchPlanWritesAnOmplBenchmarkLog) {
   const auto log = scratch("bench.log");
   const CliRun r = run("bench plan " + std::string(SCENARIO_DIR) +
