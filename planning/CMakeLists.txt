@@ -11,6 +11,7 @@ add_library(defvol_planning
   deformation_sampler.cpp
   local_planner.cpp
   ompl_glue.cpp
+  opening_axis.cpp
   ordered_speculation.cpp
   path_smoothing.cpp
   path_states.cpp

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/opening_axis.h"
+
 namespace defvol {
 
 namespace ob = ompl::base;
@@ -26,6 +28,10 @@ DeformationSampler::DeformationSampler(const ob::SpaceInformation* si,
   // uniform_ comes from ConfigurationSpace's allocator, seeded per run; rng_ from the run too.
   name_ = "deformation";
   rng_.setLocalSeed(seed);
+  const Positions& rest = ctx.lattice().rest();
+  const Eigen::Array3d extent =
+      rest.colwise().maxCoeff().transpose().array() - rest.colwise().minCoeff().transpose().array();
+  wide_axis_ = extent.y() >= extent.z() ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
 }
 
 const CorridorGuide::Route& DeformationSampler::randomRoute() {
@@ -132,7 +138,9 @@ std::optional<Configuration> DeformationSampler::alongCorridor() {
   ends.axis_b = turned(ends.axis_b, angle_b);
   laid_sigma_ = std::min(0.02 * length, sigma_mid);
   laid_sigma_angle_ = std::min(3.0 * kDegree, angle_mid);
-  const Configuration cfg = configurationOf(ends, rng_.uniformReal(-M_PI, M_PI));
+  const Eigen::Vector3d wide = configurationOf(ends, 0.0).pose.linear() * wide_axis_;
+  const Configuration cfg =
+      configurationOf(ends, rollAt(route, s, ends.axis_a.normalized(), wide, angle_mid));
   const Bounds& bounds = ctx_.problem().bounds;
   if (!bounds.contains(cfg.constraint) || !bounds.contains(Eigen::Vector3d(cfg.pose.translation())))
     return std::nullopt;
@@ -179,11 +187,11 @@ std::optional<Eigen::Isometry3d> DeformationSampler::straddlingNarrowPoint() {
   const double h = std::max(2.0 * ctx_.lattice().spacing()[0], 0.02);
   const Eigen::Vector3d dir = (rng_.uniform01() < 0.5 ? 1.0 : -1.0) * corridor.tangent(s, h);
   const Eigen::Quaterniond onto = Eigen::Quaterniond::FromTwoVectors(chord.normalized(), dir);
+  const auto [sigma, sigma_angle] = noiseFor(corridor.room(s));
   // FromTwoVectors loses orthonormality near antiparallel vectors (1e-6): renormalized, since
   // OMPL's SO(3) insists on unit quaternions.
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(rng_.uniformReal(-M_PI, M_PI), dir) * onto)
-                                .normalized()
-                                .toRotationMatrix();
+  const double roll = rollAt(route, s, dir, onto * wide_axis_, sigma_angle);
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(roll, dir) * onto).normalized().toRotationMatrix();
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = R;
   // Half of them slid along that direction by up to ¾ of the chord either way: aligned with the
@@ -191,11 +199,20 @@ std::optional<Eigen::Isometry3d> DeformationSampler::straddlingNarrowPoint() {
   // straddling ones.
   const double slide = rng_.uniform01() < 0.5 ? rng_.uniformReal(-0.75, 0.75) * chord.norm() : 0.0;
   pose.translation() = corridor.at(s) + slide * dir - R * (0.5 * (a_local + b_local));
-  const auto [sigma, sigma_angle] = noiseFor(corridor.room(s));
   pose = poseNear(pose, sigma, sigma_angle);
   if (!ctx_.problem().bounds.contains(Eigen::Vector3d(pose.translation())))
     return std::nullopt;
   return pose;
+}
+
+double DeformationSampler::rollAt(const CorridorGuide::Route& route, double s,
+                                  const Eigen::Vector3d& x, const Eigen::Vector3d& wide,
+                                  double sigma_angle) {
+  const Eigen::Vector3d* across = route.acrossAt(s);
+  if (!across)
+    return rng_.uniformReal(-M_PI, M_PI);
+  const double flip = rng_.uniform01() < 0.5 ? M_PI : 0.0;
+  return rollOnto(x, wide, *across) + flip + rng_.gaussian(0.0, sigma_angle);
 }
 
 Eigen::Isometry3d DeformationSampler::uniformPose(ob::State* scratch) {

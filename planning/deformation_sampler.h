@@ -11,6 +11,8 @@
 //   placed N times — half of them straddling a narrow point of a route with the shape's axis
 //   along the route (a pipe proposed end-on into a hole) — so that the rigid edges between
 //   placements of one shape (roadmap_planner.h) make a rigid-body roadmap for it.
+// Where a route is too narrow for the section at any roll (a flat strip through a slot), laid
+// and straddling placements are rolled so that the section's width lies along the opening.
 // For an anchored object the corridors are face B's, and a laid deformation puts B on the route.
 #include <ompl/base/ValidStateSampler.h>
 #include <ompl/util/RandomNumbers.h>
@@ -44,6 +46,11 @@ class DeformationSampler : public ompl::base::ValidStateSampler {
   std::optional<Configuration> alongFaceBCorridor();
   /// The current shape straddling a narrow point of a route, its chord along the route.
   std::optional<Eigen::Isometry3d> straddlingNarrowPoint();
+  /// A roll about the unit axis x for a placement whose section's wide axis is now `wide`:
+  /// uniform, or where the route at s is too narrow for any roll, onto the opening's long axis
+  /// (either way round) turned by N(0, σ_angle²).
+  double rollAt(const CorridorGuide::Route& route, double s, const Eigen::Vector3d& x,
+                const Eigen::Vector3d& wide, double sigma_angle);
   Eigen::Isometry3d uniformPose(ompl::base::State* scratch);
   /// pose moved by N(0, σ²) per axis and turned by N(0, σ_angle²) about a random axis.
   Eigen::Isometry3d poseNear(const Eigen::Isometry3d& pose, double sigma, double sigma_angle);
@@ -62,6 +69,7 @@ class DeformationSampler : public ompl::base::ValidStateSampler {
   Positions current_shape_;  ///< the deformation's shape, placed N times
   int placements_left_ = 0;
   Kind kind_ = Kind::kUniform;
+  Eigen::Vector3d wide_axis_;  ///< the section's wider axis, in face A's frame
   const CorridorGuide* guide_;
   std::optional<Eigen::Isometry3d> laid_pose_;  ///< set while the deformation was laid
   double laid_sigma_ = 0.0, laid_sigma_angle_ = 0.0;

@@ -7,6 +7,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -14,6 +15,7 @@
 #include "planning/configuration_space.h"
 #include "planning/deformation_sampler.h"
 #include "planning/ompl_glue.h"
+#include "planning/opening_axis.h"
 #include "planning/path_smoothing.h"
 #include "planning/path_states.h"
 #include "planning/planning_workers.h"
@@ -75,6 +77,50 @@ std::string describe(PlanningContext& ctx, const Deformation& d) {
   }
 }
 
+/// The corridor search's settings for a centre line that keeps `need` from the walls [m].
+CorridorSettings corridorSettings(double need) {
+  CorridorSettings settings;
+  settings.min_clearance = need;
+  settings.cell = std::clamp(need, 0.02, 0.1);
+  settings.avoid_radius = std::max(2.0 * need, 2.0 * settings.cell);
+  return settings;
+}
+
+/// Per point of the corridor: where its room is below `any_roll` (what the section needs at any
+/// roll), the long axis of the opening there; elsewhere zero.
+std::vector<Eigen::Vector3d> acrossAxes(CollisionWorld& world, const Corridor& corridor,
+                                        double any_roll, double half_width, double h) {
+  std::vector<Eigen::Vector3d> across;
+  for (size_t i = 0; i < corridor.points().size(); ++i) {
+    const double s = corridor.arcAt(i);
+    across.push_back(
+        corridor.room(s) < any_roll
+            ? openingLongAxis(world, corridor.points()[i], corridor.tangent(s, h), half_width)
+            : Eigen::Vector3d::Zero());
+  }
+  return across;
+}
+
+/// Routes whose centre line keeps needs[0] from the walls, or, when there are none and needs[1]
+/// is less, needs[1] (`edgewise` then true); `settings` the search's.
+CorridorSet searchRoutes(PlanningContext& ctx, const Eigen::Vector3d& from,
+                         const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
+                         std::array<double, 2> needs, const std::function<bool()>& stop,
+                         CorridorSettings& settings, bool& edgewise) {
+  settings = corridorSettings(needs[0]);
+  CorridorSet set =
+      findCorridors(ctx.world(), from, to, box, settings, ctx.settings().corridors, stop);
+  edgewise =
+      needs[1] < needs[0] && set.corridors.empty() && set.outcome != CorridorOutcome::kStopped;
+  if (!edgewise)
+    return set;
+  settings = corridorSettings(needs[1]);
+  const long expanded = set.expanded;
+  set = findCorridors(ctx.world(), from, to, box, settings, ctx.settings().corridors, stop);
+  set.expanded += expanded;
+  return set;
+}
+
 /// The corridors from start to goal: for a free object, of the shape's centroid, with the way
 /// the pipe lies along each; for an anchored one, of face B's centre, with the way B faces.
 /// nullopt with the corridor off or when the workspace holds none.
@@ -88,11 +134,9 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
   const Lattice& lattice = ctx.lattice();
   const Eigen::Array3d extent = lattice.rest().colwise().maxCoeff().transpose().array() -
                                 lattice.rest().colwise().minCoeff().transpose().array();
-  CorridorSettings settings;
-  // The centre line must keep the section's half-diagonal plus the margin from the walls.
-  settings.min_clearance = 0.5 * std::hypot(extent.y(), extent.z()) + problem.clearance;
-  settings.cell = std::clamp(settings.min_clearance, 0.02, 0.1);
-  settings.avoid_radius = std::max(2.0 * settings.min_clearance, 2.0 * settings.cell);
+  // The centre line must keep the section's half-diagonal plus the margin from the walls: room
+  // for the section at any roll.
+  const double any_roll = 0.5 * std::hypot(extent.y(), extent.z()) + problem.clearance;
   Eigen::AlignedBox3d box;
   Eigen::Vector3d from, to;
   if (problem.anchor) {
@@ -117,8 +161,13 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
     from = centroid(problem.start);
     to = centroid(problem.goal);
   }
-  CorridorSet set =
-      findCorridors(ctx.world(), from, to, box, settings, ctx.settings().corridors, stop);
+  // A flat free section also passes where only its thickness fits, rolled to match (a strip
+  // through a slot): when there is no route for any roll, one edge-on.
+  const double edge_on =
+      problem.anchor ? any_roll : 0.5 * extent.tail<2>().minCoeff() + problem.clearance;
+  CorridorSettings settings;
+  bool edgewise = false;
+  CorridorSet set = searchRoutes(ctx, from, to, box, {any_roll, edge_on}, stop, settings, edgewise);
   ctx.stats.corridor_seconds = since(t0);
   ctx.stats.corridor_outcome = toString(set.outcome);
   ctx.stats.corridor_cells = set.expanded;
@@ -129,6 +178,7 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
   CorridorGuide guide;
   guide.anchored = problem.anchor.has_value();
   guide.min_clearance = settings.min_clearance;
+  const double h = 2.0 * lattice.spacing()[0];
   for (Corridor& corridor : set.corridors) {
     // Free: which face leads along the corridor. Anchored: does B face the way it travels.
     const auto leads = [&](const Configuration& c) {
@@ -136,12 +186,17 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
       if (guide.anchored) {
         const double s = corridor.project(b);
         const Eigen::Vector3d axis = c.pose.linear() * c.constraint.axis();
-        return axis.dot(corridor.tangent(s, 2.0 * lattice.spacing()[0])) >= 0.0 ? 1 : -1;
+        return axis.dot(corridor.tangent(s, h)) >= 0.0 ? 1 : -1;
       }
       return corridor.project(b) > corridor.project(c.pose.translation()) ? 1 : -1;
     };
     const int at_start = leads(problem.start), at_goal = leads(problem.goal);
-    guide.routes.push_back({std::move(corridor), at_start == at_goal ? at_start : 0});
+    std::vector<Eigen::Vector3d> across;
+    if (edgewise)
+      across = acrossAxes(ctx.world(), corridor, any_roll,
+                          0.5 * extent.tail<2>().maxCoeff() + problem.clearance, h);
+    guide.routes.push_back(
+        {std::move(corridor), at_start == at_goal ? at_start : 0, std::move(across)});
   }
   return guide;
 }

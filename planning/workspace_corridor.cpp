@@ -55,6 +55,18 @@ double Corridor::narrowArc(double u, double v) const {
   return std::clamp(arc_[i] - 0.5 * before + v * 0.5 * (before + after), 0.0, length());
 }
 
+size_t Corridor::pointNear(double s) const {
+  const size_t i = segmentAt(s);
+  return s - arc_[i] <= arc_[i + 1] - s ? i : i + 1;
+}
+
+const Eigen::Vector3d* CorridorGuide::Route::acrossAt(double s) const {
+  if (across.empty())
+    return nullptr;
+  const Eigen::Vector3d& a = across[corridor.pointNear(s)];
+  return a.isZero() ? nullptr : &a;
+}
+
 Eigen::Vector3d Corridor::at(double s) const {
   if (s <= 0.0)
     return points_[0] + s * (points_[1] - points_[0]).normalized();

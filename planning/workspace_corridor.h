@@ -45,6 +45,10 @@ class Corridor {
   /// Arc length of the curve point nearest to p.
   double project(const Eigen::Vector3d& p) const;
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
+  /// The arc length up to point i.
+  double arcAt(size_t i) const { return arc_[i]; }
+  /// The index of the point nearest to arc length s along the curve.
+  size_t pointNear(double s) const;
   /// The clearance at arc length s, interpolated between points (+inf when unknown) [m].
   double room(double s) const;
   /// An arc length where the corridor squeezes through: point i drawn with probability
@@ -108,6 +112,12 @@ struct CorridorGuide {
   struct Route {
     Corridor corridor;
     int direction = 0;
+    /// Per point of the corridor, where it is too narrow for the section at any roll: the
+    /// opening's long axis there (opening_axis.h), along which the section's width must lie;
+    /// elsewhere zero. Empty when the routes have room for any roll.
+    std::vector<Eigen::Vector3d> across;
+    /// The long axis at arc length s, or nullptr where any roll fits.
+    const Eigen::Vector3d* acrossAt(double s) const;
   };
   std::vector<Route> routes;  ///< at least one
   bool anchored = false;
