@@ -87,7 +87,10 @@ bool DeformationSampler::newDeformation() {
       laid_pose_ = laid->pose;
     } else if (end_shapes && r < settings.corridor_fraction + settings.end_shape_fraction) {
       kind_ = Kind::kEndShape;
-      c = rng_.uniform01() < 0.5 ? ctx_.problem().start.constraint : ctx_.problem().goal.constraint;
+      const Configuration& end =
+          rng_.uniform01() < 0.5 ? ctx_.problem().start : ctx_.problem().goal;
+      c = end.constraint;
+      end_pose_ = end.pose;
       ++ctx_.stats.end_shapes_placed;
     } else {
       kind_ = Kind::kUniform;
@@ -205,6 +208,18 @@ std::optional<Eigen::Isometry3d> DeformationSampler::straddlingNarrowPoint() {
   return pose;
 }
 
+std::optional<Eigen::Isometry3d> DeformationSampler::slidAlongOwnAxis() {
+  // Up to one and a half chords either way: a third of these lie wholly beyond where the shape
+  // ends, out of a tunnel or a rack it ends in, joined to the end pose by rigid slides along
+  // this line. Exactly on it: the end pose is free, and noise would leave a tight passage.
+  const Eigen::Vector3d chord = end_pose_.linear() * current_.centre();
+  Eigen::Isometry3d pose = end_pose_;
+  pose.translation() += rng_.uniformReal(-1.5, 1.5) * chord;
+  if (!ctx_.problem().bounds.contains(Eigen::Vector3d(pose.translation())))
+    return std::nullopt;
+  return pose;
+}
+
 double DeformationSampler::rollAt(const CorridorGuide::Route& route, double s,
                                   const Eigen::Vector3d& x, const Eigen::Vector3d& wide,
                                   double sigma_angle) {
@@ -241,6 +256,10 @@ bool DeformationSampler::sample(ob::State* state) {
   cfg.constraint = current_;
   ++ctx_.stats.placements_tried;
   const Bounds& bounds = ctx_.problem().bounds;
+  // An end shape's placement: straddling a narrow point (u < 1/2, with a route), slid along its
+  // own axis (1/2 <= u < 3/4), else uniform or bridged like any other shape.
+  const double u = kind_ == Kind::kEndShape ? rng_.uniform01() : 1.0;
+  const bool straddling = guide_ && u < 0.5, sliding = u >= 0.5 && u < 0.75;
   if (space_.anchored()) {
     cfg.pose = *ctx_.problem().anchor;
   } else if (laid_pose_) {
@@ -248,8 +267,9 @@ bool DeformationSampler::sample(ob::State* state) {
     cfg.pose = poseNear(*laid_pose_, laid_sigma_, laid_sigma_angle_);
     if (!bounds.contains(Eigen::Vector3d(cfg.pose.translation())))
       return false;
-  } else if (kind_ == Kind::kEndShape && guide_ && rng_.uniform01() < 0.5) {
-    const std::optional<Eigen::Isometry3d> pose = straddlingNarrowPoint();
+  } else if (straddling || sliding) {
+    const std::optional<Eigen::Isometry3d> pose =
+        straddling ? straddlingNarrowPoint() : slidAlongOwnAxis();
     if (!pose)
       return false;
     cfg.pose = *pose;

@@ -9,8 +9,10 @@
 //   through (a hole, a slot), with noise scaled by the room there; placed near where it was laid;
 // - an end shape (end_shape_fraction, free objects): the start's or the goal's own equilibrium,
 //   placed N times — half of them straddling a narrow point of a route with the shape's axis
-//   along the route (a pipe proposed end-on into a hole) — so that the rigid edges between
-//   placements of one shape (roadmap_planner.h) make a rigid-body roadmap for it.
+//   along the route (a pipe proposed end-on into a hole), a quarter slid along its own axis
+//   from its own end pose (the way a pipe that ends in a tunnel comes out of it) — so that the
+//   rigid edges between placements of one shape (roadmap_planner.h) make a rigid-body roadmap
+//   for it.
 // Where a route is too narrow for the section at any roll (a flat strip through a slot), laid
 // and straddling placements are rolled so that the section's width lies along the opening.
 // For an anchored object the corridors are face B's, and a laid deformation puts B on the route.
@@ -46,6 +48,8 @@ class DeformationSampler : public ompl::base::ValidStateSampler {
   std::optional<Configuration> alongFaceBCorridor();
   /// The current shape straddling a narrow point of a route, its chord along the route.
   std::optional<Eigen::Isometry3d> straddlingNarrowPoint();
+  /// The current end shape at its own end pose, slid along its chord.
+  std::optional<Eigen::Isometry3d> slidAlongOwnAxis();
   /// A roll about the unit axis x for a placement whose section's wide axis is now `wide`:
   /// uniform, or where the route at s is too narrow for any roll, onto the opening's long axis
   /// (either way round) turned by N(0, σ_angle²).
@@ -69,7 +73,8 @@ class DeformationSampler : public ompl::base::ValidStateSampler {
   Positions current_shape_;  ///< the deformation's shape, placed N times
   int placements_left_ = 0;
   Kind kind_ = Kind::kUniform;
-  Eigen::Vector3d wide_axis_;  ///< the section's wider axis, in face A's frame
+  Eigen::Isometry3d end_pose_;  ///< an end shape's own pose (the start's or the goal's)
+  Eigen::Vector3d wide_axis_;   ///< the section's wider axis, in face A's frame
   const CorridorGuide* guide_;
   std::optional<Eigen::Isometry3d> laid_pose_;  ///< set while the deformation was laid
   double laid_sigma_ = 0.0, laid_sigma_angle_ = 0.0;
