@@ -67,4 +67,10 @@ planner:
   time_limit: 120              # [s]
   resolution: 0.5
   bridge_fraction: 0.5         # the slot is a narrow passage for placements
-  corridor_fraction: 0.5
+  # The way through is a rigid motion of the start's own shape (the start and the goal are both
+  # the rest shape), so end shapes are what the roadmap needs: the default 0.2 left the slot's
+  # straddling placements too few to join up (seed 1 unsolved in 120 s; with 0.5, 30 s). Laid
+  # deformations bend the strip along the route's approach to the slot, and a bent strip does
+  # not pass (0 of 7 laid and valid were free), so fewer of them.
+  corridor_fraction: 0.3
+  end_shape_fraction: 0.5
