@@ -9,6 +9,7 @@
 
 #include "app/scenario_loader.h"
 #include "app/scenario_world.h"
+#include "planning/opening_axis.h"
 #include "planning/workspace_corridor.h"
 #include "tests/load_scenario_or_abort.h"
 
@@ -52,6 +53,33 @@ TEST(Corridor, LayingAPipeGivesItsConstraintAndPose) {
     EXPECT_TRUE(cfg.pose.linear().isUnitary(1e-12));
     EXPECT_NEAR(cfg.pose.linear().determinant(), 1.0, 1e-12);
   }
+}
+
+TEST(OpeningAxis, FindsTheLongAxisOfASlotAndTheRollOntoIt) {
+  // A slot along x through a wall in the x-z plane, 0.3 wide (x) and 0.07 high (z), its axis
+  // tilted: the wall's four bars turned by 30 degrees about y.
+  CollisionWorld world;
+  Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+  turn.linear() = Eigen::AngleAxisd(0.5236, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (const auto& [centre, half] :
+       {std::pair<Eigen::Vector3d, Eigen::Vector3d>{{0, 0, 0.535}, {1, 0.05, 0.5}},
+        {{0, 0, -0.535}, {1, 0.05, 0.5}},
+        {{0.65, 0, 0}, {0.5, 0.05, 0.1}},
+        {{-0.65, 0, 0}, {0.5, 0.05, 0.1}}}) {
+    Eigen::Isometry3d pose = turn;
+    pose.translation() = turn.linear() * centre;
+    world.addBox(half, pose);
+  }
+  const Eigen::Vector3d axis = openingLongAxis(world, Eigen::Vector3d::Zero(), {0, 1, 0}, 0.1);
+  const Eigen::Vector3d expected = turn.linear() * Eigen::Vector3d::UnitX();
+  EXPECT_GT(std::abs(axis.dot(expected)), std::cos(5.0 * M_PI / 180.0));  // within a step
+  EXPECT_NEAR(axis.dot(Eigen::Vector3d::UnitY()), 0.0, 1e-12);
+  // The roll about y that turns z onto the slot's axis turns it within a step of it.
+  const double roll = rollOnto(Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), axis);
+  const Eigen::Vector3d rolled =
+      Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitY()) * Eigen::Vector3d::UnitZ();
+  EXPECT_TRUE(rolled.isApprox(axis, 1e-12));
+  EXPECT_EQ(rollOnto(Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), {0, 1, 0}), 0.0);
 }
 
 TEST(Corridor, ThreadsTheLHole) {
