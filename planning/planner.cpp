@@ -162,9 +162,12 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
     to = centroid(problem.goal);
   }
   // A flat free section also passes where only its thickness fits, rolled to match (a strip
-  // through a slot): when there is no route for any roll, one edge-on.
+  // through a slot): when there is no route for any roll, one edge-on. Only for a section at
+  // least twice as wide as it is thick: for a squarer one the second search, over the whole
+  // workspace at a finer grid when the first found no passage, costs more than it can find.
+  const bool flat = extent.tail<2>().maxCoeff() >= 2.0 * extent.tail<2>().minCoeff();
   const double edge_on =
-      problem.anchor ? any_roll : 0.5 * extent.tail<2>().minCoeff() + problem.clearance;
+      problem.anchor || !flat ? any_roll : 0.5 * extent.tail<2>().minCoeff() + problem.clearance;
   CorridorSettings settings;
   bool edgewise = false;
   CorridorSet set = searchRoutes(ctx, from, to, box, {any_roll, edge_on}, stop, settings, edgewise);
