@@ -60,30 +60,27 @@ void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
   runner_.run(loop);
 }
 
-void PlanningWorkers::forEach(std::size_t n,
-                              const std::function<void(PlanningContext&, std::size_t)>& fn) {
+void PlanningWorkers::forEachWorker(std::size_t n,
+                                    const std::function<void(Worker&, std::size_t)>& fn) {
   OrderedSpeculation::Loop loop;
   loop.n = n;
   loop.needed = [](std::size_t) { return true; };
   loop.check = [&](int w, std::size_t i, const std::atomic<bool>&) {
-    fn(*workers_[static_cast<std::size_t>(w)]->ctx, i);
+    fn(*workers_[static_cast<std::size_t>(w)], i);
     return true;
   };
   loop.commit = [](std::size_t, bool) {};
   runner_.run(loop);
 }
 
+void PlanningWorkers::forEach(std::size_t n,
+                              const std::function<void(PlanningContext&, std::size_t)>& fn) {
+  forEachWorker(n, [&](Worker& w, std::size_t i) { fn(*w.ctx, i); });
+}
+
 void PlanningWorkers::forEachMotion(
     std::size_t n, const std::function<void(ContinuationMotionValidator&, std::size_t)>& fn) {
-  OrderedSpeculation::Loop loop;
-  loop.n = n;
-  loop.needed = [](std::size_t) { return true; };
-  loop.check = [&](int w, std::size_t i, const std::atomic<bool>&) {
-    fn(*workers_[static_cast<std::size_t>(w)]->validator, i);
-    return true;
-  };
-  loop.commit = [](std::size_t, bool) {};
-  runner_.run(loop);
+  forEachWorker(n, [&](Worker& w, std::size_t i) { fn(*w.validator, i); });
 }
 
 void forEach(PlanningWorkers* workers, PlanningContext& ctx, std::size_t n,

@@ -67,6 +67,8 @@ class PlanningWorkers {
     std::shared_ptr<ContinuationMotionValidator> validator;
     const std::atomic<bool>* cancel = nullptr;  ///< the running check's, on this worker's thread
   };
+  /// fn(worker, i) for i in [0, n), independent items on the workers.
+  void forEachWorker(std::size_t n, const std::function<void(Worker&, std::size_t)>& fn);
   const ConfigurationSpace& space_;
   PlanningContext& ctx_;
   ContinuationMotionValidator& validator_;

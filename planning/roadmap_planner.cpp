@@ -81,11 +81,7 @@ QuasiStaticPRM::Vertex QuasiStaticPRM::insertMilestone(ob::State* state) {
 
 QuasiStaticPRM::Vertex QuasiStaticPRM::addVertex(ob::State* state,
                                                  std::vector<std::pair<Vertex, Vertex>>& edges) {
-  const Vertex m = boost::add_vertex(g_);
-  stateProperty_[m] = state;
-  totalConnectionAttemptsProperty_[m] = 1;
-  successfulConnectionAttemptsProperty_[m] = 0;
-  disjointSets_.make_set(m);
+  const Vertex m = newVertex(state);
   for (Vertex n : connectionStrategy_(m))
     edges.emplace_back(n, m);
   nn_->add(m);
@@ -107,10 +103,7 @@ void QuasiStaticPRM::connectInOrder(const std::vector<std::pair<Vertex, Vertex>>
       return;
     ++successfulConnectionAttemptsProperty_[m];
     ++successfulConnectionAttemptsProperty_[n];
-    boost::add_edge(
-        n, m, Graph::edge_property_type(opt_->motionCost(stateProperty_[n], stateProperty_[m])),
-        g_);
-    uniteComponents(n, m);
+    addEdge(n, m);
   };
   if (workers_) {
     std::vector<PlanningWorkers::Edge> motions;
@@ -237,26 +230,31 @@ void QuasiStaticPRM::runBounces(std::vector<Bounce>& batch) {
   });
 }
 
+QuasiStaticPRM::Vertex QuasiStaticPRM::newVertex(ob::State* state) {
+  const Vertex m = boost::add_vertex(g_);
+  stateProperty_[m] = state;
+  totalConnectionAttemptsProperty_[m] = 1;
+  successfulConnectionAttemptsProperty_[m] = 0;
+  disjointSets_.make_set(m);
+  return m;
+}
+
+void QuasiStaticPRM::addEdge(Vertex a, Vertex b) {
+  boost::add_edge(
+      a, b, Graph::edge_property_type(opt_->motionCost(stateProperty_[a], stateProperty_[b])), g_);
+  uniteComponents(a, b);
+}
+
 void QuasiStaticPRM::addBounceChain(Vertex v, Vertex last, const std::vector<ob::State*>& states,
                                     unsigned count) {
-  const auto connect = [&](Vertex a, Vertex b) {
-    boost::add_edge(
-        a, b, Graph::edge_property_type(opt_->motionCost(stateProperty_[a], stateProperty_[b])),
-        g_);
-    uniteComponents(a, b);
-  };
   for (unsigned i = 0; i < count; ++i) {
-    const Vertex m = boost::add_vertex(g_);
-    stateProperty_[m] = si_->cloneState(states[i]);
-    totalConnectionAttemptsProperty_[m] = 1;
-    successfulConnectionAttemptsProperty_[m] = 0;
-    disjointSets_.make_set(m);
-    connect(v, m);
+    const Vertex m = newVertex(si_->cloneState(states[i]));
+    addEdge(v, m);
     nn_->add(m);
     v = m;
   }
   if (count > 0 || !sameComponent(v, last))
-    connect(v, last);
+    addEdge(v, last);
 }
 
 std::vector<ob::State*> QuasiStaticPRM::path(Vertex a, Vertex b) {

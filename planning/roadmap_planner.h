@@ -77,6 +77,10 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
     unsigned kept = 0;
     std::vector<MotionRecord> records;  ///< of the kept motions, when run on a worker
   };
+  /// A vertex owning state, in a component of its own, not yet a neighbour candidate.
+  Vertex newVertex(ompl::base::State* state);
+  /// An edge a–b weighted by its motion cost, uniting their components.
+  void addEdge(Vertex a, Vertex b);
   /// The batch's bounce motions, on the workers when there are some.
   void runBounces(std::vector<Bounce>& batch);
   void addBounceChain(Vertex v, Vertex last, const std::vector<ompl::base::State*>& states,
