@@ -142,6 +142,7 @@ PlannerSettings classicSettings(PlannerSettings s) {
   s.corridors = 1;
   s.face_b_corridor = false;
   s.narrow_laying = false;
+  s.blend_probe = false;
   s.threads = 1;
   return s;
 }

@@ -311,11 +311,11 @@ void checkInBounds(const Field& config_field, const Configuration& cfg, const Sc
 // ---- planner and render -----------------------------------------------------------------------
 
 void readPlanner(const Field& field, PlannerSettings& p) {
-  const Fields f(field,
-                 {"algorithm", "range", "nodes_per_deformation", "neighbours", "rigid_neighbours",
-                  "connect_within_components", "max_deforming_edge", "enhancement_nodes", "seed",
-                  "time_limit", "resolution", "bridge_fraction", "corridor_fraction",
-                  "end_shape_fraction", "corridors", "face_b_corridor", "narrow_laying"});
+  const Fields f(field, {"algorithm", "range", "nodes_per_deformation", "neighbours",
+                         "rigid_neighbours", "connect_within_components", "max_deforming_edge",
+                         "enhancement_nodes", "seed", "time_limit", "resolution", "bridge_fraction",
+                         "corridor_fraction", "end_shape_fraction", "corridors", "face_b_corridor",
+                         "narrow_laying", "blend_probe"});
   if (f.has("algorithm")) {
     const Field a = f.get("algorithm");
     const std::optional<PlannerAlgorithm> algorithm = plannerAlgorithm(a.string());
@@ -362,6 +362,8 @@ void readPlanner(const Field& field, PlannerSettings& p) {
     p.face_b_corridor = f.get("face_b_corridor").boolean();
   if (f.has("narrow_laying"))
     p.narrow_laying = f.get("narrow_laying").boolean();
+  if (f.has("blend_probe"))
+    p.blend_probe = f.get("blend_probe").boolean();
   if (f.has("corridors"))
     p.corridors = static_cast<int>(f.get("corridors").integer(0, 20));
 }

@@ -72,6 +72,10 @@ struct PlannerSettings {
   /// there, a few placements near the laid pose. Off: uniform along it, the fixed noise of 5 %
   /// of the length and 10°, one placement (the planner before the suite).
   bool narrow_laying = true;
+  /// Edges between two nodes: before any minimization, probe the blend of the two end shapes
+  /// at seven points along the motion, and reject the edge if one overlaps an obstacle
+  /// (local_planner.h). Off: every edge is decided by its continuation alone.
+  bool blend_probe = true;
 
   /// Threads checking the PRM's edges (1: the calling thread only). The roadmap, the path and
   /// path.json are the same for any number; only the time is not.

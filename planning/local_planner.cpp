@@ -96,10 +96,26 @@ double maxMassMotion(const Positions& X, const Eigen::Isometry3d& P, const Posit
   return std::sqrt(worst);
 }
 
+bool blendCollides(PlanningContext& ctx, const Configuration& a, const Positions& shape_a,
+                   const Configuration& b, const Positions& shape_b) {
+  // Coarse to fine, so that a collision near the middle, the likeliest place, is met first.
+  for (const double t : {0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875}) {
+    const Positions blend = (1.0 - t) * shape_a + t * shape_b;
+    if (!ctx.collisionFree(blend, interpolate(a, b, t).pose, 0.0))
+      return true;
+  }
+  return false;
+}
+
 LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deformation& shape_a,
                       const Configuration& b, const Positions* shape_b) {
   LocalPlan plan;
   plan.max_energy = shape_a.energy;
+  if (shape_b && ctx.settings().blend_probe && blendCollides(ctx, a, shape_a.shape, b, *shape_b)) {
+    plan.rejection = Rejection::kBlendCollides;
+    plan.last = shape_a;
+    return plan;
+  }
   const double bound = ctx.stepBound();
   const double estimate = motionEstimate(ctx.lattice(), a, b);
   const double first = std::min(1.0, bound / std::max(estimate, 1e-12));

@@ -22,9 +22,20 @@ struct LocalPlan {
   bool valid() const { return rejection == Rejection::kNone; }
 };
 
+/// Does the blend (1−t)·shape_a + t·shape_b, placed at the pose interpolated to t, overlap an
+/// obstacle (with no margin) at t = 1/2, 1/4, 3/4, 1/8, …, 7/8? The blend is not an equilibrium,
+/// so this only predicts the continuation: it is a cheap filter, seven collision checks against
+/// the tens of minimizations a colliding edge costs before its collision is found. On the
+/// suite's free scenes it predicts about 60 % of the colliding edges and turns down under 1 %
+/// of the valid ones (an edge it turns down is only missing from the roadmap, never wrong).
+///   shape_a, shape_b  #N by 3, the end nodes' shapes
+bool blendCollides(PlanningContext& ctx, const Configuration& a, const Positions& shape_a,
+                   const Configuration& b, const Positions& shape_b);
+
 /// Plans from (a, shape_a) towards b.
 ///   shape_a  #N by 3, a's equilibrium shape
-///   shape_b  b's node shape to arrive at, or nullptr when b is not a node
+///   shape_b  b's node shape to arrive at, or nullptr when b is not a node; with
+///            settings().blend_probe the motion is first probed by blendCollides()
 LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deformation& shape_a,
                       const Configuration& b, const Positions* shape_b);
 

@@ -45,6 +45,8 @@ const char* toString(Rejection r) {
       return "other_end_shape";
     case Rejection::kStopped:
       return "stopped";
+    case Rejection::kBlendCollides:
+      return "blend_collides";
   }
   return "?";
 }
@@ -162,10 +164,15 @@ bool PlanningContext::known(const PipeConstraint& c) const {
 }
 
 bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d& pose) {
+  return collisionFree(X, pose, problem_.clearance);
+}
+
+bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d& pose,
+                                    double margin) {
   Stopwatch watch(stats.collision_seconds);
   ++stats.collision_checks;
   world_.updateLattice(X, pose);
-  return !world_.inCollision(problem_.clearance);
+  return !world_.inCollision(margin);
 }
 
 double PlanningContext::clearance(const Positions& X, const Eigen::Isometry3d& pose, double cap) {

@@ -33,8 +33,9 @@ enum class Rejection {
   kSnapThrough,       ///< the shape jumps between steps, however small the step
   kOtherEndShape,     ///< continuation arrives at another equilibrium than the end node's
   kStopped,           ///< the planner's time ran out (or Ctrl-C) during the motion
+  kBlendCollides,     ///< predicted: the blend of the end shapes overlaps an obstacle
 };
-constexpr int kRejectionCount = 10;
+constexpr int kRejectionCount = 11;
 const char* toString(Rejection r);
 
 /// An equilibrium shape for one constraint, in face A's frame.
@@ -123,8 +124,9 @@ class PlanningContext {
 
   /// One minimization from `start` (continuation), judged.
   Deformation solve(const PipeConstraint& c, const Positions& start);
-  /// Is the shape X at pose clear of the obstacles by the margin?
+  /// Is the shape X at pose clear of the obstacles by the margin (by default the problem's)?
   bool collisionFree(const Positions& X, const Eigen::Isometry3d& pose);
+  bool collisionFree(const Positions& X, const Eigen::Isometry3d& pose, double margin);
   /// Smallest distance to an obstacle, at most cap [m].
   double clearance(const Positions& X, const Eigen::Isometry3d& pose, double cap);
 

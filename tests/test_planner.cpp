@@ -270,5 +270,40 @@ TEST(Planner, TheLHoleIsPassableWithBending) {
   }
 }
 
+// The straight motion from the L-hole's start to its goal (there a little compressed, so that
+// the motion deforms) runs through the solid cube: the blend probe turns it down before any
+// minimization, and without the probe the continuation finds the same collision after
+// minimizing its way there. The chain above, every segment valid, passed
+// the probe (it is on in the scenario's settings).
+TEST(Planner, BlendProbeTurnsDownAMotionThroughTheSolidWithoutMinimizing) {
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
+  const Lattice lattice = Lattice::create(sc.object).value();
+  CollisionWorld world;
+  addObstacles(sc, world);
+  for (const bool probe : {true, false}) {
+    SCOPED_TRACE(probe ? "probe on" : "probe off");
+    PlannerSettings settings = sc.planner;
+    settings.blend_probe = probe;
+    PlanningContext ctx(lattice, planningProblem(sc), world, settings);
+    Configuration goal = sc.goal;
+    goal.constraint.x -= 0.01;
+    const Deformation from = ctx.deformation(sc.start.constraint);
+    const Deformation to = ctx.deformation(goal.constraint);
+    ASSERT_TRUE(to.valid()) << toString(to.verdict);
+    ASSERT_TRUE(ctx.collisionFree(to.shape, goal.pose));
+    EXPECT_TRUE(blendCollides(ctx, sc.start, from.shape, goal, to.shape));
+    const long before = ctx.stats.minimizations;
+    const LocalPlan plan = planLocally(ctx, sc.start, from, goal, &to.shape);
+    if (probe) {
+      EXPECT_EQ(plan.rejection, Rejection::kBlendCollides);
+      EXPECT_EQ(ctx.stats.minimizations, before);
+      EXPECT_EQ(plan.reached, 0.0);
+    } else {
+      EXPECT_EQ(plan.rejection, Rejection::kCollision);
+      EXPECT_GT(ctx.stats.minimizations, before);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace defvol::app
