@@ -4,6 +4,8 @@
 add_library(defvol_sim
   collision_world.cpp
   configuration_check.cpp
+  cylinder_collision_algorithm.cpp
+  cylinder_distance.cpp
   energy.cpp
   equilibrium_check.cpp
   fixed_masses.cpp

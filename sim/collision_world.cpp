@@ -9,6 +9,8 @@
 #include <limits>
 #include <vector>
 
+#include "sim/cylinder_collision_algorithm.h"
+
 namespace defvol {
 
 namespace {
@@ -74,6 +76,15 @@ struct CollisionWorld::Impl {
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &configuration};
+  // Cells and probe spheres against cylinders: exact distances (cylinder_collision_algorithm.h).
+  CylinderCollisionAlgorithm::CreateFunc cylinder_pairs;
+
+  Impl() {
+    for (const int other : {CONVEX_HULL_SHAPE_PROXYTYPE, SPHERE_SHAPE_PROXYTYPE}) {
+      dispatcher.registerClosestPointsCreateFunc(other, CYLINDER_SHAPE_PROXYTYPE, &cylinder_pairs);
+      dispatcher.registerClosestPointsCreateFunc(CYLINDER_SHAPE_PROXYTYPE, other, &cylinder_pairs);
+    }
+  }
 
   struct Obstacle {
     // Shared with clones: Bullet's shapes are read-only during queries.

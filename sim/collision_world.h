@@ -1,8 +1,9 @@
 #pragma once
 // Static obstacles and the deformed lattice in one Bullet collision world (btCollisionWorld with
-// a btDbvtBroadphase, double precision). The lattice enters as one convex hull per cell, updated
-// in place for every shape and pose; cells are tested against obstacles only (self-intersection
-// stays the lattice's own check, shape_checks.h). Not thread-safe: one world per thread.
+// a btDbvtBroadphase, double precision; distances to cylinders by cylinder_distance.h, exact
+// where Bullet's are not). The lattice enters as one convex hull per cell, updated in place for
+// every shape and pose; cells are tested against obstacles only (self-intersection stays the
+// lattice's own check, shape_checks.h). Not thread-safe: one world per thread.
 
 #include <Eigen/Geometry>
 #include <memory>

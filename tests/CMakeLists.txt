@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(defvol_unit_tests
   test_bad_input.cpp
   test_collision_world.cpp
+  test_cylinder_distance.cpp
   test_energy.cpp
   test_mesh_frames.cpp
   test_scenario.cpp
