@@ -50,7 +50,7 @@ nlohmann::json pathJson(const Scenario& sc, const PlannerSettings& settings,
   j["lattice"] = {sc.object.dims[0], sc.object.dims[1], sc.object.dims[2]};
   j["spacing"] = {sp[0], sp[1], sp[2]};
   j["anchored"] = sc.anchored();
-  j["step_bound"] = settings.resolution * std::min({sp[0], sp[1], sp[2]});
+  j["step_bound"] = stepBound(sp, settings.resolution);
   j["waypoints"] = nlohmann::json::array();
   for (const Configuration& c : result.waypoints)
     j["waypoints"].push_back(configurationJson(c));

@@ -1,5 +1,7 @@
 #include "planning/configuration.h"
 
+#include <algorithm>
+
 namespace defvol {
 
 bool Bounds::contains(const PipeConstraint& c) const {
@@ -20,6 +22,10 @@ bool Bounds::contains(const Eigen::Vector3d& p) const {
 }  // namespace defvol
 
 namespace defvol {
+
+double stepBound(const std::array<double, 3>& spacing, double resolution) {
+  return resolution * std::min(spacing[1], spacing[2]);
+}
 
 Configuration interpolate(const Configuration& a, const Configuration& b, double t) {
   Configuration c;

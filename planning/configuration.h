@@ -54,7 +54,7 @@ struct PlannerSettings {
   std::uint64_t seed = 1;
   double time_limit = 60.0;  ///< [s]
   /// Local-planner step bound: between consecutive states no mass moves more than
-  /// resolution × the lattice's smallest spacing.
+  /// resolution × the lattice's smallest spacing across its section (stepBound()).
   double resolution = 0.25;
   /// Free objects: the fraction of placements drawn by the bridge test, the rest uniform.
   double bridge_fraction = 0.5;
@@ -89,6 +89,14 @@ struct PlannerSettings {
 }  // namespace defvol
 
 namespace defvol {
+
+/// The largest mass motion allowed between consecutive states of a motion [m]: resolution × the
+/// smallest spacing across the section (y, z). Not along the length: refining a cable or a pipe
+/// along its length (for its bending) keeps the bound, and with it the planner's steps and the
+/// path's clearance guarantee (the scenes with coarse lattices have their section spacing as the
+/// smallest, so their bound is the same either way).
+///   spacing  lx, ly, lz [m]
+double stepBound(const std::array<double, 3>& spacing, double resolution);
 
 /// The configuration a fraction t of the way from a to b: the constraint linearly, the pose's
 /// translation linearly and its rotation along the shortest arc (slerp).

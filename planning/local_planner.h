@@ -2,7 +2,8 @@
 // The paper's local planner (§3), made continuous: the rigid transform and the constraint are
 // interpolated together, and at each step the shape is minimized from the previous step's shape
 // (continuation), placed, and checked. Steps adapt so that no mass moves more than
-// PlanningContext::stepBound() (resolution × the smallest spacing) between consecutive states:
+// PlanningContext::stepBound() (resolution × the smallest spacing across the section) between
+// consecutive states:
 // a step that moves a mass further is halved and retried; if it still jumps when the step is a
 // thousandth of the first, the shape snaps through to another equilibrium and the edge fails.
 // Arriving at another shape than the end node's (by more than the step bound) also fails.

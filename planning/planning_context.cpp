@@ -81,8 +81,7 @@ PlanningContext::PlanningContext(const Lattice& lattice, const PlanningProblem& 
       settings_(settings),
       solver_(lattice, solverSettings(settings)),
       shapes_(std::make_shared<Shapes>()) {
-  const auto& sp = lattice.spacing();
-  step_bound_ = settings.resolution * std::min({sp[0], sp[1], sp[2]});
+  step_bound_ = defvol::stepBound(lattice.spacing(), settings.resolution);
   world_.setLattice(lattice_);
 }
 

@@ -51,7 +51,7 @@ void expectPathHoldsUp(const Scenario& sc, const PlanResult& r) {
   world.setLattice(lattice);
   ShapeSolver solver(lattice, SolverSettings{});
   const auto& sp = lattice.spacing();
-  const double bound = sc.planner.resolution * std::min({sp[0], sp[1], sp[2]});
+  const double bound = stepBound(sp, sc.planner.resolution);
   std::mt19937 noise_rng(7);
   std::uniform_real_distribution<double> noise(-0.01 * sp[1], 0.01 * sp[1]);
 
