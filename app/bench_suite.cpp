@@ -1,7 +1,8 @@
 // `defvol bench suite [--dir DIR] [--runs R]`: every scenario of a folder (the shipped
 // scenarios/suite by default) planned with R seeds, one OMPL benchmark log per scenario, and one
-// table row per scenario: how many runs solved, the time's median, 95th percentile and worst, and
-// the median path length.
+// table row per scenario: how many runs solved, how many of their paths held up when re-checked
+// from scratch (path_recheck.h), the time's median, 95th percentile and worst, and the median
+// path length.
 
 #include <fmt/core.h>
 
@@ -18,6 +19,7 @@
 #include "app/render_options.h"
 #include "app/scenario_loader.h"
 #include "app/scenario_world.h"
+#include "planning/path_recheck.h"
 
 namespace defvol::app {
 
@@ -46,13 +48,14 @@ std::string timeCell(const std::vector<double>& times, int solved, double q) {
 
 struct Row {
   std::string name;
-  int solved = 0, runs = 0;
+  int solved = 0, runs = 0, held_up = 0;
   std::string median, p95, worst, length;
 };
 
-Row summarize(const std::string& name, const BenchmarkVariant& v, double limit) {
+Row summarize(const std::string& name, const BenchmarkVariant& v, double limit, int held_up) {
   Row row;
   row.name = name;
+  row.held_up = held_up;
   row.runs = static_cast<int>(v.runs.size());
   std::vector<double> times, lengths;
   for (const BenchmarkRun& r : v.runs) {
@@ -119,6 +122,7 @@ int runBenchSuite(const BenchSuiteOptions& o) {
     const double limit = v.settings.time_limit;
     const std::string started = utcTimestamp();
     const auto t0 = std::chrono::steady_clock::now();
+    int held_up = 0;
     for (int i = 0; i < o.runs; ++i) {
       PlannerSettings s = v.settings;
       s.seed = o.first_seed + static_cast<std::uint64_t>(i);
@@ -129,8 +133,19 @@ int runBenchSuite(const BenchSuiteOptions& o) {
         (void)problem.object.setModel("paper");
       const PlanResult r = plan(problem, world, s);
       v.runs.push_back({s.seed, r.report});
-      fmt::print("  {:<24} seed {:<4} {:<12} {:8.2f} s  {:6} nodes\n", sc.name, s.seed,
-                 toString(r.report.status), r.report.seconds, r.report.nodes);
+      std::string recheck;
+      if (r.report.status == PlanStatus::kSolved) {
+        CollisionWorld fresh;
+        addObstacles(sc, fresh);
+        const std::vector<std::string> problems =
+            recheckPath(problem, fresh, stepBound(sc.object.spacing, s.resolution), r.path);
+        held_up += problems.empty();
+        recheck = problems.empty() ? "  holds up"
+                                   : fmt::format("  {} problem(s) re-checked: {}", problems.size(),
+                                                 problems.front());
+      }
+      fmt::print("  {:<24} seed {:<4} {:<12} {:8.2f} s  {:6} nodes{}\n", sc.name, s.seed,
+                 toString(r.report.status), r.report.seconds, r.report.nodes, recheck);
       std::fflush(stdout);
     }
     const double total =
@@ -139,19 +154,22 @@ int runBenchSuite(const BenchSuiteOptions& o) {
     if (auto ok = writeTextFile(log, benchmarkLog(sc, {v}, limit, total, started)); !ok)
       return badInput(ok.error().message);
     logs.push_back(log);
-    rows.push_back(summarize(sc.name, v, limit));
+    rows.push_back(summarize(sc.name, v, limit, held_up));
   }
 
   size_t width = 8;
   for (const Row& r : rows)
     width = std::max(width, r.name.size());
-  fmt::print("{:<{}} {:>7} {:>10} {:>10} {:>10} {:>14}\n", "scenario", width, "solved", "median s",
-             "p95 s", "worst s", "median length");
+  fmt::print("{:<{}} {:>7} {:>8} {:>10} {:>10} {:>10} {:>14}\n", "scenario", width, "solved",
+             "held up", "median s", "p95 s", "worst s", "median length");
   for (const Row& r : rows) {
-    fmt::print("{:<{}} {:>7} {:>10} {:>10} {:>10} {:>14}\n", r.name, width,
-               fmt::format("{}/{}", r.solved, r.runs), r.median, r.p95, r.worst, r.length);
+    fmt::print("{:<{}} {:>7} {:>8} {:>10} {:>10} {:>10} {:>14}\n", r.name, width,
+               fmt::format("{}/{}", r.solved, r.runs), fmt::format("{}/{}", r.held_up, r.solved),
+               r.median, r.p95, r.worst, r.length);
   }
-  fmt::print("unsolved runs count at the time limit; '>=' marks times that are lower bounds\n");
+  fmt::print(
+      "unsolved runs count at the time limit; '>=' marks times that are lower bounds;\n"
+      "held up: solved paths that pass every check again from scratch (path_recheck.h)\n");
   fmt::print("wrote {} OMPL benchmark logs in {} (ompl_benchmark_statistics.py LOG -d bench.db)\n",
              logs.size(), o.log_dir);
   return 0;

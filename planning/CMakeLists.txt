@@ -14,6 +14,7 @@ add_library(defvol_planning
   opening_axis.cpp
   ordered_speculation.cpp
   path_smoothing.cpp
+  path_recheck.cpp
   path_states.cpp
   planner.cpp
   planner_algorithms.cpp

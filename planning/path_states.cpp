@@ -4,23 +4,15 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "planning/planning_workers.h"
+#include "planning/words.h"
 #include "sim/configuration_check.h"
 #include "sim/shape_checks.h"
 
 namespace defvol {
 
 namespace {
-
-template <typename... Args>
-std::string words(const Args&... args) {
-  std::ostringstream out;
-  out.precision(6);
-  (out << ... << args);
-  return out.str();
-}
 
 /// Two states that are the same configuration in the same shape: replaying an edge to its end
 /// and starting the next edge at its node give the same waypoint, up to the round-off of a

@@ -306,19 +306,21 @@ TEST(Cli, BenchSuitePlansEveryScenarioOfAFolderAndWritesOneLogEach) {
       run("bench suite --dir " + dir.string() + " --runs 2 --seed 3 --log-dir " + logs.string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("scenario"), std::string::npos) << r.out;
-  for (const char* column : {"solved", "median s", "p95 s", "worst s", "median length"})
+  for (const char* column : {"solved", "held up", "median s", "p95 s", "worst s", "median length"})
     EXPECT_NE(r.out.find(column), std::string::npos) << column << "\n" << r.out;
   // small_post solves in a few seconds with these seeds (as bench plan's test relies on).
   const std::vector<std::string> row = suiteRow(r.out, "small_post");
-  ASSERT_EQ(row.size(), 6u) << r.out;
+  ASSERT_EQ(row.size(), 7u) << r.out;
   EXPECT_EQ(row[1], "2/2") << r.out;
-  for (int c = 2; c <= 4; ++c) {
+  EXPECT_EQ(row[2], "2/2") << r.out;  // both paths pass the re-check from scratch
+  EXPECT_NE(r.out.find("holds up"), std::string::npos) << r.out;  // said per run
+  for (int c = 3; c <= 5; ++c) {
     EXPECT_EQ(row[c].find(">="), std::string::npos) << row[c];  // all solved: exact times
     EXPECT_GT(std::stod(row[c]), 0.0) << row[c];
   }
-  EXPECT_LE(std::stod(row[2]), std::stod(row[3]));  // median <= p95 <= worst
-  EXPECT_LE(std::stod(row[3]), std::stod(row[4]));
-  EXPECT_GT(std::stod(row[5]), 0.0);  // a median path length
+  EXPECT_LE(std::stod(row[3]), std::stod(row[4]));  // median <= p95 <= worst
+  EXPECT_LE(std::stod(row[4]), std::stod(row[5]));
+  EXPECT_GT(std::stod(row[6]), 0.0);  // a median path length
   std::ifstream in(logs / "small_post.log");
   std::string first, second;
   std::getline(in, first);
@@ -331,10 +333,11 @@ TEST(Cli, BenchSuitePlansEveryScenarioOfAFolderAndWritesOneLogEach) {
                           " --runs 1 --time-limit 0.001 --log-dir " + logs.string());
   ASSERT_EQ(none.code, 0) << none.out;
   const std::vector<std::string> unsolved = suiteRow(none.out, "small_post");
-  ASSERT_EQ(unsolved.size(), 6u) << none.out;
+  ASSERT_EQ(unsolved.size(), 7u) << none.out;
   EXPECT_EQ(unsolved[1], "0/1");
-  EXPECT_EQ(unsolved[2].rfind(">=", 0), 0u) << unsolved[2];
-  EXPECT_EQ(unsolved[5], "-");
+  EXPECT_EQ(unsolved[2], "0/0");
+  EXPECT_EQ(unsolved[3].rfind(">=", 0), 0u) << unsolved[3];
+  EXPECT_EQ(unsolved[6], "-");
 
   EXPECT_EQ(run("bench suite --dir /nonexistent/suite").code, 2);
 }

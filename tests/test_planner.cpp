@@ -9,6 +9,7 @@
 #include "app/plan_output.h"
 #include "app/scenario_loader.h"
 #include "app/scenario_world.h"
+#include "planning/path_recheck.h"
 #include "planning/planner.h"
 #include "planning/planner_algorithms.h"
 #include "planning/workspace_corridor.h"
@@ -39,53 +40,15 @@ PlanResult planScenario(const Scenario& sc, const PlannerSettings& settings) {
   return plan(planningProblem(sc), world, settings);
 }
 
-// Every dense state of a solved plan, re-checked with fresh objects: nothing shared with the
-// planner's caches or workspaces.
+// Every dense state of a solved plan, re-checked with fresh objects (path_recheck.h): nothing
+// shared with the planner's caches or workspaces.
 void expectPathHoldsUp(const Scenario& sc, const PlanResult& r) {
   ASSERT_EQ(r.report.status, PlanStatus::kSolved) << r.report.message;
-  ASSERT_GE(r.path.size(), 2u);
-
-  const Lattice lattice = Lattice::create(sc.object).value();
   CollisionWorld world;
   addObstacles(sc, world);
-  world.setLattice(lattice);
-  ShapeSolver solver(lattice, SolverSettings{});
-  const auto& sp = lattice.spacing();
-  const double bound = stepBound(sp, sc.planner.resolution);
-  std::mt19937 noise_rng(7);
-  std::uniform_real_distribution<double> noise(-0.01 * sp[1], 0.01 * sp[1]);
-
-  // The path starts at the start and ends at the goal.
-  const auto& first = r.path.front().configuration.constraint;
-  const auto& last = r.path.back().configuration.constraint;
-  EXPECT_DOUBLE_EQ(first.x, sc.start.constraint.x);
-  EXPECT_DOUBLE_EQ(last.x, sc.goal.constraint.x);
-  EXPECT_DOUBLE_EQ(last.theta, sc.goal.constraint.theta);
-
-  for (size_t k = 0; k < r.path.size(); ++k) {
-    SCOPED_TRACE("state " + std::to_string(k));
-    const PathState& s = r.path[k];
-    // An equilibrium: re-minimized from a perturbed copy of its shape, the solver returns to
-    // it — within a tenth of the path's own step bound — and finds it stable.
-    Positions start = s.shape;
-    for (Eigen::Index i = 0; i < start.size(); ++i)
-      start.data()[i] += noise(noise_rng);
-    const SolveResult again = solver.solve(s.configuration.constraint.fixedMasses(lattice), start);
-    ASSERT_TRUE(again.converged()) << toString(again.status);
-    EXPECT_LT((again.positions - s.shape).rowwise().norm().maxCoeff(), 0.1 * bound);
-    EXPECT_NEAR(again.energy, s.energy, 1e-6 * std::max(1.0, s.energy));
-
-    const ShapeReport shape = checkShape(lattice, s.shape);
-    EXPECT_TRUE(shape.valid(sc.limits))
-        << "strain " << shape.strain_max << ", inverted " << shape.inverted_cells;
-    world.updateLattice(s.shape, s.configuration.pose);
-    EXPECT_FALSE(world.inCollision(sc.clearance));
-    if (k > 0) {
-      const PathState& p = r.path[k - 1];
-      EXPECT_LE(maxMassMotion(p.shape, p.configuration.pose, s.shape, s.configuration.pose),
-                bound * (1.0 + 1e-12));
-    }
-  }
+  const std::vector<std::string> problems = recheckPath(
+      planningProblem(sc), world, stepBound(sc.object.spacing, sc.planner.resolution), r.path);
+  EXPECT_TRUE(problems.empty()) << problems.size() << " problem(s), the first: " << problems[0];
   // Smoothing never makes the path longer or its energy higher.
   EXPECT_LE(r.report.length, r.report.length_before_smoothing);
   EXPECT_LE(r.report.max_energy, r.report.max_energy_before_smoothing * (1.0 + 1e-9));
@@ -95,6 +58,41 @@ void expectPathHoldsUp(const Scenario& sc, const PlanResult& r) {
 TEST(Planner, SmallScenarioPathHoldsUpWhenRecheckedFromScratch) {
   const Scenario sc = smallPost();
   expectPathHoldsUp(sc, planScenario(sc, generous(sc.planner)));
+}
+
+// The re-check finds what is wrong with a broken copy of a good path: a state whose shape is not
+// its equilibrium, a state moved away from its neighbours, a path cut short of the goal.
+TEST(Planner, RecheckFindsAShapeOffEquilibriumAJumpAndAMissingGoal) {
+  const Scenario sc = smallPost();
+  const PlanResult r = planScenario(sc, generous(sc.planner));
+  ASSERT_EQ(r.report.status, PlanStatus::kSolved) << r.report.message;
+  ASSERT_GE(r.path.size(), 4u);
+  const double bound = stepBound(sc.object.spacing, sc.planner.resolution);
+  const auto problems = [&](const std::vector<PathState>& path) {
+    CollisionWorld world;
+    addObstacles(sc, world);
+    return recheckPath(planningProblem(sc), world, bound, path);
+  };
+  ASSERT_TRUE(problems(r.path).empty());
+  const size_t k = r.path.size() / 2;
+  const std::string state = "state " + std::to_string(k) + " of ";
+
+  std::vector<PathState> bent = r.path;
+  bent[k].shape(bent[k].shape.rows() / 2, 1) += 0.5 * bound;  // one mass off, within the step
+  ASSERT_FALSE(problems(bent).empty());
+  EXPECT_NE(problems(bent)[0].find(state), std::string::npos) << problems(bent)[0];
+  EXPECT_NE(problems(bent)[0].find("not an equilibrium"), std::string::npos) << problems(bent)[0];
+
+  std::vector<PathState> jump = r.path;
+  jump[k].configuration.pose.translation().z() += 3.0 * bound;
+  int jumps = 0;  // into state k and out of it (moved, it may also come near the post)
+  for (const std::string& p : problems(jump))
+    jumps += p.find("beyond the bound") != std::string::npos;
+  EXPECT_EQ(jumps, 2);
+
+  std::vector<PathState> cut(r.path.begin(), r.path.end() - 1);
+  ASSERT_EQ(problems(cut).size(), 1u);
+  EXPECT_EQ(problems(cut)[0], "the path does not end at the goal's constraint");
 }
 
 // The paper's hardest scene end to end: a free pipe down the L-shaped tunnel, which it can only
