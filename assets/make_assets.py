@@ -158,6 +158,18 @@ def clip():
     return boundary([xs, yz, yz], lambda i, j, k: not (j == 1 and k == 1))
 
 
+def u_clip():
+    """An open cable clip, a U-shaped cradle the cable is pressed into from above: along x 0.04
+    deep (x in [-0.02, 0.02]); across y 0.14 outside, a channel 0.09 wide (y in [-0.045, 0.045]);
+    up z from -0.07 to 0.05, the channel's floor at z = -0.045 and open at the top. A 0.05 cable
+    centred on the origin has 0.02 m on each side and below, and its top is 0.025 under the
+    rim."""
+    xs = [-0.02, 0.02]
+    ys = [-0.07, -0.045, 0.045, 0.07]
+    zs = [-0.07, -0.045, 0.05]
+    return boundary([xs, ys, zs], lambda i, j, k: not (j == 1 and k == 1))
+
+
 def apartment():
     """A three-room flat under a ceiling, one closed shell: inside x in [-2.0, 2.0], y in
     [-1.0, 1.0], z in [0, 1.2], walls, floor and ceiling 0.1 thick. Two partitions, 0.1 thick at
@@ -261,6 +273,8 @@ def main():
             ("joggle_wall.obj", joggle_wall,
              "wall 2.6 x 0.8 x 2.6 centred on the origin; Z-shaped tunnel of section 0.22"),
             ("clip.obj", clip, "square clip 0.04 x 0.2 x 0.2, opening 0.1 x 0.1, normal along x"),
+            ("u_clip.obj", u_clip,
+             "open clip 0.04 x 0.14 x 0.12, channel 0.09 wide along x, open towards +z"),
             ("apartment.obj", apartment,
              "three rooms inside 4.0 x 2.0 x 1.2 under a ceiling; two doorways 0.5 x 0.9"),
             ("cranked_duct.obj", cranked_duct,

@@ -305,29 +305,54 @@ TEST(OmplAppScenarios, WithoutTheMeshTheLoaderPointsAtTheCopyScript) {
   EXPECT_EQ(other.error().message.find("copy_ompl_app"), std::string::npos);
 }
 
-/// Along the straight line from start to goal in constraint space (warm-started, as a local
-/// planner would), is some shape in collision?
-bool straightLineCollides(const std::string& name) {
-  const Loaded l = loadShipped(name);
+/// The shapes along the straight line from a to b in constraint space, 40 steps warm-started
+/// from the Hermite guess at a (as a local planner would go), at the start's pose: how many
+/// collide, and whether every one converged within the limits.
+struct LineCheck {
+  int colliding = 0;
+  bool all_valid = true;
+};
+
+LineCheck checkLine(const Loaded& l, const PipeConstraint& a, const PipeConstraint& b) {
   const Scenario& sc = l.scenario;
   CollisionWorld world;
   addObstacles(sc, world);
   world.setLattice(l.lattice);
   ShapeSolver solver(l.lattice, SolverSettings{});
-  const PipeConstraint& a = sc.start.constraint;
-  const PipeConstraint& b = sc.goal.constraint;
   Positions shape = hermiteGuess(l.lattice, a);
-  bool collides = false;
+  LineCheck out;
   for (int s = 0; s <= 40; ++s) {
     const double t = s / 40.0;
     const PipeConstraint c{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z),
                            a.theta + t * (b.theta - a.theta), a.phi + t * (b.phi - a.phi)};
     const SolveResult r = solver.solve(c.fixedMasses(l.lattice), shape);
     shape = r.positions;
+    out.all_valid = out.all_valid && r.converged() && checkShape(l.lattice, shape).valid(sc.limits);
     world.updateLattice(shape, sc.start.pose);
-    collides = collides || world.inCollision(sc.clearance);
+    out.colliding += world.inCollision(sc.clearance);
   }
-  return collides;
+  return out;
+}
+
+bool straightLineCollides(const std::string& name) {
+  const Loaded l = loadShipped(name);
+  return checkLine(l, l.scenario.start.constraint, l.scenario.goal.constraint).colliding > 0;
+}
+
+// cable_clips' comment: from the goal, face B raised straight up drifts the cable into clip 1's
+// wall; raised 0.2 m while moved 0.04 m along x and -0.04 m along y, it comes out of both clips.
+TEST(SuiteScenes, CableClipsGoalLiftsOutOfBothClipsOnlyWithADrift) {
+  const Loaded l = loadShipped("suite/cable_clips.yaml");
+  const PipeConstraint goal = l.scenario.goal.constraint;
+  PipeConstraint up = goal, lifted = goal;
+  up.z += 0.2;
+  lifted.x += 0.04;
+  lifted.y -= 0.04;
+  lifted.z += 0.2;
+  EXPECT_GT(checkLine(l, goal, up).colliding, 0);
+  const LineCheck out = checkLine(l, goal, lifted);
+  EXPECT_EQ(out.colliding, 0);
+  EXPECT_TRUE(out.all_valid);
 }
 
 TEST(ShippedScenarios, StraightLineMotionCollidesSoPlanningIsNeeded) {
@@ -600,6 +625,7 @@ TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
                             Expected{"square_hole_wall.obj", {-0.05, -1.2, -1.2}, {0.05, 1.2, 1.2}},
                             Expected{"joggle_wall.obj", {-1.3, -0.4, -1.3}, {1.3, 0.4, 1.3}},
                             Expected{"clip.obj", {-0.02, -0.1, -0.1}, {0.02, 0.1, 0.1}},
+                            Expected{"u_clip.obj", {-0.02, -0.07, -0.07}, {0.02, 0.07, 0.05}},
                             Expected{"apartment.obj", {-2.1, -1.1, -0.1}, {2.1, 1.1, 1.3}},
                             Expected{"cranked_duct.obj", {-0.5, -0.9, -0.5}, {1.2, 0.5, 1.2}},
                             Expected{"rack.obj", {-0.63, -0.33, 0}, {0.63, 0.33, 1.23}},

@@ -1,18 +1,26 @@
-# An anchored cable threaded through two clips, in order: the goal shape runs through both.
+# An anchored cable laid into two open clips, as a harness is routed: the goal shape runs through
+# both, and each must be entered from above.
 #
-# The clips (assets/clip.obj): square frames 0.2 x 0.2 with a 0.1 x 0.1 opening, 0.04 deep. The
-# cable is 1.25 long with a 0.05 x 0.05 section, so inside an opening it has 0.025 m on each side
-# (0.02 beyond the clearance margin). The clips stand where the goal's minimum-energy shape
-# passes, centred on it and square to it: on the centreline at masses i = 14 and i = 20 of 26
-# (`defvol minimize --lattice 26x3x3 --size 1.25,0.05,0.05 --constraint 0.4,0.65,0.15,160,10`),
-# turned to its tangent there, 0.23 m and 0.51 m off the start's straight line.
+# The clips (assets/u_clip.obj): U-shaped cradles 0.04 deep along the cable, their channel 0.09
+# wide with its floor 0.045 below the cable's centre line and its rim 0.05 above it. The cable is
+# 1.25 long with a 0.05 x 0.05 section: in a channel it has 0.02 m on each side and below (0.015
+# beyond the clearance margin), and its top is 0.025 under the rim. The clips stand where the
+# goal's minimum-energy shape passes, centred on it and square to it: on the centre line at masses
+# i = 14 and i = 20 of 26 (`defvol minimize --lattice 26x3x3 --size 1.25,0.05,0.05 --constraint
+# 0.4,0.65,0.15,160,10`), turned to its tangent there, opening upwards, 0.23 m and 0.51 m off the
+# start's straight line.
 #
-# What makes it hard: the goal is a configuration in which the cable goes through both openings,
-# so face B has to be led through clip 1 and then through clip 2 while the rest of the cable
-# follows it in; any shape in between has to keep the part of the cable already threaded inside
-# the openings. Each opening is a 0.1 x 0.1 window for a 0.05 cable: the threading moves are a
-# thin slice of the 5-D space of face B's poses, and the straight-line motion from start to goal
-# collides (tests/test_scenario.cpp checks it).
+# What makes it hard: the goal is bent through 160 degrees, and both clips have to take the cable
+# at once, through their tops. From above, the cable comes down into two 0.09 m channels 0.3 m
+# apart along it, whose rims it must clear by the margin until it is in: a descent of some 0.08 m
+# during which the parts at both clips stay within 0.015 m of the channels' middles across them.
+# Face B raised straight up from the goal drifts the cable at clip 1 sideways into its wall
+# (from 0.06 m up); raised while moved 0.04 m along x and -0.04 m along y per 0.2 m up, it comes
+# out of both clips cleanly (tests/test_scenario.cpp checks that lift). The straight-line motion
+# from start to goal sweeps the cable into the clips' sides (checked too).
+#
+# The closed-ring version of this scene, whose goal looks like an isolated pocket for a model with
+# no contact, is scenarios/hard/cable_rings.yaml.
 name: cable_clips
 kind: plan
 
@@ -36,17 +44,17 @@ obstacles:
     box: [0.2, 0.3, 0.3]
     position: [-0.11, 0, 0]
   - name: clip_1               # at mass 14 of the goal shape
-    mesh: ../../assets/clip.obj
+    mesh: ../../assets/u_clip.obj
     position: [0.6157, 0.2251, 0.0328]
     rpy: [0, -10.4, 65.9]
   - name: clip_2               # at mass 20 of the goal shape
-    mesh: ../../assets/clip.obj
+    mesh: ../../assets/u_clip.obj
     position: [0.5912, 0.5038, 0.0988]
     rpy: [0, -13.3, 123.48]
 
 start:                         # straight out of the base
   constraint: rest
-goal:                          # through both clips
+goal:                          # in both clips
   constraint: {x: 0.4, y: 0.65, z: 0.15, theta: 160, phi: 10}
 
 bounds:
