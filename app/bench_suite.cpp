@@ -137,12 +137,15 @@ int runBenchSuite(const BenchSuiteOptions& o) {
       if (r.report.status == PlanStatus::kSolved) {
         CollisionWorld fresh;
         addObstacles(sc, fresh);
-        const std::vector<std::string> problems =
+        const PathRecheck again =
             recheckPath(problem, fresh, stepBound(sc.object.spacing, s.resolution), r.path);
-        held_up += problems.empty();
-        recheck = problems.empty() ? "  holds up"
-                                   : fmt::format("  {} problem(s) re-checked: {}", problems.size(),
-                                                 problems.front());
+        held_up += again.holdsUp();
+        recheck = again.holdsUp() ? "  holds up"
+                                  : fmt::format("  {} problem(s) re-checked: {}",
+                                                again.problems.size(), again.problems.front());
+        if (!again.marginal.empty())
+          recheck += fmt::format("; {} marginal state(s), the first: {}", again.marginal.size(),
+                                 again.marginal.front());
       }
       fmt::print("  {:<24} seed {:<4} {:<12} {:8.2f} s  {:6} nodes{}\n", sc.name, s.seed,
                  toString(r.report.status), r.report.seconds, r.report.nodes, recheck);

@@ -1,6 +1,7 @@
 #include "planning/configuration.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace defvol {
 
@@ -25,6 +26,18 @@ namespace defvol {
 
 double stepBound(const std::array<double, 3>& spacing, double resolution) {
   return resolution * std::min(spacing[1], spacing[2]);
+}
+
+bool nearlySame(const PipeConstraint& a, const PipeConstraint& b) {
+  constexpr double kTolerance = 1e-9;
+  return std::abs(a.x - b.x) <= kTolerance && std::abs(a.y - b.y) <= kTolerance &&
+         std::abs(a.z - b.z) <= kTolerance && std::abs(a.theta - b.theta) <= kTolerance &&
+         std::abs(a.phi - b.phi) <= kTolerance;
+}
+
+bool nearlySame(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.translation() - b.translation()).norm() <= 1e-9 &&
+         (a.linear() - b.linear()).norm() <= 1e-9;
 }
 
 Configuration interpolate(const Configuration& a, const Configuration& b, double t) {

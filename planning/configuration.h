@@ -98,6 +98,11 @@ namespace defvol {
 ///   spacing  lx, ly, lz [m]
 double stepBound(const std::array<double, 3>& spacing, double resolution);
 
+/// Equal up to the round-off of interpolating to t = 1 and of a pose kept as a quaternion
+/// (1e-9 per coordinate, radian or metre): a path's last state and the goal it reaches.
+bool nearlySame(const PipeConstraint& a, const PipeConstraint& b);
+bool nearlySame(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+
 /// The configuration a fraction t of the way from a to b: the constraint linearly, the pose's
 /// translation linearly and its rotation along the shortest arc (slerp).
 Configuration interpolate(const Configuration& a, const Configuration& b, double t);

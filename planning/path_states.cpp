@@ -23,18 +23,6 @@ bool sameState(const PathState& p, const PathState& q) {
          maxMassMotion(p.shape, p.configuration.pose, q.shape, q.configuration.pose) <= kRoundOff;
 }
 
-bool same(const PipeConstraint& a, const PipeConstraint& b) {
-  constexpr double kTolerance = 1e-9;
-  return std::abs(a.x - b.x) <= kTolerance && std::abs(a.y - b.y) <= kTolerance &&
-         std::abs(a.z - b.z) <= kTolerance && std::abs(a.theta - b.theta) <= kTolerance &&
-         std::abs(a.phi - b.phi) <= kTolerance;
-}
-
-bool samePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return (a.translation() - b.translation()).norm() <= 1e-9 &&
-         (a.linear() - b.linear()).norm() <= 1e-9;
-}
-
 }  // namespace
 
 void appendSegment(std::vector<PathState>& path, std::vector<PathState> segment) {
@@ -117,11 +105,11 @@ std::string pathProblem(PlanningContext& ctx, const std::vector<PathState>& path
     return words("a step moves a mass ", measures.max_step, " m, beyond the step bound ", bound,
                  " m");
   const PathState &first = path.front(), &last = path.back();
-  if (!same(first.configuration.constraint, problem.start.constraint) ||
-      (!problem.anchor && !samePose(first.configuration.pose, problem.start.pose)))
+  if (!nearlySame(first.configuration.constraint, problem.start.constraint) ||
+      (!problem.anchor && !nearlySame(first.configuration.pose, problem.start.pose)))
     return "the path does not begin at the start";
-  if (!same(last.configuration.constraint, problem.goal.constraint) ||
-      (!problem.anchor && !samePose(last.configuration.pose, problem.goal.pose)))
+  if (!nearlySame(last.configuration.constraint, problem.goal.constraint) ||
+      (!problem.anchor && !nearlySame(last.configuration.pose, problem.goal.pose)))
     return "the path does not end at the goal";
   std::vector<std::string> problems(path.size());
   forEach(workers, ctx, path.size(),

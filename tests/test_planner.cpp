@@ -46,8 +46,10 @@ void expectPathHoldsUp(const Scenario& sc, const PlanResult& r) {
   ASSERT_EQ(r.report.status, PlanStatus::kSolved) << r.report.message;
   CollisionWorld world;
   addObstacles(sc, world);
-  const std::vector<std::string> problems = recheckPath(
-      planningProblem(sc), world, stepBound(sc.object.spacing, sc.planner.resolution), r.path);
+  const std::vector<std::string> problems =
+      recheckPath(planningProblem(sc), world, stepBound(sc.object.spacing, sc.planner.resolution),
+                  r.path)
+          .problems;
   EXPECT_TRUE(problems.empty()) << problems.size() << " problem(s), the first: " << problems[0];
   // Smoothing never makes the path longer or its energy higher.
   EXPECT_LE(r.report.length, r.report.length_before_smoothing);
@@ -71,9 +73,15 @@ TEST(Planner, RecheckFindsAShapeOffEquilibriumAJumpAndAMissingGoal) {
   const auto problems = [&](const std::vector<PathState>& path) {
     CollisionWorld world;
     addObstacles(sc, world);
-    return recheckPath(planningProblem(sc), world, bound, path);
+    return recheckPath(planningProblem(sc), world, bound, path).problems;
   };
-  ASSERT_TRUE(problems(r.path).empty());
+  {
+    CollisionWorld world;
+    addObstacles(sc, world);
+    const PathRecheck good = recheckPath(planningProblem(sc), world, bound, r.path);
+    ASSERT_TRUE(good.holdsUp()) << good.problems[0];
+    EXPECT_TRUE(good.marginal.empty()) << good.marginal[0];  // far from any snap-through
+  }
   const size_t k = r.path.size() / 2;
   const std::string state = "state " + std::to_string(k) + " of ";
 
@@ -92,7 +100,7 @@ TEST(Planner, RecheckFindsAShapeOffEquilibriumAJumpAndAMissingGoal) {
 
   std::vector<PathState> cut(r.path.begin(), r.path.end() - 1);
   ASSERT_EQ(problems(cut).size(), 1u);
-  EXPECT_EQ(problems(cut)[0], "the path does not end at the goal's constraint");
+  EXPECT_EQ(problems(cut)[0], "the path does not end at the goal");
 }
 
 // The paper's hardest scene end to end: a free pipe down the L-shaped tunnel, which it can only
