@@ -1,8 +1,43 @@
 #include "planning/planning_workers.h"
 
 #include <algorithm>
+#include <array>
 
 namespace defvol {
+
+namespace {
+
+/// The edge verdicts a context has counted: a speculative check's count only when it commits,
+/// so that the report's edge counts are those of one thread (a dropped check's work still
+/// counts: its minimizations and collision checks were done).
+struct EdgeVerdicts {
+  long tried = 0, valid = 0;
+  std::array<long, kRejectionCount> rejected{};
+};
+
+EdgeVerdicts verdictsOf(const PlanningStats& s) {
+  return {s.edges_tried, s.edges_valid, s.edges_rejected};
+}
+
+/// Takes the verdicts counted since `before` out of s.
+EdgeVerdicts takeVerdictsSince(PlanningStats& s, const EdgeVerdicts& before) {
+  EdgeVerdicts since{s.edges_tried - before.tried, s.edges_valid - before.valid, {}};
+  for (int r = 0; r < kRejectionCount; ++r)
+    since.rejected[r] = s.edges_rejected[r] - before.rejected[r];
+  s.edges_tried = before.tried;
+  s.edges_valid = before.valid;
+  s.edges_rejected = before.rejected;
+  return since;
+}
+
+void addVerdicts(PlanningStats& s, const EdgeVerdicts& v) {
+  s.edges_tried += v.tried;
+  s.edges_valid += v.valid;
+  for (int r = 0; r < kRejectionCount; ++r)
+    s.edges_rejected[r] += v.rejected[r];
+}
+
+}  // namespace
 
 PlanningWorkers::PlanningWorkers(int threads, const ompl::base::SpaceInformationPtr& si,
                                  const ConfigurationSpace& space, PlanningContext& ctx,
@@ -39,6 +74,7 @@ void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
   // Each accepted motion's record is taken from the worker's validator on the worker's thread
   // (it may be checking another edge by the time the result commits).
   std::vector<std::optional<MotionRecord>> records(edges.size());
+  std::vector<EdgeVerdicts> verdicts(edges.size());
   OrderedSpeculation::Loop loop;
   loop.n = edges.size();
   loop.needed = needed;
@@ -46,13 +82,16 @@ void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
   loop.check = [&](int w, std::size_t i, const std::atomic<bool>& cancel) {
     Worker& worker = *workers_[static_cast<std::size_t>(w)];
     worker.cancel = &cancel;
+    const EdgeVerdicts before = verdictsOf(worker.ctx->stats);
     const bool ok = worker.validator->checkMotion(edges[i].from, edges[i].to);
+    verdicts[i] = takeVerdictsSince(worker.ctx->stats, before);
     worker.cancel = nullptr;
     if (ok)
       records[i] = worker.validator->takeRecord(edges[i].from, edges[i].to);
     return ok;
   };
   loop.commit = [&](std::size_t i, bool ok) {
+    addVerdicts(ctx_.stats, verdicts[i]);
     if (ok)
       validator_.addRecord(edges[i].from, edges[i].to, std::move(*records[i]));
     commit(i, ok);

@@ -155,6 +155,10 @@ TEST(PlannerThreads, SameBytesForOneTwoAndFourThreads) {
       EXPECT_EQ(r.report.stats.threads, threads);
       EXPECT_EQ(r.report.nodes, one.report.nodes);
       EXPECT_EQ(r.report.edges, one.report.edges);
+      // Edges checked ahead and dropped are counted apart, so the verdicts are one thread's.
+      EXPECT_EQ(r.report.stats.edges_tried, one.report.stats.edges_tried);
+      EXPECT_EQ(r.report.stats.edges_valid, one.report.stats.edges_valid);
+      EXPECT_EQ(r.report.stats.edges_rejected, one.report.stats.edges_rejected);
       EXPECT_EQ(pathJson(sc, settings, r).dump(), bytes) << threads << " threads";
     }
     if (std::string(name) == "small_post.yaml")
