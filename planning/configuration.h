@@ -61,8 +61,9 @@ struct PlannerSettings {
   /// Free objects: the fraction of deformations laid along the workspace corridor from start
   /// to goal (workspace_corridor.h) instead of drawn uniformly; 0 turns the corridor off.
   double corridor_fraction = 0.5;
-  /// Free objects: the fraction of deformations that re-place the start's or the goal's own
-  /// shape (deformation_sampler.h); corridor_fraction + end_shape_fraction ≤ 1.
+  /// The fraction of deformations drawn at the ends: for a free object the start's or the
+  /// goal's own shape re-placed, for an anchored one a constraint near the start's or the goal's
+  /// (deformation_sampler.h); corridor_fraction + end_shape_fraction ≤ 1.
   double end_shape_fraction = 0.2;
   /// Corridors searched: each the next-best route avoiding the ones before (at most).
   int corridors = 3;

@@ -92,6 +92,14 @@ bool DeformationSampler::newDeformation() {
       c = end.constraint;
       end_pose_ = end.pose;
       ++ctx_.stats.end_shapes_placed;
+    } else if (space_.anchored() && settings.end_shape_fraction > 0.0 &&
+               r < settings.corridor_fraction + settings.end_shape_fraction) {
+      kind_ = Kind::kUniform;
+      const std::optional<PipeConstraint> near = nearAnEnd();
+      if (!near)
+        continue;
+      c = *near;
+      ++ctx_.stats.deformations_sampled;
     } else {
       kind_ = Kind::kUniform;
       uniform_->sampleUniform(scratch);
@@ -116,6 +124,21 @@ bool DeformationSampler::newDeformation() {
   }
   si_->freeState(scratch);
   return found;
+}
+
+std::optional<PipeConstraint> DeformationSampler::nearAnEnd() {
+  const PipeConstraint& end =
+      rng_.uniform01() < 0.5 ? ctx_.problem().start.constraint : ctx_.problem().goal.constraint;
+  const double sigma = 0.05 * ctx_.lattice().length(), sigma_angle = 10.0 * kDegree;
+  PipeConstraint c = end;
+  c.x += rng_.gaussian(0.0, sigma);
+  c.y += rng_.gaussian(0.0, sigma);
+  c.z += rng_.gaussian(0.0, sigma);
+  c.theta += rng_.gaussian(0.0, sigma_angle);
+  c.phi += rng_.gaussian(0.0, sigma_angle);
+  if (!ctx_.problem().bounds.contains(c))
+    return std::nullopt;
+  return c;
 }
 
 std::optional<Configuration> DeformationSampler::alongCorridor() {

@@ -7,6 +7,8 @@
 // - laid along a workspace corridor (corridor_fraction; workspace_corridor.h): the constraint and
 //   pose that put the pipe along the route, half the time centred where the route squeezes
 //   through (a hole, a slot), with noise scaled by the room there; placed near where it was laid;
+// - near an end (end_shape_fraction, anchored objects): the start's or the goal's constraint
+//   with noise, minimized;
 // - an end shape (end_shape_fraction, free objects): the start's or the goal's own equilibrium,
 //   placed N times — half of them straddling a narrow point of a route with the shape's axis
 //   along the route (a pipe proposed end-on into a hole), a quarter slid along its own axis
@@ -46,6 +48,11 @@ class DeformationSampler : public ompl::base::ValidStateSampler {
   /// A constraint and pose laid along a route, or nullopt outside the bounds.
   std::optional<Configuration> alongCorridor();
   std::optional<Configuration> alongFaceBCorridor();
+  /// Anchored objects: the start's or the goal's constraint moved by N(0, (5 % of the length)²)
+  /// per coordinate of face B and turned by N(0, (10°)²) per angle, or nullopt outside the
+  /// bounds. An end in a pocket (a cable in its clips) leaves it by a thin set of motions; these
+  /// samples find them where uniform ones are too sparse.
+  std::optional<PipeConstraint> nearAnEnd();
   /// The current shape straddling a narrow point of a route, its chord along the route.
   std::optional<Eigen::Isometry3d> straddlingNarrowPoint();
   /// The current end shape at its own end pose, slid along its chord.
