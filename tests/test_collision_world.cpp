@@ -10,17 +10,13 @@
 
 #include "sim/collision_world.h"
 #include "sim/mesh_import.h"
+#include "tests/unit_cell_lattice.h"
 
 namespace defvol {
 namespace {
 
-// A 2×2×2 lattice, one cell of 0.1 m: at rest it spans x ∈ [0, 0.1], y, z ∈ [−0.05, 0.05].
 Lattice cube() {
-  LatticeSettings s;
-  s.dims = {2, 2, 2};
-  s.spacing = {0.1, 0.1, 0.1};
-  s.material = materialFromYoungPoisson(1e6, 0.3).value();
-  return Lattice::create(s).value();
+  return unitCellLattice();
 }
 
 Eigen::Isometry3d at(double x, double y, double z) {

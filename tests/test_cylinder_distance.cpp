@@ -12,6 +12,7 @@
 
 #include "sim/collision_world.h"
 #include "sim/cylinder_distance.h"
+#include "tests/unit_cell_lattice.h"
 
 namespace defvol {
 namespace {
@@ -92,16 +93,8 @@ TEST(CylinderDistance, MatchesTheReferenceAndIsNeverLarger) {
   EXPECT_GT(overlapping, 5);
 }
 
-Lattice oneCell() {
-  LatticeSettings s;
-  s.dims = {2, 2, 2};
-  s.spacing = {0.1, 0.1, 0.1};
-  s.material = materialFromYoungPoisson(1e6, 0.3).value();
-  return Lattice::create(s).value();
-}
-
 TEST(CylinderDistance, TheCollisionWorldReportsItExactly) {
-  const Lattice lattice = oneCell();
+  const Lattice lattice = unitCellLattice();
   CollisionWorld world;
   Eigen::Isometry3d axis = Eigen::Isometry3d::Identity();
   axis.translation() << 0.3, -0.2, 0.1;  // the cylinder posed off the origin, tilted
