@@ -45,6 +45,7 @@ if(DEFVOL_SANITIZE_THREAD)
   target_link_options(defvol_options INTERFACE -fsanitize=thread)
 endif()
 
+add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(planning)
 add_subdirectory(render)

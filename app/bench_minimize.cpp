@@ -12,6 +12,7 @@
 #include "app/commands.h"
 #include "app/json_file.h"
 #include "app/pipe_options.h"
+#include "core/units.h"
 #include "sim/initial_guess.h"
 
 namespace defvol::app {
@@ -68,11 +69,11 @@ double uniform(std::mt19937_64& rng) {
 // some twist and out-of-plane tilt.
 std::vector<PipeConstraint> randomConstraints(double length, int count, unsigned long long seed) {
   std::mt19937_64 rng(seed);
-  const double deg = M_PI / 180.0;
+  const double deg = kDegree;
   std::vector<PipeConstraint> out;
   for (int i = 0; i < count; ++i) {
     const double alpha = 60.0 * deg * uniform(rng);
-    const double beta = 2.0 * M_PI * uniform(rng);
+    const double beta = 2.0 * kPi * uniform(rng);
     const double f = 0.9 + 0.12 * uniform(rng);
     const double d = f * length * (alpha > 1e-9 ? std::sin(alpha) / alpha : 1.0);
     PipeConstraint c;

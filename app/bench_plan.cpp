@@ -6,7 +6,6 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 
 #include "app/benchmark_log.h"
@@ -15,6 +14,7 @@
 #include "app/plan_output.h"
 #include "app/scenario_loader.h"
 #include "app/scenario_world.h"
+#include "core/stopwatch.h"
 #include "planning/planner_algorithms.h"
 
 namespace defvol::app {
@@ -101,7 +101,7 @@ int runBenchPlan(const BenchPlanOptions& o) {
   }
 
   const std::string started = utcTimestamp();
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   fmt::print("bench plan {}: {} runs from seed {}, time limit {:g} s per run, {} thread(s)\n",
              sc.name, o.runs, o.first_seed, base.time_limit, base.threads);
   for (int i = 0; i < o.runs; ++i) {
@@ -121,7 +121,7 @@ int runBenchPlan(const BenchPlanOptions& o) {
       std::fflush(stdout);
     }
   }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double total = watch.seconds();
 
   fmt::print("{:<14} {:>7} {:>10} {:>10} {:>14} {:>16}\n", "planner", "solved", "median s",
              "mean s", "median length", "median max E [J]");

@@ -3,13 +3,13 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 
 #include "app/commands.h"
 #include "app/render_options.h"
 #include "app/render_scene.h"
 #include "app/scenario_loader.h"
+#include "core/stopwatch.h"
 #include "planning/configuration.h"
 #include "render/png_io.h"
 #include "render/scene_renderer.h"
@@ -22,8 +22,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 struct BenchRenderOptions {
   std::string scenario;
   int frames = 120;
@@ -32,10 +30,6 @@ struct BenchRenderOptions {
   bool no_shadows = false;
   int png_frames = 10;
 };
-
-double seconds(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 int runBenchRender(const BenchRenderOptions& o) {
   std::string file = o.scenario;
@@ -88,18 +82,18 @@ int runBenchRender(const BenchRenderOptions& o) {
   fmt::print("  {}\n", renderer.description());
   std::fflush(stdout);
   // Warm-up: llvmpipe compiles the shaders on the first draws.
-  const auto tw = Clock::now();
+  const Stopwatch warmup_watch;
   for (int i = 0; i < 3; ++i) {
     render::LatticeDrawing d;
     d.X = states[size_t(i) % states.size()];
     (void)renderer.render(view, {d});
   }
-  const double warmup = seconds(tw);
+  const double warmup = warmup_watch.seconds();
   double draw = 0.0, readback = 0.0;
   std::vector<render::Image> kept;
   render::Image image;
   std::vector<render::LatticeDrawing> drawing(1);
-  const auto t0 = Clock::now();
+  const Stopwatch watch;
   for (int f = 0; f < o.frames; ++f) {
     drawing[0].X = states[size_t(f) % states.size()];
     renderer.render(view, drawing, image);
@@ -108,7 +102,7 @@ int runBenchRender(const BenchRenderOptions& o) {
     if (int(kept.size()) < o.png_frames)
       kept.push_back(image);
   }
-  const double total = seconds(t0);
+  const double total = watch.seconds();
   fmt::print("  warm-up (shader compilation, first 3 frames) {:.2f} s\n", warmup);
   fmt::print(
       "  render + read back: {:.1f} frames/s ({:.1f} ms per frame: draw {:.1f} ms, "
@@ -120,12 +114,12 @@ int runBenchRender(const BenchRenderOptions& o) {
         fs::temp_directory_path() / ("defvol_bench_render_" + std::to_string(::getpid()));
     render::PngOptions png;
     png.compression = 2;
-    const auto tp = Clock::now();
+    const Stopwatch png_watch;
     for (size_t i = 0; i < kept.size(); ++i) {
       if (auto ok = render::writePng((dir / fmt::format("f{}.png", i)).string(), kept[i], png); !ok)
         return badInput(ok.error().message);
     }
-    const double per_png = seconds(tp) / double(kept.size());
+    const double per_png = png_watch.seconds() / double(kept.size());
     std::error_code ec;
     fs::remove_all(dir, ec);
     fmt::print(

@@ -7,7 +7,6 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +18,7 @@
 #include "app/render_options.h"
 #include "app/scenario_loader.h"
 #include "app/scenario_world.h"
+#include "core/stopwatch.h"
 #include "planning/path_recheck.h"
 
 namespace defvol::app {
@@ -121,7 +121,7 @@ int runBenchSuite(const BenchSuiteOptions& o) {
       v.settings.time_limit = o.time_limit;
     const double limit = v.settings.time_limit;
     const std::string started = utcTimestamp();
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     int held_up = 0;
     for (int i = 0; i < o.runs; ++i) {
       PlannerSettings s = v.settings;
@@ -151,8 +151,7 @@ int runBenchSuite(const BenchSuiteOptions& o) {
                  toString(r.report.status), r.report.seconds, r.report.nodes, recheck);
       std::fflush(stdout);
     }
-    const double total =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double total = watch.seconds();
     const std::string log = (fs::path(o.log_dir) / (sc.name + ".log")).string();
     if (auto ok = writeTextFile(log, benchmarkLog(sc, {v}, limit, total, started)); !ok)
       return badInput(ok.error().message);

@@ -5,14 +5,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/units.h"
 #include "planning/configuration.h"
 #include "sim/minimize.h"
 
 namespace defvol::app {
 
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 struct PathError {
   std::string message;

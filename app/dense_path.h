@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "core/result.h"
 #include "planning/local_planner.h"
 #include "sim/lattice.h"
-#include "sim/result.h"
 
 namespace defvol::app {
 

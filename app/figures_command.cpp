@@ -2,7 +2,6 @@
 
 #include <fmt/core.h>
 
-#include <chrono>
 #include <filesystem>
 #include <set>
 
@@ -12,6 +11,7 @@
 #include "app/render_options.h"
 #include "app/scenario_loader.h"
 #include "app/scenario_world.h"
+#include "core/stopwatch.h"
 #include "render/png_io.h"
 #include "sim/initial_guess.h"
 
@@ -93,7 +93,7 @@ int runFigures(const FiguresOptions& o) {
     return badInput("--out: cannot create the folder " + o.out + ": " + ec.message());
 
   for (auto& [fig, sc] : scenarios) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     const Lattice lattice = Lattice::create(sc.object).value();
     RenderOptions ro = applyRenderFlags(sc.render, o.flags);
     if (o.flags.width == 0 && o.flags.height == 0) {
@@ -159,8 +159,7 @@ int runFigures(const FiguresOptions& o) {
       return badInput(renderer.lastError());
     if (auto ok = render::writePng(file, image); !ok)
       return badInput(ok.error().message);
-    const double took =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double took = watch.seconds();
     fmt::print("Fig. {}: wrote {} ({:.1f} s{})\n", fig, file, took,
                note.empty() ? "" : ", " + note);
     std::fflush(stdout);

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "sim/result.h"
+#include "core/result.h"
 
 namespace defvol::app {
 

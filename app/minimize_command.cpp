@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/json_file.h"
 #include "app/pipe_options.h"
+#include "core/units.h"
 #include "sim/equilibrium_check.h"
 #include "sim/initial_guess.h"
 
@@ -54,7 +55,7 @@ int runMinimize(const MinimizeOptions& o) {
 
   const auto& s = lattice.settings();
   const auto& sp = lattice.spacing();
-  const double deg = 180.0 / M_PI;
+  const double deg = kDegreesPerRadian;
   fmt::print(
       "defvol minimize: {}x{}x{} lattice, spacing {:g} x {:g} x {:g} m, lambda {:.4g} Pa, mu "
       "{:.4g} Pa, zeta {:g}\n",

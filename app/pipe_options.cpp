@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/units.h"
+
 namespace defvol::app {
 
 void PipeOptions::add(CLI::App& cmd) {
@@ -88,7 +90,7 @@ Result<PipeConstraint> parseConstraintDegrees(const std::string& text) {
   if (!v)
     return v.error();
   const auto& n = v.value();
-  const double rad = M_PI / 180.0;
+  const double rad = kDegree;
   return PipeConstraint{n[0], n[1], n[2], n[3] * rad, n[4] * rad};
 }
 

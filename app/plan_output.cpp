@@ -3,15 +3,10 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/units.h"
 #include "planning/planner_algorithms.h"
 
 namespace defvol::app {
-
-namespace {
-
-constexpr double kDegrees = 180.0 / 3.14159265358979323846;
-
-}  // namespace
 
 PlanningProblem planningProblem(const Scenario& sc) {
   PlanningProblem p;
@@ -33,8 +28,8 @@ nlohmann::json configurationJson(const Configuration& c) {
            {{"x", k.x},
             {"y", k.y},
             {"z", k.z},
-            {"theta", k.theta * kDegrees},
-            {"phi", k.phi * kDegrees}}},
+            {"theta", k.theta * kDegreesPerRadian},
+            {"phi", k.phi * kDegreesPerRadian}}},
           {"position", {p.x(), p.y(), p.z()}},
           {"quaternion", {q.w(), q.x(), q.y(), q.z()}}};
 }

@@ -3,13 +3,13 @@
 #include <sys/wait.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
 #include "app/render_scene.h"
+#include "core/stopwatch.h"
 #include "render/colour_map.h"
 #include "render/figure.h"
 #include "render/png_io.h"
@@ -165,7 +165,7 @@ std::string findOnPath(const std::string& name) {
 Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenario& sc,
                                   const Lattice& lattice, const std::vector<Positions>& frames,
                                   const FramesSpec& spec, const std::string& out) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   FramesSummary summary;
   const fs::path dir = fs::path(out) / "frames";
   std::error_code ec;
@@ -231,7 +231,7 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
       }
     }
   }
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  summary.seconds = watch.seconds();
   return summary;
 }
 

@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.h"
+
 namespace defvol::app {
 
-namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
-}  // namespace
+namespace {}  // namespace
 
 std::optional<size_t> floorObstacle(const Scenario& sc) {
   for (size_t i = 0; i < sc.obstacles.size(); ++i) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/units.h"
 #include "planning/configuration.h"
 #include "sim/fixed_masses.h"
 #include "sim/lattice.h"
@@ -54,7 +55,7 @@ struct Camera {
   Eigen::Vector3d eye = Eigen::Vector3d::Zero();
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  double fov = 40.0 * 3.14159265358979323846 / 180.0;  ///< vertical [rad]
+  double fov = 40.0 * kDegree;  ///< vertical [rad]
 };
 
 struct RenderOptions {

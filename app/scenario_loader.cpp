@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/yaml_fields.h"
+#include "core/units.h"
 #include "planning/planner_algorithms.h"
 #include "sim/material.h"
 #include "sim/mesh_import.h"
@@ -18,7 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 // ---- poses ------------------------------------------------------------------------------------
 

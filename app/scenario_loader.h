@@ -9,7 +9,7 @@
 #include <string>
 
 #include "app/scenario.h"
-#include "sim/result.h"
+#include "core/result.h"
 
 namespace defvol::app {
 

@@ -4,7 +4,7 @@
 #include <cassert>
 #include <cmath>
 
-#include "sim/result.h"
+#include "core/result.h"
 
 namespace defvol::app {
 

@@ -5,17 +5,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.h"
 #include "planning/opening_axis.h"
 
 namespace defvol {
 
 namespace ob = ompl::base;
 
-namespace {
-
-constexpr double kDegree = M_PI / 180.0;
-
-}  // namespace
+namespace {}  // namespace
 
 DeformationSampler::DeformationSampler(const ob::SpaceInformation* si,
                                        const ConfigurationSpace& space, PlanningContext& ctx,
@@ -248,8 +245,8 @@ double DeformationSampler::rollAt(const CorridorGuide::Route& route, double s,
                                   double sigma_angle) {
   const Eigen::Vector3d* across = route.acrossAt(s);
   if (!across)
-    return rng_.uniformReal(-M_PI, M_PI);
-  const double flip = rng_.uniform01() < 0.5 ? M_PI : 0.0;
+    return rng_.uniformReal(-kPi, kPi);
+  const double flip = rng_.uniform01() < 0.5 ? kPi : 0.0;
   return rollOnto(x, wide, *across) + flip + rng_.gaussian(0.0, sigma_angle);
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/units.h"
+
 namespace defvol {
 
 Eigen::Vector3d openingLongAxis(CollisionWorld& world, const Eigen::Vector3d& p,
@@ -12,7 +14,7 @@ Eigen::Vector3d openingLongAxis(CollisionWorld& world, const Eigen::Vector3d& p,
   Eigen::Vector3d best = u;
   double best_room = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < directions; ++k) {
-    const double a = M_PI * k / directions;
+    const double a = kPi * k / directions;
     const Eigen::Vector3d d = std::cos(a) * u + std::sin(a) * v;
     const double room = world.pointClearance(p + half_width * d, half_width) +
                         world.pointClearance(p - half_width * d, half_width);

@@ -1,8 +1,9 @@
 #include "planning/ordered_speculation.h"
 
 #include <algorithm>
-#include <chrono>
 #include <set>
+
+#include "core/stopwatch.h"
 
 namespace defvol {
 
@@ -33,10 +34,9 @@ void OrderedSpeculation::work(int worker) {
     const std::size_t index = slot.index;
     const Check& check = *check_;
     lock.unlock();
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     const bool result = check(worker, index, slot.cancel);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds = watch.seconds();
     lock.lock();
     slot.result = result;
     slot.seconds = seconds;
@@ -114,7 +114,7 @@ void OrderedSpeculation::collect(const Loop& loop, std::size_t next,
 void OrderedSpeculation::run(const Loop& loop) {
   if (loop.n == 0)
     return;
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   const long checks_before = counts_.checks;
   std::vector<char> launched(loop.n, 0);
   std::vector<signed char> results(loop.n, -1);
@@ -162,8 +162,7 @@ void OrderedSpeculation::run(const Loop& loop) {
   collect(loop, loop.n, results, launched);
   check_ = nullptr;
   counts_.discarded += counts_.checks - checks_before - commits;
-  counts_.run_seconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  counts_.run_seconds += watch.seconds();
 }
 
 }  // namespace defvol

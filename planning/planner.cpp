@@ -8,10 +8,10 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <mutex>
 
+#include "core/stopwatch.h"
 #include "planning/configuration_space.h"
 #include "planning/deformation_sampler.h"
 #include "planning/ompl_glue.h"
@@ -30,15 +30,9 @@ namespace ob = ompl::base;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 /// Clearances along the path are measured up to this [m]: the query grows every cell's hull by
 /// it, so its cost grows with it, and beyond a few lattice spacings the number says little.
 constexpr double kClearanceCap = 0.25;
-
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 /// OMPL seeds every RNG it creates from a process-wide generator that, unless seeded once
 /// before any RNG exists, starts from the clock. Ours are all seeded locally per run; this only
@@ -130,7 +124,7 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
   if (ctx.settings().corridor_fraction <= 0.0 || ctx.settings().corridors <= 0 ||
       (problem.anchor && !ctx.settings().face_b_corridor))
     return std::nullopt;
-  const auto t0 = Clock::now();
+  const Stopwatch watch;
   const Lattice& lattice = ctx.lattice();
   const Eigen::Array3d extent = lattice.rest().colwise().maxCoeff().transpose().array() -
                                 lattice.rest().colwise().minCoeff().transpose().array();
@@ -171,7 +165,7 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
   CorridorSettings settings;
   bool edgewise = false;
   CorridorSet set = searchRoutes(ctx, from, to, box, {any_roll, edge_on}, stop, settings, edgewise);
-  ctx.stats.corridor_seconds = since(t0);
+  ctx.stats.corridor_seconds = watch.seconds();
   ctx.stats.corridor_outcome = toString(set.outcome);
   ctx.stats.corridor_cells = set.expanded;
   ctx.stats.corridor_routes = static_cast<long>(set.corridors.size());
@@ -262,7 +256,7 @@ std::string configurationProblem(PlanningContext& ctx, const Configuration& c) {
 
 PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
                 const PlannerSettings& settings, const PlanCallbacks& callbacks) {
-  const auto t0 = Clock::now();
+  const Stopwatch watch;
   seedOmplOnce();
   const Lattice lattice = Lattice::create(problem_in.object).value();
   PlanningProblem problem = problem_in;
@@ -274,7 +268,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   report.anchor_base = problem.anchor_base;
   std::unique_ptr<PlanningWorkers> workers;  // from the search on, with threads > 1
   const auto finish = [&]() -> PlanResult& {
-    report.seconds = since(t0);
+    report.seconds = watch.seconds();
     if (workers)
       workers->addStatsTo(ctx.stats);
     report.stats = ctx.stats;
@@ -300,7 +294,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   auto validator = std::make_shared<ContinuationMotionValidator>(si, space, ctx);
   si->setMotionValidator(validator);
   const auto stopped = [&] {
-    return (callbacks.stop && callbacks.stop->load()) || since(t0) > settings.time_limit;
+    return (callbacks.stop && callbacks.stop->load()) || watch.seconds() > settings.time_limit;
   };
   ctx.setStop(stopped);
   const std::optional<CorridorGuide> guide = corridorGuide(ctx, stopped);
@@ -322,7 +316,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   const auto progress = [&](const SearchProgress& p) {
     if (!callbacks.progress)
       return;
-    callbacks.progress({p.nodes, p.edges, p.components, since(t0), p.closest});
+    callbacks.progress({p.nodes, p.edges, p.components, watch.seconds(), p.closest});
   };
   if (settings.threads > 1)
     workers = std::make_unique<PlanningWorkers>(settings.threads, si, space, ctx, *validator);
@@ -331,7 +325,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
                                            workers.get(), stopped, progress)
                            : searchOmpl(si, pdef, settings, subSeed(settings.seed, 3),
                                         lattice.length(), stopped, progress);
-  report.roadmap_seconds = since(t0);
+  report.roadmap_seconds = watch.seconds();
   report.nodes = found.nodes;
   report.edges = found.edges;
   report.components = found.components;
@@ -348,9 +342,9 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   report.waypoints_before_smoothing = static_cast<int>(states.size());
   report.length_before_smoothing = before.length;
   report.max_energy_before_smoothing = before.max_energy;
-  const auto t_smooth = Clock::now();
+  const Stopwatch smoothing;
   smoother.shortcut(states, stopped);
-  report.smoothing_seconds = since(t_smooth);
+  report.smoothing_seconds = smoothing.seconds();
   const auto after = smoother.measure(states, 0, states.size() - 1);
   report.waypoints = static_cast<int>(states.size());
   report.length = after.length;
@@ -358,7 +352,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
 
   // ---- the dense path: every accepted step, recomputed exactly ----
   ctx.setStop({});  // replays do not stop: their steps were all accepted
-  const auto t_path = Clock::now();
+  const Stopwatch replay;
   for (const ob::State* s : states)
     result.waypoints.push_back(space.configuration(s));
   // Each edge's states are recomputed on their own (from the validator's records, which no
@@ -380,7 +374,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   report.min_clearance_between = measures.min_clearance_between;
   report.clearance_by_obstacle = measures.clearance_by_obstacle;
   report.max_step = measures.max_step;
-  report.path_seconds = since(t_path);
+  report.path_seconds = replay.seconds();
   if (const std::string why = pathProblem(ctx, result.path, measures, workers.get());
       !why.empty()) {
     report.status = PlanStatus::kFailedCheck;

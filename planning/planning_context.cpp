@@ -1,27 +1,11 @@
 #include "planning/planning_context.h"
 
 #include <algorithm>
-#include <chrono>
 
+#include "core/stopwatch.h"
 #include "sim/initial_guess.h"
 
 namespace defvol {
-
-namespace {
-
-class Stopwatch {
- public:
-  explicit Stopwatch(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~Stopwatch() {
-    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  double& total_;
-  std::chrono::steady_clock::time_point start_;
-};
-
-}  // namespace
 
 const char* toString(Rejection r) {
   switch (r) {
@@ -114,7 +98,7 @@ Rejection PlanningContext::judge(const SolveResult& r) const {
 Deformation PlanningContext::solve(const PipeConstraint& c, const Positions& start) {
   SolveResult r;
   {
-    Stopwatch watch(stats.minimization_seconds);
+    ScopedTimer timer(stats.minimization_seconds);
     r = solver_.solve(c.fixedMasses(lattice_), start);
     ++stats.minimizations;
   }
@@ -168,14 +152,14 @@ bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d&
 
 bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d& pose,
                                     double margin) {
-  Stopwatch watch(stats.collision_seconds);
+  ScopedTimer timer(stats.collision_seconds);
   ++stats.collision_checks;
   world_.updateLattice(X, pose);
   return !world_.inCollision(margin);
 }
 
 double PlanningContext::clearance(const Positions& X, const Eigen::Isometry3d& pose, double cap) {
-  Stopwatch watch(stats.collision_seconds);
+  ScopedTimer timer(stats.collision_seconds);
   world_.updateLattice(X, pose);
   return world_.obstacleCount() > 0 ? world_.clearance(cap) : cap;
 }

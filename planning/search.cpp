@@ -5,8 +5,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include <chrono>
-
+#include "core/stopwatch.h"
 #include "planning/configuration_space.h"
 #include "planning/planner_algorithms.h"
 #include "planning/roadmap_planner.h"
@@ -76,10 +75,10 @@ SearchResult searchOmpl(const ob::SpaceInformationPtr& si, const ob::ProblemDefi
   planner->setProblemDefinition(pdef);
   planner->setup();
   // A progress line once a second, from the termination condition OMPL polls.
-  auto last = std::chrono::steady_clock::now();
+  Stopwatch since_progress;
   const ob::PlannerTerminationCondition ptc([&] {
-    if (progress && std::chrono::steady_clock::now() - last > std::chrono::seconds(1)) {
-      last = std::chrono::steady_clock::now();
+    if (progress && since_progress.seconds() > 1.0) {
+      since_progress.restart();
       progress({0, 0, 0, 0.0});
     }
     return stop();

@@ -20,6 +20,6 @@ target_include_directories(defvol_render PUBLIC ${PROJECT_SOURCE_DIR})
 find_library(OSMESA_LIBRARY NAMES OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 target_include_directories(defvol_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
-target_link_libraries(defvol_render PUBLIC defvol_sim Eigen3::Eigen
+target_link_libraries(defvol_render PUBLIC defvol_core defvol_sim Eigen3::Eigen
                                     PRIVATE ${OSMESA_LIBRARY} PNG::PNG defvol_options)
 target_compile_options(defvol_render PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "sim/result.h"
+#include "core/result.h"
 
 namespace defvol::render {
 

@@ -7,8 +7,8 @@
 // for identical images).
 #include <limits>
 
+#include "core/result.h"
 #include "render/image.h"
-#include "sim/result.h"
 
 namespace defvol::render {
 

@@ -9,6 +9,10 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <new>
+#include <string>
+
+#include "core/atomic_file.h"
 
 namespace defvol::render {
 
@@ -38,7 +42,18 @@ extern "C" void onPngWarning(png_structp, png_const_charp) {}
 
 // The setjmp bodies live in functions without C++ objects whose destructors a longjmp would
 // skip: only plain pointers and PODs in scope.
-bool encode(FILE* f, const Image& image, int level, ErrorState& err) {
+extern "C" void appendBytes(png_structp png, png_bytep data, png_size_t n) {
+  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
+  try {
+    out->append(reinterpret_cast<const char*>(data), n);
+  } catch (const std::bad_alloc&) {
+    png_error(png, "out of memory");
+  }
+}
+
+extern "C" void flushNothing(png_structp) {}
+
+bool encode(std::string* out, const Image& image, int level, ErrorState& err) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, onPngError, onPngWarning);
   if (!png) {
     std::snprintf(err.message, sizeof err.message, "out of memory");
@@ -49,7 +64,7 @@ bool encode(FILE* f, const Image& image, int level, ErrorState& err) {
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_init_io(png, f);
+  png_set_write_fn(png, out, appendBytes, flushNothing);
   png_set_compression_level(png, level);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
                static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
@@ -128,36 +143,21 @@ bool decode(FILE* f, Image* out, ErrorState& err) {
 
 }  // namespace
 
-Status writePng(const std::string& path, const Image& image, const PngOptions& options) {
-  namespace fs = std::filesystem;
+Result<std::string> encodePng(const Image& image, const PngOptions& options) {
   if (image.empty())
-    return Error{"cannot write " + path + ": the image is empty"};
-  const fs::path target(path);
-  std::error_code ec;
-  if (target.has_parent_path())
-    fs::create_directories(target.parent_path(), ec);
-  if (ec)
-    return Error{"cannot create directory " + target.parent_path().string() + ": " + ec.message()};
-  const std::string tmp = path + ".tmp";
+    return Error{"the image is empty"};
+  std::string bytes;
   ErrorState err;
-  {
-    File f(std::fopen(tmp.c_str(), "wb"));
-    if (!f)
-      return Error{"cannot write " + tmp + ": " + std::strerror(errno)};
-    const bool ok = encode(f.get(), image, std::clamp(options.compression, 0, 9), err);
-    const bool flushed = std::fflush(f.get()) == 0 && !std::ferror(f.get());
-    if (!ok || !flushed) {
-      f.reset();
-      fs::remove(tmp, ec);
-      return Error{"failed writing " + tmp + ": " + (ok ? std::strerror(errno) : err.message)};
-    }
-  }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return Error{"cannot rename " + tmp + " to " + path + ": " + ec.message()};
-  }
-  return Ok{};
+  if (!encode(&bytes, image, std::clamp(options.compression, 0, 9), err))
+    return Error{std::string("PNG encoding failed: ") + err.message};
+  return bytes;
+}
+
+Status writePng(const std::string& path, const Image& image, const PngOptions& options) {
+  Result<std::string> bytes = encodePng(image, options);
+  if (!bytes)
+    return Error{"cannot write " + path + ": " + bytes.error().message};
+  return writeFileAtomically(path, bytes.value());
 }
 
 Result<Image> readPng(const std::string& path) {

@@ -2,11 +2,11 @@
 
 #include <cmath>
 
+#include "core/units.h"
+
 namespace defvol::render {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 SceneMesh flatFromTriangles(const std::vector<Eigen::Vector3d>& corners) {
   SceneMesh m;

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "core/result.h"
 #include "render/camera.h"
 #include "render/gl_context.h"
 #include "render/image.h"
 #include "render/scene.h"
-#include "sim/result.h"
 
 namespace defvol::render {
 

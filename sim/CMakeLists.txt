@@ -29,6 +29,6 @@ target_include_directories(defvol_sim PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(assimp REQUIRED)
-target_link_libraries(defvol_sim PUBLIC Eigen3::Eigen
+target_link_libraries(defvol_sim PUBLIC defvol_core Eigen3::Eigen
                                  PRIVATE Spectra::Spectra PkgConfig::BULLET assimp::assimp defvol_options)
 target_compile_options(defvol_sim PRIVATE $<$<CONFIG:Release>:-O3>)

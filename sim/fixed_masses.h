@@ -4,8 +4,8 @@
 
 #include <vector>
 
+#include "core/result.h"
 #include "sim/lattice.h"
-#include "sim/result.h"
 
 namespace defvol {
 

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/units.h"
+
 namespace defvol {
 
 using Eigen::Vector3d;
@@ -18,7 +20,7 @@ namespace {
 Eigen::Matrix3d minimalRotation(const Vector3d& a, const Vector3d& b) {
   const double c = a.dot(b);
   if (c < -1.0 + 1e-12)
-    return Eigen::AngleAxisd(M_PI, Vector3d::UnitZ()).toRotationMatrix();
+    return Eigen::AngleAxisd(kPi, Vector3d::UnitZ()).toRotationMatrix();
   return Eigen::Quaterniond::FromTwoVectors(a, b).toRotationMatrix();
 }
 

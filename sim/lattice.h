@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/result.h"
 #include "sim/material.h"
-#include "sim/result.h"
 
 namespace defvol {
 

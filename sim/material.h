@@ -1,7 +1,7 @@
 #pragma once
 // Linear elastic material (paper §2.1): the Lamé constants λ and μ, in pascals.
 
-#include "sim/result.h"
+#include "core/result.h"
 
 namespace defvol {
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "sim/result.h"
+#include "core/result.h"
 
 namespace defvol {
 

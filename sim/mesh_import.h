@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "core/result.h"
 #include "sim/mesh_frame.h"
-#include "sim/result.h"
 #include "sim/triangle_mesh.h"
 
 namespace defvol {

@@ -1,9 +1,9 @@
 #include "sim/minimize.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
+#include "core/stopwatch.h"
 #include "sim/energy.h"
 #include "sim/minimize_internal.h"
 #include "sim/stability.h"
@@ -124,7 +124,7 @@ bool escapeSaddle(const Lattice& lattice, const ReducedHessian& reduced, const E
 }  // namespace
 
 SolveResult ShapeSolver::solve(const FixedMasses& fixed, const Positions& start) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   const Lattice& lattice = *lattice_;
   assert(start.rows() == lattice.massCount());
   Workspace& ws = workspaceFor(fixed);
@@ -193,7 +193,7 @@ SolveResult ShapeSolver::solve(const FixedMasses& fixed, const Positions& start)
   r.energy = it.energy;
   r.grad_norm = std::isfinite(it.energy) ? detail::freeForceNorm(ws.reduced, it.G) : it.energy;
   r.positions = std::move(it.X);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = watch.seconds();
   return r;
 }
 

@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/result.h"
 #include "sim/lattice.h"
-#include "sim/result.h"
 
 namespace defvol {
 

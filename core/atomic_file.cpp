@@ -1,0 +1,72 @@
+#include "core/atomic_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+namespace defvol {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string reason() {
+  return std::strerror(errno);
+}
+
+/// write(2) until every byte is out (it may write less than asked).
+bool writeAll(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      return false;
+    bytes.remove_prefix(static_cast<size_t>(n));
+  }
+  return true;
+}
+
+/// The rename is durable only once the folder's entry is on disk too; a folder that cannot be
+/// opened or synced (some file systems refuse) leaves the file written all the same.
+void syncFolder(const fs::path& folder) {
+  const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0)
+    return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+Status writeFileAtomically(const std::string& path, std::string_view bytes) {
+  const fs::path target(path);
+  std::error_code ec;
+  if (target.has_parent_path())
+    fs::create_directories(target.parent_path(), ec);
+  if (ec)
+    return Error{"cannot create directory " + target.parent_path().string() + ": " + ec.message()};
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    return Error{"cannot write " + tmp + ": " + reason()};
+  const bool written = writeAll(fd, bytes) && ::fsync(fd) == 0;
+  const std::string why = written ? std::string() : reason();
+  if (::close(fd) != 0 || !written) {
+    const std::string close_why = why.empty() ? reason() : why;
+    fs::remove(tmp, ec);
+    return Error{"failed writing " + tmp + ": " + close_why};
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    return Error{"cannot rename " + tmp + " to " + path + ": " + ec.message()};
+  }
+  syncFolder(target.parent_path());
+  return Ok{};
+}
+
+}  // namespace defvol
