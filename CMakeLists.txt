@@ -49,6 +49,8 @@ add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(planning)
 add_subdirectory(render)
+add_subdirectory(scenario)
+add_subdirectory(output)
 add_subdirectory(app)
 
 if(DEFVOL_BUILD_TESTS)

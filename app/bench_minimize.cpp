@@ -10,9 +10,9 @@
 #include <random>
 
 #include "app/commands.h"
-#include "app/json_file.h"
 #include "app/pipe_options.h"
 #include "core/units.h"
+#include "output/json_file.h"
 #include "sim/initial_guess.h"
 
 namespace defvol::app {

@@ -8,14 +8,14 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "app/benchmark_log.h"
 #include "app/commands.h"
-#include "app/json_file.h"
-#include "app/plan_output.h"
-#include "app/scenario_loader.h"
-#include "app/scenario_world.h"
 #include "core/stopwatch.h"
+#include "output/benchmark_log.h"
+#include "output/json_file.h"
+#include "output/plan_output.h"
 #include "planning/planner_algorithms.h"
+#include "scenario/scenario_loader.h"
+#include "scenario/scenario_world.h"
 
 namespace defvol::app {
 

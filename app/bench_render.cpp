@@ -7,12 +7,12 @@
 
 #include "app/commands.h"
 #include "app/render_options.h"
-#include "app/render_scene.h"
-#include "app/scenario_loader.h"
 #include "core/stopwatch.h"
+#include "output/render_scene.h"
 #include "planning/configuration.h"
 #include "render/png_io.h"
 #include "render/scene_renderer.h"
+#include "scenario/scenario_loader.h"
 #include "sim/initial_guess.h"
 #include "sim/minimize.h"
 

@@ -11,15 +11,15 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/benchmark_log.h"
 #include "app/commands.h"
-#include "app/json_file.h"
-#include "app/plan_output.h"
 #include "app/render_options.h"
-#include "app/scenario_loader.h"
-#include "app/scenario_world.h"
 #include "core/stopwatch.h"
+#include "output/benchmark_log.h"
+#include "output/json_file.h"
+#include "output/plan_output.h"
 #include "planning/path_recheck.h"
+#include "scenario/scenario_loader.h"
+#include "scenario/scenario_world.h"
 
 namespace defvol::app {
 

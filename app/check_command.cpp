@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "app/json_file.h"
-#include "app/scenario_loader.h"
-#include "app/scenario_world.h"
+#include "output/json_file.h"
+#include "scenario/scenario_loader.h"
+#include "scenario/scenario_world.h"
 #include "sim/configuration_check.h"
 #include "sim/initial_guess.h"
 

@@ -6,13 +6,13 @@
 #include <set>
 
 #include "app/commands.h"
-#include "app/figures.h"
-#include "app/plan_output.h"
 #include "app/render_options.h"
-#include "app/scenario_loader.h"
-#include "app/scenario_world.h"
 #include "core/stopwatch.h"
+#include "output/figures.h"
+#include "output/plan_output.h"
 #include "render/png_io.h"
+#include "scenario/scenario_loader.h"
+#include "scenario/scenario_world.h"
 #include "sim/initial_guess.h"
 
 namespace defvol::app {

@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "app/json_file.h"
 #include "app/pipe_options.h"
 #include "core/units.h"
+#include "output/json_file.h"
 #include "sim/equilibrium_check.h"
 #include "sim/initial_guess.h"
 

@@ -4,8 +4,8 @@
 
 #include "app/commands.h"
 #include "app/plan_pipeline.h"
-#include "app/scenario_loader.h"
 #include "planning/planner_algorithms.h"
+#include "scenario/scenario_loader.h"
 
 namespace defvol::app {
 

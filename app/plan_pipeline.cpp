@@ -8,9 +8,9 @@
 #include <filesystem>
 
 #include "app/commands.h"
-#include "app/json_file.h"
-#include "app/plan_output.h"
-#include "app/scenario_world.h"
+#include "output/json_file.h"
+#include "output/plan_output.h"
+#include "scenario/scenario_world.h"
 
 namespace defvol::app {
 

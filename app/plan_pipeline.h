@@ -2,8 +2,8 @@
 // Planning a scenario and writing its outputs, shared by `defvol plan` and `defvol run`.
 #include <string>
 
-#include "app/scenario.h"
 #include "planning/planner.h"
+#include "scenario/scenario.h"
 
 namespace defvol::app {
 

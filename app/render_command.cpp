@@ -7,13 +7,13 @@
 #include <filesystem>
 
 #include "app/commands.h"
-#include "app/dense_path.h"
-#include "app/figures.h"
 #include "app/plan_pipeline.h"
 #include "app/render_options.h"
-#include "app/render_pipeline.h"
-#include "app/scenario_loader.h"
+#include "output/dense_path.h"
+#include "output/figures.h"
+#include "output/render_pipeline.h"
 #include "render/png_io.h"
+#include "scenario/scenario_loader.h"
 
 namespace defvol::app {
 

@@ -4,8 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "app/scenario.h"
 #include "render/scene_renderer.h"
+#include "scenario/scenario.h"
 
 namespace defvol::app {
 

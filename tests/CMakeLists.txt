@@ -12,7 +12,7 @@ add_executable(defvol_unit_tests
   test_shape_checks.cpp
   test_solvers.cpp
 )
-target_link_libraries(defvol_unit_tests PRIVATE defvol_app defvol_sim defvol_options
+target_link_libraries(defvol_unit_tests PRIVATE defvol_output defvol_sim defvol_options
                                                 GTest::gtest_main)
 target_compile_definitions(defvol_unit_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -23,7 +23,7 @@ gtest_discover_tests(defvol_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 # The planner end to end on the small scenario (a few seconds per plan).
 add_executable(defvol_planning_tests test_planner.cpp test_corridor.cpp test_path_states.cpp
                                       test_ordered_speculation.cpp)
-target_link_libraries(defvol_planning_tests PRIVATE defvol_app defvol_planning defvol_options
+target_link_libraries(defvol_planning_tests PRIVATE defvol_output defvol_planning defvol_options
                                                     GTest::gtest_main)
 target_compile_definitions(defvol_planning_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -49,7 +49,7 @@ endif()
 
 # The renderer (OSMesa, headless): PNG files, comparison, projection, golden images.
 add_executable(defvol_render_tests test_render.cpp test_render_pipeline.cpp)
-target_link_libraries(defvol_render_tests PRIVATE defvol_render defvol_app defvol_options
+target_link_libraries(defvol_render_tests PRIVATE defvol_render defvol_output defvol_options
                                                   GTest::gtest_main)
 target_compile_definitions(defvol_render_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

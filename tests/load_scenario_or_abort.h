@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "app/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 
-namespace defvol::app {
+namespace defvol {
 
 inline Scenario loadOrAbort(const std::string& path) {
   Result<Scenario> r = loadScenario(path);
@@ -18,4 +18,4 @@ inline Scenario loadOrAbort(const std::string& path) {
   return std::move(r).value();
 }
 
-}  // namespace defvol::app
+}  // namespace defvol

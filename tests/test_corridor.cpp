@@ -7,13 +7,13 @@
 
 #include <random>
 
-#include "app/scenario_loader.h"
-#include "app/scenario_world.h"
 #include "planning/opening_axis.h"
 #include "planning/workspace_corridor.h"
+#include "scenario/scenario_loader.h"
+#include "scenario/scenario_world.h"
 #include "tests/load_scenario_or_abort.h"
 
-namespace defvol::app {
+namespace defvol {
 namespace {
 
 Scenario load(const std::string& path) {
@@ -249,4 +249,4 @@ TEST(CorridorSearch, SaysWhenAnEndHasNoRoomOrTheBudgetOrTimeRanOut) {
 }
 
 }  // namespace
-}  // namespace defvol::app
+}  // namespace defvol

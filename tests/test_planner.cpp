@@ -6,17 +6,17 @@
 
 #include <random>
 
-#include "app/plan_output.h"
-#include "app/scenario_loader.h"
-#include "app/scenario_world.h"
+#include "output/plan_output.h"
 #include "planning/path_recheck.h"
 #include "planning/planner.h"
 #include "planning/planner_algorithms.h"
 #include "planning/workspace_corridor.h"
+#include "scenario/scenario_loader.h"
+#include "scenario/scenario_world.h"
 #include "sim/shape_checks.h"
 #include "tests/load_scenario_or_abort.h"
 
-namespace defvol::app {
+namespace defvol {
 namespace {
 
 Scenario load(const std::string& path) {
@@ -316,4 +316,4 @@ TEST(Planner, BlendProbeTurnsDownAMotionThroughTheSolidWithoutMinimizing) {
 }
 
 }  // namespace
-}  // namespace defvol::app
+}  // namespace defvol

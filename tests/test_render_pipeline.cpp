@@ -2,17 +2,17 @@
 // a scenario (floor slab, clamps and arrows), the figure's panel layout.
 #include <gtest/gtest.h>
 
-#include "app/dense_path.h"
-#include "app/render_scene.h"
-#include "app/scenario_loader.h"
+#include "output/dense_path.h"
+#include "output/render_scene.h"
 #include "render/figure.h"
+#include "scenario/scenario_loader.h"
 #include "sim/initial_guess.h"
 #include "sim/minimize.h"
 
 namespace {
 
 using namespace defvol;
-using namespace defvol::app;
+using namespace defvol;
 
 /// A dense path by continuation: face B swung from straight ahead to 60° in small steps, every
 /// state checked to be a small step from the one before (a planner's dense path).

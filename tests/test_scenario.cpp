@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "app/scenario_loader.h"
-#include "app/scenario_world.h"
+#include "scenario/scenario_loader.h"
+#include "scenario/scenario_world.h"
 #include "sim/configuration_check.h"
 #include "sim/initial_guess.h"
 #include "sim/mesh_import.h"
 
-namespace defvol::app {
+namespace defvol {
 namespace {
 
 namespace fs = std::filesystem;
@@ -691,4 +691,4 @@ TEST(Assets, TheTunnelIsOpenAndTheCubeSolid) {
 }
 
 }  // namespace
-}  // namespace defvol::app
+}  // namespace defvol

@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "app/dense_path.h"
-#include "app/scenario.h"
+#include "output/dense_path.h"
 #include "render/image.h"
 #include "render/scene_renderer.h"
+#include "scenario/scenario.h"
 
-namespace defvol::app {
+namespace defvol {
 
 /// One state of a figure, with its label (panels) and extra marks (clamps, arrows).
 struct FigureState {
@@ -63,4 +63,4 @@ Eigen::AlignedBox3d figureBounds(const Scenario& scenario, const std::vector<Pos
 /// The full path of an executable on PATH, or "".
 std::string findOnPath(const std::string& name);
 
-}  // namespace defvol::app
+}  // namespace defvol

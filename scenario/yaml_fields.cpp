@@ -1,4 +1,4 @@
-#include "app/yaml_fields.h"
+#include "scenario/yaml_fields.h"
 
 #include <algorithm>
 #include <cassert>
@@ -6,7 +6,7 @@
 
 #include "core/result.h"
 
-namespace defvol::app {
+namespace defvol {
 
 namespace {
 
@@ -259,4 +259,4 @@ std::string SourceLocation::str() const {
   return file + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
-}  // namespace defvol::app
+}  // namespace defvol

@@ -1,4 +1,4 @@
-#include "app/render_pipeline.h"
+#include "output/render_pipeline.h"
 
 #include <sys/wait.h>
 
@@ -8,14 +8,14 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "app/render_scene.h"
 #include "core/stopwatch.h"
+#include "output/render_scene.h"
 #include "render/colour_map.h"
 #include "render/figure.h"
 #include "render/png_io.h"
 #include "render/text.h"
 
-namespace defvol::app {
+namespace defvol {
 
 namespace fs = std::filesystem;
 
@@ -235,4 +235,4 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
   return summary;
 }
 
-}  // namespace defvol::app
+}  // namespace defvol

@@ -1,9 +1,9 @@
 #pragma once
 // From a loaded scenario to the objects the libraries work on.
-#include "app/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/collision_world.h"
 
-namespace defvol::app {
+namespace defvol {
 
 /// Adds every obstacle of the scenario to the world, in file order.
 void addObstacles(const Scenario& scenario, CollisionWorld& world);
@@ -12,4 +12,4 @@ void addObstacles(const Scenario& scenario, CollisionWorld& world);
 /// rest shape with the fixed masses moved otherwise.
 Positions initialShape(const Lattice& lattice, const ShapeCase& shape);
 
-}  // namespace defvol::app
+}  // namespace defvol

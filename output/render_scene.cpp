@@ -1,11 +1,11 @@
-#include "app/render_scene.h"
+#include "output/render_scene.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/units.h"
 
-namespace defvol::app {
+namespace defvol {
 
 namespace {}  // namespace
 
@@ -192,4 +192,4 @@ int labelFont(int height) {
   return std::clamp(height / 40, 12, 30);
 }
 
-}  // namespace defvol::app
+}  // namespace defvol

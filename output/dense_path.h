@@ -9,7 +9,7 @@
 #include "planning/local_planner.h"
 #include "sim/lattice.h"
 
-namespace defvol::app {
+namespace defvol {
 
 struct DensePath {
   std::string scenario_file;  ///< from path.json (empty when it does not say)
@@ -45,4 +45,4 @@ struct ResampleStats {
 std::vector<Positions> resamplePath(const Lattice& lattice, const DensePath& path, int count,
                                     ResampleStats* stats = nullptr);
 
-}  // namespace defvol::app
+}  // namespace defvol

@@ -1,4 +1,4 @@
-#include "app/scenario_loader.h"
+#include "scenario/scenario_loader.h"
 
 #include <cmath>
 #include <filesystem>
@@ -6,13 +6,13 @@
 #include <limits>
 #include <sstream>
 
-#include "app/yaml_fields.h"
 #include "core/units.h"
 #include "planning/planner_algorithms.h"
+#include "scenario/yaml_fields.h"
 #include "sim/material.h"
 #include "sim/mesh_import.h"
 
-namespace defvol::app {
+namespace defvol {
 
 namespace {
 
@@ -562,4 +562,4 @@ Result<Scenario> loadScenario(const std::string& path) {
   return parseScenario(text.str(), path);
 }
 
-}  // namespace defvol::app
+}  // namespace defvol

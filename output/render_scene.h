@@ -5,12 +5,12 @@
 #include <optional>
 #include <vector>
 
-#include "app/scenario.h"
 #include "render/camera.h"
 #include "render/scene.h"
 #include "render/scene_renderer.h"
+#include "scenario/scenario.h"
 
-namespace defvol::app {
+namespace defvol {
 
 /// The obstacle that is the floor, if any: a thin axis-aligned box under every other obstacle
 /// whose footprint holds all of theirs (cable_frame's ground). It is drawn in the ground's
@@ -44,4 +44,4 @@ std::vector<render::SceneObstacle> constraintMarks(const Lattice& lattice, const
 /// Label pixel size for an image of this height.
 int labelFont(int height);
 
-}  // namespace defvol::app
+}  // namespace defvol

@@ -1,8 +1,8 @@
-#include "app/scenario_world.h"
+#include "scenario/scenario_world.h"
 
 #include "sim/initial_guess.h"
 
-namespace defvol::app {
+namespace defvol {
 
 void addObstacles(const Scenario& scenario, CollisionWorld& world) {
   for (const Obstacle& o : scenario.obstacles) {
@@ -27,4 +27,4 @@ Positions initialShape(const Lattice& lattice, const ShapeCase& shape) {
   return shape.pipe ? hermiteGuess(lattice, *shape.pipe) : restGuess(lattice, shape.fixed);
 }
 
-}  // namespace defvol::app
+}  // namespace defvol

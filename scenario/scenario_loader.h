@@ -8,10 +8,10 @@
 // written and nothing is kept of a file that fails.
 #include <string>
 
-#include "app/scenario.h"
 #include "core/result.h"
+#include "scenario/scenario.h"
 
-namespace defvol::app {
+namespace defvol {
 
 /// Reads, validates and resolves a scenario file (mesh paths relative to the file's folder).
 Result<Scenario> loadScenario(const std::string& path);
@@ -19,4 +19,4 @@ Result<Scenario> loadScenario(const std::string& path);
 /// The same from text in memory; `path` names it in messages and anchors relative mesh paths.
 Result<Scenario> parseScenario(const std::string& text, const std::string& path);
 
-}  // namespace defvol::app
+}  // namespace defvol

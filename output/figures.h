@@ -3,10 +3,10 @@
 // shapes with their clamps and pokes (Fig. 3), before and after minimization (Fig. 4).
 #include <string>
 
-#include "app/dense_path.h"
-#include "app/render_pipeline.h"
+#include "output/dense_path.h"
+#include "output/render_pipeline.h"
 
-namespace defvol::app {
+namespace defvol {
 
 /// `count` states at even spacing along the path, numbered; earlier ones fainter (overlay) or
 /// one per panel.
@@ -23,4 +23,4 @@ Result<FigureSpec> shapeFigure(const Scenario& scenario, const Lattice& lattice,
 /// above the largest strain when that is well below the limit (so that colours read).
 double strainRange(const Scenario& scenario, double largest);
 
-}  // namespace defvol::app
+}  // namespace defvol

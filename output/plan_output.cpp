@@ -1,4 +1,4 @@
-#include "app/plan_output.h"
+#include "output/plan_output.h"
 
 #include <cmath>
 #include <filesystem>
@@ -6,7 +6,7 @@
 #include "core/units.h"
 #include "planning/planner_algorithms.h"
 
-namespace defvol::app {
+namespace defvol {
 
 PlanningProblem planningProblem(const Scenario& sc) {
   PlanningProblem p;
@@ -165,4 +165,4 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
   return j;
 }
 
-}  // namespace defvol::app
+}  // namespace defvol

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "app/scenario.h"
 #include "planning/planner.h"
+#include "scenario/scenario.h"
 
-namespace defvol::app {
+namespace defvol {
 
 struct BenchmarkRun {
   std::uint64_t seed = 0;
@@ -53,4 +53,4 @@ std::string benchmarkLog(const Scenario& scenario, const std::vector<BenchmarkVa
 /// rigid edges, no end shapes, no face-B corridor, laying noise fixed, one thread.
 PlannerSettings classicSettings(PlannerSettings s);
 
-}  // namespace defvol::app
+}  // namespace defvol

@@ -1,17 +1,17 @@
-#include "app/figures.h"
+#include "output/figures.h"
 
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "app/render_scene.h"
-#include "app/scenario_world.h"
+#include "output/render_scene.h"
 #include "render/lattice_surface.h"
+#include "scenario/scenario_world.h"
 #include "sim/minimize.h"
 #include "sim/shape_checks.h"
 
-namespace defvol::app {
+namespace defvol {
 
 FigureSpec pathSnapshots(const Scenario& sc, const Lattice& lattice, const DensePath& path,
                          const RenderOptions& o, ResampleStats* stats) {
@@ -92,4 +92,4 @@ Result<FigureSpec> shapeFigure(const Scenario& sc, const Lattice& lattice, const
   return spec;
 }
 
-}  // namespace defvol::app
+}  // namespace defvol

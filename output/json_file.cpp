@@ -1,8 +1,8 @@
-#include "app/json_file.h"
+#include "output/json_file.h"
 
 #include "core/atomic_file.h"
 
-namespace defvol::app {
+namespace defvol {
 
 Status writeJsonFile(const std::string& path, const nlohmann::json& j) {
   return writeTextFile(path, j.dump(1) + '\n');
@@ -12,4 +12,4 @@ Status writeTextFile(const std::string& path, const std::string& text) {
   return writeFileAtomically(path, text);
 }
 
-}  // namespace defvol::app
+}  // namespace defvol

@@ -13,9 +13,9 @@
 #include <utility>
 #include <vector>
 
-#include "app/scenario.h"
+#include "scenario/scenario.h"
 
-namespace defvol::app {
+namespace defvol {
 
 class YamlError : public std::runtime_error {
  public:
@@ -90,4 +90,4 @@ Field parseYaml(const std::string& text, const std::string* file);
 /// The nearest of the candidates to word by edit distance, or "" when none is close.
 std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates);
 
-}  // namespace defvol::app
+}  // namespace defvol

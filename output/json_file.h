@@ -5,7 +5,7 @@
 
 #include "core/result.h"
 
-namespace defvol::app {
+namespace defvol {
 
 /// Writes j to path whole: into a temporary file beside it, then renamed over it, so a reader
 /// never sees a partial file and a failure leaves no file behind.
@@ -14,4 +14,4 @@ Status writeJsonFile(const std::string& path, const nlohmann::json& j);
 /// The same for any text (the benchmark log).
 Status writeTextFile(const std::string& path, const std::string& text);
 
-}  // namespace defvol::app
+}  // namespace defvol

@@ -3,10 +3,10 @@
 // path's format is read back by the renderer; DESIGN.md "Outputs".
 #include <nlohmann/json.hpp>
 
-#include "app/scenario.h"
 #include "planning/planner.h"
+#include "scenario/scenario.h"
 
-namespace defvol::app {
+namespace defvol {
 
 /// The scenario as a planning problem.
 PlanningProblem planningProblem(const Scenario& scenario);
@@ -24,4 +24,4 @@ nlohmann::json reportJson(const Scenario& scenario, const PlannerSettings& setti
 
 nlohmann::json configurationJson(const Configuration& c);
 
-}  // namespace defvol::app
+}  // namespace defvol

@@ -1,4 +1,4 @@
-#include "app/benchmark_log.h"
+#include "output/benchmark_log.h"
 
 #include <fmt/core.h>
 #include <ompl/base/PlannerStatus.h>
@@ -11,7 +11,7 @@
 #include <map>
 #include <sstream>
 
-namespace defvol::app {
+namespace defvol {
 
 namespace {
 
@@ -147,4 +147,4 @@ PlannerSettings classicSettings(PlannerSettings s) {
   return s;
 }
 
-}  // namespace defvol::app
+}  // namespace defvol

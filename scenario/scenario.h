@@ -20,7 +20,7 @@
 #include "sim/shape_checks.h"
 #include "sim/triangle_mesh.h"
 
-namespace defvol::app {
+namespace defvol {
 
 /// Where something came from, for messages: "file:line:column" (both 1-based).
 struct SourceLocation {
@@ -99,4 +99,4 @@ struct Scenario {
   bool anchored() const { return anchor.has_value(); }
 };
 
-}  // namespace defvol::app
+}  // namespace defvol

@@ -1,4 +1,4 @@
-#include "app/dense_path.h"
+#include "output/dense_path.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "planning/configuration.h"
 #include "sim/minimize.h"
 
-namespace defvol::app {
+namespace defvol {
 
 namespace {
 
@@ -190,4 +190,4 @@ std::vector<Positions> resamplePath(const Lattice& lattice, const DensePath& pat
   return out;
 }
 
-}  // namespace defvol::app
+}  // namespace defvol

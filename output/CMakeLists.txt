@@ -1,0 +1,16 @@
+# output/: what a run writes — path.json (its writer and reader), report.json, the dense path's
+# resampling, scenes, frames and figures drawn from a scenario, OMPL benchmark logs. A library so
+# that tests and tools call it without the command line.
+add_library(defvol_output STATIC
+  benchmark_log.cpp
+  dense_path.cpp
+  figures.cpp
+  json_file.cpp
+  plan_output.cpp
+  render_pipeline.cpp
+  render_scene.cpp
+)
+target_include_directories(defvol_output PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(defvol_output PUBLIC defvol_scenario defvol_planning defvol_render
+                                           nlohmann_json::nlohmann_json
+                                    PRIVATE fmt::fmt defvol_options)

@@ -1,0 +1,14 @@
+# scenario/: scenario files (YAML) → validated data in SI units, the collision world they describe,
+# and the planning problem. Depends on sim/ and planning/ (a scenario holds a PlanningProblem);
+# knows nothing of rendering or of the files a run writes.
+find_package(yaml-cpp REQUIRED)
+
+add_library(defvol_scenario STATIC
+  scenario_loader.cpp
+  scenario_world.cpp
+  yaml_fields.cpp
+)
+target_include_directories(defvol_scenario PUBLIC ${PROJECT_SOURCE_DIR})
+# yaml-cpp is PUBLIC: yaml_fields.h, the field readers, is part of the module's face.
+target_link_libraries(defvol_scenario PUBLIC defvol_sim defvol_planning yaml-cpp
+                                      PRIVATE defvol_options)
