@@ -12,7 +12,6 @@
 #include "core/stopwatch.h"
 #include "output/benchmark_log.h"
 #include "output/json_file.h"
-#include "output/plan_output.h"
 #include "planning/planner_algorithms.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
@@ -111,7 +110,7 @@ int runBenchPlan(const BenchPlanOptions& o) {
       s.seed = seed;
       CollisionWorld world;
       addObstacles(sc, world);
-      PlanningProblem problem = planningProblem(sc);
+      PlanningProblem problem = sc.problem;
       if (v.paper_model)
         (void)problem.object.setModel("paper");
       const PlanResult r = plan(problem, world, s);

@@ -45,7 +45,7 @@ int runBenchRender(const BenchRenderOptions& o) {
   const Scenario& sc = loaded.value();
   if (sc.kind != Scenario::Kind::kPlan)
     return badInput(sc.path + ": bench render needs a plan scenario (start and goal)");
-  Result<Lattice> lattice_result = Lattice::create(sc.object);
+  Result<Lattice> lattice_result = Lattice::create(sc.problem.object);
   const Lattice& lattice = lattice_result.value();
 
   // Shapes to animate: continuation from the start's constraint to the goal's (the straight
@@ -53,9 +53,10 @@ int runBenchRender(const BenchRenderOptions& o) {
   const int shapes = std::max(2, std::min(o.frames, 40));
   std::vector<Positions> states;
   ShapeSolver solver(lattice, SolverSettings{});
-  Positions X = hermiteGuess(lattice, sc.start.constraint);
+  Positions X = hermiteGuess(lattice, sc.problem.start.constraint);
   for (int i = 0; i < shapes; ++i) {
-    const Configuration c = interpolate(sc.start, sc.goal, double(i) / (shapes - 1));
+    const Configuration c =
+        interpolate(sc.problem.start, sc.problem.goal, double(i) / (shapes - 1));
     const SolveResult r = solver.solve(c.constraint.fixedMasses(lattice), X);
     if (r.converged())
       X = r.positions;

@@ -16,7 +16,6 @@
 #include "core/stopwatch.h"
 #include "output/benchmark_log.h"
 #include "output/json_file.h"
-#include "output/plan_output.h"
 #include "planning/path_recheck.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
@@ -128,7 +127,7 @@ int runBenchSuite(const BenchSuiteOptions& o) {
       s.seed = o.first_seed + static_cast<std::uint64_t>(i);
       CollisionWorld world;
       addObstacles(sc, world);
-      PlanningProblem problem = planningProblem(sc);
+      PlanningProblem problem = sc.problem;
       if (v.paper_model)
         (void)problem.object.setModel("paper");
       const PlanResult r = plan(problem, world, s);
@@ -138,7 +137,7 @@ int runBenchSuite(const BenchSuiteOptions& o) {
         CollisionWorld fresh;
         addObstacles(sc, fresh);
         const PathRecheck again =
-            recheckPath(problem, fresh, stepBound(sc.object.spacing, s.resolution), r.path);
+            recheckPath(problem, fresh, stepBound(sc.problem.object.spacing, s.resolution), r.path);
         held_up += again.holdsUp();
         recheck = again.holdsUp() ? "  holds up"
                                   : fmt::format("  {} problem(s) re-checked: {}",

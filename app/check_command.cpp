@@ -41,9 +41,9 @@ void printReport(const Checked& c, const Scenario& sc) {
     fmt::print("  problem     {}\n", r.problems.front());
     return;
   }
-  fmt::print("  strain      {:.4g}  (limit {:g})\n", eq.shape.strain_max, sc.limits.strain);
+  fmt::print("  strain      {:.4g}  (limit {:g})\n", eq.shape.strain_max, sc.problem.limits.strain);
   fmt::print("  curvature   {:.4g} 1/m  (limit {:g} 1/m)\n", eq.shape.curvature_max,
-             sc.limits.curvature);
+             sc.problem.limits.curvature);
   fmt::print("  stability   {}, smallest eigenvalue {:.4g} N/m\n",
              eq.stable ? "stable" : "UNSTABLE", eq.min_eigenvalue);
   fmt::print("  cells       {} inverted, {}\n", eq.shape.inverted_cells,
@@ -53,7 +53,7 @@ void printReport(const Checked& c, const Scenario& sc) {
   } else {
     fmt::print("  obstacles   {}, clearance {}{:.4g} m  (margin {:g} m)\n",
                r.in_collision ? "IN COLLISION" : "no collision",
-               r.clearance >= kClearanceCap ? "at least " : "", r.clearance, sc.clearance);
+               r.clearance >= kClearanceCap ? "at least " : "", r.clearance, sc.problem.clearance);
   }
   for (const auto& p : r.problems)
     fmt::print("  problem     {}\n", p);
@@ -86,7 +86,7 @@ int runCheck(const CheckOptions& o) {
   if (!loaded)
     return badInput(loaded.error().message);
   const Scenario& sc = loaded.value();
-  Result<Lattice> lattice_result = Lattice::create(sc.object);
+  Result<Lattice> lattice_result = Lattice::create(sc.problem.object);
   assert(lattice_result.ok());  // the loader validated the object
   const Lattice& lattice = lattice_result.value();
 
@@ -95,7 +95,7 @@ int runCheck(const CheckOptions& o) {
   world.setLattice(lattice);
   ShapeSolver solver(lattice, SolverSettings{});
 
-  const auto& d = sc.object.dims;
+  const auto& d = sc.problem.object.dims;
   fmt::print(
       "scenario '{}' ({}): {}, {}x{}x{} masses, {} obstacles{}\n", sc.name, sc.path,
       sc.kind == Scenario::Kind::kPlan ? "plan" : "shapes", d[0], d[1], d[2], sc.obstacles.size(),
@@ -122,19 +122,19 @@ int runCheck(const CheckOptions& o) {
   }
   std::vector<Checked> checked;
   if (sc.kind == Scenario::Kind::kPlan) {
-    for (const auto* cfg : {&sc.start, &sc.goal}) {
+    for (const auto* cfg : {&sc.problem.start, &sc.problem.goal}) {
       const FixedMasses fixed = cfg->constraint.fixedMasses(lattice);
       checked.push_back(
-          {cfg == &sc.start ? "start" : "goal",
+          {cfg == &sc.problem.start ? "start" : "goal",
            checkConfiguration(solver, fixed, hermiteGuess(lattice, cfg->constraint), cfg->pose,
-                              &world, sc.limits, sc.clearance, kClearanceCap)});
+                              &world, sc.problem.limits, sc.problem.clearance, kClearanceCap)});
     }
   } else {
     for (const ShapeCase& shape : sc.shapes) {
       checked.push_back(
           {shape.name, checkConfiguration(solver, shape.fixed, initialShape(lattice, shape),
-                                          Eigen::Isometry3d::Identity(), &world, sc.limits,
-                                          sc.clearance, kClearanceCap)});
+                                          Eigen::Isometry3d::Identity(), &world, sc.problem.limits,
+                                          sc.problem.clearance, kClearanceCap)});
     }
   }
 

@@ -9,7 +9,7 @@
 #include "app/render_options.h"
 #include "core/stopwatch.h"
 #include "output/figures.h"
-#include "output/plan_output.h"
+#include "output/path_file.h"
 #include "render/png_io.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
@@ -42,11 +42,11 @@ std::optional<DensePath> planQuietly(const Scenario& sc, double time_limit, doub
   PlannerSettings settings = sc.planner;
   if (time_limit > 0.0)
     settings.time_limit = std::min(settings.time_limit, time_limit);
-  const PlanResult r = plan(planningProblem(sc), world, settings);
+  const PlanResult r = plan(sc.problem, world, settings);
   *seconds = r.report.seconds;
   if (r.report.status != PlanStatus::kSolved)
     return std::nullopt;
-  return densePath(r.path, sc.object);
+  return densePath(r.path, sc.problem.object);
 }
 
 /// A configuration's minimized shape in the world (the Hermite guess when it does not converge).
@@ -94,7 +94,7 @@ int runFigures(const FiguresOptions& o) {
 
   for (auto& [fig, sc] : scenarios) {
     const Stopwatch watch;
-    const Lattice lattice = Lattice::create(sc.object).value();
+    const Lattice lattice = Lattice::create(sc.problem.object).value();
     RenderOptions ro = applyRenderFlags(sc.render, o.flags);
     if (o.flags.width == 0 && o.flags.height == 0) {
       ro.width = 1280;
@@ -129,7 +129,7 @@ int runFigures(const FiguresOptions& o) {
                     : fmt::format("no path found in {:.0f} s", planned);
       }
       if (path) {
-        if (fig == 6 && path->dims != sc.object.dims)
+        if (fig == 6 && path->dims != sc.problem.object.dims)
           return badInput(o.l_hole_path + ": its lattice is not l_hole's");
         spec = pathSnapshots(sc, lattice, *path, ro);
         spec.caption = fig == 5 ? fmt::format(
@@ -145,8 +145,8 @@ int runFigures(const FiguresOptions& o) {
         // No path within the limit: the start and the goal, said plainly.
         spec.width = ro.width;
         spec.height = ro.height;
-        spec.states.push_back({shapeInWorld(lattice, sc.start), "start"});
-        spec.states.push_back({shapeInWorld(lattice, sc.goal), "goal"});
+        spec.states.push_back({shapeInWorld(lattice, sc.problem.start), "start"});
+        spec.states.push_back({shapeInWorld(lattice, sc.problem.goal), "goal"});
         spec.caption = fmt::format(
             "Fig. {}:  {}: NO PATH FOUND in {:.0f} s; the start (1, faint) and the goal (2) only",
             fig, sc.name, planned);

@@ -9,7 +9,8 @@
 
 #include "app/commands.h"
 #include "output/json_file.h"
-#include "output/plan_output.h"
+#include "output/path_file.h"
+#include "output/report_file.h"
 #include "scenario/scenario_world.h"
 
 namespace defvol::app {
@@ -60,7 +61,7 @@ PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const 
   };
   g_interrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
-  run.result = plan(planningProblem(sc), world, settings, callbacks);
+  run.result = plan(sc.problem, world, settings, callbacks);
   std::signal(SIGINT, previous);
   if (terminal)
     fmt::print(stderr, "\n");
@@ -74,7 +75,7 @@ PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const 
     return run;
   }
   if (r.status == PlanStatus::kSolved) {
-    if (auto ok = writeJsonFile(path_path, pathJson(sc, settings, result)); !ok) {
+    if (auto ok = writePathFile(path_path, sc, settings, result); !ok) {
       run.exit_code = badInput(ok.error().message);
       return run;
     }

@@ -11,6 +11,7 @@
 #include "app/render_options.h"
 #include "output/dense_path.h"
 #include "output/figures.h"
+#include "output/path_file.h"
 #include "output/render_pipeline.h"
 #include "render/png_io.h"
 #include "scenario/scenario_loader.h"
@@ -61,7 +62,7 @@ int renderPathOutputs(render::SceneRenderer& renderer, const Scenario& sc, const
     spec.frames = ro.frames;
     spec.width = ro.width;
     spec.height = ro.height;
-    spec.strain_range = ro.strain_colours ? sc.limits.strain : 0.0;
+    spec.strain_range = ro.strain_colours ? sc.problem.limits.strain : 0.0;
     spec.video = !flags.no_video;
     spec.progress = frameProgress;
     Result<FramesSummary> written = writeFrames(renderer, sc, lattice, frames, spec, out);
@@ -110,14 +111,14 @@ int runRender(const RenderCommandOptions& o) {
                                                   : ""));
   }
   const Scenario& sc = loaded.value();
-  if (sc.object.dims != p.dims) {
+  if (sc.problem.object.dims != p.dims) {
     return badInput(fmt::format(
         "{} holds a {}x{}x{} lattice but {} describes a {}x{}x{} one: render a path with the "
         "scenario it was planned for (--scenario FILE)",
-        o.path_json, p.dims[0], p.dims[1], p.dims[2], sc.path, sc.object.dims[0], sc.object.dims[1],
-        sc.object.dims[2]));
+        o.path_json, p.dims[0], p.dims[1], p.dims[2], sc.path, sc.problem.object.dims[0],
+        sc.problem.object.dims[1], sc.problem.object.dims[2]));
   }
-  Result<Lattice> lattice = Lattice::create(sc.object);
+  Result<Lattice> lattice = Lattice::create(sc.problem.object);
   assert(lattice.ok());
   auto renderer = makeRenderer(o.flags);
   if (!renderer)
@@ -147,7 +148,7 @@ int runRun(const RunOptions& o, const CLI::App& cmd) {
     return badInput(loaded.error().message);
   const Scenario& sc = loaded.value();
   const std::string out = o.out.empty() ? (fs::path("out") / sc.name).string() : o.out;
-  Result<Lattice> lattice = Lattice::create(sc.object);
+  Result<Lattice> lattice = Lattice::create(sc.problem.object);
   assert(lattice.ok());
   const RenderOptions ro = applyRenderFlags(sc.render, o.flags);
   // The renderer first: a machine that cannot render learns so before minutes of planning.
@@ -197,7 +198,7 @@ int runRun(const RunOptions& o, const CLI::App& cmd) {
   fmt::print("[2/2] rendering {} frames and the snapshot figure ({}x{})\n",
              o.flags.no_frames ? 0 : ro.frames, ro.width, ro.height);
   std::fflush(stdout);
-  const DensePath path = densePath(planned.result.path, sc.object);
+  const DensePath path = densePath(planned.result.path, sc.problem.object);
   const int code =
       renderPathOutputs(*renderer.value(), sc, lattice.value(), path, ro, o.flags, out);
   if (code == 0) {

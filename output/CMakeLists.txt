@@ -6,7 +6,8 @@ add_library(defvol_output STATIC
   dense_path.cpp
   figures.cpp
   json_file.cpp
-  plan_output.cpp
+  path_file.cpp
+  report_file.cpp
   render_pipeline.cpp
   render_scene.cpp
 )

@@ -77,8 +77,8 @@ std::string benchmarkLog(const Scenario& sc, const std::vector<BenchmarkVariant>
   out << "0 experiment properties\n";
   out << "Running on " << hostName() << "\n";
   out << "Starting at " << started << "\n";
-  out << "<<<|\nscenario " << sc.path << "\nlattice " << sc.object.dims[0] << "x"
-      << sc.object.dims[1] << "x" << sc.object.dims[2] << "\n|>>>\n";
+  out << "<<<|\nscenario " << sc.path << "\nlattice " << sc.problem.object.dims[0] << "x"
+      << sc.problem.object.dims[1] << "x" << sc.problem.object.dims[2] << "\n|>>>\n";
   out << "<<<|\n|>>>\n";
   out << variants.front().runs.front().seed << " is the random seed\n";
   out << limit << " seconds per run\n";

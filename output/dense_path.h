@@ -1,6 +1,6 @@
 #pragma once
 // A planned path as the renderer needs it: every dense state's configuration and its masses in
-// the world, read from path.json (plan_output.h) or taken from a PlanResult; and its resampling
+// the world, read from path.json (path_file.h) or taken from a PlanResult; and its resampling
 // at even spacing for animation frames and snapshots.
 #include <string>
 #include <vector>
@@ -19,10 +19,6 @@ struct DensePath {
   std::vector<Configuration> configurations;
   std::vector<Positions> world;  ///< #N by 3 mass positions per state
 };
-
-/// Reads and checks path.json: every error names the file, the state and the key, and what a
-/// valid file holds ("run defvol plan to make one").
-Result<DensePath> readPathFile(const std::string& path);
 
 /// From the planner's own result.
 DensePath densePath(const std::vector<PathState>& states, const LatticeSettings& object);

@@ -19,7 +19,7 @@ FigureSpec pathSnapshots(const Scenario& sc, const Lattice& lattice, const Dense
   spec.style = o.snapshot_style;
   spec.width = o.width;
   spec.height = o.height;
-  spec.strain_range = o.strain_colours ? sc.limits.strain : 0.0;
+  spec.strain_range = o.strain_colours ? sc.problem.limits.strain : 0.0;
   const std::vector<Positions> states = resamplePath(lattice, path, o.snapshots, stats);
   const int n = static_cast<int>(states.size());
   for (int i = 0; i < n; ++i) {
@@ -36,14 +36,14 @@ FigureSpec pathSnapshots(const Scenario& sc, const Lattice& lattice, const Dense
 }
 
 double strainRange(const Scenario& sc, double largest) {
-  if (!(largest > 0.0) || largest > 0.5 * sc.limits.strain)
-    return sc.limits.strain;
+  if (!(largest > 0.0) || largest > 0.5 * sc.problem.limits.strain)
+    return sc.problem.limits.strain;
   const double p = std::pow(10.0, std::floor(std::log10(largest)));
   for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
     if (m * p >= largest)
       return m * p;
   }
-  return sc.limits.strain;
+  return sc.problem.limits.strain;
 }
 
 Result<FigureSpec> shapeFigure(const Scenario& sc, const Lattice& lattice, const RenderOptions& o,

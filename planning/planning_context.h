@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "planning/configuration.h"
+#include "planning/planning_problem.h"
 #include "sim/collision_world.h"
 #include "sim/minimize.h"
 #include "sim/shape_checks.h"
@@ -76,18 +77,6 @@ struct PlanningStats {
 
   /// Adds the work counted by a worker's context (minimizations, collisions, edges, steps).
   void addWork(const PlanningStats& worker);
-};
-
-struct PlanningProblem {
-  LatticeSettings object;
-  ShapeLimits limits;
-  double clearance = 0.0;  ///< margin [m]
-  std::optional<Eigen::Isometry3d> anchor;
-  Configuration start, goal;
-  Bounds bounds;
-  /// Per obstacle: is it the base an anchored face A rests against? Its clearance is fixed by
-  /// the anchor, not by the path, so the path's clearance leaves it out (plan() fills it in).
-  std::vector<bool> anchor_base;
 };
 
 class PlanningContext {

@@ -13,6 +13,7 @@
 
 #include "core/units.h"
 #include "planning/configuration.h"
+#include "planning/planning_problem.h"
 #include "sim/fixed_masses.h"
 #include "sim/lattice.h"
 #include "sim/mesh_frame.h"
@@ -82,21 +83,17 @@ struct Scenario {
   Kind kind = Kind::kPlan;
   std::string path;  ///< the scenario file
   std::string name;  ///< the file's stem unless given
-  LatticeSettings object;
-  ShapeLimits limits;
-  double clearance = 0.0;                   ///< the smallest allowed distance to an obstacle [m]
-  std::optional<Eigen::Isometry3d> anchor;  ///< face A fixed in the world (5-D planning)
+  /// The object, its limits and margin, the anchor; for kPlan also the start, goal and bounds.
+  PlanningProblem problem;
   std::vector<Obstacle> obstacles;
   // kPlan
-  Configuration start, goal;
   SourceLocation start_where, goal_where;
-  Bounds bounds;
   PlannerSettings planner;
   // kShapes
   std::vector<ShapeCase> shapes;
   RenderOptions render;
 
-  bool anchored() const { return anchor.has_value(); }
+  bool anchored() const { return problem.anchored(); }
 };
 
 }  // namespace defvol

@@ -121,11 +121,11 @@ LatticeSettings readObject(const Field& field) {
 void readLimits(const Field& field, Scenario& sc) {
   const Fields f(field, {"strain", "curvature", "clearance"});
   if (f.has("strain"))
-    sc.limits.strain = f.get("strain").number(0.0, 1.0, true);
+    sc.problem.limits.strain = f.get("strain").number(0.0, 1.0, true);
   if (f.has("curvature"))
-    sc.limits.curvature = f.get("curvature").number(0.0, kInf, true);
+    sc.problem.limits.curvature = f.get("curvature").number(0.0, kInf, true);
   if (f.has("clearance"))
-    sc.clearance = f.get("clearance").number(0.0, kInf);
+    sc.problem.clearance = f.get("clearance").number(0.0, kInf);
 }
 
 // ---- obstacles --------------------------------------------------------------------------------
@@ -256,18 +256,18 @@ void readBounds(const Field& field, Scenario& sc) {
   for (int d = 0; d < 5; ++d) {
     const auto [lo, hi] = c.get(kConstraintKeys[d]).range();
     const double unit = d >= 3 ? kDegree : 1.0;
-    sc.bounds.constraint_min[d] = lo * unit;
-    sc.bounds.constraint_max[d] = hi * unit;
+    sc.problem.bounds.constraint_min[d] = lo * unit;
+    sc.problem.bounds.constraint_max[d] = hi * unit;
   }
   if (sc.anchored()) {
     f.forbid({"position"}, "the object is anchored, so face A does not move");
     return;
   }
   const Fields p(f.get("position"), {"min", "max"});
-  sc.bounds.position_min = p.get("min").vec3();
-  sc.bounds.position_max = p.get("max").vec3();
+  sc.problem.bounds.position_min = p.get("min").vec3();
+  sc.problem.bounds.position_max = p.get("max").vec3();
   for (int a = 0; a < 3; ++a) {
-    if (sc.bounds.position_min[a] > sc.bounds.position_max[a])
+    if (sc.problem.bounds.position_min[a] > sc.problem.bounds.position_max[a])
       p.get("max").fail("max is below min along axis " + std::to_string(a), "min <= max");
   }
 }
@@ -278,7 +278,7 @@ void checkInBounds(const Field& config_field, const Configuration& cfg, const Sc
   const Fields f(config_field, {"constraint", "position", "rpy", "quaternion"});
   const auto v = constraintValues(cfg.constraint);
   for (int d = 0; d < 5; ++d) {
-    const double lo = sc.bounds.constraint_min[d], hi = sc.bounds.constraint_max[d];
+    const double lo = sc.problem.bounds.constraint_min[d], hi = sc.problem.bounds.constraint_max[d];
     if (v[d] >= lo - 1e-12 && v[d] <= hi + 1e-12)
       continue;
     const double unit = d >= 3 ? kDegree : 1.0;
@@ -297,13 +297,14 @@ void checkInBounds(const Field& config_field, const Configuration& cfg, const Sc
     return;
   const Eigen::Vector3d p = cfg.pose.translation();
   for (int a = 0; a < 3; ++a) {
-    if (p[a] >= sc.bounds.position_min[a] - 1e-12 && p[a] <= sc.bounds.position_max[a] + 1e-12)
+    if (p[a] >= sc.problem.bounds.position_min[a] - 1e-12 &&
+        p[a] <= sc.problem.bounds.position_max[a] + 1e-12)
       continue;
     f.get("position")
         .fail(std::string("the ") + which + " is outside the bounds: " + "xyz"[a] + " = " +
                   formatNumber(p[a]) + " is not in bounds.position [" +
-                  formatNumber(sc.bounds.position_min[a]) + ", " +
-                  formatNumber(sc.bounds.position_max[a]) + "]",
+                  formatNumber(sc.problem.bounds.position_min[a]) + ", " +
+                  formatNumber(sc.problem.bounds.position_max[a]) + "]",
               "a position inside the bounds, or wider bounds");
   }
 }
@@ -489,8 +490,8 @@ Scenario readScenario(const Field& root, const std::string& path) {
     sc.kind = f.get("kind").word({"plan", "shapes"}) == "plan" ? Scenario::Kind::kPlan
                                                                : Scenario::Kind::kShapes;
 
-  sc.object = readObject(f.get("object"));
-  Result<Lattice> lattice = Lattice::create(sc.object);
+  sc.problem.object = readObject(f.get("object"));
+  Result<Lattice> lattice = Lattice::create(sc.problem.object);
   if (!lattice)
     f.get("object").fail(lattice.error().message);
   if (f.has("limits"))
@@ -518,18 +519,18 @@ Scenario readScenario(const Field& root, const std::string& path) {
   f.forbid({"shapes"}, "'shapes' belongs to 'kind: shapes' scenarios; this one plans");
   if (f.has("anchor")) {
     const Fields a(f.get("anchor"), {"position", "rpy", "quaternion"});
-    sc.anchor = readPose(a);
+    sc.problem.anchor = readPose(a);
   }
   const Field start = f.get("start"), goal = f.get("goal");
-  sc.start = readConfiguration(start, lattice.value(), sc.anchored());
-  sc.goal = readConfiguration(goal, lattice.value(), sc.anchored());
+  sc.problem.start = readConfiguration(start, lattice.value(), sc.anchored());
+  sc.problem.goal = readConfiguration(goal, lattice.value(), sc.anchored());
   sc.start_where = start.where();
   sc.goal_where = goal.where();
   if (sc.anchored())
-    sc.start.pose = sc.goal.pose = *sc.anchor;
+    sc.problem.start.pose = sc.problem.goal.pose = *sc.problem.anchor;
   readBounds(f.get("bounds"), sc);
-  checkInBounds(start, sc.start, sc, "start");
-  checkInBounds(goal, sc.goal, sc, "goal");
+  checkInBounds(start, sc.problem.start, sc, "start");
+  checkInBounds(goal, sc.problem.goal, sc, "goal");
   if (f.has("planner"))
     readPlanner(f.get("planner"), sc.planner);
   return sc;

@@ -87,7 +87,7 @@ TEST(Corridor, ThreadsTheLHole) {
   CollisionWorld world;
   addObstacles(sc, world);
   CorridorSettings settings;
-  settings.min_clearance = 0.5 * std::hypot(0.04, 0.04) + sc.clearance;
+  settings.min_clearance = 0.5 * std::hypot(0.04, 0.04) + sc.problem.clearance;
   settings.cell = settings.min_clearance;
   const Eigen::Vector3d from(0, 0, 0.8), to(0.85, 0, 0);  // start's and goal's centroids
   const Eigen::AlignedBox3d box(Eigen::Vector3d(-1.2, -1.2, -0.9), Eigen::Vector3d(1.2, 1.2, 1.8));

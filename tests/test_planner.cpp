@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "output/plan_output.h"
+#include "output/path_file.h"
 #include "planning/path_recheck.h"
 #include "planning/planner.h"
 #include "planning/planner_algorithms.h"
@@ -37,7 +37,7 @@ PlannerSettings generous(PlannerSettings s) {
 PlanResult planScenario(const Scenario& sc, const PlannerSettings& settings) {
   CollisionWorld world;
   addObstacles(sc, world);
-  return plan(planningProblem(sc), world, settings);
+  return plan(sc.problem, world, settings);
 }
 
 // Every dense state of a solved plan, re-checked with fresh objects (path_recheck.h): nothing
@@ -47,14 +47,14 @@ void expectPathHoldsUp(const Scenario& sc, const PlanResult& r) {
   CollisionWorld world;
   addObstacles(sc, world);
   const std::vector<std::string> problems =
-      recheckPath(planningProblem(sc), world, stepBound(sc.object.spacing, sc.planner.resolution),
+      recheckPath(sc.problem, world, stepBound(sc.problem.object.spacing, sc.planner.resolution),
                   r.path)
           .problems;
   EXPECT_TRUE(problems.empty()) << problems.size() << " problem(s), the first: " << problems[0];
   // Smoothing never makes the path longer or its energy higher.
   EXPECT_LE(r.report.length, r.report.length_before_smoothing);
   EXPECT_LE(r.report.max_energy, r.report.max_energy_before_smoothing * (1.0 + 1e-9));
-  EXPECT_GE(r.report.min_clearance, sc.clearance);
+  EXPECT_GE(r.report.min_clearance, sc.problem.clearance);
 }
 
 TEST(Planner, SmallScenarioPathHoldsUpWhenRecheckedFromScratch) {
@@ -69,16 +69,16 @@ TEST(Planner, RecheckFindsAShapeOffEquilibriumAJumpAndAMissingGoal) {
   const PlanResult r = planScenario(sc, generous(sc.planner));
   ASSERT_EQ(r.report.status, PlanStatus::kSolved) << r.report.message;
   ASSERT_GE(r.path.size(), 4u);
-  const double bound = stepBound(sc.object.spacing, sc.planner.resolution);
+  const double bound = stepBound(sc.problem.object.spacing, sc.planner.resolution);
   const auto problems = [&](const std::vector<PathState>& path) {
     CollisionWorld world;
     addObstacles(sc, world);
-    return recheckPath(planningProblem(sc), world, bound, path).problems;
+    return recheckPath(sc.problem, world, bound, path).problems;
   };
   {
     CollisionWorld world;
     addObstacles(sc, world);
-    const PathRecheck good = recheckPath(planningProblem(sc), world, bound, r.path);
+    const PathRecheck good = recheckPath(sc.problem, world, bound, r.path);
     ASSERT_TRUE(good.holdsUp()) << good.problems[0];
     EXPECT_TRUE(good.marginal.empty()) << good.marginal[0];  // far from any snap-through
   }
@@ -208,7 +208,7 @@ TEST(Planner, SealedGoalEndsWithNoPathWithinTheTimeLimit) {
 
 TEST(Planner, InvalidStartOrGoalIsReportedBeforePlanning) {
   const Scenario sc = smallPost();
-  PlanningProblem problem = planningProblem(sc);
+  PlanningProblem problem = sc.problem;
   CollisionWorld world;
   addObstacles(sc, world);
 
@@ -248,10 +248,10 @@ TEST(Planner, SolvesTheSmallScenarioForMostSeeds) {
 // still fails to do in l_hole's time budget.)
 TEST(Planner, TheLHoleIsPassableWithBending) {
   const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
-  const Lattice lattice = Lattice::create(sc.object).value();
+  const Lattice lattice = Lattice::create(sc.problem.object).value();
   CollisionWorld world;
   addObstacles(sc, world);
-  PlanningContext ctx(lattice, planningProblem(sc), world, sc.planner);
+  PlanningContext ctx(lattice, sc.problem, world, sc.planner);
   const double deg = M_PI / 180.0;
   const auto at = [&](PipeConstraint c, Eigen::Vector3d p, double pitch) {
     Configuration cfg;
@@ -262,13 +262,13 @@ TEST(Planner, TheLHoleIsPassableWithBending) {
   };
   const PipeConstraint rest = PipeConstraint::rest(lattice);
   const std::vector<Configuration> chain = {
-      sc.start,
+      sc.problem.start,
       at(rest, {0, 0, 0.75}, 90),                                  // hanging in the vertical leg
       at({0.359, 0, 0.359, 0, 90 * deg}, {-0.075, 0, 0.284}, 90),  // B turned into the corner
       at({0.275, 0, 0.443, 0, 90 * deg}, {-0.075, 0, 0.2}, 90),    // B along the horizontal leg
       at({0.45, 0, 0.38, 0, 50 * deg}, {0, 0, 0.04}, 45),          // A at the corner
       at(rest, {-0.05, 0, 0}, 0),                                  // straight in the horizontal leg
-      sc.goal};
+      sc.problem.goal};
   for (size_t k = 0; k + 1 < chain.size(); ++k) {
     SCOPED_TRACE("segment " + std::to_string(k));
     const Deformation from = ctx.deformation(chain[k].constraint);
@@ -287,23 +287,23 @@ TEST(Planner, TheLHoleIsPassableWithBending) {
 // the probe (it is on in the scenario's settings).
 TEST(Planner, BlendProbeTurnsDownAMotionThroughTheSolidWithoutMinimizing) {
   const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
-  const Lattice lattice = Lattice::create(sc.object).value();
+  const Lattice lattice = Lattice::create(sc.problem.object).value();
   CollisionWorld world;
   addObstacles(sc, world);
   for (const bool probe : {true, false}) {
     SCOPED_TRACE(probe ? "probe on" : "probe off");
     PlannerSettings settings = sc.planner;
     settings.blend_probe = probe;
-    PlanningContext ctx(lattice, planningProblem(sc), world, settings);
-    Configuration goal = sc.goal;
+    PlanningContext ctx(lattice, sc.problem, world, settings);
+    Configuration goal = sc.problem.goal;
     goal.constraint.x -= 0.01;
-    const Deformation from = ctx.deformation(sc.start.constraint);
+    const Deformation from = ctx.deformation(sc.problem.start.constraint);
     const Deformation to = ctx.deformation(goal.constraint);
     ASSERT_TRUE(to.valid()) << toString(to.verdict);
     ASSERT_TRUE(ctx.collisionFree(to.shape, goal.pose));
-    EXPECT_TRUE(blendCollides(ctx, sc.start, from.shape, goal, to.shape));
+    EXPECT_TRUE(blendCollides(ctx, sc.problem.start, from.shape, goal, to.shape));
     const long before = ctx.stats.minimizations;
-    const LocalPlan plan = planLocally(ctx, sc.start, from, goal, &to.shape);
+    const LocalPlan plan = planLocally(ctx, sc.problem.start, from, goal, &to.shape);
     if (probe) {
       EXPECT_EQ(plan.rejection, Rejection::kBlendCollides);
       EXPECT_EQ(ctx.stats.minimizations, before);

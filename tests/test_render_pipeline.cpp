@@ -109,12 +109,12 @@ TEST(SceneFromScenario, FloorSlabClampsAndArrows) {
 
   Result<Scenario> plate = loadScenario(std::string(SCENARIO_DIR) + "/plate_poke.yaml");
   ASSERT_TRUE(plate.ok());
-  const Lattice lat = Lattice::create(plate.value().object).value();
+  const Lattice lat = Lattice::create(plate.value().problem.object).value();
   // Two held faces, one poked mass: two clamps and an arrow.
   EXPECT_EQ(constraintMarks(lat, plate.value().shapes.front()).size(), 3u);
   Result<Scenario> pipe = loadScenario(std::string(SCENARIO_DIR) + "/pipe_compress.yaml");
   ASSERT_TRUE(pipe.ok());
-  const Lattice pipe_lat = Lattice::create(pipe.value().object).value();
+  const Lattice pipe_lat = Lattice::create(pipe.value().problem.object).value();
   EXPECT_EQ(constraintMarks(pipe_lat, pipe.value().shapes.front()).size(), 2u);
 }
 

@@ -107,10 +107,10 @@ TEST(ScenarioLoader, UnitsRotationsPathsAndDefaults) {
   EXPECT_EQ(sc.name, "scenario");  // the file's stem when no name is given
   EXPECT_EQ(sc.kind, Scenario::Kind::kPlan);
   EXPECT_FALSE(sc.anchored());
-  EXPECT_EQ(sc.object.dims, (std::array<int, 3>{6, 3, 3}));
-  EXPECT_DOUBLE_EQ(sc.object.material.lambda, 1.0e6);
-  EXPECT_DOUBLE_EQ(sc.object.zeta, 0.5);
-  EXPECT_DOUBLE_EQ(sc.limits.strain, ShapeLimits{}.strain);
+  EXPECT_EQ(sc.problem.object.dims, (std::array<int, 3>{6, 3, 3}));
+  EXPECT_DOUBLE_EQ(sc.problem.object.material.lambda, 1.0e6);
+  EXPECT_DOUBLE_EQ(sc.problem.object.zeta, 0.5);
+  EXPECT_DOUBLE_EQ(sc.problem.limits.strain, ShapeLimits{}.strain);
   EXPECT_EQ(sc.planner.seed, 1u);
 
   ASSERT_EQ(sc.obstacles.size(), 2u);
@@ -128,14 +128,14 @@ TEST(ScenarioLoader, UnitsRotationsPathsAndDefaults) {
   EXPECT_EQ(sc.obstacles[1].size, Eigen::Vector3d(0.2, 0.4, 0.6));
 
   // Roll-pitch-yaw in degrees: pitch 90° turns the pipe's +x to −z.
-  EXPECT_TRUE((sc.start.pose.linear() * Eigen::Vector3d::UnitX())
+  EXPECT_TRUE((sc.problem.start.pose.linear() * Eigen::Vector3d::UnitX())
                   .isApprox(-Eigen::Vector3d::UnitZ(), 1e-12));
-  EXPECT_DOUBLE_EQ(sc.start.constraint.x, 0.25);  // rest: (nx − 1) lx
-  EXPECT_NEAR(sc.goal.constraint.theta, 30 * kPi / 180, 1e-15);
-  EXPECT_NEAR(sc.goal.constraint.phi, -10 * kPi / 180, 1e-15);
-  EXPECT_DOUBLE_EQ(sc.goal.constraint.z, 0.0);
-  EXPECT_NEAR(sc.bounds.constraint_max[3], kPi / 2, 1e-15);
-  EXPECT_EQ(sc.bounds.position_min, Eigen::Vector3d(-1, -1, -1));
+  EXPECT_DOUBLE_EQ(sc.problem.start.constraint.x, 0.25);  // rest: (nx − 1) lx
+  EXPECT_NEAR(sc.problem.goal.constraint.theta, 30 * kPi / 180, 1e-15);
+  EXPECT_NEAR(sc.problem.goal.constraint.phi, -10 * kPi / 180, 1e-15);
+  EXPECT_DOUBLE_EQ(sc.problem.goal.constraint.z, 0.0);
+  EXPECT_NEAR(sc.problem.bounds.constraint_max[3], kPi / 2, 1e-15);
+  EXPECT_EQ(sc.problem.bounds.position_min, Eigen::Vector3d(-1, -1, -1));
 }
 
 TEST(ScenarioLoader, AnchoredConfigurationsTakeTheAnchorsPose) {
@@ -151,9 +151,9 @@ TEST(ScenarioLoader, AnchoredConfigurationsTakeTheAnchorsPose) {
   text += "anchor:\n  position: [0.1, 0.2, 0.3]\n  rpy: [0, 0, 45]\n";
   const Scenario sc = loadText(text);
   ASSERT_TRUE(sc.anchored());
-  EXPECT_TRUE(sc.start.pose.isApprox(*sc.anchor));
-  EXPECT_TRUE(sc.goal.pose.isApprox(*sc.anchor));
-  EXPECT_TRUE(sc.anchor->translation().isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+  EXPECT_TRUE(sc.problem.start.pose.isApprox(*sc.problem.anchor));
+  EXPECT_TRUE(sc.problem.goal.pose.isApprox(*sc.problem.anchor));
+  EXPECT_TRUE(sc.problem.anchor->translation().isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
 }
 
 TEST(ScenarioLoader, PokedPlateHoldsTwoFacesAndMovesOneMass) {
@@ -166,7 +166,7 @@ shapes:
   - constraint: {x: 0.35}
 )");
   ASSERT_EQ(sc.shapes.size(), 2u);
-  const Lattice lattice = Lattice::create(sc.object).value();
+  const Lattice lattice = Lattice::create(sc.problem.object).value();
   const FixedMasses& fixed = sc.shapes[0].fixed;
   ASSERT_EQ(fixed.indices.size(), 2u * 4u * 3u + 1u);
   for (size_t r = 0; r + 1 < fixed.indices.size(); ++r) {
@@ -204,7 +204,7 @@ Loaded loadShipped(const std::string& name) {
     ADD_FAILURE() << r.error().message;
     std::abort();
   }
-  Lattice lattice = Lattice::create(r.value().object).value();
+  Lattice lattice = Lattice::create(r.value().problem.object).value();
   return {std::move(r).value(), std::move(lattice)};
 }
 
@@ -222,7 +222,7 @@ void expectEachLoadsAndIsValid(const std::vector<std::string>& names) {
     std::vector<std::pair<FixedMasses, Positions>> cases;
     std::vector<Eigen::Isometry3d> poses;
     if (sc.kind == Scenario::Kind::kPlan) {
-      for (const Configuration* c : {&sc.start, &sc.goal}) {
+      for (const Configuration* c : {&sc.problem.start, &sc.problem.goal}) {
         cases.emplace_back(c->constraint.fixedMasses(l.lattice),
                            hermiteGuess(l.lattice, c->constraint));
         poses.push_back(c->pose);
@@ -234,13 +234,14 @@ void expectEachLoadsAndIsValid(const std::vector<std::string>& names) {
       }
     }
     for (size_t i = 0; i < cases.size(); ++i) {
-      const ConfigurationReport r = checkConfiguration(
-          solver, cases[i].first, cases[i].second, poses[i], &world, sc.limits, sc.clearance, 1.0);
+      const ConfigurationReport r =
+          checkConfiguration(solver, cases[i].first, cases[i].second, poses[i], &world,
+                             sc.problem.limits, sc.problem.clearance, 1.0);
       std::string why;
       for (const auto& p : r.problems)
         why += p + "; ";
       EXPECT_TRUE(r.valid) << "configuration " << i << ": " << why;
-      EXPECT_GE(r.clearance, sc.clearance);
+      EXPECT_GE(r.clearance, sc.problem.clearance);
     }
   }
 }
@@ -327,23 +328,25 @@ LineCheck checkLine(const Loaded& l, const PipeConstraint& a, const PipeConstrai
                            a.theta + t * (b.theta - a.theta), a.phi + t * (b.phi - a.phi)};
     const SolveResult r = solver.solve(c.fixedMasses(l.lattice), shape);
     shape = r.positions;
-    out.all_valid = out.all_valid && r.converged() && checkShape(l.lattice, shape).valid(sc.limits);
-    world.updateLattice(shape, sc.start.pose);
-    out.colliding += world.inCollision(sc.clearance);
+    out.all_valid =
+        out.all_valid && r.converged() && checkShape(l.lattice, shape).valid(sc.problem.limits);
+    world.updateLattice(shape, sc.problem.start.pose);
+    out.colliding += world.inCollision(sc.problem.clearance);
   }
   return out;
 }
 
 bool straightLineCollides(const std::string& name) {
   const Loaded l = loadShipped(name);
-  return checkLine(l, l.scenario.start.constraint, l.scenario.goal.constraint).colliding > 0;
+  return checkLine(l, l.scenario.problem.start.constraint, l.scenario.problem.goal.constraint)
+             .colliding > 0;
 }
 
 // cable_clips' comment: from the goal, face B raised straight up drifts the cable into clip 1's
 // wall; raised 0.2 m while moved 0.04 m along x and -0.04 m along y, it comes out of both clips.
 TEST(SuiteScenes, CableClipsGoalLiftsOutOfBothClipsOnlyWithADrift) {
   const Loaded l = loadShipped("suite/cable_clips.yaml");
-  const PipeConstraint goal = l.scenario.goal.constraint;
+  const PipeConstraint goal = l.scenario.problem.goal.constraint;
   PipeConstraint up = goal, lifted = goal;
   up.z += 0.2;
   lifted.x += 0.04;
@@ -373,15 +376,16 @@ TEST(ShippedScenarios, TheLHoleIsTheOnlyWayAndTooTightForTheRigidPipe) {
   const Loaded l = loadShipped("l_hole.yaml");
   const Scenario& sc = l.scenario;
   // The corner bound of the file's comments, from the scenario's own numbers.
-  const double w = 0.22, t = sc.object.spacing[1] * (sc.object.dims[1] - 1);
+  const double w = 0.22, t = sc.problem.object.spacing[1] * (sc.problem.object.dims[1] - 1);
   const double planar = 2.0 * (std::sqrt(2.0) * w - t);
   const double bound = std::hypot(planar, w - t);
   EXPECT_GT(l.lattice.length(), bound * 1.04);  // 0.60 against 0.571: 5 % too long
   // Face A may not go far enough from the centre for the pipe to reach round the plate's edge.
-  const double reach =
-      std::max({std::abs(sc.bounds.position_min.x()), std::abs(sc.bounds.position_max.x()),
-                std::abs(sc.bounds.position_min.y()), std::abs(sc.bounds.position_max.y())}) +
-      l.lattice.length();
+  const double reach = std::max({std::abs(sc.problem.bounds.position_min.x()),
+                                 std::abs(sc.problem.bounds.position_max.x()),
+                                 std::abs(sc.problem.bounds.position_min.y()),
+                                 std::abs(sc.problem.bounds.position_max.y())}) +
+                       l.lattice.length();
   EXPECT_LT(reach, 1.3 - 0.05);
 
   // ... but bent it fits the corner: the configuration of the file's comments is valid, with
@@ -396,22 +400,23 @@ TEST(ShippedScenarios, TheLHoleIsTheOnlyWayAndTooTightForTheRigidPipe) {
   ShapeSolver solver(l.lattice, SolverSettings{});
   const ConfigurationReport r = checkConfiguration(
       solver, corner.constraint.fixedMasses(l.lattice), hermiteGuess(l.lattice, corner.constraint),
-      corner.pose, &world, sc.limits, sc.clearance, 1.0);
+      corner.pose, &world, sc.problem.limits, sc.problem.clearance, 1.0);
   std::string why;
   for (const auto& p : r.problems)
     why += p + "; ";
   EXPECT_TRUE(r.valid) << why;
-  EXPECT_GT(r.clearance, 2.0 * sc.clearance);
+  EXPECT_GT(r.clearance, 2.0 * sc.problem.clearance);
 }
 
 TEST(ShippedScenarios, TheJoggleWallsCornersAreTooTightForTheRigidPipeButBentItFits) {
   const Loaded l = loadShipped("suite/joggle_wall.yaml");
   const Scenario& sc = l.scenario;
-  const double w = 0.22, t = sc.object.spacing[1] * (sc.object.dims[1] - 1);
+  const double w = 0.22, t = sc.problem.object.spacing[1] * (sc.problem.object.dims[1] - 1);
   EXPECT_GT(l.lattice.length(), std::hypot(2.0 * (std::sqrt(2.0) * w - t), w - t) * 1.04);
   // Face A's bounds keep the pipe from reaching round the wall's edges (1.3 from the centre).
   for (int a : {0, 2}) {
-    EXPECT_LT(std::max(std::abs(sc.bounds.position_min[a]), std::abs(sc.bounds.position_max[a])) +
+    EXPECT_LT(std::max(std::abs(sc.problem.bounds.position_min[a]),
+                       std::abs(sc.problem.bounds.position_max[a])) +
                   l.lattice.length(),
               1.3 - 0.05);
   }
@@ -436,12 +441,12 @@ TEST(ShippedScenarios, TheJoggleWallsCornersAreTooTightForTheRigidPipeButBentItF
     pose.translation() = centre + turn * l_hole_corner.translation();
     const ConfigurationReport r =
         checkConfiguration(solver, bent.fixedMasses(l.lattice), hermiteGuess(l.lattice, bent), pose,
-                           &world, sc.limits, sc.clearance, 1.0);
+                           &world, sc.problem.limits, sc.problem.clearance, 1.0);
     std::string why;
     for (const auto& p : r.problems)
       why += p + "; ";
     EXPECT_TRUE(r.valid) << "corner at x = " << centre.x() << ": " << why;
-    EXPECT_GT(r.clearance, 2.0 * sc.clearance);
+    EXPECT_GT(r.clearance, 2.0 * sc.problem.clearance);
   }
 }
 
@@ -450,7 +455,8 @@ TEST(ShippedScenarios, TheEndOnHolePassesTheStraightPipeEndOn) {
   const Scenario& sc = l.scenario;
   // Face A's bounds keep the pipe from reaching round the wall's edges (1.2 from the hole).
   for (int a : {1, 2}) {
-    EXPECT_LT(std::max(std::abs(sc.bounds.position_min[a]), std::abs(sc.bounds.position_max[a])) +
+    EXPECT_LT(std::max(std::abs(sc.problem.bounds.position_min[a]),
+                       std::abs(sc.problem.bounds.position_max[a])) +
                   l.lattice.length() + 0.035,
               1.2);
   }
@@ -464,7 +470,7 @@ TEST(ShippedScenarios, TheEndOnHolePassesTheStraightPipeEndOn) {
   through.translation() << -0.4, 0.0, 0.0;
   const ConfigurationReport r =
       checkConfiguration(solver, rest.fixedMasses(l.lattice), hermiteGuess(l.lattice, rest),
-                         through, &world, sc.limits, sc.clearance, 1.0);
+                         through, &world, sc.problem.limits, sc.problem.clearance, 1.0);
   EXPECT_TRUE(r.valid);
   EXPECT_GT(r.clearance, 0.04);  // (0.14 - 0.05) / 2 = 0.045 on every side
 }
@@ -488,7 +494,7 @@ ConfigurationReport checkAt(const Loaded& l, const PipeConstraint& c, const Eige
   world.setLattice(l.lattice);
   ShapeSolver solver(l.lattice, SolverSettings{});
   return checkConfiguration(solver, c.fixedMasses(l.lattice), hermiteGuess(l.lattice, c), pose,
-                            &world, sc.limits, sc.clearance, 1.0);
+                            &world, sc.problem.limits, sc.problem.clearance, 1.0);
 }
 
 std::string problems(const ConfigurationReport& r) {
@@ -509,7 +515,7 @@ Eigen::Isometry3d placed(const Eigen::Vector3d& position, double yaw_deg) {
 TEST(SuiteScenes, TheCrankedDuctsCornersAreTooTightForTheRigidPipeButBentItFits) {
   const Loaded l = loadShipped("suite/cranked_duct.yaml");
   const Scenario& sc = l.scenario;
-  const double w = 0.22, t = sc.object.spacing[1] * (sc.object.dims[1] - 1);
+  const double w = 0.22, t = sc.problem.object.spacing[1] * (sc.problem.object.dims[1] - 1);
   EXPECT_GT(l.lattice.length(), std::hypot(2.0 * (std::sqrt(2.0) * w - t), w - t) * 1.04);
   // l_hole's corner configuration turned to each bend: in along +y and up +z round the origin,
   // then up +z and out along +x round (0, 0, 0.8) (the file's comments give both poses).
@@ -521,7 +527,7 @@ TEST(SuiteScenes, TheCrankedDuctsCornersAreTooTightForTheRigidPipeButBentItFits)
     const ConfigurationReport r = checkAt(l, bent, pose);
     EXPECT_TRUE(r.valid) << "corner with face A at " << pose.translation().transpose() << ": "
                          << problems(r);
-    EXPECT_GT(r.clearance, 2.0 * sc.clearance);
+    EXPECT_GT(r.clearance, 2.0 * sc.problem.clearance);
   }
   // The straight pipe across the first bend at 45 degrees (along +y and +z), centred on the
   // corner, collides: it does not simply turn there.
@@ -574,11 +580,12 @@ TEST(SuiteScenes, TheGrommetPlatesGoalPassesItsHole) {
   const Loaded l = loadShipped("suite/grommet_plate.yaml");
   const Scenario& sc = l.scenario;
   // Against the plate alone (the base is 0.01 behind face A): 0.03 on each side in the hole.
-  const ConfigurationReport r = checkAt(l, sc.goal.constraint, sc.goal.pose, {"plate"});
+  const ConfigurationReport r =
+      checkAt(l, sc.problem.goal.constraint, sc.problem.goal.pose, {"plate"});
   EXPECT_TRUE(r.valid) << problems(r);
   EXPECT_GT(r.clearance, 0.02);
   // The start is on the anchor's side of the plate, clear of it.
-  EXPECT_TRUE(checkAt(l, sc.start.constraint, sc.start.pose, {"plate"}).valid);
+  EXPECT_TRUE(checkAt(l, sc.problem.start.constraint, sc.problem.start.pose, {"plate"}).valid);
   // On the way in: the end pushed s through the hole (centre c, axis at yaw a0), face B turned
   // from the hole's axis towards the goal's 60 degrees in proportion; valid, with room.
   const Eigen::Vector2d c(0.9062, 0.4457);
@@ -587,7 +594,7 @@ TEST(SuiteScenes, TheGrommetPlatesGoalPassesItsHole) {
     const double tb = a0 + s / s_goal * (60.0 - a0), m = (a0 + tb) / 2 * kPi / 180;
     const PipeConstraint in{c.x() + s * std::cos(m), c.y() + s * std::sin(m), 0.0, tb * kPi / 180,
                             0.0};
-    const ConfigurationReport w = checkAt(l, in, sc.goal.pose, {"plate"});
+    const ConfigurationReport w = checkAt(l, in, sc.problem.goal.pose, {"plate"});
     EXPECT_TRUE(w.valid) << "pushed " << s << " through: " << problems(w);
     EXPECT_GT(w.clearance, 0.02) << "pushed " << s << " through";
   }
@@ -607,7 +614,8 @@ TEST(SuiteScenes, TheFlatSlotPassesTheStripOnlyRolledFlat) {
   // Face A's bounds keep the strip from reaching round the wall's edges (1.2 from the slot).
   const Scenario& sc = l.scenario;
   for (int a : {1, 2}) {
-    EXPECT_LT(std::max(std::abs(sc.bounds.position_min[a]), std::abs(sc.bounds.position_max[a])) +
+    EXPECT_LT(std::max(std::abs(sc.problem.bounds.position_min[a]),
+                       std::abs(sc.problem.bounds.position_max[a])) +
                   std::hypot(l.lattice.length(), 0.1, 0.015),
               1.2 - 0.05);
   }

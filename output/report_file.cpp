@@ -1,68 +1,10 @@
-#include "output/plan_output.h"
+#include "output/report_file.h"
 
-#include <cmath>
-#include <filesystem>
+#include <algorithm>
 
-#include "core/units.h"
 #include "planning/planner_algorithms.h"
 
 namespace defvol {
-
-PlanningProblem planningProblem(const Scenario& sc) {
-  PlanningProblem p;
-  p.object = sc.object;
-  p.limits = sc.limits;
-  p.clearance = sc.clearance;
-  p.anchor = sc.anchor;
-  p.start = sc.start;
-  p.goal = sc.goal;
-  p.bounds = sc.bounds;
-  return p;
-}
-
-nlohmann::json configurationJson(const Configuration& c) {
-  const PipeConstraint& k = c.constraint;
-  const Eigen::Quaterniond q(c.pose.linear());
-  const Eigen::Vector3d p = c.pose.translation();
-  return {{"constraint",
-           {{"x", k.x},
-            {"y", k.y},
-            {"z", k.z},
-            {"theta", k.theta * kDegreesPerRadian},
-            {"phi", k.phi * kDegreesPerRadian}}},
-          {"position", {p.x(), p.y(), p.z()}},
-          {"quaternion", {q.w(), q.x(), q.y(), q.z()}}};
-}
-
-nlohmann::json pathJson(const Scenario& sc, const PlannerSettings& settings,
-                        const PlanResult& result) {
-  const auto& sp = sc.object.spacing;
-  nlohmann::json j;
-  j["scenario"] = sc.name;
-  // Absolute, so that `defvol render` finds the obstacles from any working directory.
-  j["scenario_file"] = std::filesystem::absolute(sc.path).lexically_normal().string();
-  j["seed"] = settings.seed;
-  j["lattice"] = {sc.object.dims[0], sc.object.dims[1], sc.object.dims[2]};
-  j["spacing"] = {sp[0], sp[1], sp[2]};
-  j["anchored"] = sc.anchored();
-  j["step_bound"] = stepBound(sp, settings.resolution);
-  j["waypoints"] = nlohmann::json::array();
-  for (const Configuration& c : result.waypoints)
-    j["waypoints"].push_back(configurationJson(c));
-  j["states"] = nlohmann::json::array();
-  for (const PathState& s : result.path) {
-    nlohmann::json state = configurationJson(s.configuration);
-    state["energy"] = s.energy;
-    nlohmann::json positions = nlohmann::json::array();
-    for (Eigen::Index i = 0; i < s.shape.rows(); ++i) {
-      const Eigen::Vector3d x = s.configuration.pose * s.shape.row(i).transpose();
-      positions.push_back({x.x(), x.y(), x.z()});
-    }
-    state["positions"] = std::move(positions);
-    j["states"].push_back(std::move(state));
-  }
-  return j;
-}
 
 nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
                           const PlanResult& result) {
@@ -75,10 +17,13 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
   if (!r.message.empty())
     j["message"] = r.message;
   // The object as planned: a report read on its own says which energy its shapes minimize.
-  j["object"] = {{"model", sc.object.modelName()},
-                 {"lattice", {sc.object.dims[0], sc.object.dims[1], sc.object.dims[2]}},
-                 {"spacing", {sc.object.spacing[0], sc.object.spacing[1], sc.object.spacing[2]}},
-                 {"zeta", sc.object.zeta}};
+  j["object"] = {
+      {"model", sc.problem.object.modelName()},
+      {"lattice",
+       {sc.problem.object.dims[0], sc.problem.object.dims[1], sc.problem.object.dims[2]}},
+      {"spacing",
+       {sc.problem.object.spacing[0], sc.problem.object.spacing[1], sc.problem.object.spacing[2]}},
+      {"zeta", sc.problem.object.zeta}};
   j["settings"] = {{"algorithm", toString(settings.algorithm)},
                    {"range", settings.range},
                    {"seed", settings.seed},
