@@ -7,6 +7,7 @@ add_executable(defvol_unit_tests
   test_collision_world.cpp
   test_cylinder_distance.cpp
   test_energy.cpp
+  test_layering.cpp
   test_mesh_frames.cpp
   test_scenario.cpp
   test_shape_checks.cpp
@@ -17,11 +18,13 @@ target_link_libraries(defvol_unit_tests PRIVATE defvol_output defvol_sim defvol_
 target_compile_definitions(defvol_unit_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
-  ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+  ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+  SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(defvol_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The planner end to end on the small scenario (a few seconds per plan).
-add_executable(defvol_planning_tests test_planner.cpp test_corridor.cpp test_path_states.cpp
+add_executable(defvol_planning_tests test_planner.cpp test_corridor.cpp test_path_hash.cpp
+                                      test_path_states.cpp
                                       test_ordered_speculation.cpp)
 target_link_libraries(defvol_planning_tests PRIVATE defvol_output defvol_planning defvol_options
                                                     GTest::gtest_main)

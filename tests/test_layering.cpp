@@ -1,0 +1,131 @@
+// The modules' layering (docs/architecture.md), enforced: every `#include "module/..."` in the
+// sources must run downward. The shared include root lets any file include any other, so only a
+// test can keep the house's arrows one way.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Module → the modules (and third-party include prefixes) its files may include.
+const std::map<std::string, std::set<std::string>>& allowed() {
+  static const std::map<std::string, std::set<std::string>> m = {
+      {"core", {"core"}},
+      {"sim", {"sim", "core"}},
+      {"planning", {"planning", "sim", "core"}},
+      {"render", {"render", "sim", "core"}},
+      {"scenario", {"scenario", "planning", "sim", "core"}},
+      {"output", {"output", "scenario", "planning", "render", "sim", "core"}},
+      {"app", {"app", "output", "scenario", "planning", "render", "sim", "core"}},
+      {"tests", {"tests", "output", "scenario", "planning", "render", "sim", "core"}},
+  };
+  return m;
+}
+
+/// Third-party headers a module must not see: the physics knows no planner or GL, the renderer no
+/// planner, the planner no GL.
+const std::map<std::string, std::vector<std::string>>& forbiddenSystem() {
+  static const std::map<std::string, std::vector<std::string>> m = {
+      {"core", {"ompl/", "GL/", "Eigen/", "btBullet", "assimp/", "yaml-cpp/", "nlohmann/"}},
+      {"sim", {"ompl/", "GL/", "yaml-cpp/", "nlohmann/"}},
+      {"planning", {"GL/", "yaml-cpp/", "nlohmann/"}},
+      {"render", {"ompl/", "yaml-cpp/"}},
+      {"scenario", {"GL/", "nlohmann/"}},
+  };
+  return m;
+}
+
+struct Include {
+  std::string file;  ///< relative to the source root
+  int line = 0;
+  std::string target;
+  bool quoted = false;
+};
+
+std::vector<Include> includesOf(const fs::path& root, const fs::path& file) {
+  static const std::regex re(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
+  std::vector<Include> out;
+  std::ifstream in(file);
+  std::string text;
+  for (int n = 1; std::getline(in, text); ++n) {
+    std::smatch m;
+    if (std::regex_search(text, m, re))
+      out.push_back({fs::relative(file, root).string(), n, m[2].str(), m[1].str() == "\""});
+  }
+  return out;
+}
+
+/// "" when the include is allowed, else why not.
+std::string violation(const std::string& module, const Include& inc) {
+  if (inc.quoted) {
+    const size_t slash = inc.target.find('/');
+    if (slash == std::string::npos)
+      return "";  // a file beside it (generated .inc data)
+    const std::string to = inc.target.substr(0, slash);
+    if (!allowed().count(to))
+      return "";  // not one of ours
+    if (!allowed().at(module).count(to))
+      return module + "/ may not include " + to + "/";
+    return "";
+  }
+  const auto f = forbiddenSystem().find(module);
+  if (f != forbiddenSystem().end())
+    for (const std::string& prefix : f->second)
+      if (inc.target.rfind(prefix, 0) == 0)
+        return module + "/ may not include <" + prefix + "...>";
+  return "";
+}
+
+std::vector<std::string> violations(const fs::path& root) {
+  std::vector<std::string> found;
+  for (const auto& [module, _] : allowed()) {
+    const fs::path dir = root / module;
+    if (!fs::is_directory(dir))
+      continue;
+    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".h" && ext != ".cpp")
+        continue;
+      for (const Include& inc : includesOf(root, entry.path()))
+        if (std::string why = violation(module, inc); !why.empty())
+          found.push_back(inc.file + ":" + std::to_string(inc.line) + ": " + why + " (" +
+                          inc.target + ")");
+    }
+  }
+  return found;
+}
+
+TEST(Layering, EveryIncludeRunsDownward) {
+  const fs::path root(SOURCE_DIR);
+  ASSERT_TRUE(fs::is_directory(root / "sim")) << root;
+  const std::vector<std::string> found = violations(root);
+  std::string all;
+  for (const std::string& v : found)
+    all += "\n  " + v;
+  EXPECT_TRUE(found.empty()) << found.size() << " include(s) run the wrong way:" << all;
+}
+
+// The checker itself catches what it must (a test that cannot fail checks nothing).
+TEST(Layering, TheCheckerRejectsUpwardAndSidewaysIncludes) {
+  EXPECT_FALSE(violation("sim", {"sim/a.cpp", 1, "planning/planner.h", true}).empty());
+  EXPECT_FALSE(violation("planning", {"planning/a.cpp", 1, "render/image.h", true}).empty());
+  EXPECT_FALSE(violation("render", {"render/a.cpp", 1, "planning/planner.h", true}).empty());
+  EXPECT_FALSE(violation("output", {"output/a.cpp", 1, "app/commands.h", true}).empty());
+  EXPECT_FALSE(violation("tests", {"tests/a.cpp", 1, "app/commands.h", true}).empty());
+  EXPECT_FALSE(violation("scenario", {"scenario/a.cpp", 1, "output/path_file.h", true}).empty());
+  EXPECT_FALSE(violation("sim", {"sim/a.cpp", 1, "ompl/base/State.h", false}).empty());
+  EXPECT_FALSE(violation("render", {"render/a.cpp", 1, "ompl/base/State.h", false}).empty());
+  EXPECT_TRUE(violation("planning", {"planning/a.cpp", 1, "sim/lattice.h", true}).empty());
+  EXPECT_TRUE(violation("app", {"app/a.cpp", 1, "output/path_file.h", true}).empty());
+  EXPECT_TRUE(violation("render", {"render/a.cpp", 1, "glyph_data.inc", true}).empty());
+}
+
+}  // namespace
