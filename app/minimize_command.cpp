@@ -1,6 +1,7 @@
 // `defvol minimize`: one minimum-energy shape of a pipe under a five-parameter constraint.
 
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -77,7 +78,11 @@ int runMinimize(const MinimizeOptions& o) {
       limits.value().curvature, check.shape.inverted_cells,
       check.shape.self_intersecting ? "yes" : "no", check.min_eigenvalue,
       check.stable ? "stable" : "unstable");
-  fmt::print("valid: {}\n", check.valid ? "yes" : "no");
+  const ShapeVerdict verdict = judgeShape(r.status, &check.shape, limits.value(),
+                                          StabilityCheck{check.stable, check.min_eigenvalue});
+  fmt::print("valid: {}\n", verdict.valid()
+                                ? "yes"
+                                : "no: " + fmt::format("{}", fmt::join(verdict.reasons, "; ")));
 
   if (!o.json.empty()) {
     nlohmann::json j;
@@ -103,12 +108,13 @@ int runMinimize(const MinimizeOptions& o) {
     j["inverted_cells"] = check.shape.inverted_cells;
     j["self_intersecting"] = check.shape.self_intersecting;
     j["within_limits"] = check.within_limits;
-    j["valid"] = check.valid;
+    j["valid"] = verdict.valid();
+    j["problems"] = verdict.reasons;
     if (auto ok = writeJsonFile(o.json, j); !ok)
       return badInput(ok.error().message);
     fmt::print("wrote {}\n", o.json);
   }
-  return r.converged() && check.valid ? 0 : 1;
+  return verdict.valid() ? 0 : 1;
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ Result<FigureSpec> shapeFigure(const Scenario& sc, const Lattice& lattice, const
       spec.states.push_back({X, prefix + what});
       // The colour range follows the bulk of the strain field, not its peak under a poke: the
       // 95th percentile of |strain| over the masses (the peak saturates).
-      Eigen::VectorXd e = render::massStrain(lattice, X).cwiseAbs();
+      Eigen::VectorXd e = massStrain(lattice, X).cwiseAbs();
       std::sort(e.data(), e.data() + e.size());
       largest = std::max(largest, e[static_cast<Eigen::Index>(0.95 * double(e.size() - 1))]);
       ++panel;

@@ -1,6 +1,6 @@
 #pragma once
 // Rendering a planned path or a scenario's shapes into files: animation frames, the snapshot
-// figure, and an MP4 when ffmpeg is installed. DESIGN.md "Outputs".
+// figure, and an MP4 when ffmpeg is installed. docs/formats.md "Frames and figures".
 #include <functional>
 #include <string>
 #include <vector>

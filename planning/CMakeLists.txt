@@ -1,7 +1,7 @@
 # planning/: the quasi-static PRM on OMPL — state space, sampler, validity checker, continuation
 # local planner, deterministic roadmap driver, dense paths and smoothing. Depends on sim/ and
 # OMPL; knows nothing of OpenGL.
-find_package(ompl REQUIRED)  # OMPL 1.5.2 on Debian: variables, not targets (DESIGN.md)
+find_package(ompl REQUIRED)  # OMPL 1.5.2 on Debian: variables, not targets; its ompl.pc is broken
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 find_package(Threads REQUIRED)  # parallel edge checks (planning_workers.h)
 

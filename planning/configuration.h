@@ -1,7 +1,7 @@
 #pragma once
-// What the planner plans over (DESIGN.md "Planning"): a configuration is the pipe constraint and
-// the pose of face A's frame in the world. An anchored object keeps its pose and plans in the
-// 5-D constraint space; a free one plans in SE(3) x constraint (11-D).
+// What the planner plans over (docs/model.md "Configurations"): a configuration is the pipe
+// constraint and the pose of face A's frame in the world. An anchored object keeps its pose and
+// plans in the 5-D constraint space; a free one plans in SE(3) x constraint (11-D).
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>

@@ -24,15 +24,7 @@ std::string equilibriumProblem(const Lattice& lattice, ShapeSolver& solver,
   if (std::abs(again.energy - s.energy) > 1e-6 * std::max(1.0, std::abs(s.energy)))
     return words("re-minimized, its energy is ", again.energy, " J, not ", s.energy, " J");
   const EquilibriumReport r = checkEquilibrium(lattice, fixed, s.shape, problem.limits, false);
-  if (!r.stable)
-    return "it is not a stable equilibrium";
-  if (!r.within_limits)
-    return words("it is beyond the elastic limits (strain ", r.shape.strain_max, ")");
-  if (r.shape.inverted_cells > 0)
-    return words(r.shape.inverted_cells, " cell(s) inverted");
-  if (r.shape.self_intersecting)
-    return "it intersects itself";
-  return "";
+  return r.verdict.valid() ? "" : r.verdict.reasons.front();
 }
 
 /// For a stable state: "" when re-minimized from a disturbed copy of its shape it comes back,

@@ -82,10 +82,10 @@ std::string stateProblem(PlanningContext& ctx, const PathState& s) {
     return "its position is outside the bounds";
   if (!s.shape.allFinite() || !std::isfinite(s.energy))
     return "its shape or energy is not finite";
-  const std::vector<std::string> problems =
-      shapeProblems(checkShape(ctx.lattice(), s.shape), problem.limits);
-  if (!problems.empty())
-    return problems.front();
+  const ShapeReport shape = checkShape(ctx.lattice(), s.shape);
+  const ShapeVerdict verdict = judgeShape(SolveStatus::kConverged, &shape, problem.limits);
+  if (!verdict.valid())
+    return verdict.reasons.front();
   if (!ctx.collisionFree(s.shape, s.configuration.pose))
     return collisionProblem(ctx.clearance(s.shape, s.configuration.pose, 1.0), problem.clearance);
   return "";

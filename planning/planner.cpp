@@ -54,21 +54,12 @@ std::uint32_t subSeed(std::uint64_t seed, std::uint32_t purpose) {
   return static_cast<std::uint32_t>(z % 0xFFFFFFFBull) + 1u;
 }
 
+/// Why a start's or goal's shape is not valid, in the verdict's words.
 std::string describe(PlanningContext& ctx, const Deformation& d) {
-  switch (d.verdict) {
-    case Rejection::kLimits:
-    case Rejection::kInverted:
-    case Rejection::kSelfIntersection: {
-      const auto problems = shapeProblems(checkShape(ctx.lattice(), d.shape), ctx.problem().limits);
-      return problems.empty() ? toString(d.verdict) : problems.front();
-    }
-    case Rejection::kUnstable:
-      return "its minimum-energy shape is not a stable equilibrium";
-    case Rejection::kNotConverged:
-      return "its shape minimization did not converge";
-    default:
-      return toString(d.verdict);
-  }
+  const bool converged = d.status == SolveStatus::kConverged;
+  const ShapeReport shape = converged ? checkShape(ctx.lattice(), d.shape) : ShapeReport{};
+  const ShapeVerdict v = judgeShape(d.status, converged ? &shape : nullptr, ctx.problem().limits);
+  return v.reasons.empty() ? toString(d.verdict) : v.reasons.front();
 }
 
 /// The corridor search's settings for a centre line that keeps `need` from the walls [m].

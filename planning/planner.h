@@ -1,5 +1,5 @@
 #pragma once
-// The quasi-static planner (paper §3, DESIGN.md "Planning"): a roadmap of equilibrium
+// The quasi-static planner (paper §3; README "Planning"): a roadmap of equilibrium
 // configurations built by OMPL's PRM over our sampler, validity checker and continuation local
 // planner; the path out dense, every local-planner step with its shape; then shortcut smoothing
 // that keeps every edge valid and lowers both length and the largest energy along the path.

@@ -7,6 +7,24 @@
 
 namespace defvol {
 
+Rejection toRejection(ShapeFault fault) {
+  switch (fault) {
+    case ShapeFault::kNone:
+      return Rejection::kNone;
+    case ShapeFault::kUnstable:
+      return Rejection::kUnstable;
+    case ShapeFault::kNotConverged:
+      return Rejection::kNotConverged;
+    case ShapeFault::kLimits:
+      return Rejection::kLimits;
+    case ShapeFault::kInverted:
+      return Rejection::kInverted;
+    case ShapeFault::kSelfIntersection:
+      return Rejection::kSelfIntersection;
+  }
+  return Rejection::kNotConverged;
+}
+
 const char* toString(Rejection r) {
   switch (r) {
     case Rejection::kNone:
@@ -81,18 +99,9 @@ PlanningContext::PlanningContext(const PlanningContext& parent, CollisionWorld& 
 }
 
 Rejection PlanningContext::judge(const SolveResult& r) const {
-  if (r.status == SolveStatus::kUnstable)
-    return Rejection::kUnstable;
-  if (!r.converged())
-    return Rejection::kNotConverged;
-  const ShapeReport shape = checkShape(lattice_, r.positions);
-  if (!shape.withinLimits(problem_.limits))
-    return Rejection::kLimits;
-  if (shape.inverted_cells > 0)
-    return Rejection::kInverted;
-  if (shape.self_intersecting)
-    return Rejection::kSelfIntersection;
-  return Rejection::kNone;
+  // A solve that did not converge is judged on its status alone: its shape is not checked.
+  const ShapeReport shape = r.converged() ? checkShape(lattice_, r.positions) : ShapeReport{};
+  return toRejection(judgeShape(r.status, r.converged() ? &shape : nullptr, problem_.limits).fault);
 }
 
 Deformation PlanningContext::solve(const PipeConstraint& c, const Positions& start) {
@@ -104,6 +113,7 @@ Deformation PlanningContext::solve(const PipeConstraint& c, const Positions& sta
   }
   Deformation d;
   d.verdict = judge(r);
+  d.status = r.status;
   d.energy = r.energy;
   d.shape = std::move(r.positions);
   return d;

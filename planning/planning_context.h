@@ -19,6 +19,7 @@
 #include "sim/collision_world.h"
 #include "sim/minimize.h"
 #include "sim/shape_checks.h"
+#include "sim/shape_verdict.h"
 
 namespace defvol {
 
@@ -38,12 +39,15 @@ enum class Rejection {
 };
 constexpr int kRejectionCount = 11;
 const char* toString(Rejection r);
+/// A shape's fault as the planner counts it.
+Rejection toRejection(ShapeFault fault);
 
 /// An equilibrium shape for one constraint, in face A's frame.
 struct Deformation {
   Positions shape;  ///< #N by 3
   double energy = 0.0;
-  Rejection verdict = Rejection::kNone;  ///< kNone: a valid shape
+  Rejection verdict = Rejection::kNone;          ///< kNone: a valid shape
+  SolveStatus status = SolveStatus::kConverged;  ///< the minimization's, for messages
   bool valid() const { return verdict == Rejection::kNone; }
 };
 

@@ -73,16 +73,4 @@ void surfaceGeometry(const LatticeSurface& s, const Positions& X, Eigen::MatrixX
   }
 }
 
-Eigen::VectorXd massStrain(const Lattice& lattice, const Positions& X) {
-  Eigen::VectorXd s = Eigen::VectorXd::Zero(lattice.massCount());
-  for (const StraightSpring& sp : lattice.straightSprings()) {
-    const double e = ((X.row(sp.q) - X.row(sp.p)).norm() - sp.rest) / sp.rest;
-    for (int m : {sp.p, sp.q}) {
-      if (std::abs(e) > std::abs(s[m]))
-        s[m] = e;
-    }
-  }
-  return s;
-}
-
 }  // namespace defvol::render

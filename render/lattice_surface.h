@@ -26,11 +26,4 @@ LatticeSurface latticeSurface(const Lattice& lattice);
 void surfaceGeometry(const LatticeSurface& surface, const Positions& X, Eigen::MatrixX3f& V,
                      Eigen::MatrixX3f& N);
 
-/// Signed local strain at each mass: of the straight springs at the mass, the one with the
-/// largest |l − l0| / l0, with its sign (negative: compressed, positive: stretched). The largest
-/// |value| over all masses equals maxStrain (shape_checks.h).
-///   X  #N by 3 positions
-///   returns #N values
-Eigen::VectorXd massStrain(const Lattice& lattice, const Positions& X);
-
 }  // namespace defvol::render

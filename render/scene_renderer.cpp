@@ -9,6 +9,7 @@
 #include "render/colour_map.h"
 #include "render/gl_functions.h"
 #include "render/lattice_surface.h"
+#include "sim/shape_checks.h"
 
 namespace defvol::render {
 

@@ -2,6 +2,7 @@
 # Depends on Eigen, Spectra (eigenvalues), Bullet (collision world) and assimp (mesh files);
 # knows nothing of OMPL or OpenGL.
 add_library(defvol_sim
+  cell_gjk.cpp
   collision_world.cpp
   configuration_check.cpp
   cylinder_collision_algorithm.cpp
@@ -21,6 +22,7 @@ add_library(defvol_sim
   pipe_constraint.cpp
   reduced_hessian.cpp
   shape_checks.cpp
+  shape_verdict.cpp
   skyline_ldlt.cpp
   stability.cpp
 )

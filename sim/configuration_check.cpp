@@ -4,23 +4,6 @@
 
 namespace defvol {
 
-std::vector<std::string> shapeProblems(const ShapeReport& shape, const ShapeLimits& limits) {
-  std::vector<std::string> problems;
-  if (shape.strain_max > limits.strain) {
-    problems.push_back("its strain " + formatNumber(shape.strain_max) + " exceeds the limit " +
-                       formatNumber(limits.strain));
-  }
-  if (shape.curvature_max > limits.curvature) {
-    problems.push_back("its curvature " + formatNumber(shape.curvature_max) +
-                       " 1/m exceeds the limit " + formatNumber(limits.curvature) + " 1/m");
-  }
-  if (shape.inverted_cells > 0)
-    problems.push_back(std::to_string(shape.inverted_cells) + " of its cells are inverted");
-  if (shape.self_intersecting)
-    problems.push_back("its shape intersects itself");
-  return problems;
-}
-
 std::string collisionProblem(double clearance, double margin) {
   return clearance < 0.0
              ? "it overlaps an obstacle by " + formatNumber(-clearance) + " m"
@@ -36,23 +19,16 @@ ConfigurationReport checkConfiguration(ShapeSolver& solver, const FixedMasses& f
   ConfigurationReport r;
   r.solve = solver.solve(fixed, start);
   auto& problems = r.problems;
-  // A saddle is reported below as instability, not twice.
-  if (!r.solve.converged() && r.solve.status != SolveStatus::kUnstable) {
-    problems.push_back(std::string("the minimization did not converge (") +
-                       toString(r.solve.status) + ")");
-  }
   if (r.solve.status == SolveStatus::kInvalidStart) {
+    problems = judgeShape(r.solve.status, nullptr, limits).reasons;
     r.clearance = std::numeric_limits<double>::quiet_NaN();
     return r;
   }
   r.equilibrium = checkEquilibrium(lattice, fixed, r.solve.positions, limits, true);
   const EquilibriumReport& eq = r.equilibrium;
-  for (std::string& p : shapeProblems(eq.shape, limits))
-    problems.push_back(std::move(p));
-  if (!eq.stable) {
-    problems.push_back("not a stable equilibrium (smallest eigenvalue " +
-                       formatNumber(eq.min_eigenvalue) + " N/m)");
-  }
+  problems =
+      judgeShape(r.solve.status, &eq.shape, limits, StabilityCheck{eq.stable, eq.min_eigenvalue})
+          .reasons;
   if (world != nullptr && world->obstacleCount() > 0) {
     world->updateLattice(r.solve.positions, pose);
     r.in_collision = world->inCollision(margin);

@@ -1,7 +1,8 @@
 #pragma once
 // Is a configuration (a constraint and a pose) one the object may be in? Minimizes its shape,
 // checks the equilibrium (limits, inversion, self-intersection, stability) and places the shape
-// among the obstacles. The verdict comes with its reasons, worded for a report.
+// among the obstacles. The shape's verdict (shape_verdict.h) and the placement's come with their
+// reasons, worded for a report.
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
@@ -22,10 +23,6 @@ struct ConfigurationReport {
   bool valid = false;
   std::vector<std::string> problems;  ///< why not valid, one phrase each
 };
-
-/// What about a shape breaks the elastic limits or its cells, one phrase each ("its strain 0.2
-/// exceeds the limit 0.1"); empty when nothing does. Shared by every report that says why.
-std::vector<std::string> shapeProblems(const ShapeReport& shape, const ShapeLimits& limits);
 
 /// Why a placement with this clearance [m] is too near: overlapping, or nearer than the margin.
 std::string collisionProblem(double clearance, double margin);

@@ -17,7 +17,9 @@ EquilibriumReport checkEquilibrium(const Lattice& lattice, const FixedMasses& fi
   r.stable = s.stable;
   r.min_eigenvalue = s.min_eigenvalue;
   r.within_limits = r.shape.withinLimits(limits);
-  r.valid = r.shape.valid(limits) && r.stable;
+  r.verdict = judgeShape(SolveStatus::kConverged, &r.shape, limits,
+                         StabilityCheck{r.stable, r.min_eigenvalue});
+  r.valid = r.verdict.valid();
   return r;
 }
 

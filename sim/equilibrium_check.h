@@ -4,6 +4,7 @@
 
 #include "sim/fixed_masses.h"
 #include "sim/shape_checks.h"
+#include "sim/shape_verdict.h"
 
 namespace defvol {
 
@@ -12,7 +13,10 @@ struct EquilibriumReport {
   bool stable = false;
   double min_eigenvalue = 0.0;  ///< of the reduced Hessian [N/m]; NaN when not computed
   bool within_limits = false;
-  bool valid = false;  ///< within limits, no inverted cell, no self-intersection, stable
+  /// As an equilibrium (judgeShape of a converged solve): within limits, no inverted cell, no
+  /// self-intersection, stable; and why not.
+  ShapeVerdict verdict;
+  bool valid = false;  ///< verdict.valid()
 };
 
 ///   X  #N by 3 shape (normally a solver's result for `fixed`)

@@ -1,6 +1,6 @@
 #pragma once
-// The spring lattice (paper §2.2, DESIGN.md "The model"): immutable rest geometry, springs and
-// their constants, built once from LatticeSettings. A shape is just positions (see Positions).
+// The spring lattice (paper §2.2, docs/model.md "The lattice"): immutable rest geometry, springs
+// and their constants, built once from LatticeSettings. A shape is just positions (see Positions).
 
 #include <Eigen/Core>
 #include <array>
@@ -109,7 +109,7 @@ class Lattice {
   bool smoothExtraBending() const { return settings_.extra_bending == ExtraBending::kScaled; }
   const std::array<double, 3>& spacing() const { return settings_.spacing; }
 
-  /// DESIGN.md's index: idx(i,j,k) = (i*ny + j)*nz + k.
+  /// The lattice's index (docs/model.md): idx(i,j,k) = (i*ny + j)*nz + k.
   int index(int i, int j, int k) const { return (i * ny() + j) * nz() + k; }
   std::array<int, 3> coords(int idx) const {
     return {idx / (ny() * nz()), (idx / nz()) % ny(), idx % nz()};

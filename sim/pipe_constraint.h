@@ -1,6 +1,6 @@
 #pragma once
-// The pipe's manipulation constraint (paper §4.1, DESIGN.md): face A held at its rest positions;
-// face B a rigid copy of its rest cross-section centred at (x, y, z) and rotated by
+// The pipe's manipulation constraint (paper §4.1, docs/model.md "Constraints"): face A held at its
+// rest positions; face B a rigid copy of its rest cross-section centred at (x, y, z) and rotated by
 // R_B = Rz(θ)·Ry(−φ), so that B's axis is (cos φ cos θ, cos φ sin θ, sin φ), with no roll.
 
 #include <Eigen/Geometry>

@@ -10,6 +10,8 @@
 #include <limits>
 #include <string>
 
+#include "sim/cell_gjk.h"
+
 namespace defvol {
 
 namespace {
@@ -34,205 +36,6 @@ Status validateLimit(const char* name, const char* meaning, double value) {
 
 Vector3d row(const Positions& X, int p) {
   return X.row(p).transpose();
-}
-
-// ---------------------------------------------------------------------------------------------
-// Narrow phase: GJK on two 8-point convex hulls, as a boolean "distance <= tol".
-//
-// The simplex lives in the Minkowski difference A − B; v is the point of the current simplex
-// closest to the origin, so |v| is an upper bound on the distance and, with w the support point of
-// A − B in −v, v·w / |v| is a lower bound (no point of A − B lies beyond that plane). The loop
-// stops as soon as one bound decides the question, which for clearly separated or clearly
-// overlapping cells takes one or two iterations. The closest-point subroutines only ever return
-// convex combinations of simplex points, so |v| stays a true upper bound even on degenerate
-// simplices.
-
-using Hull = std::array<Vector3d, 8>;
-
-struct Simplex {
-  std::array<Vector3d, 4> p;
-  int n = 0;
-};
-
-// Copies only the points in use: the rest are uninitialized.
-void copySimplex(const Simplex& from, Simplex& to) {
-  for (int i = 0; i < from.n; ++i) {
-    to.p[i] = from.p[i];
-  }
-  to.n = from.n;
-}
-
-Vector3d support(const Hull& a, const Hull& b, const Vector3d& d) {
-  int ia = 0, ib = 0;
-  double best_a = a[0].dot(d), best_b = b[0].dot(d);
-  for (int i = 1; i < 8; ++i) {
-    const double da = a[i].dot(d), db = b[i].dot(d);
-    if (da > best_a) {
-      best_a = da;
-      ia = i;
-    }
-    if (db < best_b) {
-      best_b = db;
-      ib = i;
-    }
-  }
-  return a[ia] - b[ib];
-}
-
-Vector3d closestOnSegment(const Vector3d& a, const Vector3d& b, Simplex& out) {
-  const Vector3d ab = b - a;
-  const double t = -a.dot(ab);
-  // t <= 0 also covers a zero-length segment, so the division below never sees len2 == 0.
-  if (t <= 0.0) {
-    out.p[0] = a, out.n = 1;
-    return a;
-  }
-  const double len2 = ab.squaredNorm();
-  if (t >= len2) {
-    out.p[0] = b, out.n = 1;
-    return b;
-  }
-  out.p[0] = a, out.p[1] = b, out.n = 2;
-  return a + (t / len2) * ab;
-}
-
-Vector3d closestOnTriangle(const Vector3d& a, const Vector3d& b, const Vector3d& c, Simplex& out) {
-  const Vector3d ab = b - a, ac = c - a;
-  const Vector3d n = ab.cross(ac);
-  const double area2 = n.squaredNorm();
-  // A sliver triangle's barycentrics are noise; its hull is then (nearly) the union of its edges.
-  if (area2 > 1e-20 * ab.squaredNorm() * ac.squaredNorm()) {
-    // Barycentrics of the origin's projection, taken relative to a for accuracy: the component of
-    // the origin along n drops out of both triple products.
-    const double wb = -n.dot(a.cross(ac)) / area2;
-    const double wc = -n.dot(ab.cross(a)) / area2;
-    if (wb > 0.0 && wc > 0.0 && wb + wc < 1.0) {
-      out.p[0] = a, out.p[1] = b, out.p[2] = c, out.n = 3;
-      return a + wb * ab + wc * ac;
-    }
-  }
-  // Outside the face (or flat): the closest point is on an edge.
-  const Vector3d* pts[3][2] = {{&a, &b}, {&b, &c}, {&a, &c}};
-  Vector3d best = Vector3d::Zero();
-  double best2 = kInf;
-  for (const auto& e : pts) {
-    Simplex s;
-    const Vector3d v = closestOnSegment(*e[0], *e[1], s);
-    const double v2 = v.squaredNorm();
-    if (v2 < best2) {
-      best2 = v2;
-      best = v;
-      copySimplex(s, out);
-    }
-  }
-  return best;
-}
-
-// Sets inside when the origin is in the (non-flat) tetrahedron; otherwise the closest point lies
-// on a face, and taking the best of all four faces needs no visibility test: no face point is
-// closer than the true closest point.
-Vector3d closestOnTetrahedron(const Simplex& s, Simplex& out, bool& inside) {
-  const Vector3d &a = s.p[0], &b = s.p[1], &c = s.p[2], &d = s.p[3];
-  const Vector3d ab = b - a, ac = c - a, ad = d - a;
-  const double vol = ab.dot(ac.cross(ad));
-  inside = false;
-  if (std::abs(vol) > 1e-10 * ab.norm() * ac.norm() * ad.norm()) {
-    // Signed volumes with one vertex replaced by the origin: barycentrics times vol.
-    const double va = b.dot(c.cross(d));
-    const double vb = -a.dot(ac.cross(ad));
-    const double vc = ab.dot(-a.cross(ad));
-    const double vd = ab.dot(ac.cross(-a));
-    if (va * vol >= 0.0 && vb * vol >= 0.0 && vc * vol >= 0.0 && vd * vol >= 0.0) {
-      inside = true;
-      copySimplex(s, out);
-      return Vector3d::Zero();
-    }
-  }
-  const int faces[4][3] = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
-  Vector3d best = Vector3d::Zero();
-  double best2 = kInf;
-  for (const auto& f : faces) {
-    Simplex t;
-    const Vector3d v = closestOnTriangle(s.p[f[0]], s.p[f[1]], s.p[f[2]], t);
-    const double v2 = v.squaredNorm();
-    if (v2 < best2) {
-      best2 = v2;
-      best = v;
-      copySimplex(t, out);
-    }
-  }
-  return best;
-}
-
-/// Reduces s to the face carrying its closest point to the origin and returns that point.
-Vector3d closestOnSimplex(Simplex& s, bool& inside) {
-  inside = false;
-  Simplex out;
-  Vector3d v;
-  switch (s.n) {
-    case 1:
-      return s.p[0];
-    case 2:
-      v = closestOnSegment(s.p[0], s.p[1], out);
-      break;
-    case 3:
-      v = closestOnTriangle(s.p[0], s.p[1], s.p[2], out);
-      break;
-    default:
-      v = closestOnTetrahedron(s, out, inside);
-      break;
-  }
-  copySimplex(out, s);
-  return v;
-}
-
-/// True when the hulls are within tol of each other. Undecided cases (iteration cap, no progress
-/// from rounding) count as contact: a false contact only rejects a sample, a missed one lets an
-/// interpenetrating shape through.
-bool hullsWithin(const Hull& a, const Hull& b, double tol) {
-  // The difference of two 8-point sets has at most 64 vertices, and GJK never revisits a simplex.
-  constexpr int kMaxIterations = 64;
-  // Relative gap between the bounds below which |v| counts as the distance.
-  constexpr double kRelGap = 1e-10;
-  const double tol2 = tol * tol;
-  Simplex s;
-  s.p[0] = a[0] - b[0];
-  s.n = 1;
-  Vector3d v = s.p[0];
-  for (int it = 0; it < kMaxIterations; ++it) {
-    const double vv = v.squaredNorm();
-    if (vv <= tol2) {
-      return true;
-    }
-    const Vector3d w = support(a, b, -v);
-    const double vw = v.dot(w);
-    // v·w/|v| bounds the distance from below: once past tol, the hulls are apart.
-    if (vw > 0.0 && vw * vw > tol2 * vv) {
-      return false;
-    }
-    // The lower bound is at most tol and the upper one meets it: the distance is within tol.
-    if (vv - vw <= kRelGap * vv) {
-      return true;
-    }
-    // A repeated support point would not shrink the simplex: stuck between the bounds.
-    for (int i = 0; i < s.n; ++i) {
-      if (s.p[i] == w) {
-        return true;
-      }
-    }
-    s.p[s.n++] = w;
-    bool inside = false;
-    const Vector3d next = closestOnSimplex(s, inside);
-    if (inside) {
-      return true;
-    }
-    // In exact arithmetic |v| strictly decreases; a stall is rounding, and undecided.
-    if (!(next.squaredNorm() < vv)) {
-      return true;
-    }
-    v = next;
-  }
-  return true;
 }
 
 }  // namespace
@@ -263,6 +66,18 @@ double maxStrain(const Lattice& lattice, const Positions& X) {
     m = std::max(m, e);
   }
   return m;
+}
+
+Eigen::VectorXd massStrain(const Lattice& lattice, const Positions& X) {
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(lattice.massCount());
+  for (const StraightSpring& sp : lattice.straightSprings()) {
+    const double e = ((X.row(sp.q) - X.row(sp.p)).norm() - sp.rest) / sp.rest;
+    for (int m : {sp.p, sp.q}) {
+      if (std::abs(e) > std::abs(s[m]))
+        s[m] = e;
+    }
+  }
+  return s;
 }
 
 double maxCurvature(const Lattice& lattice, const Positions& X) {
@@ -370,7 +185,7 @@ std::vector<std::pair<int, int>> selfIntersections(const Lattice& lattice, const
   });
 
   std::vector<std::pair<int, int>> pairs;
-  Hull ha, hb;
+  CellHull ha, hb;
   for (int s = 0; s < n; ++s) {
     const Box& a = boxes[order[s]];
     for (int t = s + 1; t < n && boxes[order[t]].lo.x() <= a.hi.x() + tol; ++t) {

@@ -1,5 +1,5 @@
 #pragma once
-// Validity of a shape (DESIGN.md "Validity of a shape", paper §3 "Elasticity limit"): elastic
+// Validity of a shape (docs/model.md "A valid shape", paper §3 "Elasticity limit"): elastic
 // limits, inverted cells, self-intersection. Stability lives in stability.h.
 
 #include <utility>
@@ -26,6 +26,13 @@ int cellCount(const Lattice& lattice);
 /// max |l − l0| / l0 over straight springs.
 ///   X  #N by 3 positions
 double maxStrain(const Lattice& lattice, const Positions& X);
+
+/// Signed local strain at each mass: of the straight springs at the mass, the one with the
+/// largest |l − l0| / l0, with its sign (negative: compressed, positive: stretched). The largest
+/// |value| over all masses equals maxStrain. The renderer's strain colours.
+///   X  #N by 3 positions
+///   returns #N values
+Eigen::VectorXd massStrain(const Lattice& lattice, const Positions& X);
 
 /// max |cos θ| / (l_a + l_b) over angular springs [1/m] (the paper's curvature estimate).
 double maxCurvature(const Lattice& lattice, const Positions& X);

@@ -2,11 +2,11 @@
 // LDLᵀ of a symmetric positive definite sparse matrix stored by its envelope: column j of L
 // holds the dense segment from the diagonal down to its last non-zero row.
 //
-// Why not Eigen's SimplicialLDLT: the lattice Hessian in DESIGN.md's index order is banded
-// (half-bandwidth 3·ny·nz + 2 unknowns: 29 for the 3×3 pipe), so the envelope has no fill worth
-// tracking, and the dense column segments make every update a contiguous axpy.
-// Measured on the 21×3×3 pipe: see defvol_microbench BM_Factorization. It also stops at the first
-// non-positive pivot, which is all the Newton solver needs to know about an indefinite Hessian.
+// Why not Eigen's SimplicialLDLT: the lattice Hessian in the lattice's index order (docs/model.md)
+// is banded (half-bandwidth 3·ny·nz + 2 unknowns: 29 for the 3×3 pipe), so the envelope has no fill
+// worth tracking, and the dense column segments make every update a contiguous axpy. Measured on
+// the 21×3×3 pipe: see defvol_microbench BM_Factorization. It also stops at the first non-positive
+// pivot, which is all the Newton solver needs to know about an indefinite Hessian.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>

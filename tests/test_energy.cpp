@@ -1,4 +1,4 @@
-// The lattice energy (DESIGN.md "The model", paper §2.2 Eq. 5-11): the spring constants against
+// The lattice energy (docs/model.md "Energy", paper §2.2 Eq. 5-11): the spring constants against
 // the continuum energies they were fitted to, the rest shape, invariance under rigid motions,
 // analytic derivatives against finite differences, the projected Hessian, the energy's domain,
 // and how the energy scales with the lattice's size.
