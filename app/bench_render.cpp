@@ -14,7 +14,7 @@
 #include "render/scene_renderer.h"
 #include "scenario/scenario_loader.h"
 #include "sim/initial_guess.h"
-#include "sim/minimize.h"
+#include "sim/shape_solver.h"
 
 namespace defvol::app {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "sim/lattice.h"
-#include "sim/minimize.h"
+#include "sim/shape_solver.h"
 #include "sim/pipe_constraint.h"
 #include "sim/shape_checks.h"
 

@@ -8,7 +8,7 @@
 #include "output/render_scene.h"
 #include "render/lattice_surface.h"
 #include "scenario/scenario_world.h"
-#include "sim/minimize.h"
+#include "sim/shape_solver.h"
 #include "sim/shape_checks.h"
 
 namespace defvol {

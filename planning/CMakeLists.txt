@@ -8,9 +8,10 @@ find_package(Threads REQUIRED)  # parallel edge checks (planning_workers.h)
 add_library(defvol_planning
   configuration.cpp
   configuration_space.cpp
+  configuration_validity_checker.cpp
+  continuation_motion_validator.cpp
   deformation_sampler.cpp
   local_planner.cpp
-  ompl_glue.cpp
   opening_axis.cpp
   ordered_speculation.cpp
   path_smoothing.cpp
@@ -20,7 +21,7 @@ add_library(defvol_planning
   planner_algorithms.cpp
   planning_context.cpp
   planning_workers.cpp
-  roadmap_planner.cpp
+  quasi_static_prm.cpp
   search.cpp
   workspace_corridor.cpp
 )

@@ -6,8 +6,8 @@
 #include <array>
 #include <cstdint>
 
-#include "sim/minimize.h"
 #include "sim/pipe_constraint.h"
+#include "sim/shape_solver.h"
 
 namespace defvol {
 
@@ -40,7 +40,7 @@ struct PlannerSettings {
   int nodes_per_deformation = 20;  ///< N: rigid placements tried per valid deformation
   int neighbours = 5;              ///< K: nearest neighbours a new node is connected to
   /// PRM: also connect a new node to this many nearest nodes of the same shape (rigid motions,
-  /// collision checks only; roadmap_planner.h). 0: the paper's K nearest only.
+  /// collision checks only; quasi_static_prm.h). 0: the paper's K nearest only.
   int rigid_neighbours = 10;
   /// PRM: also try edges between nodes already connected (the paper's PRM does; they add
   /// cycles, not connectivity, and smoothing shortens the path anyway).

@@ -13,7 +13,7 @@
 //   placed N times — half of them straddling a narrow point of a route with the shape's axis
 //   along the route (a pipe proposed end-on into a hole), a quarter slid along its own axis
 //   from its own end pose (the way a pipe that ends in a tunnel comes out of it) — so that the
-//   rigid edges between placements of one shape (roadmap_planner.h) make a rigid-body roadmap
+//   rigid edges between placements of one shape (quasi_static_prm.h) make a rigid-body roadmap
 //   for it.
 // Where a route is too narrow for the section at any roll (a flat strip through a slot), laid
 // and straddling placements are rolled so that the section's width lies along the opening.

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "planning/configuration_space.h"
-#include "planning/ompl_glue.h"
+#include "planning/continuation_motion_validator.h"
 
 namespace defvol {
 

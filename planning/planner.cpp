@@ -13,8 +13,9 @@
 
 #include "core/stopwatch.h"
 #include "planning/configuration_space.h"
+#include "planning/configuration_validity_checker.h"
+#include "planning/continuation_motion_validator.h"
 #include "planning/deformation_sampler.h"
-#include "planning/ompl_glue.h"
 #include "planning/opening_axis.h"
 #include "planning/path_smoothing.h"
 #include "planning/path_states.h"

@@ -6,7 +6,7 @@
 //
 // - prm: the paper's PRM with our additions (workspace corridor, bridge test, deformation cache),
 //   driven in rounds of milestones and enhancement nodes so that the roadmap is a function of
-//   the seed (roadmap_planner.h).
+//   the seed (quasi_static_prm.h).
 // - lazy_prm, rrt_connect, kpiece, biest, bit_star: OMPL's planners as they come, their own
 //   random generators seeded from the run's seed. Tree planners extend by `range` (state-space
 //   distance, about metres of mass motion) per step.
@@ -31,7 +31,7 @@ std::string plannerAlgorithmNames();
 ompl::base::OptimizationObjectivePtr firstSolutionObjective(
     const ompl::base::SpaceInformationPtr& si);
 
-/// One of OMPL's planners (not kPRM, which roadmap_planner.h drives), its randomness seeded.
+/// One of OMPL's planners (not kPRM, which quasi_static_prm.h drives), its randomness seeded.
 ///   range  the largest state-space distance a tree planner extends by in one step
 ompl::base::PlannerPtr makeOmplPlanner(PlannerAlgorithm a,
                                        const ompl::base::SpaceInformationPtr& si,

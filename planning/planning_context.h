@@ -17,8 +17,8 @@
 #include "planning/configuration.h"
 #include "planning/planning_problem.h"
 #include "sim/collision_world.h"
-#include "sim/minimize.h"
 #include "sim/shape_checks.h"
+#include "sim/shape_solver.h"
 #include "sim/shape_verdict.h"
 
 namespace defvol {

@@ -15,7 +15,7 @@
 #include <optional>
 #include <vector>
 
-#include "planning/ompl_glue.h"
+#include "planning/continuation_motion_validator.h"
 #include "planning/ordered_speculation.h"
 
 namespace defvol {

@@ -8,7 +8,7 @@
 #include "core/stopwatch.h"
 #include "planning/configuration_space.h"
 #include "planning/planner_algorithms.h"
-#include "planning/roadmap_planner.h"
+#include "planning/quasi_static_prm.h"
 
 namespace defvol {
 

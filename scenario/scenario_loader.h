@@ -1,5 +1,5 @@
 #pragma once
-// Scenario files (YAML, DESIGN.md "Scenario files"): the one place that knows their syntax.
+// Scenario files (YAML, docs/formats.md): the one place that knows their syntax.
 // scenarios/README.md documents every key; the shipped scenarios are worked examples.
 //
 // Every error is one message "file:line:column: key.path: what is wrong; expected what", for

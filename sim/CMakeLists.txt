@@ -16,7 +16,7 @@ add_library(defvol_sim
   material.cpp
   mesh_frame.cpp
   mesh_import.cpp
-  minimize.cpp
+  shape_solver.cpp
   minimize_cg.cpp
   minimize_newton.cpp
   pipe_constraint.cpp

@@ -9,7 +9,7 @@
 
 #include "sim/collision_world.h"
 #include "sim/equilibrium_check.h"
-#include "sim/minimize.h"
+#include "sim/shape_solver.h"
 
 namespace defvol {
 

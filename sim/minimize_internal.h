@@ -1,8 +1,8 @@
 #pragma once
 // Shared by the solver files: the per-constraint workspace and the two descent loops.
 
-#include "sim/minimize.h"
 #include "sim/reduced_hessian.h"
+#include "sim/shape_solver.h"
 #include "sim/skyline_ldlt.h"
 
 namespace defvol::detail {

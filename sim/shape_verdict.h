@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/minimize.h"
 #include "sim/shape_checks.h"
+#include "sim/shape_solver.h"
 
 namespace defvol {
 

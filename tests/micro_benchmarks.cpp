@@ -8,7 +8,7 @@
 
 #include "sim/energy.h"
 #include "sim/initial_guess.h"
-#include "sim/minimize.h"
+#include "sim/shape_solver.h"
 #include "sim/reduced_hessian.h"
 #include "sim/shape_checks.h"
 #include "sim/skyline_ldlt.h"

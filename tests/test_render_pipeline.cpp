@@ -7,7 +7,7 @@
 #include "render/figure.h"
 #include "scenario/scenario_loader.h"
 #include "sim/initial_guess.h"
-#include "sim/minimize.h"
+#include "sim/shape_solver.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include "sim/energy.h"
 #include "sim/equilibrium_check.h"
 #include "sim/initial_guess.h"
-#include "sim/minimize.h"
+#include "sim/shape_solver.h"
 #include "sim/pipe_constraint.h"
 #include "sim/spring_terms.h"
 

@@ -1,32 +1,17 @@
 #pragma once
-// Thin OMPL adapters, one job each, over PlanningContext (the sampler is deformation_sampler.h):
-// - ConfigurationValidityChecker (StateValidityChecker): a configuration's node shape is valid
-//   and clear of the obstacles.
-// - ContinuationMotionValidator (MotionValidator): the local planner; it records every motion it
-//   accepts (its steps), so the path can be recomputed exactly, and registers the shapes of the
-//   states it ends on as node shapes.
+// OMPL's MotionValidator over PlanningContext: the continuation local planner (local_planner.h).
+// It records every motion it accepts (its steps), so the path can be recomputed exactly, and
+// registers the shapes of the states it ends on as node shapes.
 #include <ompl/base/MotionValidator.h>
-#include <ompl/base/StateValidityChecker.h>
 
 #include <map>
-#include <memory>
+#include <utility>
 #include <vector>
 
 #include "planning/configuration_space.h"
 #include "planning/local_planner.h"
 
 namespace defvol {
-
-class ConfigurationValidityChecker : public ompl::base::StateValidityChecker {
- public:
-  ConfigurationValidityChecker(const ompl::base::SpaceInformationPtr& si,
-                               const ConfigurationSpace& space, PlanningContext& ctx);
-  bool isValid(const ompl::base::State* state) const override;
-
- private:
-  const ConfigurationSpace& space_;
-  PlanningContext& ctx_;
-};
 
 /// What is kept of an accepted motion: enough to recompute it.
 struct MotionRecord {

@@ -1,4 +1,4 @@
-#include "planning/ompl_glue.h"
+#include "planning/continuation_motion_validator.h"
 
 #include <ompl/base/SpaceInformation.h>
 
@@ -7,21 +7,6 @@
 namespace defvol {
 
 namespace ob = ompl::base;
-
-// ---- validity ---------------------------------------------------------------------------------
-
-ConfigurationValidityChecker::ConfigurationValidityChecker(const ob::SpaceInformationPtr& si,
-                                                           const ConfigurationSpace& space,
-                                                           PlanningContext& ctx)
-    : ob::StateValidityChecker(si), space_(space), ctx_(ctx) {}
-
-bool ConfigurationValidityChecker::isValid(const ob::State* state) const {
-  const Configuration cfg = space_.configuration(state);
-  const Deformation& d = ctx_.deformation(cfg.constraint);
-  return d.valid() && ctx_.collisionFree(d.shape, cfg.pose);
-}
-
-// ---- motions ----------------------------------------------------------------------------------
 
 ContinuationMotionValidator::ContinuationMotionValidator(const ob::SpaceInformationPtr& si,
                                                          const ConfigurationSpace& space,

@@ -1,4 +1,4 @@
-#include "planning/roadmap_planner.h"
+#include "planning/quasi_static_prm.h"
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/datastructures/PDF.h>

@@ -1,4 +1,4 @@
-#include "sim/minimize.h"
+#include "sim/shape_solver.h"
 
 #include <algorithm>
 #include <cmath>

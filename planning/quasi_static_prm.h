@@ -14,7 +14,7 @@
 #include <map>
 #include <vector>
 
-#include "planning/ompl_glue.h"
+#include "planning/continuation_motion_validator.h"
 
 namespace defvol {
 
