@@ -209,6 +209,131 @@ std::vector<PathState> replayEdge(PlanningContext& ctx, const ConfigurationSpace
   return segment;
 }
 
+/// OMPL's side of one plan: our space, validity checker, continuation validator and sampler on
+/// one SpaceInformation, the corridors the sampler follows, and the query. Built in place and
+/// never moved: the sampler and the checkers hold references into it.
+struct OmplProblem {
+  OmplProblem(const Lattice& lattice, PlanningContext& ctx, const PlannerSettings& settings,
+              const StopCondition& stopped)
+      : space(lattice, ctx.problem().bounds, ctx.problem().anchor, subSeed(settings.seed, 1)),
+        si(std::make_shared<ob::SpaceInformation>(space.space())) {
+    si->setStateValidityChecker(std::make_shared<ConfigurationValidityChecker>(si, space, ctx));
+    validator = std::make_shared<ContinuationMotionValidator>(si, space, ctx);
+    si->setMotionValidator(validator);
+    guide = corridorGuide(ctx, stopped);
+    const std::uint32_t sampler_seed = subSeed(settings.seed, 2);
+    const CorridorGuide* guide_ptr = guide ? &*guide : nullptr;
+    const ConfigurationSpace& sp = space;
+    si->setValidStateSamplerAllocator(
+        [&sp, &ctx, sampler_seed, guide_ptr](const ob::SpaceInformation* s) {
+          return std::make_shared<DeformationSampler>(s, sp, ctx, sampler_seed, guide_ptr);
+        });
+    si->setup();
+    ob::ScopedState<> start(si), goal(si);
+    space.setState(ctx.problem().start, start.get());
+    space.setState(ctx.problem().goal, goal.get());
+    pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(start, goal);
+  }
+  OmplProblem(const OmplProblem&) = delete;
+  OmplProblem& operator=(const OmplProblem&) = delete;
+
+  const ConfigurationSpace space;
+  const ob::SpaceInformationPtr si;
+  std::shared_ptr<ContinuationMotionValidator> validator;
+  std::optional<CorridorGuide> guide;
+  ob::ProblemDefinitionPtr pdef;
+};
+
+/// The start and the goal are valid configurations; else the report says which is not, and why.
+bool startAndGoalValid(PlanningContext& ctx, PlanReport& report) {
+  if (const std::string why = configurationProblem(ctx, ctx.problem().start); !why.empty()) {
+    report.status = PlanStatus::kInvalidStart;
+    report.message = "the start is not valid: " + why;
+    return false;
+  }
+  if (const std::string why = configurationProblem(ctx, ctx.problem().goal); !why.empty()) {
+    report.status = PlanStatus::kInvalidGoal;
+    report.message = "the goal is not valid: " + why;
+    return false;
+  }
+  return true;
+}
+
+/// The roadmap (our PRM) or one of OMPL's planners, until a path or the stop: its waypoints,
+/// start to goal (empty: none), owned by the caller.
+std::vector<ob::State*> search(const OmplProblem& ompl, const Lattice& lattice,
+                               const PlannerSettings& settings, PlanningWorkers* workers,
+                               const StopCondition& stopped, const PlanCallbacks& callbacks,
+                               const Stopwatch& watch, PlanReport& report) {
+  const auto progress = [&](const SearchProgress& p) {
+    if (callbacks.progress)
+      callbacks.progress({p.nodes, p.edges, p.components, watch.seconds(), p.closest});
+  };
+  const std::uint32_t seed = subSeed(settings.seed, 3);
+  SearchResult found =
+      settings.algorithm == PlannerAlgorithm::kPRM
+          ? searchRoadmap(ompl.si, ompl.pdef, settings, seed, ompl.space, workers, stopped,
+                          progress)
+          : searchOmpl(ompl.si, ompl.pdef, settings, seed, lattice.length(), stopped, progress);
+  report.nodes = found.nodes;
+  report.edges = found.edges;
+  report.components = found.components;
+  return std::move(found.states);
+}
+
+/// Shortcut smoothing of the waypoints, with the path's measures before and after.
+void smooth(const OmplProblem& ompl, std::vector<ob::State*>& states, const StopCondition& stopped,
+            PlanReport& report) {
+  const PathSmoother smoother(ompl.si, ompl.space, *ompl.validator);
+  const auto before = smoother.measure(states, 0, states.size() - 1);
+  report.waypoints_before_smoothing = static_cast<int>(states.size());
+  report.length_before_smoothing = before.length;
+  report.max_energy_before_smoothing = before.max_energy;
+  const Stopwatch smoothing;
+  smoother.shortcut(states, stopped);
+  report.smoothing_seconds = smoothing.seconds();
+  const auto after = smoother.measure(states, 0, states.size() - 1);
+  report.waypoints = static_cast<int>(states.size());
+  report.length = after.length;
+  report.max_energy = after.max_energy;
+}
+
+/// Every accepted step between the waypoints, recomputed exactly: each edge on its own (from the
+/// validator's records, which no one writes now), then joined in order.
+std::vector<PathState> densePath(const OmplProblem& ompl, PlanningContext& ctx,
+                                 PlanningWorkers* workers, const std::vector<ob::State*>& states) {
+  std::vector<std::vector<PathState>> segments(states.size() - 1);
+  forEach(workers, ctx, segments.size(), [&](PlanningContext& c, size_t k) {
+    segments[k] = replayEdge(c, ompl.space, *ompl.validator, states[k], states[k + 1]);
+  });
+  std::vector<PathState> path;
+  for (std::vector<PathState>& segment : segments) {
+    // At a waypoint the arriving continuation and the node's own shape are both kept unless
+    // identical: they share a configuration and lie within one step bound of each other.
+    appendSegment(path, std::move(segment));
+  }
+  return path;
+}
+
+/// The path's clearances and largest step into the report, then the planner's own check of
+/// every promise: solved, or failed_check (a bug) with the reason.
+void measureAndCheck(PlanningContext& ctx, PlanningWorkers* workers, PlanResult& result) {
+  PlanReport& report = result.report;
+  const PathMeasures measures = measurePath(ctx, result.path, kClearanceCap, workers);
+  report.min_clearance = measures.min_clearance;
+  report.min_clearance_between = measures.min_clearance_between;
+  report.clearance_by_obstacle = measures.clearance_by_obstacle;
+  report.max_step = measures.max_step;
+  if (const std::string why = pathProblem(ctx, result.path, measures, workers); !why.empty()) {
+    report.status = PlanStatus::kFailedCheck;
+    report.message =
+        "internal error, please report it: the path found fails the planner's own check: " + why;
+    return;
+  }
+  report.status = PlanStatus::kSolved;
+}
+
 }  // namespace
 
 const char* toString(PlanStatus s) {
@@ -267,114 +392,34 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
     return result;
   };
 
-  if (const std::string why = configurationProblem(ctx, problem.start); !why.empty()) {
-    report.status = PlanStatus::kInvalidStart;
-    report.message = "the start is not valid: " + why;
+  if (!startAndGoalValid(ctx, report))
     return finish();
-  }
-  if (const std::string why = configurationProblem(ctx, problem.goal); !why.empty()) {
-    report.status = PlanStatus::kInvalidGoal;
-    report.message = "the goal is not valid: " + why;
-    return finish();
-  }
-
-  // ---- OMPL setup: our space, sampler, validity checker and local planner ----
-  const ConfigurationSpace space(lattice, problem.bounds, problem.anchor,
-                                 subSeed(settings.seed, 1));
-  auto si = std::make_shared<ob::SpaceInformation>(space.space());
-  si->setStateValidityChecker(std::make_shared<ConfigurationValidityChecker>(si, space, ctx));
-  auto validator = std::make_shared<ContinuationMotionValidator>(si, space, ctx);
-  si->setMotionValidator(validator);
-  const auto stopped = [&] {
+  const StopCondition stopped = [&] {
     return (callbacks.stop && callbacks.stop->load()) || watch.seconds() > settings.time_limit;
   };
   ctx.setStop(stopped);
-  const std::optional<CorridorGuide> guide = corridorGuide(ctx, stopped);
-  const std::uint32_t sampler_seed = subSeed(settings.seed, 2);
-  const CorridorGuide* guide_ptr = guide ? &*guide : nullptr;
-  si->setValidStateSamplerAllocator(
-      [&space, &ctx, sampler_seed, guide_ptr](const ob::SpaceInformation* s) {
-        return std::make_shared<DeformationSampler>(s, space, ctx, sampler_seed, guide_ptr);
-      });
-  si->setup();
-
-  ob::ScopedState<> start(si), goal(si);
-  space.setState(problem.start, start.get());
-  space.setState(problem.goal, goal.get());
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(start, goal);
-
-  // ---- the search ----
-  const auto progress = [&](const SearchProgress& p) {
-    if (!callbacks.progress)
-      return;
-    callbacks.progress({p.nodes, p.edges, p.components, watch.seconds(), p.closest});
-  };
+  const OmplProblem ompl(lattice, ctx, settings, stopped);
   if (settings.threads > 1)
-    workers = std::make_unique<PlanningWorkers>(settings.threads, si, space, ctx, *validator);
-  SearchResult found = settings.algorithm == PlannerAlgorithm::kPRM
-                           ? searchRoadmap(si, pdef, settings, subSeed(settings.seed, 3), space,
-                                           workers.get(), stopped, progress)
-                           : searchOmpl(si, pdef, settings, subSeed(settings.seed, 3),
-                                        lattice.length(), stopped, progress);
+    workers = std::make_unique<PlanningWorkers>(settings.threads, ompl.si, ompl.space, ctx,
+                                                *ompl.validator);
+  std::vector<ob::State*> states =
+      search(ompl, lattice, settings, workers.get(), stopped, callbacks, watch, report);
   report.roadmap_seconds = watch.seconds();
-  report.nodes = found.nodes;
-  report.edges = found.edges;
-  report.components = found.components;
-  if (found.states.empty()) {
+  if (states.empty()) {
     report.status =
         callbacks.stop && callbacks.stop->load() ? PlanStatus::kInterrupted : PlanStatus::kNoPath;
     return finish();
   }
-  std::vector<ob::State*>& states = found.states;
-
-  // ---- waypoints, then shortcut smoothing ----
-  const PathSmoother smoother(si, space, *validator);
-  const auto before = smoother.measure(states, 0, states.size() - 1);
-  report.waypoints_before_smoothing = static_cast<int>(states.size());
-  report.length_before_smoothing = before.length;
-  report.max_energy_before_smoothing = before.max_energy;
-  const Stopwatch smoothing;
-  smoother.shortcut(states, stopped);
-  report.smoothing_seconds = smoothing.seconds();
-  const auto after = smoother.measure(states, 0, states.size() - 1);
-  report.waypoints = static_cast<int>(states.size());
-  report.length = after.length;
-  report.max_energy = after.max_energy;
-
-  // ---- the dense path: every accepted step, recomputed exactly ----
+  smooth(ompl, states, stopped, report);
   ctx.setStop({});  // replays do not stop: their steps were all accepted
   const Stopwatch replay;
   for (const ob::State* s : states)
-    result.waypoints.push_back(space.configuration(s));
-  // Each edge's states are recomputed on their own (from the validator's records, which no
-  // one writes now), then joined in order.
-  std::vector<std::vector<PathState>> segments(states.size() - 1);
-  forEach(workers.get(), ctx, segments.size(), [&](PlanningContext& c, size_t k) {
-    segments[k] = replayEdge(c, space, *validator, states[k], states[k + 1]);
-  });
-  for (std::vector<PathState>& segment : segments) {
-    // At a waypoint the arriving continuation and the node's own shape are both kept unless
-    // identical: they share a configuration and lie within one step bound of each other.
-    appendSegment(result.path, std::move(segment));
-  }
+    result.waypoints.push_back(ompl.space.configuration(s));
+  result.path = densePath(ompl, ctx, workers.get(), states);
   for (ob::State* s : states)
-    si->freeState(s);
-
-  const PathMeasures measures = measurePath(ctx, result.path, kClearanceCap, workers.get());
-  report.min_clearance = measures.min_clearance;
-  report.min_clearance_between = measures.min_clearance_between;
-  report.clearance_by_obstacle = measures.clearance_by_obstacle;
-  report.max_step = measures.max_step;
+    ompl.si->freeState(s);
+  measureAndCheck(ctx, workers.get(), result);
   report.path_seconds = replay.seconds();
-  if (const std::string why = pathProblem(ctx, result.path, measures, workers.get());
-      !why.empty()) {
-    report.status = PlanStatus::kFailedCheck;
-    report.message =
-        "internal error, please report it: the path found fails the planner's own check: " + why;
-    return finish();
-  }
-  report.status = PlanStatus::kSolved;
   return finish();
 }
 
