@@ -1,156 +1,20 @@
 #include "render/scene_renderer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <tuple>
 
+#include "core/stopwatch.h"
 #include "render/colour_map.h"
 #include "render/gl_functions.h"
 #include "render/lattice_surface.h"
+#include "render/scene_shaders.h"
 #include "sim/shape_checks.h"
 
 namespace defvol::render {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// ---- shaders ---------------------------------------------------------------------------------
-
-const char* kSceneVertex = R"(#version 330 core
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec3 a_colour;
-layout(location = 3) in vec2 a_grid;
-uniform mat4 u_view_projection;
-uniform mat4 u_light_matrix;
-uniform float u_normal_offset;
-out vec3 v_position;
-out vec3 v_normal;
-out vec3 v_colour;
-out vec2 v_grid;
-out vec4 v_light;
-void main() {
-  v_position = a_position;
-  v_normal = a_normal;
-  v_colour = a_colour;
-  v_grid = a_grid;
-  v_light = u_light_matrix * vec4(a_position + u_normal_offset * a_normal, 1.0);
-  gl_Position = u_view_projection * vec4(a_position, 1.0);
-}
-)";
-
-// Modes: 0 obstacle, 1 lattice (lines along its springs), 2 ground (grid, fading out).
-const char* kSceneFragment = R"(#version 330 core
-in vec3 v_position;
-in vec3 v_normal;
-in vec3 v_colour;
-in vec2 v_grid;
-in vec4 v_light;
-uniform int u_mode;
-uniform vec3 u_eye;
-uniform vec3 u_light_dir;
-uniform float u_opacity;
-uniform int u_lines;
-uniform int u_shadows;
-uniform sampler2DShadow u_shadow_map;
-uniform float u_shadow_texel;
-uniform float u_grid;
-uniform vec3 u_ground_centre;
-uniform float u_ground_fade0;
-uniform float u_ground_fade1;
-uniform float u_ground_band;
-out vec4 o_colour;
-
-vec3 toLinear(vec3 c) { return c * c; }  // gamma 2: close to sRGB, and cheap
-
-float gridLine(vec2 p, float width) {
-  vec2 d = abs(fract(p - 0.5) - 0.5) / max(fwidth(p), vec2(1e-5));
-  return 1.0 - clamp(min(d.x, d.y) - width + 1.0, 0.0, 1.0);
-}
-
-float lit() {
-  if (u_shadows == 0) return 1.0;
-  vec3 p = v_light.xyz / v_light.w * 0.5 + 0.5;
-  if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
-  // One bilinear comparison: a 2x2 percentage-closer filter (softer edges cost 4x the lookups,
-  // and the lookups are most of llvmpipe's time for this shader).
-  return textureLod(u_shadow_map, p, 0.0);
-}
-
-void main() {
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-  vec3 v = normalize(u_eye - v_position);
-  vec3 base = toLinear(v_colour);
-  float alpha = u_opacity;
-  float shininess = 40.0, specular = 0.18;
-  if (u_mode == 1 && u_lines != 0) {
-    base *= 1.0 - 0.45 * gridLine(v_grid, 0.6);
-    specular = 0.3;
-  }
-  if (u_mode == 0 && n.z > 0.95 && abs(v_position.z - u_ground_centre.z) < u_ground_band) {
-    vec2 g = v_position.xy / u_grid;
-    base *= 1.0 - 0.18 * gridLine(g, 0.5) - 0.12 * gridLine(g / 5.0, 0.8);
-  }
-  if (u_mode == 2) {
-    vec2 g = v_position.xy / u_grid;
-    base *= 1.0 - 0.22 * gridLine(g, 0.5) - 0.18 * gridLine(g / 5.0, 0.8);
-    float r = length(v_position.xy - u_ground_centre.xy);
-    alpha *= 1.0 - smoothstep(u_ground_fade0, u_ground_fade1, r);
-    specular = 0.0;
-  }
-  float ndl = max(dot(n, u_light_dir), 0.0);
-  float shadow = ndl > 0.0 ? lit() : 1.0;
-  vec3 sky = vec3(0.60, 0.66, 0.76), bounce = vec3(0.34, 0.32, 0.30);
-  vec3 ambient = mix(bounce, sky, 0.5 + 0.5 * n.z);
-  float spec = 0.0;
-  if (specular > 0.0 && ndl > 0.0) {
-    vec3 h = normalize(u_light_dir + v);
-    spec = specular * pow(max(dot(n, h), 0.0), shininess) * ndl;
-  }
-  vec3 key = vec3(1.0, 0.97, 0.92) * 1.1;
-  vec3 c = base * (0.55 * ambient + key * ndl * mix(0.25, 1.0, shadow)) + spec * shadow;
-  // A soft shoulder instead of clipping: lit faces keep their colour and lines.
-  vec3 over = max(c - 0.75, 0.0);
-  c = min(c, 0.75) + 0.25 * (1.0 - exp(-over / 0.25));
-  o_colour = vec4(sqrt(c), alpha);
-}
-)";
-
-const char* kDepthVertex = R"(#version 330 core
-layout(location = 0) in vec3 a_position;
-uniform mat4 u_light_matrix;
-void main() { gl_Position = u_light_matrix * vec4(a_position, 1.0); }
-)";
-
-const char* kDepthFragment = R"(#version 330 core
-void main() {}
-)";
-
-const char* kBackgroundVertex = R"(#version 330 core
-out float v_height;
-void main() {
-  vec2 p = vec2((gl_VertexID & 1) * 4.0 - 1.0, (gl_VertexID & 2) * 2.0 - 1.0);
-  v_height = p.y * 0.5 + 0.5;
-  gl_Position = vec4(p, 0.0, 1.0);
-}
-)";
-
-const char* kBackgroundFragment = R"(#version 330 core
-in float v_height;
-out vec4 o_colour;
-void main() {
-  vec3 top = vec3(0.83, 0.87, 0.93), bottom = vec3(0.98, 0.98, 0.99);
-  o_colour = vec4(mix(bottom, top, clamp(v_height, 0.0, 1.0)), 1.0);
-}
-)";
 
 // ---- GPU objects -----------------------------------------------------------------------------
 
@@ -160,6 +24,61 @@ struct GpuMesh {
   unsigned vao = 0, vbo = 0, ebo = 0;
   int indices = 0;
 };
+
+/// Where a frame looks from and how it is lit, from the view alone.
+struct FrameSetup {
+  Eigen::Matrix4d view_projection, light_matrix;
+  Eigen::Vector3d light;   ///< unit direction towards the key light
+  Eigen::Vector3d centre;  ///< of the view's bounds
+  double radius = 1.0;     ///< half the bounds' diagonal
+  double ground_z = 0.0;
+  double grid = 1.0;  ///< ground grid spacing [m]
+};
+
+double niceGridSpacing(const Eigen::AlignedBox3d& bounds) {
+  const Eigen::Vector3d d = bounds.sizes();
+  const double target = std::max({d.x(), d.y(), 1e-3}) / 15.0;
+  const double p = std::pow(10.0, std::floor(std::log10(target)));
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * p >= target * 0.7)
+      return m * p;
+  }
+  return 10.0 * p;
+}
+
+FrameSetup frameSetup(const View& view, int w, int h) {
+  FrameSetup f;
+  const Eigen::AlignedBox3d& all = view.bounds;
+  f.radius = 0.5 * all.sizes().norm();
+  const double radius = f.radius;
+  f.ground_z = view.ground_height ? *view.ground_height : all.min().z() - 1e-3 * radius;
+  f.centre = all.center();
+  const Eigen::Vector3d& centre = f.centre;
+  Eigen::AlignedBox3d depth_box = all;
+  depth_box.extend(Eigen::Vector3d(centre.x() - 4 * radius, centre.y() - 4 * radius, f.ground_z));
+  depth_box.extend(Eigen::Vector3d(centre.x() + 4 * radius, centre.y() + 4 * radius, f.ground_z));
+  double near = 0.0, far = 0.0;
+  depthRange(view.camera, depth_box, &near, &far);
+  f.view_projection =
+      projectionMatrix(view.camera.fov, double(w) / double(h), near, far) * viewMatrix(view.camera);
+  // Key light above, behind and to the left of the camera: shadows fall back and to the right.
+  Eigen::Vector3d back = view.camera.eye - view.camera.target;
+  back.z() = 0.0;
+  back = back.norm() > 1e-9 ? back.normalized() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d right = Eigen::Vector3d::UnitZ().cross(back).normalized();
+  f.light = (0.45 * back - 0.55 * right + 1.3 * Eigen::Vector3d::UnitZ()).normalized();
+  CameraView light_cam;
+  light_cam.target = centre;
+  light_cam.eye = centre + 2.0 * radius * f.light;
+  light_cam.up = std::abs(f.light.z()) > 0.99 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
+  Eigen::Matrix4d ortho = Eigen::Matrix4d::Identity();
+  ortho(0, 0) = ortho(1, 1) = 1.0 / radius;
+  ortho(2, 2) = -1.0 / radius;  // depth over [radius, 3 radius] along the light
+  ortho(2, 3) = -2.0;
+  f.light_matrix = ortho * viewMatrix(light_cam);
+  f.grid = view.grid_spacing > 0.0 ? view.grid_spacing : niceGridSpacing(all);
+  return f;
+}
 
 }  // namespace
 
@@ -383,6 +302,20 @@ struct SceneRenderer::Impl {
     const Eigen::Vector3f f = v.cast<float>();
     gl.Uniform3fv(uniform(program, name), 1, f.data());
   }
+
+  // The frame's steps, in the order render() takes them.
+  /// Each state's surface (strain colours when range > 0); returns each one's bounds.
+  std::vector<Eigen::AlignedBox3d> uploadStates(const std::vector<LatticeDrawing>& states,
+                                                double strain_range);
+  void uploadGround(const FrameSetup& f);
+  void shadowPass(const FrameSetup& f, const std::vector<LatticeDrawing>& states);
+  void backgroundPass(int w, int h);
+  void sceneUniforms(const FrameSetup& f, const View& view);
+  void opaquePass(const std::vector<LatticeDrawing>& states);
+  void groundPass(const View& view);
+  void transparentPass(const View& view, const std::vector<LatticeDrawing>& states,
+                       const std::vector<Eigen::AlignedBox3d>& state_boxes);
+  void readBack(int w, int h, Image& out);
 };
 
 SceneRenderer::SceneRenderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -410,10 +343,10 @@ Result<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const RendererSetti
   impl->gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
   impl->samples = std::clamp(settings.samples, 1, std::max(1, max_samples));
   for (auto [program, v, f, name] :
-       {std::tuple{&impl->scene_program, kSceneVertex, kSceneFragment, "scene"},
-        std::tuple{&impl->depth_program, kDepthVertex, kDepthFragment, "shadow"},
-        std::tuple{&impl->background_program, kBackgroundVertex, kBackgroundFragment,
-                   "background"}}) {
+       {std::tuple{&impl->scene_program, shaders::kSceneVertex, shaders::kSceneFragment, "scene"},
+        std::tuple{&impl->depth_program, shaders::kDepthVertex, shaders::kDepthFragment, "shadow"},
+        std::tuple{&impl->background_program, shaders::kBackgroundVertex,
+                   shaders::kBackgroundFragment, "background"}}) {
     auto p = impl->compile(v, f, name);
     if (!p)
       return p.error();
@@ -462,177 +395,135 @@ void SceneRenderer::setLattice(const Lattice& lattice) {
     m.indices = 0;  // another topology: every slot uploads its triangles again
 }
 
-double niceGridSpacing(const Eigen::AlignedBox3d& bounds) {
-  const Eigen::Vector3d d = bounds.sizes();
-  const double target = std::max({d.x(), d.y(), 1e-3}) / 15.0;
-  const double p = std::pow(10.0, std::floor(std::log10(target)));
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * p >= target * 0.7)
-      return m * p;
-  }
-  return 10.0 * p;
-}
+// ---- the frame, pass by pass ----
 
-void SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>& states,
-                           Image& out) {
-  Impl& r = *impl_;
-  GlFunctions& gl = r.gl;
-  const auto t0 = Clock::now();
-  (void)r.context->makeCurrent();
-  const int w = std::max(1, view.width), h = std::max(1, view.height);
-  if (!r.ensureFramebuffers(w, h)) {
-    out = Image();
-    error_ = "cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer with " +
-             std::to_string(r.samples) +
-             " samples (out of memory?); use a smaller --width/--height or fewer --samples";
-    return;
-  }
-  error_.clear();
-
-  // Lattice states: geometry and colours.
-  const bool strain = view.strain_range > 0.0 && r.lattice;
-  while (r.lattice_meshes.size() < states.size())
-    r.lattice_meshes.push_back(r.makeMesh());
+std::vector<Eigen::AlignedBox3d> SceneRenderer::Impl::uploadStates(
+    const std::vector<LatticeDrawing>& states, double strain_range) {
+  const bool strain = strain_range > 0.0 && lattice;
+  while (lattice_meshes.size() < states.size())
+    lattice_meshes.push_back(makeMesh());
   std::vector<Eigen::AlignedBox3d> state_boxes(states.size());
-  if (r.lattice) {
+  if (lattice) {
     Eigen::MatrixX3f V, N, C;
     for (size_t s = 0; s < states.size(); ++s) {
-      surfaceGeometry(r.surface, states[s].X, V, N);
+      surfaceGeometry(surface, states[s].X, V, N);
       if (strain) {
-        const Eigen::VectorXd e = massStrain(*r.lattice, states[s].X);
+        const Eigen::VectorXd e = massStrain(*lattice, states[s].X);
         C.resize(V.rows(), 3);
         for (Eigen::Index i = 0; i < V.rows(); ++i)
-          C.row(i) = strainColour(e[r.surface.mass[static_cast<size_t>(i)]], view.strain_range)
-                         .transpose();
+          C.row(i) =
+              strainColour(e[surface.mass[static_cast<size_t>(i)]], strain_range).transpose();
       }
-      const bool first_upload = r.lattice_meshes[s].indices == 0;
-      r.upload(r.lattice_meshes[s], V, N, strain ? &C : nullptr, states[s].colour, &r.surface.grid,
-               first_upload ? &r.surface.F : nullptr);
+      const bool first_upload = lattice_meshes[s].indices == 0;
+      upload(lattice_meshes[s], V, N, strain ? &C : nullptr, states[s].colour, &surface.grid,
+             first_upload ? &surface.F : nullptr);
       for (Eigen::Index i = 0; i < V.rows(); ++i)
         state_boxes[s].extend(V.row(i).transpose().cast<double>());
     }
   }
+  return state_boxes;
+}
 
-  // Camera, light, ground.
-  double near = 0.0, far = 0.0;
-  Eigen::AlignedBox3d all = view.bounds;
-  const double radius = 0.5 * all.sizes().norm();
-  const double ground_z = view.ground_height ? *view.ground_height : all.min().z() - 1e-3 * radius;
-  const Eigen::Vector3d centre = all.center();
-  Eigen::AlignedBox3d depth_box = all;
-  depth_box.extend(Eigen::Vector3d(centre.x() - 4 * radius, centre.y() - 4 * radius, ground_z));
-  depth_box.extend(Eigen::Vector3d(centre.x() + 4 * radius, centre.y() + 4 * radius, ground_z));
-  depthRange(view.camera, depth_box, &near, &far);
-  const Eigen::Matrix4d view_projection =
-      projectionMatrix(view.camera.fov, double(w) / double(h), near, far) * viewMatrix(view.camera);
-  // Key light above, behind and to the left of the camera: shadows fall back and to the right.
-  Eigen::Vector3d back = view.camera.eye - view.camera.target;
-  back.z() = 0.0;
-  back = back.norm() > 1e-9 ? back.normalized() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d right = Eigen::Vector3d::UnitZ().cross(back).normalized();
-  const Eigen::Vector3d light =
-      (0.45 * back - 0.55 * right + 1.3 * Eigen::Vector3d::UnitZ()).normalized();
-  CameraView light_cam;
-  light_cam.target = centre;
-  light_cam.eye = centre + 2.0 * radius * light;
-  light_cam.up = std::abs(light.z()) > 0.99 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
-  Eigen::Matrix4d ortho = Eigen::Matrix4d::Identity();
-  ortho(0, 0) = ortho(1, 1) = 1.0 / radius;
-  ortho(2, 2) = -1.0 / radius;  // depth over [radius, 3 radius] along the light
-  ortho(2, 3) = -2.0;
-  const Eigen::Matrix4d light_matrix = ortho * viewMatrix(light_cam);
-  const double grid = view.grid_spacing > 0.0 ? view.grid_spacing : niceGridSpacing(all);
+void SceneRenderer::Impl::uploadGround(const FrameSetup& f) {
+  Eigen::MatrixX3f V(4, 3), N(4, 3);
+  const float R = static_cast<float>(4.0 * f.radius);
+  const float cx = static_cast<float>(f.centre.x()), cy = static_cast<float>(f.centre.y());
+  const float z = static_cast<float>(f.ground_z);
+  V << cx - R, cy - R, z, cx + R, cy - R, z, cx + R, cy + R, z, cx - R, cy + R, z;
+  N.rowwise() = Eigen::RowVector3f(0, 0, 1);
+  Eigen::MatrixX3i F(2, 3);
+  F << 0, 1, 2, 0, 2, 3;
+  upload(ground, V, N, nullptr, Eigen::Vector3f(0.97f, 0.97f, 0.96f), nullptr,
+         ground.indices ? nullptr : &F);
+}
 
-  {
-    Eigen::MatrixX3f V(4, 3), N(4, 3);
-    const float R = static_cast<float>(4.0 * radius);
-    const float cx = static_cast<float>(centre.x()), cy = static_cast<float>(centre.y());
-    const float z = static_cast<float>(ground_z);
-    V << cx - R, cy - R, z, cx + R, cy - R, z, cx + R, cy + R, z, cx - R, cy + R, z;
-    N.rowwise() = Eigen::RowVector3f(0, 0, 1);
-    Eigen::MatrixX3i F(2, 3);
-    F << 0, 1, 2, 0, 2, 3;
-    r.upload(r.ground, V, N, nullptr, Eigen::Vector3f(0.97f, 0.97f, 0.96f), nullptr,
-             r.ground.indices ? nullptr : &F);
+/// Opaque things only, into the shadow map from the light.
+void SceneRenderer::Impl::shadowPass(const FrameSetup& f,
+                                     const std::vector<LatticeDrawing>& states) {
+  ensureShadowMap();
+  gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+  gl.Viewport(0, 0, settings.shadow_size, settings.shadow_size);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthMask(GL_TRUE);
+  gl.Clear(GL_DEPTH_BUFFER_BIT);
+  gl.Disable(GL_CULL_FACE);
+  gl.Enable(GL_POLYGON_OFFSET_FILL);
+  gl.PolygonOffset(2.0f, 4.0f);
+  gl.UseProgram(depth_program);
+  setMatrix(depth_program, "u_light_matrix", f.light_matrix);
+  for (const auto& o : obstacles) {
+    if (o.opacity >= 0.999f && o.casts_shadow)
+      draw(o.mesh);
   }
-
-  // Shadow pass: opaque things only.
-  const bool shadows = r.settings.shadows;
-  if (shadows) {
-    r.ensureShadowMap();
-    gl.BindFramebuffer(GL_FRAMEBUFFER, r.shadow_fbo);
-    gl.Viewport(0, 0, r.settings.shadow_size, r.settings.shadow_size);
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthMask(GL_TRUE);
-    gl.Clear(GL_DEPTH_BUFFER_BIT);
-    gl.Disable(GL_CULL_FACE);
-    gl.Enable(GL_POLYGON_OFFSET_FILL);
-    gl.PolygonOffset(2.0f, 4.0f);
-    gl.UseProgram(r.depth_program);
-    r.setMatrix(r.depth_program, "u_light_matrix", light_matrix);
-    for (const auto& o : r.obstacles) {
-      if (o.opacity >= 0.999f && o.casts_shadow)
-        r.draw(o.mesh);
-    }
-    for (size_t s = 0; s < states.size(); ++s) {
-      if (states[s].opacity >= 0.999f && r.lattice)
-        r.draw(r.lattice_meshes[s]);
-    }
-    gl.Disable(GL_POLYGON_OFFSET_FILL);
+  for (size_t s = 0; s < states.size(); ++s) {
+    if (states[s].opacity >= 0.999f && lattice)
+      draw(lattice_meshes[s]);
   }
+  gl.Disable(GL_POLYGON_OFFSET_FILL);
+}
 
-  gl.BindFramebuffer(GL_FRAMEBUFFER, r.msaa_fbo);
+void SceneRenderer::Impl::backgroundPass(int w, int h) {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
   gl.Viewport(0, 0, w, h);
   gl.Enable(GL_MULTISAMPLE);
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_TRUE);
   gl.Disable(GL_BLEND);
   gl.Clear(GL_DEPTH_BUFFER_BIT);
-  gl.UseProgram(r.background_program);
-  gl.BindVertexArray(r.empty_vao);
+  gl.UseProgram(background_program);
+  gl.BindVertexArray(empty_vao);
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
+}
 
+void SceneRenderer::Impl::sceneUniforms(const FrameSetup& f, const View& view) {
   // The background wrote alpha 1; nothing after it changes alpha, so the image stays opaque.
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LEQUAL);
-  const unsigned p = r.scene_program;
+  const unsigned p = scene_program;
   gl.UseProgram(p);
-  r.setMatrix(p, "u_view_projection", view_projection);
-  r.setMatrix(p, "u_light_matrix", light_matrix);
-  r.setVec3(p, "u_eye", view.camera.eye);
-  r.setVec3(p, "u_light_dir", light);
-  r.setVec3(p, "u_ground_centre", Eigen::Vector3d(centre.x(), centre.y(), ground_z));
-  gl.Uniform1f(r.uniform(p, "u_ground_fade0"), static_cast<float>(1.2 * radius));
-  gl.Uniform1f(r.uniform(p, "u_ground_fade1"), static_cast<float>(3.5 * radius));
-  gl.Uniform1f(r.uniform(p, "u_ground_band"), static_cast<float>(1e-3 * radius));
-  gl.Uniform1f(r.uniform(p, "u_grid"), static_cast<float>(grid));
-  gl.Uniform1i(r.uniform(p, "u_lines"), view.lattice_lines ? 1 : 0);
-  gl.Uniform1i(r.uniform(p, "u_shadows"), shadows ? 1 : 0);
-  gl.Uniform1f(r.uniform(p, "u_shadow_texel"), 1.0f / static_cast<float>(r.settings.shadow_size));
+  setMatrix(p, "u_view_projection", f.view_projection);
+  setMatrix(p, "u_light_matrix", f.light_matrix);
+  setVec3(p, "u_eye", view.camera.eye);
+  setVec3(p, "u_light_dir", f.light);
+  setVec3(p, "u_ground_centre", Eigen::Vector3d(f.centre.x(), f.centre.y(), f.ground_z));
+  gl.Uniform1f(uniform(p, "u_ground_fade0"), static_cast<float>(1.2 * f.radius));
+  gl.Uniform1f(uniform(p, "u_ground_fade1"), static_cast<float>(3.5 * f.radius));
+  gl.Uniform1f(uniform(p, "u_ground_band"), static_cast<float>(1e-3 * f.radius));
+  gl.Uniform1f(uniform(p, "u_grid"), static_cast<float>(f.grid));
+  gl.Uniform1i(uniform(p, "u_lines"), view.lattice_lines ? 1 : 0);
+  gl.Uniform1i(uniform(p, "u_shadows"), settings.shadows ? 1 : 0);
+  gl.Uniform1f(uniform(p, "u_shadow_texel"), 1.0f / static_cast<float>(settings.shadow_size));
   // Shadow lookups start a texel and a half off the surface, along its normal: no acne.
-  gl.Uniform1f(r.uniform(p, "u_normal_offset"),
-               static_cast<float>(3.0 * radius / r.settings.shadow_size));
+  gl.Uniform1f(uniform(p, "u_normal_offset"),
+               static_cast<float>(3.0 * f.radius / settings.shadow_size));
   gl.ActiveTexture(GL_TEXTURE0);
-  gl.BindTexture(GL_TEXTURE_2D, shadows ? r.shadow_texture : 0);
-  gl.Uniform1i(r.uniform(p, "u_shadow_map"), 0);
-  const int mode = r.uniform(p, "u_mode"), opacity = r.uniform(p, "u_opacity");
+  gl.BindTexture(GL_TEXTURE_2D, settings.shadows ? shadow_texture : 0);
+  gl.Uniform1i(uniform(p, "u_shadow_map"), 0);
+}
 
+void SceneRenderer::Impl::opaquePass(const std::vector<LatticeDrawing>& states) {
+  const int mode = uniform(scene_program, "u_mode");
+  const int opacity = uniform(scene_program, "u_opacity");
   // Opaque obstacles and states (culled: every surface here is closed and outward-facing).
   gl.Enable(GL_CULL_FACE);
   gl.CullFace(GL_BACK);
   gl.Uniform1f(opacity, 1.0f);
   gl.Uniform1i(mode, 0);
-  for (const auto& o : r.obstacles) {
+  for (const auto& o : obstacles) {
     if (o.opacity >= 0.999f)
-      r.draw(o.mesh);
+      draw(o.mesh);
   }
   gl.Uniform1i(mode, 1);
   for (size_t s = 0; s < states.size(); ++s) {
-    if (states[s].opacity >= 0.999f && r.lattice)
-      r.draw(r.lattice_meshes[s]);
+    if (states[s].opacity >= 0.999f && lattice)
+      draw(lattice_meshes[s]);
   }
+}
 
+void SceneRenderer::Impl::groundPass(const View& view) {
+  const int mode = uniform(scene_program, "u_mode");
+  const int opacity = uniform(scene_program, "u_opacity");
   // The ground, blended into the background as it fades; pushed back so that an obstacle's
   // bottom face lying on it wins.
   gl.Enable(GL_BLEND);
@@ -644,11 +535,17 @@ void SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>& 
     gl.DepthMask(GL_FALSE);
     gl.Uniform1i(mode, 2);
     gl.Uniform1f(opacity, 1.0f);
-    r.draw(r.ground);
+    draw(ground);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_POLYGON_OFFSET_FILL);
   }
+}
 
+void SceneRenderer::Impl::transparentPass(const View& view,
+                                          const std::vector<LatticeDrawing>& states,
+                                          const std::vector<Eigen::AlignedBox3d>& state_boxes) {
+  const int mode = uniform(scene_program, "u_mode");
+  const int opacity = uniform(scene_program, "u_opacity");
   // See-through things, back to front.
   struct Item {
     double depth;
@@ -657,13 +554,13 @@ void SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>& 
   };
   std::vector<Item> items;
   const Eigen::Vector3d forward = (view.camera.target - view.camera.eye).normalized();
-  for (size_t i = 0; i < r.obstacles.size(); ++i) {
-    if (r.obstacles[i].opacity < 0.999f)
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    if (obstacles[i].opacity < 0.999f)
       items.push_back(
-          {(r.obstacles[i].box.center() - view.camera.eye).dot(forward), static_cast<int>(i), 0});
+          {(obstacles[i].box.center() - view.camera.eye).dot(forward), static_cast<int>(i), 0});
   }
   for (size_t s = 0; s < states.size(); ++s) {
-    if (states[s].opacity < 0.999f && r.lattice)
+    if (states[s].opacity < 0.999f && lattice)
       items.push_back({(state_boxes[s].center() - view.camera.eye).dot(forward), -1, s});
   }
   std::stable_sort(items.begin(), items.end(),
@@ -674,14 +571,14 @@ void SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>& 
       gl.Disable(GL_CULL_FACE);
       gl.DepthMask(GL_FALSE);
       gl.Uniform1i(mode, 0);
-      gl.Uniform1f(opacity, r.obstacles[static_cast<size_t>(it.obstacle)].opacity);
-      r.draw(r.obstacles[static_cast<size_t>(it.obstacle)].mesh);
+      gl.Uniform1f(opacity, obstacles[static_cast<size_t>(it.obstacle)].opacity);
+      draw(obstacles[static_cast<size_t>(it.obstacle)].mesh);
       gl.DepthMask(GL_TRUE);
     } else {
       // Nearest layer only: depth first, then colour where it is equal.
       gl.Enable(GL_CULL_FACE);
       gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      r.draw(r.lattice_meshes[it.state]);
+      draw(lattice_meshes[it.state]);
       gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
       gl.DepthMask(GL_FALSE);
       // Pulled a little towards the camera: llvmpipe's depth-only and colour passes need not
@@ -690,33 +587,62 @@ void SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>& 
       gl.PolygonOffset(-1.0f, -2.0f);
       gl.Uniform1i(mode, 1);
       gl.Uniform1f(opacity, states[it.state].opacity);
-      r.draw(r.lattice_meshes[it.state]);
+      draw(lattice_meshes[it.state]);
       gl.Disable(GL_POLYGON_OFFSET_FILL);
       gl.DepthMask(GL_TRUE);
     }
   }
   gl.Disable(GL_BLEND);
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  gl.Finish();
-  timings_.draw = since(t0);
+}
 
+void SceneRenderer::Impl::readBack(int w, int h, Image& out) {
   // Resolve the samples, read back, flip to top-down rows.
-  const auto t1 = Clock::now();
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.msaa_fbo);
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, r.resolve_fbo);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
   gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.resolve_fbo);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  r.pixels.resize(std::size_t(w) * h * 4);
-  gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, r.pixels.data());
+  pixels.resize(std::size_t(w) * h * 4);
+  gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
   out.width = w;
   out.height = h;
-  out.rgba.resize(r.pixels.size());  // reused between frames: no fresh pages to fault in
+  out.rgba.resize(pixels.size());  // reused between frames: no fresh pages to fault in
   const std::size_t row = std::size_t(w) * 4;
   for (int y = 0; y < h; ++y)
     std::memcpy(out.rgba.data() + std::size_t(y) * row,
-                r.pixels.data() + std::size_t(h - 1 - y) * row, row);
-  timings_.readback = since(t1);
+                pixels.data() + std::size_t(h - 1 - y) * row, row);
+}
+
+void SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>& states,
+                           Image& out) {
+  Impl& r = *impl_;
+  const Stopwatch draw;
+  (void)r.context->makeCurrent();
+  const int w = std::max(1, view.width), h = std::max(1, view.height);
+  if (!r.ensureFramebuffers(w, h)) {
+    out = Image();
+    error_ = "cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer with " +
+             std::to_string(r.samples) +
+             " samples (out of memory?); use a smaller --width/--height or fewer --samples";
+    return;
+  }
+  error_.clear();
+  const std::vector<Eigen::AlignedBox3d> state_boxes = r.uploadStates(states, view.strain_range);
+  const FrameSetup frame = frameSetup(view, w, h);
+  r.uploadGround(frame);
+  if (r.settings.shadows)
+    r.shadowPass(frame, states);
+  r.backgroundPass(w, h);
+  r.sceneUniforms(frame, view);
+  r.opaquePass(states);
+  r.groundPass(view);
+  r.transparentPass(view, states, state_boxes);
+  r.gl.Finish();
+  timings_.draw = draw.seconds();
+  const Stopwatch readback;
+  r.readBack(w, h, out);
+  timings_.readback = readback.seconds();
 }
 
 Image SceneRenderer::render(const View& view, const std::vector<LatticeDrawing>& states) {
