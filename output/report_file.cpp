@@ -6,6 +6,110 @@
 
 namespace defvol {
 
+namespace {
+
+nlohmann::json settingsJson(const PlannerSettings& settings) {
+  return {{"algorithm", toString(settings.algorithm)},
+          {"range", settings.range},
+          {"seed", settings.seed},
+          {"time_limit", settings.time_limit},
+          {"nodes_per_deformation", settings.nodes_per_deformation},
+          {"neighbours", settings.neighbours},
+          {"rigid_neighbours", settings.rigid_neighbours},
+          {"connect_within_components", settings.connect_within_components},
+          {"max_deforming_edge", settings.max_deforming_edge},
+          {"enhancement_nodes", settings.enhancement_nodes},
+          {"resolution", settings.resolution},
+          {"bridge_fraction", settings.bridge_fraction},
+          {"corridor_fraction", settings.corridor_fraction},
+          {"end_shape_fraction", settings.end_shape_fraction},
+          {"corridors", settings.corridors},
+          {"face_b_corridor", settings.face_b_corridor},
+          {"narrow_laying", settings.narrow_laying},
+          {"blend_probe", settings.blend_probe},
+          {"solver", toString(settings.solver)},
+          {"warm_start", settings.warm_start},
+          {"cache", settings.cache},
+          {"threads", settings.threads}};
+}
+
+nlohmann::json timeJson(const PlanReport& r) {
+  const PlanningStats& st = r.stats;
+  const double graph = std::max(0.0, r.seconds - st.minimization_seconds - st.collision_seconds);
+  return {{"total", r.seconds},
+          {"corridor", st.corridor_seconds},
+          {"minimization", st.minimization_seconds},
+          {"collision", st.collision_seconds},
+          {"graph_and_other", graph},
+          {"roadmap", r.roadmap_seconds},
+          {"smoothing", r.smoothing_seconds},
+          {"dense_path", r.path_seconds},
+          {"threads", st.threads},
+          {"parallel", st.parallel_seconds},
+          {"worker_busy", st.worker_busy_seconds}};
+}
+
+nlohmann::json roadmapJson(const PlanReport& r) {
+  const PlanningStats& st = r.stats;
+  return {{"nodes", r.nodes},
+          {"edges", r.edges},
+          {"components", r.components},
+          {"deformations_sampled", st.deformations_sampled},
+          {"deformations_valid", st.deformations_valid},
+          {"deformations_laid", st.deformations_laid},
+          {"deformations_laid_valid", st.deformations_laid_valid},
+          {"placements_laid_free", st.placements_laid_free},
+          {"corridor_length", st.corridor_length},
+          {"corridor_outcome", st.corridor_outcome},
+          {"corridor_cells", st.corridor_cells},
+          {"corridor_routes", st.corridor_routes},
+          {"end_shapes_placed", st.end_shapes_placed},
+          {"placements_tried", st.placements_tried},
+          {"placements_free", st.placements_free},
+          {"minimizations", st.minimizations},
+          {"collision_checks", st.collision_checks},
+          {"local_steps", st.local_steps}};
+}
+
+nlohmann::json edgesJson(const PlanningStats& st) {
+  nlohmann::json rejected;
+  for (int k = 1; k < kRejectionCount; ++k)
+    rejected[toString(static_cast<Rejection>(k))] = st.edges_rejected[k];
+  // With several threads, edges checked ahead and then not needed count as tried (and in the
+  // minimization and collision times, which are summed over threads).
+  return {{"tried", st.edges_tried},
+          {"valid", st.edges_valid},
+          {"discarded", st.edges_discarded},
+          {"rejected", rejected}};
+}
+
+/// The solved path's measures.
+nlohmann::json pathReportJson(const Scenario& sc, const PlanResult& result) {
+  const PlanReport& r = result.report;
+  nlohmann::json by_obstacle = nlohmann::json::array();
+  for (size_t o = 0; o < r.clearance_by_obstacle.size() && o < sc.obstacles.size(); ++o) {
+    const bool base = o < r.anchor_base.size() && r.anchor_base[o];
+    by_obstacle.push_back({{"name", sc.obstacles[o].name},
+                           {"min_clearance", r.clearance_by_obstacle[o]},
+                           {"anchor_base", base}});
+  }
+  return {{"waypoints", r.waypoints},
+          {"states", result.path.size()},
+          {"length", r.length},
+          {"max_energy", r.max_energy},
+          {"min_clearance", r.min_clearance},
+          {"min_clearance_between_states", r.min_clearance_between},
+          {"clearance_by_obstacle", by_obstacle},
+          {"max_step", r.max_step},
+          {"step_bound", r.step_bound},
+          {"before_smoothing",
+           {{"waypoints", r.waypoints_before_smoothing},
+            {"length", r.length_before_smoothing},
+            {"max_energy", r.max_energy_before_smoothing}}}};
+}
+
+}  // namespace
+
 nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
                           const PlanResult& result) {
   const PlanReport& r = result.report;
@@ -24,89 +128,12 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
       {"spacing",
        {sc.problem.object.spacing[0], sc.problem.object.spacing[1], sc.problem.object.spacing[2]}},
       {"zeta", sc.problem.object.zeta}};
-  j["settings"] = {{"algorithm", toString(settings.algorithm)},
-                   {"range", settings.range},
-                   {"seed", settings.seed},
-                   {"time_limit", settings.time_limit},
-                   {"nodes_per_deformation", settings.nodes_per_deformation},
-                   {"neighbours", settings.neighbours},
-                   {"rigid_neighbours", settings.rigid_neighbours},
-                   {"connect_within_components", settings.connect_within_components},
-                   {"max_deforming_edge", settings.max_deforming_edge},
-                   {"enhancement_nodes", settings.enhancement_nodes},
-                   {"resolution", settings.resolution},
-                   {"bridge_fraction", settings.bridge_fraction},
-                   {"corridor_fraction", settings.corridor_fraction},
-                   {"end_shape_fraction", settings.end_shape_fraction},
-                   {"corridors", settings.corridors},
-                   {"face_b_corridor", settings.face_b_corridor},
-                   {"narrow_laying", settings.narrow_laying},
-                   {"blend_probe", settings.blend_probe},
-                   {"solver", toString(settings.solver)},
-                   {"warm_start", settings.warm_start},
-                   {"cache", settings.cache},
-                   {"threads", settings.threads}};
-  const double graph = std::max(0.0, r.seconds - st.minimization_seconds - st.collision_seconds);
-  j["time"] = {{"total", r.seconds},
-               {"corridor", st.corridor_seconds},
-               {"minimization", st.minimization_seconds},
-               {"collision", st.collision_seconds},
-               {"graph_and_other", graph},
-               {"roadmap", r.roadmap_seconds},
-               {"smoothing", r.smoothing_seconds},
-               {"dense_path", r.path_seconds},
-               {"threads", st.threads},
-               {"parallel", st.parallel_seconds},
-               {"worker_busy", st.worker_busy_seconds}};
-  j["roadmap"] = {{"nodes", r.nodes},
-                  {"edges", r.edges},
-                  {"components", r.components},
-                  {"deformations_sampled", st.deformations_sampled},
-                  {"deformations_valid", st.deformations_valid},
-                  {"deformations_laid", st.deformations_laid},
-                  {"deformations_laid_valid", st.deformations_laid_valid},
-                  {"placements_laid_free", st.placements_laid_free},
-                  {"corridor_length", st.corridor_length},
-                  {"corridor_outcome", st.corridor_outcome},
-                  {"corridor_cells", st.corridor_cells},
-                  {"corridor_routes", st.corridor_routes},
-                  {"end_shapes_placed", st.end_shapes_placed},
-                  {"placements_tried", st.placements_tried},
-                  {"placements_free", st.placements_free},
-                  {"minimizations", st.minimizations},
-                  {"collision_checks", st.collision_checks},
-                  {"local_steps", st.local_steps}};
-  nlohmann::json rejected;
-  for (int k = 1; k < kRejectionCount; ++k)
-    rejected[toString(static_cast<Rejection>(k))] = st.edges_rejected[k];
-  // With several threads, edges checked ahead and then not needed count as tried (and in the
-  // minimization and collision times, which are summed over threads).
-  j["edges"] = {{"tried", st.edges_tried},
-                {"valid", st.edges_valid},
-                {"discarded", st.edges_discarded},
-                {"rejected", rejected}};
-  if (r.status == PlanStatus::kSolved) {
-    nlohmann::json by_obstacle = nlohmann::json::array();
-    for (size_t o = 0; o < r.clearance_by_obstacle.size() && o < sc.obstacles.size(); ++o) {
-      const bool base = o < r.anchor_base.size() && r.anchor_base[o];
-      by_obstacle.push_back({{"name", sc.obstacles[o].name},
-                             {"min_clearance", r.clearance_by_obstacle[o]},
-                             {"anchor_base", base}});
-    }
-    j["path"] = {{"waypoints", r.waypoints},
-                 {"states", result.path.size()},
-                 {"length", r.length},
-                 {"max_energy", r.max_energy},
-                 {"min_clearance", r.min_clearance},
-                 {"min_clearance_between_states", r.min_clearance_between},
-                 {"clearance_by_obstacle", by_obstacle},
-                 {"max_step", r.max_step},
-                 {"step_bound", r.step_bound},
-                 {"before_smoothing",
-                  {{"waypoints", r.waypoints_before_smoothing},
-                   {"length", r.length_before_smoothing},
-                   {"max_energy", r.max_energy_before_smoothing}}}};
-  }
+  j["settings"] = settingsJson(settings);
+  j["time"] = timeJson(r);
+  j["roadmap"] = roadmapJson(r);
+  j["edges"] = edgesJson(st);
+  if (r.status == PlanStatus::kSolved)
+    j["path"] = pathReportJson(sc, result);
   return j;
 }
 
