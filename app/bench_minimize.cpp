@@ -155,6 +155,128 @@ Result<std::vector<SolverKind>> parseKinds(const std::string& text) {
   return out;
 }
 
+Result<std::vector<int>> parseSizes(const std::string& text) {
+  std::vector<int> sizes;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) {
+    try {
+      sizes.push_back(std::stoi(item));
+    } catch (const std::exception&) {
+      return Error{"--sizes: '" + item + "' is not an integer"};
+    }
+    if (sizes.back() < 2)
+      return Error{"--sizes: every size must be at least 2 masses"};
+  }
+  return sizes;
+}
+
+/// One row per solver: converged count, time and iteration statistics.
+void printSolvers(const std::vector<Run>& runs, int cases, nlohmann::json& j) {
+  fmt::print("{:<7} {:>10} | {:>9} {:>9} {:>9} {:>9} ms | {:>8} {:>7} {:>8} {:>7} iterations\n",
+             "solver", "converged", "mean", "median", "std", "p95", "mean", "median", "std", "p95");
+  for (const Run& run : runs) {
+    const Stats t = stats(run.times()), it = stats(run.iterations());
+    fmt::print(
+        "{:<7} {:>4}/{:<5} | {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} ms | {:>8.1f} {:>7.1f} {:>8.1f} "
+        "{:>7.1f} iterations\n",
+        toString(run.kind), run.converged(), cases, t.mean, t.median, t.stddev, t.p95, it.mean,
+        it.median, it.stddev, it.p95);
+    nlohmann::json per_case = nlohmann::json::array();
+    for (const auto& r : run.results)
+      per_case.push_back({{"status", toString(r.status)},
+                          {"seconds", r.seconds},
+                          {"iterations", r.iterations},
+                          {"energy", r.energy},
+                          {"saddle_escapes", r.saddle_escapes}});
+    j["solvers"][toString(run.kind)] = {
+        {"converged", run.converged()},
+        {"converged_fraction", static_cast<double>(run.converged()) / cases},
+        {"time_ms", statsJson(t)},
+        {"iterations", statsJson(it)},
+        {"per_case", std::move(per_case)}};
+  }
+}
+
+/// Newton against CG case by case: how often both find the same energy, and the speed ratio.
+void compareSolvers(const std::vector<Run>& runs, int cases, nlohmann::json& j) {
+  int both = 0, same = 0;
+  std::vector<double> ratios;
+  for (int i = 0; i < cases; ++i) {
+    const SolveResult& n = runs[0].results[i];
+    const SolveResult& g = runs[1].results[i];
+    ratios.push_back(g.seconds / n.seconds);
+    if (!n.converged() || !g.converged())
+      continue;
+    ++both;
+    if (std::abs(n.energy - g.energy) <= 1e-6 * std::max(std::abs(n.energy), std::abs(g.energy)))
+      ++same;
+  }
+  const double ratio = stats(ratios).median;
+  fmt::print("same energy (relative 1e-6): {}/{} of the cases both converged ({:.0f} %)\n", same,
+             both, both ? 100.0 * same / both : 0.0);
+  fmt::print("median speed ratio cg/newton: {:.1f}x\n", ratio);
+  j["same_energy"] = {{"both_converged", both},
+                      {"same", same},
+                      {"fraction", both ? static_cast<double>(same) / both : 0.0}};
+  j["median_speed_ratio_cg_over_newton"] = ratio;
+}
+
+/// Least-squares slope of log y against log x.
+double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
+  const size_t n = x.size();
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+  }
+  return n > 1 ? (n * sxy - sx * sy) / (n * sxx - sx * sx) : 0.0;
+}
+
+/// The same solvers on pipes of these lengths (the spacing kept), and each one's exponent.
+Status runScaling(const Lattice& lattice, const std::vector<int>& sizes,
+                  const std::vector<SolverKind>& kinds, const SolverSettings& base,
+                  const BenchOptions& o, nlohmann::json& j) {
+  const auto& dims = lattice.settings().dims;
+  fmt::print("scaling: {} constraints per size (seed {}), {}x{} cross-section, spacing kept\n",
+             o.scaling_cases, o.seed, dims[1], dims[2]);
+  std::vector<std::vector<double>> medians(kinds.size());
+  std::vector<double> masses;
+  nlohmann::json series = nlohmann::json::array();
+  for (int nx : sizes) {
+    LatticeSettings ls = lattice.settings();
+    ls.dims[0] = nx;
+    auto sized = Lattice::create(ls);
+    if (!sized)
+      return sized.error();
+    const auto cs = randomConstraints(sized.value().length(), o.scaling_cases, o.seed);
+    const auto sruns = runCases(sized.value(), cs, kinds, base, o.repeats);
+    masses.push_back(sized.value().massCount());
+    nlohmann::json row = {{"nx", nx}, {"masses", sized.value().massCount()}};
+    std::string line =
+        fmt::format("  {:>4} masses along ({:>5} masses):", nx, sized.value().massCount());
+    for (size_t k = 0; k < sruns.size(); ++k) {
+      const Stats t = stats(sruns[k].times()), it = stats(sruns[k].iterations());
+      medians[k].push_back(t.median);
+      line += fmt::format("  {} median {:.3f} ms, {:.0f} iterations, {}/{} converged;",
+                          toString(sruns[k].kind), t.median, it.median, sruns[k].converged(),
+                          o.scaling_cases);
+      row[toString(sruns[k].kind)] = {{"time_ms", statsJson(t)},
+                                      {"iterations", statsJson(it)},
+                                      {"converged", sruns[k].converged()}};
+    }
+    fmt::print("{}\n", line);
+    series.push_back(row);
+  }
+  j["scaling"]["series"] = series;
+  for (size_t k = 0; k < medians.size(); ++k) {
+    const double slope = logLogSlope(masses, medians[k]);
+    fmt::print("scaling exponent {}: time ~ masses^{:.2f}\n", toString(kinds[k]), slope);
+    j["scaling"]["exponent"][toString(kinds[k])] = slope;
+  }
+  return Ok{};
+}
+
 int runBench(const BenchOptions& o) {
   auto lattice_result = o.pipe.buildLattice();
   if (!lattice_result)
@@ -171,20 +293,9 @@ int runBench(const BenchOptions& o) {
   auto scaling_kinds = parseKinds(o.scaling_solvers);
   if (!scaling_kinds)
     return badInput(scaling_kinds.error().message);
-  std::vector<int> sizes;
-  if (!o.no_scaling) {
-    std::string item;
-    std::istringstream in(o.sizes);
-    while (std::getline(in, item, ',')) {
-      try {
-        sizes.push_back(std::stoi(item));
-      } catch (const std::exception&) {
-        return badInput("--sizes: '" + item + "' is not an integer");
-      }
-      if (sizes.back() < 2)
-        return badInput("--sizes: every size must be at least 2 masses");
-    }
-  }
+  auto sizes = o.no_scaling ? Result<std::vector<int>>(std::vector<int>{}) : parseSizes(o.sizes);
+  if (!sizes)
+    return badInput(sizes.error().message);
 
   const Lattice& lattice = lattice_result.value();
   const auto& dims = lattice.settings().dims;
@@ -203,101 +314,13 @@ int runBench(const BenchOptions& o) {
       "x force scale {:.4g} N, best of {} solves per case\n",
       o.cases, dims[0], dims[1], dims[2], o.seed, base.value().tolerance, lattice.forceScale(),
       o.repeats);
-  fmt::print("{:<7} {:>10} | {:>9} {:>9} {:>9} {:>9} ms | {:>8} {:>7} {:>8} {:>7} iterations\n",
-             "solver", "converged", "mean", "median", "std", "p95", "mean", "median", "std", "p95");
-  for (const Run& run : runs) {
-    const Stats t = stats(run.times()), it = stats(run.iterations());
-    fmt::print(
-        "{:<7} {:>4}/{:<5} | {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} ms | {:>8.1f} {:>7.1f} {:>8.1f} "
-        "{:>7.1f} iterations\n",
-        toString(run.kind), run.converged(), o.cases, t.mean, t.median, t.stddev, t.p95, it.mean,
-        it.median, it.stddev, it.p95);
-    j["solvers"][toString(run.kind)] = {
-        {"converged", run.converged()},
-        {"converged_fraction", static_cast<double>(run.converged()) / o.cases},
-        {"time_ms", statsJson(t)},
-        {"iterations", statsJson(it)},
-        {"per_case", [&] {
-           nlohmann::json a = nlohmann::json::array();
-           for (const auto& r : run.results)
-             a.push_back({{"status", toString(r.status)},
-                          {"seconds", r.seconds},
-                          {"iterations", r.iterations},
-                          {"energy", r.energy},
-                          {"saddle_escapes", r.saddle_escapes}});
-           return a;
-         }()}};
+  printSolvers(runs, o.cases, j);
+  compareSolvers(runs, o.cases, j);
+  if (!sizes.value().empty()) {
+    if (Status ok = runScaling(lattice, sizes.value(), scaling_kinds.value(), base.value(), o, j);
+        !ok)
+      return badInput(ok.error().message);
   }
-
-  int both = 0, same = 0;
-  std::vector<double> ratios;
-  for (int i = 0; i < o.cases; ++i) {
-    const SolveResult& n = runs[0].results[i];
-    const SolveResult& g = runs[1].results[i];
-    ratios.push_back(g.seconds / n.seconds);
-    if (!n.converged() || !g.converged())
-      continue;
-    ++both;
-    if (std::abs(n.energy - g.energy) <= 1e-6 * std::max(std::abs(n.energy), std::abs(g.energy)))
-      ++same;
-  }
-  const double ratio = stats(ratios).median;
-  fmt::print("same energy (relative 1e-6): {}/{} of the cases both converged ({:.0f} %)\n", same,
-             both, both ? 100.0 * same / both : 0.0);
-  fmt::print("median speed ratio cg/newton: {:.1f}x\n", ratio);
-  j["same_energy"] = {{"both_converged", both},
-                      {"same", same},
-                      {"fraction", both ? static_cast<double>(same) / both : 0.0}};
-  j["median_speed_ratio_cg_over_newton"] = ratio;
-
-  if (!sizes.empty()) {
-    fmt::print("scaling: {} constraints per size (seed {}), {}x{} cross-section, spacing kept\n",
-               o.scaling_cases, o.seed, dims[1], dims[2]);
-    std::vector<std::vector<double>> medians(scaling_kinds.value().size());
-    std::vector<double> masses;
-    nlohmann::json series = nlohmann::json::array();
-    for (int nx : sizes) {
-      LatticeSettings ls = lattice.settings();
-      ls.dims[0] = nx;
-      auto sized = Lattice::create(ls);
-      if (!sized)
-        return badInput(sized.error().message);
-      const auto cs = randomConstraints(sized.value().length(), o.scaling_cases, o.seed);
-      const auto sruns =
-          runCases(sized.value(), cs, scaling_kinds.value(), base.value(), o.repeats);
-      masses.push_back(sized.value().massCount());
-      nlohmann::json row = {{"nx", nx}, {"masses", sized.value().massCount()}};
-      std::string line =
-          fmt::format("  {:>4} masses along ({:>5} masses):", nx, sized.value().massCount());
-      for (size_t k = 0; k < sruns.size(); ++k) {
-        const Stats t = stats(sruns[k].times()), it = stats(sruns[k].iterations());
-        medians[k].push_back(t.median);
-        line += fmt::format("  {} median {:.3f} ms, {:.0f} iterations, {}/{} converged;",
-                            toString(sruns[k].kind), t.median, it.median, sruns[k].converged(),
-                            o.scaling_cases);
-        row[toString(sruns[k].kind)] = {{"time_ms", statsJson(t)},
-                                        {"iterations", statsJson(it)},
-                                        {"converged", sruns[k].converged()}};
-      }
-      fmt::print("{}\n", line);
-      series.push_back(row);
-    }
-    j["scaling"]["series"] = series;
-    for (size_t k = 0; k < medians.size(); ++k) {
-      // Least-squares slope of log(median time) against log(masses).
-      const size_t n = masses.size();
-      double sx = 0, sy = 0, sxx = 0, sxy = 0;
-      for (size_t i = 0; i < n; ++i) {
-        const double x = std::log(masses[i]), y = std::log(medians[k][i]);
-        sx += x, sy += y, sxx += x * x, sxy += x * y;
-      }
-      const double slope = n > 1 ? (n * sxy - sx * sy) / (n * sxx - sx * sx) : 0.0;
-      fmt::print("scaling exponent {}: time ~ masses^{:.2f}\n", toString(scaling_kinds.value()[k]),
-                 slope);
-      j["scaling"]["exponent"][toString(scaling_kinds.value()[k])] = slope;
-    }
-  }
-
   if (!o.json.empty()) {
     if (auto ok = writeJsonFile(o.json, j); !ok)
       return badInput(ok.error().message);
