@@ -60,18 +60,77 @@ Positions shapeInWorld(const Lattice& lattice, const Configuration& c) {
   return W;
 }
 
+const char* const kFigureFiles[] = {"plate_poke", "pipe_compress", "cable_frame", "l_hole"};
+
+/// Fig. 3 and 4: a shapes scenario's minimized shapes, captioned.
+Result<FigureSpec> shapesFigureSpec(int fig, const Scenario& sc, const Lattice& lattice,
+                                    const RenderOptions& ro) {
+  Result<FigureSpec> s = shapeFigure(sc, lattice, ro, fig == 4);
+  if (!s)
+    return s;
+  FigureSpec spec = std::move(s).value();
+  spec.caption = fig == 3 ? "Fig. 3:  A thick plate held on two opposite sides (clamps) and "
+                            "poked on its top face (arrow): the minimum-energy shape"
+                          : "Fig. 4:  A pipe whose ends are pushed together by 8 %: (a) the "
+                            "initial guess, straight, (b) after minimization, buckled";
+  return spec;
+}
+
+/// Fig. 5 and 6: snapshots along a path planned now (Fig. 6's may be given), or the start and
+/// the goal, said plainly, when no path was found. `note` says where the path came from.
+Result<FigureSpec> pathFigureSpec(int fig, const Scenario& sc, const Lattice& lattice,
+                                  const RenderOptions& ro, const FiguresOptions& o,
+                                  const std::optional<DensePath>& given, std::string& note) {
+  std::optional<DensePath> path;
+  double planned = 0.0;
+  if (fig == 6 && given) {
+    path = given;
+    note = "path from " + o.l_hole_path;
+  } else {
+    fmt::print("Fig. {}: planning {} (at most {:g} s)\n", fig, sc.name,
+               fig == 6 && o.l_hole_time > 0.0 ? std::min(o.l_hole_time, sc.planner.time_limit)
+                                               : sc.planner.time_limit);
+    std::fflush(stdout);
+    path = planQuietly(sc, fig == 6 ? o.l_hole_time : 0.0, &planned);
+    note = path ? fmt::format("planned in {:.1f} s", planned)
+                : fmt::format("no path found in {:.0f} s", planned);
+  }
+  FigureSpec spec;
+  if (!path) {
+    spec.width = ro.width;
+    spec.height = ro.height;
+    spec.states.push_back({shapeInWorld(lattice, sc.problem.start), "start"});
+    spec.states.push_back({shapeInWorld(lattice, sc.problem.goal), "goal"});
+    spec.caption = fmt::format(
+        "Fig. {}:  {}: NO PATH FOUND in {:.0f} s; the start (1, faint) and the goal (2) only", fig,
+        sc.name, planned);
+    return spec;
+  }
+  if (fig == 6 && path->dims != sc.problem.object.dims)
+    return Error{o.l_hole_path + ": its lattice is not l_hole's"};
+  spec = pathSnapshots(sc, lattice, *path, ro);
+  spec.caption = fig == 5 ? fmt::format(
+                                "Fig. 5:  Snapshots along a path of a cable fixed to a base, "
+                                "threaded through the frame ({} states, earlier ones fainter)",
+                                spec.states.size())
+                          : fmt::format(
+                                "Fig. 6:  A pipe through the L-shaped hole inside a cube ({} "
+                                "states, earlier ones fainter)",
+                                spec.states.size());
+  return spec;
+}
+
 int runFigures(const FiguresOptions& o) {
   const std::string dir = o.scenarios.empty() ? shippedScenarioDir() : o.scenarios;
   if (dir.empty())
     return badInput("the shipped scenarios are not found; pass --scenarios DIR");
   const std::set<int> wanted =
       o.only.empty() ? std::set<int>{3, 4, 5, 6} : std::set<int>(o.only.begin(), o.only.end());
-  const char* files[] = {"plate_poke", "pipe_compress", "cable_frame", "l_hole"};
   // Load everything first: a broken file is reported before anything is drawn or written.
   std::map<int, Scenario> scenarios;
   for (int fig : wanted) {
     Result<Scenario> loaded =
-        loadScenario((fs::path(dir) / (std::string(files[fig - 3]) + ".yaml")).string());
+        loadScenario((fs::path(dir) / (std::string(kFigureFiles[fig - 3]) + ".yaml")).string());
     if (!loaded)
       return badInput(loaded.error().message);
     scenarios.emplace(fig, std::move(loaded).value());
@@ -100,67 +159,24 @@ int runFigures(const FiguresOptions& o) {
       ro.width = 1280;
       ro.height = 720;
     }
-    FigureSpec spec;
     std::string note;
-    if (fig == 3 || fig == 4) {
-      Result<FigureSpec> s = shapeFigure(sc, lattice, ro, fig == 4);
-      if (!s) {
-        fmt::print("Fig. {}: {}\n", fig, s.error().message);
-        return 1;
-      }
-      spec = std::move(s).value();
-      spec.caption = fig == 3 ? "Fig. 3:  A thick plate held on two opposite sides (clamps) and "
-                                "poked on its top face (arrow): the minimum-energy shape"
-                              : "Fig. 4:  A pipe whose ends are pushed together by 8 %: (a) the "
-                                "initial guess, straight, (b) after minimization, buckled";
-    } else {
-      std::optional<DensePath> path;
-      double planned = 0.0;
-      if (fig == 6 && given_l_hole) {
-        path = given_l_hole;
-        note = "path from " + o.l_hole_path;
-      } else {
-        fmt::print("Fig. {}: planning {} (at most {:g} s)\n", fig, sc.name,
-                   fig == 6 && o.l_hole_time > 0.0 ? std::min(o.l_hole_time, sc.planner.time_limit)
-                                                   : sc.planner.time_limit);
-        std::fflush(stdout);
-        path = planQuietly(sc, fig == 6 ? o.l_hole_time : 0.0, &planned);
-        note = path ? fmt::format("planned in {:.1f} s", planned)
-                    : fmt::format("no path found in {:.0f} s", planned);
-      }
-      if (path) {
-        if (fig == 6 && path->dims != sc.problem.object.dims)
-          return badInput(o.l_hole_path + ": its lattice is not l_hole's");
-        spec = pathSnapshots(sc, lattice, *path, ro);
-        spec.caption = fig == 5 ? fmt::format(
-                                      "Fig. 5:  Snapshots along a path of a cable fixed to "
-                                      "a base, threaded through the frame ({} states, "
-                                      "earlier ones fainter)",
-                                      spec.states.size())
-                                : fmt::format(
-                                      "Fig. 6:  A pipe through the L-shaped hole inside a "
-                                      "cube ({} states, earlier ones fainter)",
-                                      spec.states.size());
-      } else {
-        // No path within the limit: the start and the goal, said plainly.
-        spec.width = ro.width;
-        spec.height = ro.height;
-        spec.states.push_back({shapeInWorld(lattice, sc.problem.start), "start"});
-        spec.states.push_back({shapeInWorld(lattice, sc.problem.goal), "goal"});
-        spec.caption = fmt::format(
-            "Fig. {}:  {}: NO PATH FOUND in {:.0f} s; the start (1, faint) and the goal (2) only",
-            fig, sc.name, planned);
-      }
+    Result<FigureSpec> spec = fig <= 4
+                                  ? shapesFigureSpec(fig, sc, lattice, ro)
+                                  : pathFigureSpec(fig, sc, lattice, ro, o, given_l_hole, note);
+    if (!spec && fig <= 4) {
+      fmt::print("Fig. {}: {}\n", fig, spec.error().message);
+      return 1;
     }
+    if (!spec)
+      return badInput(spec.error().message);
     const std::string file =
-        (fs::path(o.out) / fmt::format("fig{}_{}.png", fig, files[fig - 3])).string();
-    const render::Image image = drawFigure(renderer, sc, lattice, spec);
+        (fs::path(o.out) / fmt::format("fig{}_{}.png", fig, kFigureFiles[fig - 3])).string();
+    const render::Image image = drawFigure(renderer, sc, lattice, spec.value());
     if (image.empty())
       return badInput(renderer.lastError());
     if (auto ok = render::writePng(file, image); !ok)
       return badInput(ok.error().message);
-    const double took = watch.seconds();
-    fmt::print("Fig. {}: wrote {} ({:.1f} s{})\n", fig, file, took,
+    fmt::print("Fig. {}: wrote {} ({:.1f} s{})\n", fig, file, watch.seconds(),
                note.empty() ? "" : ", " + note);
     std::fflush(stdout);
   }
