@@ -72,17 +72,19 @@ Row summarize(const std::string& name, const BenchmarkVariant& v, double limit, 
   return row;
 }
 
-int runBenchSuite(const BenchSuiteOptions& o) {
-  std::string dir = o.dir;
+/// The scenario files of the folder (the shipped suite by default), every one read before any
+/// planning, so that a typo in the last one does not cost the hours spent on the others.
+///   dir  the folder, or "" for the shipped suite (then set to it)
+Result<std::vector<Scenario>> loadSuite(std::string& dir) {
   if (dir.empty()) {
     const std::string shipped = shippedScenarioDir();
     if (shipped.empty())
-      return badInput("no shipped scenarios/suite found; give one with --dir DIR");
+      return Error{"no shipped scenarios/suite found; give one with --dir DIR"};
     dir = (fs::path(shipped) / "suite").string();
   }
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    return badInput("--dir " + dir + " is not a folder; expected a folder of scenario files");
+    return Error{"--dir " + dir + " is not a folder; expected a folder of scenario files"};
   std::vector<std::string> files;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string ext = entry.path().extension().string();
@@ -90,13 +92,11 @@ int runBenchSuite(const BenchSuiteOptions& o) {
       files.push_back(entry.path().string());
   }
   std::sort(files.begin(), files.end());
-  // Every file is read before any planning, so that a typo in the last one does not cost the
-  // hours spent on the others.
   std::vector<Scenario> scenarios;
   for (const std::string& file : files) {
     Result<Scenario> loaded = loadScenario(file);
     if (!loaded)
-      return badInput(loaded.error().message);
+      return loaded.error();
     if (loaded.value().kind != Scenario::Kind::kPlan) {
       fmt::print("skipping {}: a 'kind: shapes' scenario has nothing to plan\n", file);
       continue;
@@ -104,8 +104,73 @@ int runBenchSuite(const BenchSuiteOptions& o) {
     scenarios.push_back(std::move(loaded).value());
   }
   if (scenarios.empty())
-    return badInput(dir + " holds no plan scenarios (*.yaml)");
+    return Error{dir + " holds no plan scenarios (*.yaml)"};
+  return scenarios;
+}
 
+/// "  holds up", or the re-check's first problem; and its marginal states.
+std::string recheckNote(const PathRecheck& again) {
+  std::string note = again.holdsUp() ? "  holds up"
+                                     : fmt::format("  {} problem(s) re-checked: {}",
+                                                   again.problems.size(), again.problems.front());
+  if (!again.marginal.empty())
+    note += fmt::format("; {} marginal state(s), the first: {}", again.marginal.size(),
+                        again.marginal.front());
+  return note;
+}
+
+/// One scenario with the variant's settings over the seeds, each solved path re-checked from
+/// scratch; one line per run. Returns how many paths held up.
+int planSeeds(const Scenario& sc, BenchmarkVariant& v, const BenchSuiteOptions& o) {
+  int held_up = 0;
+  for (int i = 0; i < o.runs; ++i) {
+    PlannerSettings s = v.settings;
+    s.seed = o.first_seed + static_cast<std::uint64_t>(i);
+    CollisionWorld world;
+    addObstacles(sc, world);
+    PlanningProblem problem = sc.problem;
+    if (v.paper_model)
+      (void)problem.object.setModel("paper");
+    const PlanResult r = plan(problem, world, s);
+    v.runs.push_back({s.seed, r.report});
+    std::string recheck;
+    if (r.report.status == PlanStatus::kSolved) {
+      CollisionWorld fresh;
+      addObstacles(sc, fresh);
+      const PathRecheck again =
+          recheckPath(problem, fresh, stepBound(sc.problem.object.spacing, s.resolution), r.path);
+      held_up += again.holdsUp();
+      recheck = recheckNote(again);
+    }
+    fmt::print("  {:<24} seed {:<4} {:<12} {:8.2f} s  {:6} nodes{}\n", sc.name, s.seed,
+               toString(r.report.status), r.report.seconds, r.report.nodes, recheck);
+    std::fflush(stdout);
+  }
+  return held_up;
+}
+
+void printTable(const std::vector<Row>& rows) {
+  size_t width = 8;
+  for (const Row& r : rows)
+    width = std::max(width, r.name.size());
+  fmt::print("{:<{}} {:>7} {:>8} {:>10} {:>10} {:>10} {:>14}\n", "scenario", width, "solved",
+             "held up", "median s", "p95 s", "worst s", "median length");
+  for (const Row& r : rows) {
+    fmt::print("{:<{}} {:>7} {:>8} {:>10} {:>10} {:>10} {:>14}\n", r.name, width,
+               fmt::format("{}/{}", r.solved, r.runs), fmt::format("{}/{}", r.held_up, r.solved),
+               r.median, r.p95, r.worst, r.length);
+  }
+  fmt::print(
+      "unsolved runs count at the time limit; '>=' marks times that are lower bounds;\n"
+      "held up: solved paths that pass every check again from scratch (path_recheck.h)\n");
+}
+
+int runBenchSuite(const BenchSuiteOptions& o) {
+  std::string dir = o.dir;
+  Result<std::vector<Scenario>> suite = loadSuite(dir);
+  if (!suite)
+    return badInput(suite.error().message);
+  const std::vector<Scenario>& scenarios = suite.value();
   fmt::print("bench suite {}: {} scenarios, {} runs each from seed {}, time limit per run: {}\n",
              dir, scenarios.size(), o.runs, o.first_seed,
              o.time_limit > 0.0 ? fmt::format("{:g} s", o.time_limit) : "each scenario's");
@@ -121,56 +186,14 @@ int runBenchSuite(const BenchSuiteOptions& o) {
     const double limit = v.settings.time_limit;
     const std::string started = utcTimestamp();
     const Stopwatch watch;
-    int held_up = 0;
-    for (int i = 0; i < o.runs; ++i) {
-      PlannerSettings s = v.settings;
-      s.seed = o.first_seed + static_cast<std::uint64_t>(i);
-      CollisionWorld world;
-      addObstacles(sc, world);
-      PlanningProblem problem = sc.problem;
-      if (v.paper_model)
-        (void)problem.object.setModel("paper");
-      const PlanResult r = plan(problem, world, s);
-      v.runs.push_back({s.seed, r.report});
-      std::string recheck;
-      if (r.report.status == PlanStatus::kSolved) {
-        CollisionWorld fresh;
-        addObstacles(sc, fresh);
-        const PathRecheck again =
-            recheckPath(problem, fresh, stepBound(sc.problem.object.spacing, s.resolution), r.path);
-        held_up += again.holdsUp();
-        recheck = again.holdsUp() ? "  holds up"
-                                  : fmt::format("  {} problem(s) re-checked: {}",
-                                                again.problems.size(), again.problems.front());
-        if (!again.marginal.empty())
-          recheck += fmt::format("; {} marginal state(s), the first: {}", again.marginal.size(),
-                                 again.marginal.front());
-      }
-      fmt::print("  {:<24} seed {:<4} {:<12} {:8.2f} s  {:6} nodes{}\n", sc.name, s.seed,
-                 toString(r.report.status), r.report.seconds, r.report.nodes, recheck);
-      std::fflush(stdout);
-    }
-    const double total = watch.seconds();
+    const int held_up = planSeeds(sc, v, o);
     const std::string log = (fs::path(o.log_dir) / (sc.name + ".log")).string();
-    if (auto ok = writeTextFile(log, benchmarkLog(sc, {v}, limit, total, started)); !ok)
+    if (auto ok = writeTextFile(log, benchmarkLog(sc, {v}, limit, watch.seconds(), started)); !ok)
       return badInput(ok.error().message);
     logs.push_back(log);
     rows.push_back(summarize(sc.name, v, limit, held_up));
   }
-
-  size_t width = 8;
-  for (const Row& r : rows)
-    width = std::max(width, r.name.size());
-  fmt::print("{:<{}} {:>7} {:>8} {:>10} {:>10} {:>10} {:>14}\n", "scenario", width, "solved",
-             "held up", "median s", "p95 s", "worst s", "median length");
-  for (const Row& r : rows) {
-    fmt::print("{:<{}} {:>7} {:>8} {:>10} {:>10} {:>10} {:>14}\n", r.name, width,
-               fmt::format("{}/{}", r.solved, r.runs), fmt::format("{}/{}", r.held_up, r.solved),
-               r.median, r.p95, r.worst, r.length);
-  }
-  fmt::print(
-      "unsolved runs count at the time limit; '>=' marks times that are lower bounds;\n"
-      "held up: solved paths that pass every check again from scratch (path_recheck.h)\n");
+  printTable(rows);
   fmt::print("wrote {} OMPL benchmark logs in {} (ompl_benchmark_statistics.py LOG -d bench.db)\n",
              logs.size(), o.log_dir);
   return 0;
