@@ -61,33 +61,22 @@ void printSummary(const BenchmarkVariant& v, double limit) {
              fmt::format("{}{:.3f}", bound, mean(times)), length, energy);
 }
 
-int runBenchPlan(const BenchPlanOptions& o) {
-  Result<Scenario> loaded = loadScenario(o.scenario);
-  if (!loaded)
-    return badInput(loaded.error().message);
-  const Scenario& sc = loaded.value();
-  if (sc.kind != Scenario::Kind::kPlan)
-    return badInput(sc.path + ": a 'kind: shapes' scenario has nothing to plan");
-  PlannerSettings base = sc.planner;
-  if (o.time_limit > 0.0)
-    base.time_limit = o.time_limit;
-  base.threads = threadCount(o.threads);
-  const std::string log_path = o.log.empty() ? "out/bench_plan_" + sc.name + ".log" : o.log;
-
+/// The planners to compare, in the order they run per seed: the scenario's (or each of
+/// --algorithms), then the classic PRM and the paper's scheme when asked.
+Result<std::vector<BenchmarkVariant>> variantsFor(const BenchPlanOptions& o,
+                                                  const PlannerSettings& base) {
   std::vector<BenchmarkVariant> variants;
-  if (o.algorithms.empty()) {
+  if (o.algorithms.empty())
     variants.push_back({"QuasiStaticPRM", "defvol", base, {}, false});
-  } else {
-    for (const std::string& name : o.algorithms) {
-      const std::optional<PlannerAlgorithm> a = plannerAlgorithm(name);
-      if (!a)
-        return badInput("--algorithms: unknown planner '" + name + "'; expected one of " +
-                        plannerAlgorithmNames());
-      PlannerSettings s = base;
-      s.algorithm = *a;
-      variants.push_back(
-          {std::string("defvol_") + name, std::string("defvol ") + name, s, {}, false});
-    }
+  for (const std::string& name : o.algorithms) {
+    const std::optional<PlannerAlgorithm> a = plannerAlgorithm(name);
+    if (!a)
+      return Error{"--algorithms: unknown planner '" + name + "'; expected one of " +
+                   plannerAlgorithmNames()};
+    PlannerSettings s = base;
+    s.algorithm = *a;
+    variants.push_back(
+        {std::string("defvol_") + name, std::string("defvol ") + name, s, {}, false});
   }
   if (o.compare_classic)
     variants.push_back({"ClassicPRM", "classic PRM", classicSettings(base), {}, true});
@@ -98,14 +87,15 @@ int runBenchPlan(const BenchPlanOptions& o) {
     paper.cache = false;
     variants.push_back({"PaperPRM", "paper scheme", paper, {}, true});
   }
+  return variants;
+}
 
-  const std::string started = utcTimestamp();
-  const Stopwatch watch;
-  fmt::print("bench plan {}: {} runs from seed {}, time limit {:g} s per run, {} thread(s)\n",
-             sc.name, o.runs, o.first_seed, base.time_limit, base.threads);
+/// Every seed with every variant, interleaved, so that drifts in machine load hit all alike.
+void planInterleaved(const Scenario& sc, const BenchPlanOptions& o,
+                     std::vector<BenchmarkVariant>& variants) {
   for (int i = 0; i < o.runs; ++i) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
-    for (BenchmarkVariant& v : variants) {  // interleaved, so drifts in machine load hit both alike
+    for (BenchmarkVariant& v : variants) {
       PlannerSettings s = v.settings;
       s.seed = seed;
       CollisionWorld world;
@@ -120,32 +110,59 @@ int runBenchPlan(const BenchPlanOptions& o) {
       std::fflush(stdout);
     }
   }
-  const double total = watch.seconds();
+}
 
-  fmt::print("{:<14} {:>7} {:>10} {:>10} {:>14} {:>16}\n", "planner", "solved", "median s",
-             "mean s", "median length", "median max E [J]");
-  for (const BenchmarkVariant& v : variants)
-    printSummary(v, base.time_limit);
-  // Each other variant against the first, in the same run.
-  std::vector<double> first;
-  for (const BenchmarkRun& r : variants[0].runs)
-    first.push_back(runTime(r, base.time_limit));
+/// Each other variant's median time against the first's, in the same run.
+void printRatios(const std::vector<BenchmarkVariant>& variants, double limit) {
+  const auto unsolved = [](const BenchmarkVariant& v) {
+    return std::any_of(v.runs.begin(), v.runs.end(), [](const BenchmarkRun& r) {
+      return r.report.status != PlanStatus::kSolved;
+    });
+  };
+  const auto times = [limit](const BenchmarkVariant& v) {
+    std::vector<double> t;
+    for (const BenchmarkRun& r : v.runs)
+      t.push_back(runTime(r, limit));
+    return t;
+  };
+  const double first = median(times(variants[0]));
   for (size_t k = 1; k < variants.size(); ++k) {
-    std::vector<double> times;
-    for (const BenchmarkRun& r : variants[k].runs)
-      times.push_back(runTime(r, base.time_limit));
-    const auto unsolved = [](const BenchmarkVariant& v) {
-      return std::any_of(v.runs.begin(), v.runs.end(), [](const BenchmarkRun& r) {
-        return r.report.status != PlanStatus::kSolved;
-      });
-    };
     fmt::print("median time ratio {} / {}: {:.2f}x{}\n", variants[k].label, variants[0].label,
-               median(times) / median(first),
+               median(times(variants[k])) / first,
                unsolved(variants[k]) || unsolved(variants[0])
                    ? " (unsolved runs count at the time limit)"
                    : "");
   }
+}
 
+int runBenchPlan(const BenchPlanOptions& o) {
+  Result<Scenario> loaded = loadScenario(o.scenario);
+  if (!loaded)
+    return badInput(loaded.error().message);
+  const Scenario& sc = loaded.value();
+  if (sc.kind != Scenario::Kind::kPlan)
+    return badInput(sc.path + ": a 'kind: shapes' scenario has nothing to plan");
+  PlannerSettings base = sc.planner;
+  if (o.time_limit > 0.0)
+    base.time_limit = o.time_limit;
+  base.threads = threadCount(o.threads);
+  const std::string log_path = o.log.empty() ? "out/bench_plan_" + sc.name + ".log" : o.log;
+  Result<std::vector<BenchmarkVariant>> made = variantsFor(o, base);
+  if (!made)
+    return badInput(made.error().message);
+  std::vector<BenchmarkVariant>& variants = made.value();
+
+  const std::string started = utcTimestamp();
+  const Stopwatch watch;
+  fmt::print("bench plan {}: {} runs from seed {}, time limit {:g} s per run, {} thread(s)\n",
+             sc.name, o.runs, o.first_seed, base.time_limit, base.threads);
+  planInterleaved(sc, o, variants);
+  const double total = watch.seconds();
+  fmt::print("{:<14} {:>7} {:>10} {:>10} {:>14} {:>16}\n", "planner", "solved", "median s",
+             "mean s", "median length", "median max E [J]");
+  for (const BenchmarkVariant& v : variants)
+    printSummary(v, base.time_limit);
+  printRatios(variants, base.time_limit);
   if (auto ok =
           writeTextFile(log_path, benchmarkLog(sc, variants, base.time_limit, total, started));
       !ok)
