@@ -31,6 +31,48 @@ struct BenchRenderOptions {
   int png_frames = 10;
 };
 
+/// Shapes to animate: continuation from the start's constraint to the goal's (the straight line
+/// in constraint space; collisions do not matter here), each shape posed in the world.
+///   returns #frames (at most 40) states, each #N by 3
+std::vector<Positions> animatedShapes(const Scenario& sc, const Lattice& lattice, int frames) {
+  const int shapes = std::max(2, std::min(frames, 40));
+  std::vector<Positions> states;
+  ShapeSolver solver(lattice, SolverSettings{});
+  Positions X = hermiteGuess(lattice, sc.problem.start.constraint);
+  for (int i = 0; i < shapes; ++i) {
+    const Configuration c =
+        interpolate(sc.problem.start, sc.problem.goal, double(i) / (shapes - 1));
+    const SolveResult r = solver.solve(c.constraint.fixedMasses(lattice), X);
+    if (r.converged())
+      X = r.positions;
+    Positions W(X.rows(), 3);
+    for (Eigen::Index m = 0; m < X.rows(); ++m)
+      W.row(m) = (c.pose * X.row(m).transpose()).transpose();
+    states.push_back(std::move(W));
+  }
+  return states;
+}
+
+/// Writes the kept frames as PNGs into a temporary folder (removed after) and prints the cost
+/// per frame and the frames-to-disk rate with the render time per frame.
+Status timePngWriting(const std::vector<render::Image>& kept, double render_per_frame) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("defvol_bench_render_" + std::to_string(::getpid()));
+  render::PngOptions png;
+  png.compression = 2;
+  const Stopwatch png_watch;
+  for (size_t i = 0; i < kept.size(); ++i) {
+    if (auto ok = render::writePng((dir / fmt::format("f{}.png", i)).string(), kept[i], png); !ok)
+      return ok;
+  }
+  const double per_png = png_watch.seconds() / double(kept.size());
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  fmt::print("  PNG writing (zlib level 2): {:.1f} ms per frame; frames to disk: {:.1f} frames/s\n",
+             1e3 * per_png, 1.0 / (render_per_frame + per_png));
+  return Ok{};
+}
+
 int runBenchRender(const BenchRenderOptions& o) {
   std::string file = o.scenario;
   if (file.empty()) {
@@ -47,24 +89,7 @@ int runBenchRender(const BenchRenderOptions& o) {
     return badInput(sc.path + ": bench render needs a plan scenario (start and goal)");
   Result<Lattice> lattice_result = Lattice::create(sc.problem.object);
   const Lattice& lattice = lattice_result.value();
-
-  // Shapes to animate: continuation from the start's constraint to the goal's (the straight
-  // line in constraint space; collisions do not matter here), each shape posed in the world.
-  const int shapes = std::max(2, std::min(o.frames, 40));
-  std::vector<Positions> states;
-  ShapeSolver solver(lattice, SolverSettings{});
-  Positions X = hermiteGuess(lattice, sc.problem.start.constraint);
-  for (int i = 0; i < shapes; ++i) {
-    const Configuration c =
-        interpolate(sc.problem.start, sc.problem.goal, double(i) / (shapes - 1));
-    const SolveResult r = solver.solve(c.constraint.fixedMasses(lattice), X);
-    if (r.converged())
-      X = r.positions;
-    Positions W(X.rows(), 3);
-    for (Eigen::Index m = 0; m < X.rows(); ++m)
-      W.row(m) = (c.pose * X.row(m).transpose()).transpose();
-    states.push_back(std::move(W));
-  }
+  const std::vector<Positions> states = animatedShapes(sc, lattice, o.frames);
 
   render::RendererSettings settings;
   settings.samples = o.samples;
@@ -111,21 +136,8 @@ int runBenchRender(const BenchRenderOptions& o) {
       o.frames / total, 1e3 * total / o.frames, 1e3 * draw / o.frames, 1e3 * readback / o.frames,
       1e3 * std::max(0.0, total - draw - readback) / o.frames);
   if (!kept.empty()) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("defvol_bench_render_" + std::to_string(::getpid()));
-    render::PngOptions png;
-    png.compression = 2;
-    const Stopwatch png_watch;
-    for (size_t i = 0; i < kept.size(); ++i) {
-      if (auto ok = render::writePng((dir / fmt::format("f{}.png", i)).string(), kept[i], png); !ok)
-        return badInput(ok.error().message);
-    }
-    const double per_png = png_watch.seconds() / double(kept.size());
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-    fmt::print(
-        "  PNG writing (zlib level 2): {:.1f} ms per frame; frames to disk: {:.1f} frames/s\n",
-        1e3 * per_png, 1.0 / (total / o.frames + per_png));
+    if (Status ok = timePngWriting(kept, total / o.frames); !ok)
+      return badInput(ok.error().message);
   }
   return 0;
 }
