@@ -42,9 +42,10 @@ extern "C" void onInterrupt(int) {
 
 }  // namespace
 
-PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const std::string& out) {
-  PlanRun run;
-  std::error_code ec;
+namespace {
+
+/// Plans with a progress line on a terminal's stderr; Ctrl-C stops the planner cleanly.
+PlanResult planWithProgress(const Scenario& sc, const PlannerSettings& settings) {
   CollisionWorld world;
   addObstacles(sc, world);
   const bool terminal = isatty(fileno(stderr)) != 0;
@@ -61,28 +62,15 @@ PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const 
   };
   g_interrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
-  run.result = plan(sc.problem, world, settings, callbacks);
+  PlanResult result = plan(sc.problem, world, settings, callbacks);
   std::signal(SIGINT, previous);
   if (terminal)
     fmt::print(stderr, "\n");
+  return result;
+}
 
-  const PlanResult& result = run.result;
-  const PlanReport& r = result.report;
-  const std::string report_path = (std::filesystem::path(out) / "report.json").string();
-  const std::string path_path = (std::filesystem::path(out) / "path.json").string();
-  if (auto ok = writeJsonFile(report_path, reportJson(sc, settings, result)); !ok) {
-    run.exit_code = badInput(ok.error().message);
-    return run;
-  }
-  if (r.status == PlanStatus::kSolved) {
-    if (auto ok = writePathFile(path_path, sc, settings, result); !ok) {
-      run.exit_code = badInput(ok.error().message);
-      return run;
-    }
-  } else {
-    std::filesystem::remove(path_path, ec);  // no stale path from an earlier run
-  }
-
+/// The summary on stdout: status, roadmap, corridor, edges, times, threads.
+void printSummary(const Scenario& sc, const PlannerSettings& settings, const PlanReport& r) {
   const auto& st = r.stats;
   fmt::print("{}: {} in {:.2f} s (seed {})\n", sc.name, toString(r.status), r.seconds,
              settings.seed);
@@ -114,6 +102,31 @@ PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const 
     fmt::print("  threads  {}: {:.2f} s in parallel loops, workers busy {:.0f} % of it\n",
                st.threads, st.parallel_seconds,
                100.0 * st.worker_busy_seconds / (st.threads * st.parallel_seconds));
+}
+
+}  // namespace
+
+PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const std::string& out) {
+  PlanRun run;
+  std::error_code ec;
+  run.result = planWithProgress(sc, settings);
+  const PlanResult& result = run.result;
+  const PlanReport& r = result.report;
+  const std::string report_path = (std::filesystem::path(out) / "report.json").string();
+  const std::string path_path = (std::filesystem::path(out) / "path.json").string();
+  if (auto ok = writeJsonFile(report_path, reportJson(sc, settings, result)); !ok) {
+    run.exit_code = badInput(ok.error().message);
+    return run;
+  }
+  if (r.status == PlanStatus::kSolved) {
+    if (auto ok = writePathFile(path_path, sc, settings, result); !ok) {
+      run.exit_code = badInput(ok.error().message);
+      return run;
+    }
+  } else {
+    std::filesystem::remove(path_path, ec);  // no stale path from an earlier run
+  }
+  printSummary(sc, settings, r);
   if (r.status == PlanStatus::kSolved) {
     fmt::print(
         "  path     {} waypoints ({} before smoothing), {} states, length {:.4g} ({:.4g} before), "
