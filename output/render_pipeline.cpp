@@ -55,6 +55,83 @@ Eigen::AlignedBox3d figureBounds(const Scenario& sc, const std::vector<Positions
   return render::sceneBounds(obstacles, pointers(states));
 }
 
+namespace {
+
+/// The panels style: one panel per state, all with one camera framed on every state, laid out
+/// in what the legend (a column on the right) and the caption (a band along the bottom) leave.
+render::Image drawPanels(render::SceneRenderer& renderer, const Scenario& sc,
+                         const FigureSpec& spec, render::View view, int font) {
+  const Eigen::AlignedBox3d bounds = view.bounds;
+  // The content's on-screen aspect, from a camera framed on it at the figure's aspect.
+  const render::Projection proj(view.camera, spec.width, spec.height, bounds);
+  Eigen::AlignedBox2d screen;
+  for (int k = 0; k < 8; ++k) {
+    Eigen::Vector2d px;
+    if (proj.toPixel(bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)), &px))
+      screen.extend(px);
+  }
+  const double aspect = screen.isEmpty()
+                            ? 1.6
+                            : std::max(0.1, screen.sizes().x() / std::max(1.0, screen.sizes().y()));
+  const int legend_w = spec.strain_range > 0.0
+                           ? render::strainLegendWidth(spec.strain_range, font, spec.width) + font
+                           : 0;
+  const int caption_h =
+      spec.caption.empty() ? 0 : render::captionHeight(spec.caption, spec.width, font);
+  const int area_w = std::max(16, spec.width - legend_w);
+  const int area_h = std::max(16, spec.height - caption_h);
+  const int n = static_cast<int>(spec.states.size());
+  const render::PanelLayout layout = render::panelLayout(n, area_w, area_h, aspect);
+  view.width = layout.panel_width;
+  view.height = layout.panel_height;
+  view.camera = sceneCamera(sc, bounds, double(view.width) / double(view.height));
+  std::vector<render::Image> panels;
+  std::vector<std::string> labels;
+  for (const FigureState& s : spec.states) {
+    render::LatticeDrawing d;
+    d.X = s.X;
+    panels.push_back(renderer.render(view, {d}));
+    if (panels.back().empty())
+      return {};
+    labels.push_back(s.label);
+  }
+  const render::Image grid = render::composePanels(panels, layout, area_w, area_h, labels, font);
+  render::Image figure(spec.width, spec.height, {255, 255, 255, 255});
+  render::blit(grid, figure, 0, 0);
+  return figure;
+}
+
+/// The overlay style: every state in one image, earlier ones fainter, numbered at their free
+/// ends when asked.
+render::Image drawOverlay(render::SceneRenderer& renderer, const Lattice& lattice,
+                          const FigureSpec& spec, const render::View& view, int font) {
+  const int n = static_cast<int>(spec.states.size());
+  std::vector<render::LatticeDrawing> drawings;
+  for (int i = 0; i < n; ++i) {
+    render::LatticeDrawing d;
+    d.X = spec.states[size_t(i)].X;
+    // Earlier states fainter: opacity from 0.22 up to 1 for the last.
+    const double t = n > 1 ? double(i) / (n - 1) : 1.0;
+    d.opacity = static_cast<float>(i == n - 1 ? 1.0 : 0.22 + 0.5 * t);
+    drawings.push_back(std::move(d));
+  }
+  render::Image figure = renderer.render(view, drawings);
+  if (figure.empty() || !spec.number_states || n < 2)
+    return figure;
+  const render::Projection proj(view.camera, view.width, view.height, view.bounds);
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector2d px;
+    if (proj.toPixel(freeEnd(lattice, spec.states[size_t(i)].X), &px)) {
+      const std::string label = std::to_string(i + 1);
+      const int w = render::textWidth(label, font);
+      render::drawLabel(figure, int(px.x()) + font / 2, int(px.y()) - font - w / 2, label, font);
+    }
+  }
+  return figure;
+}
+
+}  // namespace
+
 render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
                          const Lattice& lattice, const FigureSpec& spec) {
   std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
@@ -65,76 +142,14 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
   for (const FigureState& s : spec.states)
     all.push_back(s.X);
   const int font = labelFont(spec.height);
-  const int n = static_cast<int>(spec.states.size());
-
   render::View view = sceneView(sc, obstacles, all, spec.width, spec.height);
   view.strain_range = spec.strain_range;
-  const Eigen::AlignedBox3d bounds = view.bounds;
-  render::Image figure;
-  if (spec.style == RenderOptions::SnapshotStyle::kPanels && n > 1) {
-    // The content's on-screen aspect, from a camera framed on it at the figure's aspect.
-    const render::Projection proj(view.camera, spec.width, spec.height, bounds);
-    Eigen::AlignedBox2d screen;
-    for (int k = 0; k < 8; ++k) {
-      Eigen::Vector2d px;
-      if (proj.toPixel(bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)), &px))
-        screen.extend(px);
-    }
-    const double aspect =
-        screen.isEmpty() ? 1.6
-                         : std::max(0.1, screen.sizes().x() / std::max(1.0, screen.sizes().y()));
-    // Panels fill what the legend (a column on the right) and the caption (a band along the
-    // bottom) leave, so that neither covers a panel.
-    const int legend_w = spec.strain_range > 0.0
-                             ? render::strainLegendWidth(spec.strain_range, font, spec.width) + font
-                             : 0;
-    const int caption_h =
-        spec.caption.empty() ? 0 : render::captionHeight(spec.caption, spec.width, font);
-    const int area_w = std::max(16, spec.width - legend_w);
-    const int area_h = std::max(16, spec.height - caption_h);
-    const render::PanelLayout layout = render::panelLayout(n, area_w, area_h, aspect);
-    view.width = layout.panel_width;
-    view.height = layout.panel_height;
-    view.camera = sceneCamera(sc, bounds, double(view.width) / double(view.height));
-    std::vector<render::Image> panels;
-    std::vector<std::string> labels;
-    for (const FigureState& s : spec.states) {
-      render::LatticeDrawing d;
-      d.X = s.X;
-      panels.push_back(renderer.render(view, {d}));
-      if (panels.back().empty())
-        return {};
-      labels.push_back(s.label);
-    }
-    const render::Image grid = render::composePanels(panels, layout, area_w, area_h, labels, font);
-    figure = render::Image(spec.width, spec.height, {255, 255, 255, 255});
-    render::blit(grid, figure, 0, 0);
-  } else {
-    std::vector<render::LatticeDrawing> drawings;
-    for (int i = 0; i < n; ++i) {
-      render::LatticeDrawing d;
-      d.X = spec.states[size_t(i)].X;
-      // Earlier states fainter: opacity from 0.22 up to 1 for the last.
-      const double t = n > 1 ? double(i) / (n - 1) : 1.0;
-      d.opacity = static_cast<float>(i == n - 1 ? 1.0 : 0.22 + 0.5 * t);
-      drawings.push_back(std::move(d));
-    }
-    figure = renderer.render(view, drawings);
-    if (figure.empty())
-      return {};
-    if (spec.number_states && n > 1) {
-      const render::Projection proj(view.camera, view.width, view.height, bounds);
-      for (int i = 0; i < n; ++i) {
-        Eigen::Vector2d px;
-        if (proj.toPixel(freeEnd(lattice, spec.states[size_t(i)].X), &px)) {
-          const std::string label = std::to_string(i + 1);
-          const int w = render::textWidth(label, font);
-          render::drawLabel(figure, int(px.x()) + font / 2, int(px.y()) - font - w / 2, label,
-                            font);
-        }
-      }
-    }
-  }
+  render::Image figure =
+      spec.style == RenderOptions::SnapshotStyle::kPanels && spec.states.size() > 1
+          ? drawPanels(renderer, sc, spec, view, font)
+          : drawOverlay(renderer, lattice, spec, view, font);
+  if (figure.empty())
+    return {};
   if (spec.strain_range > 0.0) {
     render::drawStrainLegend(figure, spec.strain_range, figure.width - font, font,
                              std::max(60, spec.height / 4), font);
