@@ -81,27 +81,10 @@ nlohmann::json reportJson(const Checked& c) {
   return j;
 }
 
-int runCheck(const CheckOptions& o) {
-  Result<Scenario> loaded = loadScenario(o.scenario);
-  if (!loaded)
-    return badInput(loaded.error().message);
-  const Scenario& sc = loaded.value();
-  Result<Lattice> lattice_result = Lattice::create(sc.problem.object);
-  assert(lattice_result.ok());  // the loader validated the object
-  const Lattice& lattice = lattice_result.value();
-
-  CollisionWorld world;
-  addObstacles(sc, world);
-  world.setLattice(lattice);
-  ShapeSolver solver(lattice, SolverSettings{});
-
-  const auto& d = sc.problem.object.dims;
-  fmt::print(
-      "scenario '{}' ({}): {}, {}x{}x{} masses, {} obstacles{}\n", sc.name, sc.path,
-      sc.kind == Scenario::Kind::kPlan ? "plan" : "shapes", d[0], d[1], d[2], sc.obstacles.size(),
-      sc.kind == Scenario::Kind::kPlan ? (sc.anchored() ? ", anchored" : ", free-flying") : "");
-  // The frame each mesh file was read in: a COLLADA file turned or scaled on import explains
-  // a world that looks rotated or a thousand times too large before any shape is blamed.
+/// The frame each mesh file was read in, one line each: a COLLADA file turned or scaled on
+/// import explains a world that looks rotated or a thousand times too large before any shape
+/// is blamed. Returns the same for the JSON.
+nlohmann::json printMeshFrames(const Scenario& sc) {
   nlohmann::json meshes = nlohmann::json::array();
   for (const Obstacle& ob : sc.obstacles) {
     if (ob.kind != Obstacle::Kind::kMesh)
@@ -120,6 +103,16 @@ int runCheck(const CheckOptions& o) {
                       {"unit", ob.mesh_frame.unit},
                       {"scale", {ob.scale.x(), ob.scale.y(), ob.scale.z()}}});
   }
+  return meshes;
+}
+
+/// The start and goal (a plan) or every shape (a shapes scenario), each minimized, judged and
+/// placed.
+std::vector<Checked> checkAll(const Scenario& sc, const Lattice& lattice) {
+  CollisionWorld world;
+  addObstacles(sc, world);
+  world.setLattice(lattice);
+  ShapeSolver solver(lattice, SolverSettings{});
   std::vector<Checked> checked;
   if (sc.kind == Scenario::Kind::kPlan) {
     for (const auto* cfg : {&sc.problem.start, &sc.problem.goal}) {
@@ -138,6 +131,24 @@ int runCheck(const CheckOptions& o) {
     }
   }
 
+  return checked;
+}
+
+int runCheck(const CheckOptions& o) {
+  Result<Scenario> loaded = loadScenario(o.scenario);
+  if (!loaded)
+    return badInput(loaded.error().message);
+  const Scenario& sc = loaded.value();
+  Result<Lattice> lattice_result = Lattice::create(sc.problem.object);
+  assert(lattice_result.ok());  // the loader validated the object
+  const Lattice& lattice = lattice_result.value();
+  const auto& d = sc.problem.object.dims;
+  fmt::print(
+      "scenario '{}' ({}): {}, {}x{}x{} masses, {} obstacles{}\n", sc.name, sc.path,
+      sc.kind == Scenario::Kind::kPlan ? "plan" : "shapes", d[0], d[1], d[2], sc.obstacles.size(),
+      sc.kind == Scenario::Kind::kPlan ? (sc.anchored() ? ", anchored" : ", free-flying") : "");
+  const nlohmann::json meshes = printMeshFrames(sc);
+  const std::vector<Checked> checked = checkAll(sc, lattice);
   bool all_valid = true;
   for (const Checked& c : checked) {
     printReport(c, sc);
