@@ -210,31 +210,39 @@ CorridorSearch findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
 
 namespace {
 
-/// findCorridor on a grid whose clearances may already be known (from an earlier search).
-CorridorSearch searchGrid(ClearanceGrid& grid, CollisionWorld& world, const Eigen::Vector3d& from,
-                          const Eigen::Vector3d& to, const CorridorSettings& settings,
-                          const std::function<bool()>& stop, const std::vector<Corridor>& avoid) {
-  CorridorSearch search;
-  // Cost factor per cell: avoid_factor near an earlier route, else 1 (computed once per cell).
-  std::vector<float> factor(avoid.empty() ? 0 : static_cast<size_t>(grid.size()), 0.0f);
-  const auto costFactor = [&](long id, const Eigen::Vector3d& centre) -> double {
-    if (avoid.empty())
+/// Cost factor per cell: avoid_factor near an earlier route, else 1 (computed once per cell).
+class AvoidFactor {
+ public:
+  AvoidFactor(const ClearanceGrid& grid, const std::vector<Corridor>& avoid,
+              const CorridorSettings& settings)
+      : avoid_(avoid),
+        settings_(settings),
+        factor_(avoid.empty() ? 0 : static_cast<size_t>(grid.size()), 0.0f) {}
+  double operator()(long id, const Eigen::Vector3d& centre) {
+    if (avoid_.empty())
       return 1.0;
-    float& f = factor[static_cast<size_t>(id)];
+    float& f = factor_[static_cast<size_t>(id)];
     if (f == 0.0f) {
       f = 1.0f;
-      for (const Corridor& c : avoid)
-        if (distanceToPolyline(c.points(), centre) < settings.avoid_radius)
-          f = static_cast<float>(settings.avoid_factor);
+      for (const Corridor& c : avoid_)
+        if (distanceToPolyline(c.points(), centre) < settings_.avoid_radius)
+          f = static_cast<float>(settings_.avoid_factor);
     }
     return f;
-  };
-  const long source = entryCell(grid, from), target = entryCell(grid, to);
-  if (source < 0 || target < 0) {
-    search.outcome = CorridorOutcome::kBlockedEnd;
-    return search;
   }
 
+ private:
+  const std::vector<Corridor>& avoid_;
+  const CorridorSettings& settings_;
+  std::vector<float> factor_;
+};
+
+/// The cells from source to target (centres), or none: search.outcome and search.expanded say
+/// why and how far it went.
+std::vector<Eigen::Vector3d> aStar(ClearanceGrid& grid, long source, long target,
+                                   const CorridorSettings& settings,
+                                   const std::function<bool()>& stop, AvoidFactor& costFactor,
+                                   CorridorSearch& search) {
   // A* with the straight-line distance as heuristic (admissible: every move costs at least its
   // length). Each queue entry carries the cost it was pushed with, compared exactly with the
   // cell's best: an entry is stale only when a cheaper one was pushed since.
@@ -265,7 +273,7 @@ CorridorSearch searchGrid(ClearanceGrid& grid, CollisionWorld& world, const Eige
     }
     if (++expanded % 1000 == 0 && stop && stop()) {
       search.outcome = CorridorOutcome::kStopped;
-      return search;
+      return {};
     }
     for (int dk = -1; dk <= 1; ++dk)
       for (int dj = -1; dj <= 1; ++dj)
@@ -289,18 +297,21 @@ CorridorSearch searchGrid(ClearanceGrid& grid, CollisionWorld& world, const Eige
   }
   if (!reached) {
     search.outcome = open.empty() ? CorridorOutcome::kNoPassage : CorridorOutcome::kCellBudget;
-    return search;
+    return {};
   }
 
   std::vector<Eigen::Vector3d> cells;
   for (long id = target; id >= 0; id = parent[id])
     cells.push_back(grid.centre(grid.cellOf(id)));
   std::reverse(cells.begin(), cells.end());
-  cells.front() = from;
-  cells.back() = to;
+  return cells;
+}
 
-  // The grid's staircase, relaxed: each interior point moves to its neighbours' mean when that
-  // keeps its room, a few times over.
+/// The grid's staircase, relaxed: each interior point moves to its neighbours' mean when that
+/// keeps its room, a few times over; repeated points dropped.
+std::vector<Eigen::Vector3d> relaxStaircase(std::vector<Eigen::Vector3d> cells,
+                                            CollisionWorld& world,
+                                            const CorridorSettings& settings) {
   for (int pass = 0; pass < 8; ++pass)
     for (size_t i = 1; i + 1 < cells.size(); ++i) {
       const Eigen::Vector3d mean = 0.5 * (cells[i - 1] + cells[i + 1]);
@@ -311,6 +322,27 @@ CorridorSearch searchGrid(ClearanceGrid& grid, CollisionWorld& world, const Eige
   for (const Eigen::Vector3d& p : cells)
     if (points.empty() || (p - points.back()).norm() > 1e-9)
       points.push_back(p);
+  return points;
+}
+
+/// findCorridor on a grid whose clearances may already be known (from an earlier search).
+CorridorSearch searchGrid(ClearanceGrid& grid, CollisionWorld& world, const Eigen::Vector3d& from,
+                          const Eigen::Vector3d& to, const CorridorSettings& settings,
+                          const std::function<bool()>& stop, const std::vector<Corridor>& avoid) {
+  CorridorSearch search;
+  const long source = entryCell(grid, from), target = entryCell(grid, to);
+  if (source < 0 || target < 0) {
+    search.outcome = CorridorOutcome::kBlockedEnd;
+    return search;
+  }
+  AvoidFactor costFactor(grid, avoid, settings);
+  std::vector<Eigen::Vector3d> cells =
+      aStar(grid, source, target, settings, stop, costFactor, search);
+  if (cells.empty())
+    return search;
+  cells.front() = from;
+  cells.back() = to;
+  std::vector<Eigen::Vector3d> points = relaxStaircase(std::move(cells), world, settings);
   if (points.size() < 2) {
     // Start and goal share a cell: a straight corridor between them, when they differ at all.
     if ((to - from).norm() <= 1e-9) {
