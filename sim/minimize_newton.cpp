@@ -138,6 +138,78 @@ bool trustRegionStep(const Lattice& lattice, Workspace& ws, const Eigen::VectorX
 // switch; benchmark of 100 constraints).
 constexpr int kLineSearchIndefiniteSteps = 1;
 
+namespace {
+
+/// The energy at X + alpha·step (free masses), the trial shape left in `trial`.
+double energyAlong(const Lattice& lattice, const ReducedHessian& reduced, Iterate& it,
+                   const Eigen::VectorXd& step, double alpha, Positions& trial) {
+  trial = it.X;
+  reduced.scatterAdd(step, alpha, trial);
+  ++it.evaluations;
+  return energy(lattice, trial);
+}
+
+/// Moves the iterate by alpha·step and evaluates it.
+void take(const Lattice& lattice, const ReducedHessian& reduced, const Eigen::VectorXd& step,
+          double alpha, Iterate& it) {
+  reduced.scatterAdd(step, alpha, it.X);
+  it.energy = energyAndGradient(lattice, it.X, it.G);
+  ++it.evaluations;
+}
+
+/// The factorization of the last exact step's Hessian is still a good model right after a full
+/// Newton step: one solve instead of an assembly and a factorization. True when the full step
+/// lowered the energy enough and was taken; `again` says whether to keep chording (only while
+/// the step at least halves the largest force). `step` is left holding the step tried.
+bool chordStep(const Lattice& lattice, Workspace& ws, const Eigen::VectorXd& g, Iterate& it,
+               Positions& trial, Eigen::VectorXd& step, bool& again) {
+  const ReducedHessian& reduced = ws.reduced;
+  step = -ws.ldlt.solve(g);
+  const double slope = g.dot(step);
+  const double force = freeForceNorm(reduced, it.G);
+  if (!(slope < 0.0))
+    return false;
+  const double e = energyAlong(lattice, reduced, it, step, 1.0, trial);
+  if (!std::isfinite(e) || e > it.energy + 1e-4 * slope)
+    return false;
+  take(lattice, reduced, step, 1.0, it);
+  ++it.chord_steps;
+  again = freeForceNorm(reduced, it.G) <= 0.5 * force;
+  return true;
+}
+
+/// Armijo backtracking along step (the steepest descent when step is not a descent direction);
+/// a full step of a model that was not the exact Hessian is then extended by doubling while the
+/// energy keeps falling. The step length taken, or 0 when no step lowered the energy.
+double lineSearchStep(const Lattice& lattice, const ReducedHessian& reduced,
+                      const Eigen::VectorXd& g, Eigen::VectorXd step, bool exact, Iterate& it,
+                      Positions& trial) {
+  double slope = step.size() ? g.dot(step) : 0.0;
+  if (!step.allFinite() || !(slope < 0.0)) {  // only a non-finite Hessian gets here
+    step = -g;
+    slope = -g.squaredNorm();
+  }
+  const LineSearchResult ls = backtrackingArmijo(
+      [&](double alpha, double*) { return energyAlong(lattice, reduced, it, step, alpha, trial); },
+      it.energy, slope, 1.0);
+  if (!ls.ok)
+    return 0.0;
+  double alpha = ls.alpha, value = ls.value;
+  if (!exact && alpha == 1.0) {
+    for (int k = 0; k < 8; ++k) {
+      const double e = energyAlong(lattice, reduced, it, step, 2.0 * alpha, trial);
+      if (!(e < value))
+        break;
+      alpha *= 2.0;
+      value = e;
+    }
+  }
+  take(lattice, reduced, step, alpha, it);
+  return alpha;
+}
+
+}  // namespace
+
 DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force_tolerance,
                              int max_iterations, Iterate& it) {
   const ReducedHessian& reduced = ws.reduced;
@@ -146,37 +218,20 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
   int indefinite_streak = 0;  // consecutive iterations whose exact Hessian was not definite
   bool chord = false;         // ws.ldlt holds the exact factorization at the previous iterate
   bool skip_exact = false;    // CG just met negative curvature
-  auto energyAt = [&](const Eigen::VectorXd& step, double alpha) {
-    trial = it.X;
-    reduced.scatterAdd(step, alpha, trial);
-    ++it.evaluations;
-    return energy(lattice, trial);
-  };
 
   for (;;) {
     if (DescentOutcome outcome; stopping(reduced, force_tolerance, max_iterations, it, &outcome))
       return outcome;
 
     const Eigen::VectorXd g = reduced.gather(it.G);
+    // A failed chord step is the fallback direction if no factorization below succeeds.
     Eigen::VectorXd step;
     if (chord) {
-      // The factorization of the last exact step's Hessian is still a good model right after
-      // a full Newton step: one solve instead of an assembly and a factorization. Kept only
-      // while it takes full steps and at least halves the largest force.
+      bool again = false;
       chord = false;
-      step = -ws.ldlt.solve(g);
-      const double slope = g.dot(step);
-      const double force = freeForceNorm(reduced, it.G);
-      if (slope < 0.0) {
-        const double e = energyAt(step, 1.0);
-        if (std::isfinite(e) && e <= it.energy + 1e-4 * slope) {
-          reduced.scatterAdd(step, 1.0, it.X);
-          it.energy = energyAndGradient(lattice, it.X, it.G);
-          ++it.evaluations;
-          ++it.chord_steps;
-          chord = freeForceNorm(reduced, it.G) <= 0.5 * force;
-          continue;
-        }
+      if (chordStep(lattice, ws, g, it, trial, step, again)) {
+        chord = again;
+        continue;
       }
     }
     reduced.assemble(lattice, it.X, HessianModel::kExact, ws.H);
@@ -205,29 +260,9 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
       if (factorizeProjected(ws))
         step = -ws.ldlt.solve(g);
     }
-    double slope = step.size() ? g.dot(step) : 0.0;
-    if (!step.allFinite() || !(slope < 0.0)) {  // only a non-finite Hessian gets here
-      step = -g;
-      slope = -g.squaredNorm();
-    }
-
-    const LineSearchResult ls = backtrackingArmijo(
-        [&](double alpha, double*) { return energyAt(step, alpha); }, it.energy, slope, 1.0);
-    if (!ls.ok)
+    const double alpha = lineSearchStep(lattice, reduced, g, std::move(step), exact, it, trial);
+    if (alpha == 0.0)
       return DescentOutcome::kLineSearchFailed;
-    double alpha = ls.alpha, value = ls.value;
-    if (!exact && alpha == 1.0) {
-      for (int k = 0; k < 8; ++k) {
-        const double e = energyAt(step, 2.0 * alpha);
-        if (!(e < value))
-          break;
-        alpha *= 2.0;
-        value = e;
-      }
-    }
-    reduced.scatterAdd(step, alpha, it.X);
-    it.energy = energyAndGradient(lattice, it.X, it.G);
-    ++it.evaluations;
     chord = exact && alpha == 1.0;
   }
 }

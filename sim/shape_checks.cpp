@@ -38,6 +38,72 @@ Vector3d row(const Positions& X, int p) {
   return X.row(p).transpose();
 }
 
+/// A cell's bounding box in the broad phase, with what the narrow phase needs of it.
+struct CellBox {
+  Vector3d lo, hi;
+  std::array<int, 3> ijk;
+  std::array<int, 8> corners;  ///< mass indices
+  int cell;
+};
+
+/// Every cell's box, in cell order; cells with a non-finite corner are left out (they would
+/// break the sort's ordering; invertedCells already flags them).
+std::vector<CellBox> cellBoxes(const Lattice& lattice, const Positions& X) {
+  const int cx = lattice.nx() - 1, cy = lattice.ny() - 1, cz = lattice.nz() - 1;
+  std::vector<CellBox> boxes;
+  boxes.reserve(cellCount(lattice));
+  int cell = 0;
+  for (int i = 0; i < cx; ++i) {
+    for (int j = 0; j < cy; ++j) {
+      for (int k = 0; k < cz; ++k, ++cell) {
+        CellBox b;
+        b.ijk = {i, j, k};
+        b.cell = cell;
+        b.lo.setConstant(kInf);
+        b.hi.setConstant(-kInf);
+        bool finite = true;
+        for (int c = 0; c < 8; ++c) {
+          const int m = lattice.index(i + (c >> 2), j + ((c >> 1) & 1), k + (c & 1));
+          b.corners[c] = m;
+          const Vector3d p = row(X, m);
+          finite = finite && p.allFinite();
+          b.lo = b.lo.cwiseMin(p);
+          b.hi = b.hi.cwiseMax(p);
+        }
+        if (finite) {
+          boxes.push_back(b);
+        }
+      }
+    }
+  }
+  return boxes;
+}
+
+/// Two cells that share no mass (their index ranges are more than one apart on some axis) and
+/// whose hulls are within tol.
+bool cellsTouch(const CellBox& a, const CellBox& b, const Positions& X, double tol) {
+  if (b.lo.y() > a.hi.y() + tol || a.lo.y() > b.hi.y() + tol) {
+    return false;
+  }
+  if (b.lo.z() > a.hi.z() + tol || a.lo.z() > b.hi.z() + tol) {
+    return false;
+  }
+  // Cells whose index ranges overlap on every axis share a lattice point.
+  bool share = true;
+  for (int ax = 0; ax < 3; ++ax) {
+    share = share && std::abs(a.ijk[ax] - b.ijk[ax]) <= 1;
+  }
+  if (share) {
+    return false;
+  }
+  CellHull ha, hb;
+  for (int c = 0; c < 8; ++c) {
+    ha[c] = row(X, a.corners[c]);
+    hb[c] = row(X, b.corners[c]);
+  }
+  return hullsWithin(ha, hb, tol);
+}
+
 }  // namespace
 
 Status ShapeLimits::validate() const {
@@ -135,43 +201,9 @@ std::vector<int> invertedCells(const Lattice& lattice, const Positions& X) {
 std::vector<std::pair<int, int>> selfIntersections(const Lattice& lattice, const Positions& X,
                                                    int max_pairs) {
   assert(X.rows() == lattice.massCount());
-  const int cx = lattice.nx() - 1, cy = lattice.ny() - 1, cz = lattice.nz() - 1;
   const auto& sp = lattice.spacing();
   const double tol = 1e-9 * std::min({sp[0], sp[1], sp[2]});
-
-  struct Box {
-    Vector3d lo, hi;
-    std::array<int, 3> ijk;
-    std::array<int, 8> corners;
-    int cell;
-  };
-  std::vector<Box> boxes;
-  boxes.reserve(cellCount(lattice));
-  int cell = 0;
-  for (int i = 0; i < cx; ++i) {
-    for (int j = 0; j < cy; ++j) {
-      for (int k = 0; k < cz; ++k, ++cell) {
-        Box b;
-        b.ijk = {i, j, k};
-        b.cell = cell;
-        b.lo.setConstant(kInf);
-        b.hi.setConstant(-kInf);
-        bool finite = true;
-        for (int c = 0; c < 8; ++c) {
-          const int m = lattice.index(i + (c >> 2), j + ((c >> 1) & 1), k + (c & 1));
-          b.corners[c] = m;
-          const Vector3d p = row(X, m);
-          finite = finite && p.allFinite();
-          b.lo = b.lo.cwiseMin(p);
-          b.hi = b.hi.cwiseMax(p);
-        }
-        // Non-finite corners would break the sort's ordering; invertedCells already flags them.
-        if (finite) {
-          boxes.push_back(b);
-        }
-      }
-    }
-  }
+  const std::vector<CellBox> boxes = cellBoxes(lattice, X);
 
   // Sort and sweep along x. Sorting indices keeps the swaps cheap; ties are broken by cell index
   // so the visiting order is deterministic.
@@ -185,30 +217,11 @@ std::vector<std::pair<int, int>> selfIntersections(const Lattice& lattice, const
   });
 
   std::vector<std::pair<int, int>> pairs;
-  CellHull ha, hb;
   for (int s = 0; s < n; ++s) {
-    const Box& a = boxes[order[s]];
+    const CellBox& a = boxes[order[s]];
     for (int t = s + 1; t < n && boxes[order[t]].lo.x() <= a.hi.x() + tol; ++t) {
-      const Box& b = boxes[order[t]];
-      if (b.lo.y() > a.hi.y() + tol || a.lo.y() > b.hi.y() + tol) {
-        continue;
-      }
-      if (b.lo.z() > a.hi.z() + tol || a.lo.z() > b.hi.z() + tol) {
-        continue;
-      }
-      // Cells whose index ranges overlap on every axis share a lattice point.
-      bool share = true;
-      for (int ax = 0; ax < 3; ++ax) {
-        share = share && std::abs(a.ijk[ax] - b.ijk[ax]) <= 1;
-      }
-      if (share) {
-        continue;
-      }
-      for (int c = 0; c < 8; ++c) {
-        ha[c] = row(X, a.corners[c]);
-        hb[c] = row(X, b.corners[c]);
-      }
-      if (!hullsWithin(ha, hb, tol)) {
+      const CellBox& b = boxes[order[t]];
+      if (!cellsTouch(a, b, X, tol)) {
         continue;
       }
       pairs.emplace_back(std::min(a.cell, b.cell), std::max(a.cell, b.cell));
