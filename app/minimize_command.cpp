@@ -31,6 +31,41 @@ nlohmann::json positionsJson(const Positions& X) {
   return a;
 }
 
+/// The --json file's content: the lattice, material, constraint, the solve and every check.
+nlohmann::json minimizeJson(const Lattice& lattice, const PipeConstraint& c,
+                            const SolverSettings& settings, const FixedMasses& fixed,
+                            const SolveResult& r, const EquilibriumReport& check,
+                            const ShapeVerdict& verdict) {
+  const auto& s = lattice.settings();
+  const auto& sp = lattice.spacing();
+  nlohmann::json j;
+  j["lattice"] = {s.dims[0], s.dims[1], s.dims[2]};
+  j["spacing"] = {sp[0], sp[1], sp[2]};
+  j["material"] = {{"lambda", s.material.lambda}, {"mu", s.material.mu}, {"zeta", s.zeta}};
+  j["constraint"] = {{"x", c.x}, {"y", c.y}, {"z", c.z}, {"theta", c.theta}, {"phi", c.phi}};
+  j["solver"] = toString(settings.kind);
+  j["tolerance"] = settings.tolerance;
+  j["force_scale"] = lattice.forceScale();
+  j["status"] = toString(r.status);
+  j["iterations"] = r.iterations;
+  j["saddle_escapes"] = r.saddle_escapes;
+  j["seconds"] = r.seconds;
+  j["energy"] = r.energy;
+  j["grad_norm"] = r.grad_norm;
+  j["positions"] = positionsJson(r.positions);
+  j["fixed"] = fixed.indices;
+  j["strain_max"] = check.shape.strain_max;
+  j["curvature_max"] = check.shape.curvature_max;
+  j["min_eigenvalue"] = check.min_eigenvalue;
+  j["stable"] = check.stable;
+  j["inverted_cells"] = check.shape.inverted_cells;
+  j["self_intersecting"] = check.shape.self_intersecting;
+  j["within_limits"] = check.within_limits;
+  j["valid"] = verdict.valid();
+  j["problems"] = verdict.reasons;
+  return j;
+}
+
 int runMinimize(const MinimizeOptions& o) {
   auto lattice_result = o.pipe.buildLattice();
   if (!lattice_result)
@@ -85,31 +120,8 @@ int runMinimize(const MinimizeOptions& o) {
                                 : "no: " + fmt::format("{}", fmt::join(verdict.reasons, "; ")));
 
   if (!o.json.empty()) {
-    nlohmann::json j;
-    j["lattice"] = {s.dims[0], s.dims[1], s.dims[2]};
-    j["spacing"] = {sp[0], sp[1], sp[2]};
-    j["material"] = {{"lambda", s.material.lambda}, {"mu", s.material.mu}, {"zeta", s.zeta}};
-    j["constraint"] = {{"x", c.x}, {"y", c.y}, {"z", c.z}, {"theta", c.theta}, {"phi", c.phi}};
-    j["solver"] = toString(solver_settings.value().kind);
-    j["tolerance"] = solver_settings.value().tolerance;
-    j["force_scale"] = lattice.forceScale();
-    j["status"] = toString(r.status);
-    j["iterations"] = r.iterations;
-    j["saddle_escapes"] = r.saddle_escapes;
-    j["seconds"] = r.seconds;
-    j["energy"] = r.energy;
-    j["grad_norm"] = r.grad_norm;
-    j["positions"] = positionsJson(r.positions);
-    j["fixed"] = fixed.indices;
-    j["strain_max"] = check.shape.strain_max;
-    j["curvature_max"] = check.shape.curvature_max;
-    j["min_eigenvalue"] = check.min_eigenvalue;
-    j["stable"] = check.stable;
-    j["inverted_cells"] = check.shape.inverted_cells;
-    j["self_intersecting"] = check.shape.self_intersecting;
-    j["within_limits"] = check.within_limits;
-    j["valid"] = verdict.valid();
-    j["problems"] = verdict.reasons;
+    const nlohmann::json j =
+        minimizeJson(lattice, c, solver_settings.value(), fixed, r, check, verdict);
     if (auto ok = writeJsonFile(o.json, j); !ok)
       return badInput(ok.error().message);
     fmt::print("wrote {}\n", o.json);
