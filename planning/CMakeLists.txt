@@ -16,7 +16,9 @@ add_library(defvol_planning
   ordered_speculation.cpp
   path_smoothing.cpp
   path_recheck.cpp
-  path_states.cpp
+  path_check.cpp
+  path_measures.cpp
+  path_replay.cpp
   planner.cpp
   planner_algorithms.cpp
   planning_context.cpp

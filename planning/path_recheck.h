@@ -1,7 +1,7 @@
 #pragma once
 // A planned path re-checked from scratch: a fresh solver and the caller's fresh world, nothing
 // shared with the planner's caches or workspaces. Stronger than the planner's own check before
-// it calls a path solved (path_states.h), which trusts its solver's verdicts: here every state
+// it calls a path solved (path_check.h), which trusts its solver's verdicts: here every state
 // is re-minimized and must stay where it is, and its stability is decided again by a
 // factorization of the exact Hessian.
 #include <string>

@@ -17,8 +17,10 @@
 #include "planning/continuation_motion_validator.h"
 #include "planning/deformation_sampler.h"
 #include "planning/opening_axis.h"
+#include "planning/path_check.h"
+#include "planning/path_measures.h"
+#include "planning/path_replay.h"
 #include "planning/path_smoothing.h"
-#include "planning/path_states.h"
 #include "planning/planning_workers.h"
 #include "planning/search.h"
 #include "planning/workspace_corridor.h"
@@ -188,25 +190,6 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
         {std::move(corridor), at_start == at_goal ? at_start : 0, std::move(across)});
   }
   return guide;
-}
-
-/// The states of the accepted motion between two consecutive waypoints, recomputed from its
-/// record (checked in either direction), from s1 to s2.
-std::vector<PathState> replayEdge(PlanningContext& ctx, const ConfigurationSpace& space,
-                                  const ContinuationMotionValidator& validator, const ob::State* s1,
-                                  const ob::State* s2) {
-  const auto k1 = space.key(s1), k2 = space.key(s2);
-  if (const MotionRecord* r = validator.record(k1, k2)) {
-    const Configuration a = space.configuration(s1);
-    return replayLocally(ctx, a, ctx.deformation(a.constraint), r->to, r->steps);
-  }
-  const MotionRecord* r = validator.record(k2, k1);
-  assert(r && "every edge of the path was checked by the motion validator");
-  const Configuration b = space.configuration(s2);
-  std::vector<PathState> segment =
-      replayLocally(ctx, b, ctx.deformation(b.constraint), r->to, r->steps);
-  std::reverse(segment.begin(), segment.end());
-  return segment;
 }
 
 /// OMPL's side of one plan: our space, validity checker, continuation validator and sampler on

@@ -41,7 +41,7 @@ struct PlanReport {
   /// Over the dense path [m], at most 0.25 (the measuring cap); an anchored object's base left
   /// out (PlanningProblem::anchor_base).
   double min_clearance = 0.0;
-  /// A lower bound of the clearance between consecutive states (path_states.h) [m].
+  /// A lower bound of the clearance between consecutive states (path_measures.h) [m].
   double min_clearance_between = 0.0;
   std::vector<double> clearance_by_obstacle;  ///< per obstacle, over the dense path [m]
   std::vector<bool> anchor_base;              ///< per obstacle (PlanningProblem::anchor_base)

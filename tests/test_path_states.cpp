@@ -7,7 +7,9 @@
 
 #include <random>
 
-#include "planning/path_states.h"
+#include "planning/path_check.h"
+#include "planning/path_measures.h"
+#include "planning/path_replay.h"
 
 namespace defvol {
 namespace {

@@ -1,8 +1,6 @@
 #pragma once
-// The dense path as the planner hands it out: joining the replayed edges into one sequence of
-// states, measuring it, and checking it against what the planner promises before it is called
-// a solution (a path that breaks a promise is a bug, never "solved").
-#include <string>
+// What the report says of a dense path: its largest step, its clearances at the states and a
+// lower bound between them, per obstacle, with an anchored face's base left out.
 #include <vector>
 
 #include "planning/local_planner.h"
@@ -10,12 +8,6 @@
 namespace defvol {
 
 class PlanningWorkers;
-
-/// Appends an edge's replayed states to a dense path. The first state of a segment repeats the
-/// last one already on the path when both are the same waypoint in the same shape at the same
-/// place; it is dropped then, and only then: a state with the same shape elsewhere (a rigid move
-/// between two placements of one deformation) is a step of the path.
-void appendSegment(std::vector<PathState>& path, std::vector<PathState> segment);
 
 /// Per obstacle, whether an anchored face A rests against it: some mass of face A (which never
 /// moves) is within one spacing along the pipe plus the margin of it. All false for a free
@@ -40,14 +32,5 @@ struct PathMeasures {
 /// when there are some (the same numbers either way).
 PathMeasures measurePath(PlanningContext& ctx, const std::vector<PathState>& path, double cap,
                          PlanningWorkers* workers = nullptr);
-
-/// Why the path breaks a promise of the planner — a step longer than the step bound, a state
-/// whose shape breaks the limits or has inverted or self-intersecting cells, a state nearer
-/// than the margin to an obstacle, a constraint or position outside the bounds, ends that are not
-/// the start and the goal — or "" when it keeps them all.
-/// The states are checked on the workers when there are some; the first problem in path order is
-/// reported either way.
-std::string pathProblem(PlanningContext& ctx, const std::vector<PathState>& path,
-                        const PathMeasures& measures, PlanningWorkers* workers = nullptr);
 
 }  // namespace defvol
