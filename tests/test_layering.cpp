@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -50,15 +49,34 @@ struct Include {
   bool quoted = false;
 };
 
+/// The include of one line (`#include "x"` or `#include <x>`, spaces allowed), if it is one.
+/// By hand: std::regex draws GCC 12's false maybe-uninitialized warnings under the sanitizers.
+bool parseInclude(const std::string& text, std::string& target, bool& quoted) {
+  size_t i = text.find_first_not_of(" \t");
+  if (i == std::string::npos || text[i] != '#')
+    return false;
+  i = text.find_first_not_of(" \t", i + 1);
+  if (i == std::string::npos || text.compare(i, 7, "include") != 0)
+    return false;
+  i = text.find_first_not_of(" \t", i + 7);
+  if (i == std::string::npos || (text[i] != '"' && text[i] != '<'))
+    return false;
+  quoted = text[i] == '"';
+  const size_t end = text.find(quoted ? '"' : '>', i + 1);
+  if (end == std::string::npos)
+    return false;
+  target = text.substr(i + 1, end - i - 1);
+  return true;
+}
+
 std::vector<Include> includesOf(const fs::path& root, const fs::path& file) {
-  static const std::regex re(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
   std::vector<Include> out;
   std::ifstream in(file);
-  std::string text;
+  std::string text, target;
+  bool quoted = false;
   for (int n = 1; std::getline(in, text); ++n) {
-    std::smatch m;
-    if (std::regex_search(text, m, re))
-      out.push_back({fs::relative(file, root).string(), n, m[2].str(), m[1].str() == "\""});
+    if (parseInclude(text, target, quoted))
+      out.push_back({fs::relative(file, root).string(), n, target, quoted});
   }
   return out;
 }
@@ -126,6 +144,15 @@ TEST(Layering, TheCheckerRejectsUpwardAndSidewaysIncludes) {
   EXPECT_TRUE(violation("planning", {"planning/a.cpp", 1, "sim/lattice.h", true}).empty());
   EXPECT_TRUE(violation("app", {"app/a.cpp", 1, "output/path_file.h", true}).empty());
   EXPECT_TRUE(violation("render", {"render/a.cpp", 1, "glyph_data.inc", true}).empty());
+  std::string target;
+  bool quoted = false;
+  ASSERT_TRUE(parseInclude("  #  include \"planning/planner.h\"  // why", target, quoted));
+  EXPECT_EQ(target, "planning/planner.h");
+  EXPECT_TRUE(quoted);
+  ASSERT_TRUE(parseInclude("#include <ompl/base/State.h>", target, quoted));
+  EXPECT_EQ(target, "ompl/base/State.h");
+  EXPECT_FALSE(quoted);
+  EXPECT_FALSE(parseInclude("// #include \"app/commands.h\"", target, quoted));
 }
 
 }  // namespace
