@@ -37,7 +37,7 @@ PathState state(const Lattice& lattice, const Eigen::Isometry3d& pose) {
 // Random paths made of edges whose states either deform (the shape changes) or only move
 // rigidly (the same shape at another pose), joined as the planner joins them: every state is
 // kept except the one that repeats the previous edge's end exactly.
-TEST(PathStates, AppendKeepsRigidMovesAndDropsOnlyTheRepeatedWaypoint) {
+TEST(DensePath, AppendKeepsRigidMovesAndDropsOnlyTheRepeatedWaypoint) {
   const Lattice lattice = Lattice::create(smallBar()).value();
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> step(-0.01, 0.01);
@@ -103,7 +103,7 @@ struct Fixture {
 
 // The bar (0.4 × 0.05 × 0.05, its top at z = 0.025) under a slab whose underside is at z = h:
 // clearance h − 0.025 exactly.
-TEST(PathStates, MeasuresClearanceAtAndBetweenStatesPerObstacle) {
+TEST(DensePath, MeasuresClearanceAtAndBetweenStatesPerObstacle) {
   Fixture f;
   f.world.addBox({2, 2, 0.05}, at(0, 0, 0.3 + 0.05));  // underside z = 0.3
   f.world.addBox({0.05, 0.05, 0.05}, at(5, 0, 0));     // far away
@@ -124,7 +124,7 @@ TEST(PathStates, MeasuresClearanceAtAndBetweenStatesPerObstacle) {
   EXPECT_EQ(pathProblem(ctx, path, m), "");
 }
 
-TEST(PathStates, TheAnchoredFacesBaseIsNotThePathsClearance) {
+TEST(DensePath, TheAnchoredFacesBaseIsNotThePathsClearance) {
   Fixture f;
   // The base 0.02 behind face A (x ≤ −0.02); a post 0.1 beyond the far end (x ≥ 0.5).
   f.world.addBox({0.1, 0.2, 0.2}, at(-0.12, 0, 0));
@@ -146,7 +146,7 @@ TEST(PathStates, TheAnchoredFacesBaseIsNotThePathsClearance) {
   EXPECT_EQ(anchorBase(f.problem, f.lattice, f.world), std::vector<bool>(2, false));
 }
 
-TEST(PathStates, APathBreakingAPromiseIsCaught) {
+TEST(DensePath, APathBreakingAPromiseIsCaught) {
   Fixture f;
   f.world.addBox({0.5, 0.5, 0.05}, at(0, 0, -0.3));
   PlanningContext ctx(f.lattice, f.problem, f.world, f.settings);
