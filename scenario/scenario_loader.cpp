@@ -17,6 +17,11 @@ namespace defvol {
 namespace {
 
 namespace fs = std::filesystem;
+using yaml::Field;
+using yaml::Fields;
+using yaml::nearestWord;
+using yaml::parseYaml;
+using yaml::YamlError;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 

@@ -6,7 +6,7 @@
 
 #include "core/result.h"
 
-namespace defvol {
+namespace defvol::yaml {
 
 namespace {
 
@@ -254,6 +254,10 @@ Field parseYaml(const std::string& text, const std::string* file) {
     throw YamlError(loc.str() + ": YAML syntax error: " + e.msg);
   }
 }
+
+}  // namespace defvol::yaml
+
+namespace defvol {
 
 std::string SourceLocation::str() const {
   return file + ":" + std::to_string(line) + ":" + std::to_string(column);

@@ -15,7 +15,7 @@
 
 #include "scenario/scenario.h"
 
-namespace defvol {
+namespace defvol::yaml {
 
 class YamlError : public std::runtime_error {
  public:
@@ -90,4 +90,4 @@ Field parseYaml(const std::string& text, const std::string* file);
 /// The nearest of the candidates to word by edit distance, or "" when none is close.
 std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates);
 
-}  // namespace defvol
+}  // namespace defvol::yaml
