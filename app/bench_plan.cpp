@@ -96,15 +96,7 @@ void planInterleaved(const Scenario& sc, const BenchPlanOptions& o,
   for (int i = 0; i < o.runs; ++i) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
     for (BenchmarkVariant& v : variants) {
-      PlannerSettings s = v.settings;
-      s.seed = seed;
-      CollisionWorld world;
-      addObstacles(sc, world);
-      PlanningProblem problem = sc.problem;
-      if (v.paper_model)
-        (void)problem.object.setModel("paper");
-      const PlanResult r = plan(problem, world, s);
-      v.runs.push_back({seed, r.report});
+      const PlanResult r = planRun(sc, v, seed);
       fmt::print("  seed {:<4} {:<14} {:<12} {:8.3f} s  {:5} nodes\n", seed, v.label,
                  toString(r.report.status), r.report.seconds, r.report.nodes);
       std::fflush(stdout);

@@ -124,25 +124,19 @@ std::string recheckNote(const PathRecheck& again) {
 int planSeeds(const Scenario& sc, BenchmarkVariant& v, const BenchSuiteOptions& o) {
   int held_up = 0;
   for (int i = 0; i < o.runs; ++i) {
-    PlannerSettings s = v.settings;
-    s.seed = o.first_seed + static_cast<std::uint64_t>(i);
-    CollisionWorld world;
-    addObstacles(sc, world);
-    PlanningProblem problem = sc.problem;
-    if (v.paper_model)
-      (void)problem.object.setModel("paper");
-    const PlanResult r = plan(problem, world, s);
-    v.runs.push_back({s.seed, r.report});
+    const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
+    const PlanResult r = planRun(sc, v, seed);
     std::string recheck;
     if (r.report.status == PlanStatus::kSolved) {
       CollisionWorld fresh;
       addObstacles(sc, fresh);
       const PathRecheck again =
-          recheckPath(problem, fresh, stepBound(sc.problem.object.spacing, s.resolution), r.path);
+          recheckPath(variantProblem(sc, v), fresh,
+                      stepBound(sc.problem.object.spacing, v.settings.resolution), r.path);
       held_up += again.holdsUp();
       recheck = recheckNote(again);
     }
-    fmt::print("  {:<24} seed {:<4} {:<12} {:8.2f} s  {:6} nodes{}\n", sc.name, s.seed,
+    fmt::print("  {:<24} seed {:<4} {:<12} {:8.2f} s  {:6} nodes{}\n", sc.name, seed,
                toString(r.report.status), r.report.seconds, r.report.nodes, recheck);
     std::fflush(stdout);
   }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/equilibrium_json.h"
 #include "output/json_file.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
@@ -70,12 +71,7 @@ nlohmann::json reportJson(const Checked& c) {
   j["iterations"] = r.solve.iterations;
   j["seconds"] = r.solve.seconds;
   j["energy"] = r.solve.energy;
-  j["strain_max"] = eq.shape.strain_max;
-  j["curvature_max"] = eq.shape.curvature_max;
-  j["stable"] = eq.stable;
-  j["min_eigenvalue"] = eq.min_eigenvalue;
-  j["inverted_cells"] = eq.shape.inverted_cells;
-  j["self_intersecting"] = eq.shape.self_intersecting;
+  j.update(equilibriumJson(eq));
   j["in_collision"] = r.in_collision;
   j["clearance"] = std::isfinite(r.clearance) ? nlohmann::json(r.clearance) : nlohmann::json();
   return j;

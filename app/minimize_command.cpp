@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/equilibrium_json.h"
 #include "app/pipe_options.h"
 #include "core/units.h"
 #include "output/json_file.h"
@@ -54,12 +55,7 @@ nlohmann::json minimizeJson(const Lattice& lattice, const PipeConstraint& c,
   j["grad_norm"] = r.grad_norm;
   j["positions"] = positionsJson(r.positions);
   j["fixed"] = fixed.indices;
-  j["strain_max"] = check.shape.strain_max;
-  j["curvature_max"] = check.shape.curvature_max;
-  j["min_eigenvalue"] = check.min_eigenvalue;
-  j["stable"] = check.stable;
-  j["inverted_cells"] = check.shape.inverted_cells;
-  j["self_intersecting"] = check.shape.self_intersecting;
+  j.update(equilibriumJson(check));
   j["within_limits"] = check.within_limits;
   j["valid"] = verdict.valid();
   j["problems"] = verdict.reasons;

@@ -11,6 +11,8 @@
 #include <map>
 #include <sstream>
 
+#include "scenario/scenario_world.h"
+
 namespace defvol {
 
 namespace {
@@ -40,6 +42,23 @@ std::string hostName() {
 }
 
 }  // namespace
+
+PlanningProblem variantProblem(const Scenario& sc, const BenchmarkVariant& v) {
+  PlanningProblem problem = sc.problem;
+  if (v.paper_model)
+    (void)problem.object.setModel("paper");
+  return problem;
+}
+
+PlanResult planRun(const Scenario& sc, BenchmarkVariant& v, std::uint64_t seed) {
+  PlannerSettings s = v.settings;
+  s.seed = seed;
+  CollisionWorld world;
+  addObstacles(sc, world);
+  PlanResult r = plan(variantProblem(sc, v), world, s);
+  v.runs.push_back({seed, r.report});
+  return r;
+}
 
 double runTime(const BenchmarkRun& r, double limit) {
   return r.report.status == PlanStatus::kSolved ? r.report.seconds

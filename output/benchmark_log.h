@@ -26,6 +26,13 @@ struct BenchmarkVariant {
   bool paper_model = false;  ///< the paper's angular springs and Eq. 11 (LatticeSettings::paper)
 };
 
+/// The scenario's problem as the variant plans it (with the paper's spring model when it asks).
+PlanningProblem variantProblem(const Scenario& scenario, const BenchmarkVariant& variant);
+
+/// One run of the variant with this seed, in a fresh world of the scenario's obstacles; its
+/// report is appended to variant.runs.
+PlanResult planRun(const Scenario& scenario, BenchmarkVariant& variant, std::uint64_t seed);
+
 /// A run's time, counting an unsolved run at the time limit (so statistics that include one are
 /// lower bounds).
 double runTime(const BenchmarkRun& run, double limit);

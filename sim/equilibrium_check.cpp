@@ -19,7 +19,6 @@ EquilibriumReport checkEquilibrium(const Lattice& lattice, const FixedMasses& fi
   r.within_limits = r.shape.withinLimits(limits);
   r.verdict = judgeShape(SolveStatus::kConverged, &r.shape, limits,
                          StabilityCheck{r.stable, r.min_eigenvalue});
-  r.valid = r.verdict.valid();
   return r;
 }
 

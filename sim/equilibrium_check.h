@@ -16,7 +16,6 @@ struct EquilibriumReport {
   /// As an equilibrium (judgeShape of a converged solve): within limits, no inverted cell, no
   /// self-intersection, stable; and why not.
   ShapeVerdict verdict;
-  bool valid = false;  ///< verdict.valid()
 };
 
 ///   X  #N by 3 shape (normally a solver's result for `fixed`)
