@@ -194,6 +194,13 @@ double distanceToPolyline(const std::vector<Eigen::Vector3d>& points, const Eige
   return std::sqrt(best);
 }
 
+/// Is p inside the free room around the corridor: nearer to its curve than the clearance at the
+/// nearest point, or than `radius` where that is less?
+bool withinRoom(const Corridor& corridor, const Eigen::Vector3d& p, double radius) {
+  const double s = corridor.project(p);
+  return (corridor.at(s) - p).norm() < std::max(radius, corridor.room(s));
+}
+
 CorridorSearch searchGrid(ClearanceGrid& grid, CollisionWorld& world, const Eigen::Vector3d& from,
                           const Eigen::Vector3d& to, const CorridorSettings& settings,
                           const std::function<bool()>& stop, const std::vector<Corridor>& avoid);
@@ -374,13 +381,16 @@ CorridorSet findCorridors(CollisionWorld& world, const Eigen::Vector3d& from,
       set.outcome = search.outcome;
     if (!search.corridor)
       break;
-    // New only if at least a third of it lies away from every earlier route.
+    // New only if at least a third of it lies away from every earlier route: outside the free
+    // room around it (its clearance there, at least avoid_radius). Within a tunnel wider than
+    // avoid_radius the search's next-best route is the same tunnel along its wall, which is no
+    // other way through.
     const Corridor& c = *search.corridor;
     int away = 0, samples = 0;
     for (double s = 0.0; s <= c.length(); s += 0.5 * settings.cell, ++samples) {
       bool near = false;
       for (const Corridor& old : set.corridors)
-        near = near || distanceToPolyline(old.points(), c.at(s)) < settings.avoid_radius;
+        near = near || withinRoom(old, c.at(s), settings.avoid_radius);
       away += near ? 0 : 1;
     }
     if (k > 0 && 3 * away < samples)

@@ -92,8 +92,9 @@ CorridorSearch findCorridor(CollisionWorld& world, const Eigen::Vector3d& from,
                             const std::vector<Corridor>& avoid = {});
 
 /// Up to `count` corridors, each the next-best route avoiding those before it; a route that
-/// keeps within settings.avoid_radius of an earlier one for most of its length adds nothing
-/// and ends the list. The outcome is the first search's.
+/// keeps inside an earlier one's free room (its clearance there, at least settings.avoid_radius)
+/// for two thirds of its length or more is the same way through, adds nothing and ends the
+/// list. The outcome is the first search's.
 struct CorridorSet {
   CorridorOutcome outcome = CorridorOutcome::kNoPassage;
   std::vector<Corridor> corridors;

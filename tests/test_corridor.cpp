@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "planning/opening_axis.h"
@@ -113,6 +114,62 @@ TEST(Corridor, ThreadsTheLHole) {
       findCorridor(world, from, Eigen::Vector3d(-0.3, 0.3, -0.3), box, settings);
   EXPECT_FALSE(sealed.corridor);
   EXPECT_EQ(sealed.outcome, CorridorOutcome::kBlockedEnd) << toString(sealed.outcome);
+}
+
+/// The settings plan() searches with for a centre line that needs `need` of clearance.
+CorridorSettings plannersSettings(double need) {
+  CorridorSettings settings;
+  settings.min_clearance = need;
+  settings.cell = std::clamp(need, 0.02, 0.1);
+  settings.avoid_radius = std::max(2.0 * need, 2.0 * settings.cell);
+  return settings;
+}
+
+// More routes only through other openings. The L-hole's tunnel (0.22 wide) is the only way
+// down, and the next-best route the search finds is the same tunnel along its wall, 0.09 m from
+// the first: counted as a route (the defect: routes near the avoid radius apart in one passage
+// were "new"), it took a third of the laid samples each and wasted them. A wall with two holes
+// has two ways through, and both are found.
+TEST(CorridorSearch, FindsAnotherRouteOnlyThroughAnotherOpening) {
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
+  CollisionWorld l_hole;
+  addObstacles(sc, l_hole);
+  const CorridorSettings tunnel = plannersSettings(0.5 * std::hypot(0.04, 0.04) + 0.005);
+  const Eigen::AlignedBox3d l_box(Eigen::Vector3d(-1.2, -1.2, -0.9),
+                                  Eigen::Vector3d(1.2, 1.2, 1.8));
+  const CorridorSet one = findCorridors(l_hole, Eigen::Vector3d(0, 0, 0.8),
+                                        Eigen::Vector3d(0.85, 0, 0), l_box, tunnel, 3);
+  ASSERT_EQ(one.outcome, CorridorOutcome::kFound);
+  EXPECT_EQ(one.corridors.size(), 1u);
+
+  // A wall at x = 0 with two 0.24 m square holes, at y = -0.35 and y = +0.35.
+  CollisionWorld wall;
+  const double big = 3.0, half_hole = 0.12;
+  const auto add = [&](double y0, double y1, double z0, double z1) {
+    wall.addBox({0.05, 0.5 * (y1 - y0), 0.5 * (z1 - z0)},
+                Eigen::Isometry3d(Eigen::Translation3d(0, 0.5 * (y0 + y1), 0.5 * (z0 + z1))));
+  };
+  add(-big, -0.35 - half_hole, -big, big);
+  add(-0.35 + half_hole, 0.35 - half_hole, -big, big);
+  add(0.35 + half_hole, big, -big, big);
+  for (const double y : {-0.35, 0.35}) {
+    add(y - half_hole, y + half_hole, -big, -half_hole);
+    add(y - half_hole, y + half_hole, half_hole, big);
+  }
+  const CorridorSettings settings = plannersSettings(0.05);
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1));
+  const CorridorSet two = findCorridors(wall, Eigen::Vector3d(-0.6, 0, 0),
+                                        Eigen::Vector3d(0.6, 0, 0), box, settings, 3);
+  ASSERT_EQ(two.corridors.size(), 2u);
+  // Where each crosses the wall's plane: through different holes.
+  std::vector<double> crossings;
+  for (const Corridor& c : two.corridors)
+    for (double s = 0.0; s < c.length(); s += 0.005)
+      if (c.at(s).x() <= 0.0 && c.at(s + 0.005).x() > 0.0)
+        crossings.push_back(c.at(s).y());
+  ASSERT_EQ(crossings.size(), 2u);
+  EXPECT_NEAR(std::abs(crossings[0]), 0.35, half_hole);
+  EXPECT_NEAR(crossings[0], -crossings[1], 2.0 * half_hole);
 }
 
 /// Every point of the corridor, sampled every `ds`, keeps the clearance it promises.
