@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -262,8 +263,9 @@ TEST(ShippedScenarios, EachLoadsAndItsConfigurationsAreValid) {
 
 /// OMPL.app's meshes are not shipped (tools/copy_ompl_app_meshes.sh copies them from a local
 /// checkout of OMPL.app): are they here?
-bool omplAppMeshesPresent() {
-  for (const char* f : {"Home_env.dae", "Abstract_env.dae"})
+bool omplAppMeshesPresent(std::initializer_list<const char*> files = {"Home_env.dae",
+                                                                      "Abstract_env.dae"}) {
+  for (const char* f : files)
     if (!fs::is_regular_file(fs::path(ASSET_DIR) / "ompl_app" / f))
       return false;
   return true;
@@ -280,6 +282,17 @@ TEST(OmplAppScenarios, EachLoadsAndItsConfigurationsAreValid) {
   for (const fs::path& file : yamlFiles(std::string(SCENARIO_DIR) + "/ompl_app"))
     names.push_back("ompl_app/" + file.filename().string());
   EXPECT_EQ(names.size(), 6u);
+  expectEachLoadsAndIsValid(names);
+}
+
+// The independent check of generality: OMPL.app's worlds that the suite leaves alone.
+TEST(OmplAppScenarios, TheIndependentChecksLoadAndTheirEndsAreValid) {
+  if (!omplAppMeshesPresent({"Twistycool_env.dae", "bugtrap_env.dae", "cubicles_env.dae"}))
+    GTEST_SKIP() << kOmplAppSkip;
+  std::vector<std::string> names;
+  for (const fs::path& file : yamlFiles(std::string(SCENARIO_DIR) + "/ompl_app_check"))
+    names.push_back("ompl_app_check/" + file.filename().string());
+  EXPECT_EQ(names.size(), 3u);
   expectEachLoadsAndIsValid(names);
 }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Copies the OMPL.app meshes that scenarios/ompl_app/ uses from your own copy of OMPL.app into
-# assets/ompl_app/. They are not shipped with defvol: OMPL.app's licence (the Rice University
+# Copies the OMPL.app meshes that scenarios/ompl_app/ and scenarios/ompl_app_check/ use from your
+# own copy of OMPL.app into assets/ompl_app/. They are not shipped with defvol: OMPL.app's licence (the Rice University
 # Software Distribution License, clause 7) does not permit redistribution; see
 # assets/ompl_app/README.md. Nothing is downloaded.
 #
@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dest=assets/ompl_app
-files=(Home_env.dae Abstract_env.dae)
+files=(Home_env.dae Abstract_env.dae Twistycool_env.dae bugtrap_env.dae cubicles_env.dae)
 
 if [ $# -ne 1 ]; then
   echo "usage: $0 OMPLAPP_DIR   (a local checkout of OMPL.app, e.g. a git clone of" \
