@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <exception>
+#include <new>
 #include <thread>
 
 #include "app/commands.h"
@@ -21,6 +23,21 @@ void addThreadsOption(CLI::App& cmd, int& threads) {
                  "threads checking roadmap edges (default: every core); the path is the same "
                  "for any number")
       ->check(CLI::Range(1, 256));
+}
+
+/// Every verb runs inside this boundary. Bad input is refused with its own message before any
+/// work; an exception that still escapes a verb is a defect, and it ends in one line on stderr and
+/// exit 2, never in an abort. Nothing half-written is left: every file is written atomically.
+int guarded(const Runner& verb) {
+  try {
+    return verb();
+  } catch (const std::bad_alloc&) {
+    return badInput(
+        "out of memory: the input asks for more than this machine has; make it smaller");
+  } catch (const std::exception& e) {
+    return badInput(std::string("internal error: ") + e.what() +
+                    " (a defect of defvol: please report it with the command line and its input)");
+  }
 }
 
 int threadCount(int threads) {
@@ -62,26 +79,26 @@ int main(int argc, char** argv) {
     return badInput(msg + " (run with --help for usage)");
   }
   if (app.got_subcommand("minimize"))
-    return minimize();
+    return guarded(minimize);
   if (app.got_subcommand("check"))
-    return check();
+    return guarded(check);
   if (app.got_subcommand("plan"))
-    return plan();
+    return guarded(plan);
   if (app.got_subcommand("run"))
-    return run();
+    return guarded(run);
   if (app.got_subcommand("render"))
-    return render();
+    return guarded(render);
   if (app.got_subcommand("figures"))
-    return figures();
+    return guarded(figures);
   if (app.got_subcommand("compare"))
-    return compare();
+    return guarded(compare);
   if (bench->got_subcommand("minimize"))
-    return bench_minimize();
+    return guarded(bench_minimize);
   if (bench->got_subcommand("plan"))
-    return bench_plan();
+    return guarded(bench_plan);
   if (bench->got_subcommand("suite"))
-    return bench_suite();
+    return guarded(bench_suite);
   if (bench->got_subcommand("render"))
-    return bench_render();
+    return guarded(bench_render);
   return badInput("no command given (run with --help)");
 }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/input_file.h"
 #include "core/units.h"
 #include "output/json_file.h"
 
@@ -116,13 +117,14 @@ Status writePathFile(const std::string& path, const Scenario& scenario,
 // ---- the reader ----
 
 Result<DensePath> readPathFile(const std::string& file) {
-  std::ifstream in(file);
-  if (!in)
-    return Error{"cannot read " + file + " (a path.json written by defvol plan or run)"};
+  Result<std::string> text = readInputFile(file, "path.json", kMaxPathFileBytes);
+  if (!text)
+    return Error{text.error().message + " (expected a path.json written by defvol plan or run)"};
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+    j = nlohmann::json::parse(text.value());
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double (1e999).
     return Error{file + ": not valid JSON (" + std::string(e.what()) +
                  "); expected a path.json written by defvol plan"};
   }

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "core/atomic_file.h"
+#include "core/input_file.h"
 
 namespace defvol::render {
 
@@ -161,6 +162,8 @@ Status writePng(const std::string& path, const Image& image, const PngOptions& o
 }
 
 Result<Image> readPng(const std::string& path) {
+  if (Status ok = checkInputFile(path, "PNG image"); !ok)
+    return ok.error();
   File f(std::fopen(path.c_str(), "rb"));
   if (!f)
     return Error{"cannot read " + path + ": " + std::strerror(errno)};

@@ -2,10 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
+#include "core/input_file.h"
 #include "core/units.h"
 #include "planning/planner_algorithms.h"
 #include "scenario/yaml_fields.h"
@@ -164,7 +163,10 @@ Obstacle readObstacle(const Field& field, const fs::path& folder) {
     const fs::path resolved = relative.is_absolute() ? relative : folder / relative;
     o.mesh_path = resolved.lexically_normal().string();
     std::error_code ec;
-    if (!fs::is_regular_file(resolved, ec)) {
+    if (fs::exists(resolved, ec)) {
+      if (Status ok = checkInputFile(o.mesh_path, "mesh file"); !ok)
+        file.fail(ok.error().message, "a mesh file: OBJ, STL, PLY, COLLADA or glTF");
+    } else {
       // OMPL.app's meshes may not be redistributed, so they are not shipped: say how to get them.
       const fs::path parent = resolved.lexically_normal().parent_path();
       const std::string hint =
@@ -557,15 +559,10 @@ Result<Scenario> parseScenario(const std::string& text, const std::string& path)
 }
 
 Result<Scenario> loadScenario(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    return Error{path + ": scenario file not found"};
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in && !in.eof())
-    return Error{path + ": cannot read the scenario file"};
-  return parseScenario(text.str(), path);
+  Result<std::string> text = readInputFile(path, "scenario file", kMaxScenarioBytes);
+  if (!text)
+    return text.error();
+  return parseScenario(text.value(), path);
 }
 
 }  // namespace defvol

@@ -6,12 +6,16 @@
 // unknown keys (with the nearest valid key suggested), duplicate keys, wrong types, values out
 // of range, missing or unreadable meshes, and a start or goal outside the bounds. Nothing is
 // written and nothing is kept of a file that fails.
+#include <cstdint>
 #include <string>
 
 #include "core/result.h"
 #include "scenario/scenario.h"
 
 namespace defvol {
+
+/// The largest scenario file read (the shipped ones are a few kB).
+constexpr std::uintmax_t kMaxScenarioBytes = 16u << 20;
 
 /// Reads, validates and resolves a scenario file (mesh paths relative to the file's folder).
 Result<Scenario> loadScenario(const std::string& path);

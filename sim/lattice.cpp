@@ -42,6 +42,35 @@ std::string LatticeSettings::modelName() const {
   return "custom";
 }
 
+namespace {
+
+/// Spacings and stiffness within what double precision minimizes. Newton's Hessian and the
+/// stability analysis square the springs' stiffnesses: past about 1e150 N/m they overflow
+/// (E = 1e200 Pa on the default lattice threw from the eigensolver), and near 1e-300 they are
+/// denormal and every operation crawls. The caps leave fifty orders of magnitude either side.
+Status checkNumericRange(const LatticeSettings& s) {
+  const auto [lo, hi] = std::minmax({s.spacing[0], s.spacing[1], s.spacing[2]});
+  if (lo < kMinSpacing || hi > kMaxSpacing)
+    return Error{"lattice spacing " + formatNumber(lo < kMinSpacing ? lo : hi) + " m is outside " +
+                 formatNumber(kMinSpacing) + " to " + formatNumber(kMaxSpacing) +
+                 " m; give the size or spacing in metres"};
+  const double area = std::max(
+      {s.spacing[1] * s.spacing[2], s.spacing[0] * s.spacing[2], s.spacing[0] * s.spacing[1]});
+  const double stiffness = 2.0 * (s.material.mu + 0.5 * s.material.lambda) * area / lo;
+  if (stiffness >= kMinStiffness && stiffness <= kMaxStiffness)
+    return Ok{};
+  const bool stiff = !(stiffness < kMinStiffness);
+  const double factor = stiff ? stiffness / kMaxStiffness : kMinStiffness / stiffness;
+  return Error{"the material is too " + std::string(stiff ? "stiff" : "soft") +
+               " for double precision on this lattice: its spring stiffness scale 2(mu + " +
+               "lambda/2) x area / spacing is " + formatNumber(stiffness) +
+               " N/m, and minimization needs " + formatNumber(kMinStiffness) + " to " +
+               formatNumber(kMaxStiffness) + " N/m; " + (stiff ? "divide" : "multiply") +
+               " Young's modulus (or lambda and mu) by at least " + formatNumber(factor)};
+}
+
+}  // namespace
+
 Result<Lattice> Lattice::create(const LatticeSettings& s) {
   static const char* kAxis = "xyz";
   for (int a = 0; a < 3; ++a) {
@@ -61,6 +90,8 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
   }
   if (auto m = materialFromLame(s.material.lambda, s.material.mu); !m)
     return m.error();
+  if (Status ok = checkNumericRange(s); !ok)
+    return ok.error();
   if (!std::isfinite(s.zeta) || s.zeta < 0.0 || s.zeta >= 1.0) {
     return Error{
         "zeta must satisfy 0 <= zeta < 1 (it is a threshold on cos^2 of a spring angle), got " +

@@ -93,10 +93,16 @@ struct AngularSpring {
   double k_extra;  ///< [J]
 };
 
+/// The numeric ranges Lattice::create accepts: spacings [m] and the springs' stiffness scale,
+/// 2 (μ + λ/2) max(l_b l_c) / min(l) [N/m], both far inside what a double represents.
+constexpr double kMinSpacing = 1e-6, kMaxSpacing = 1e4;
+constexpr double kMinStiffness = 1e-100, kMaxStiffness = 1e100;
+
 class Lattice {
  public:
-  /// Validates the settings: every dimension ≥ 2, finite positive spacing, a valid material
-  /// (see materialFromLame), 0 ≤ ζ < 1.
+  /// Validates the settings: every dimension ≥ 2, finite positive spacing within [kMinSpacing,
+  /// kMaxSpacing], a valid material (see materialFromLame) whose stiffness scale lies within
+  /// [kMinStiffness, kMaxStiffness], 0 ≤ ζ < 1.
   static Result<Lattice> create(const LatticeSettings& settings);
 
   const LatticeSettings& settings() const { return settings_; }

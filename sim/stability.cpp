@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace defvol {
 
@@ -43,6 +44,20 @@ class FactoredInverse {
   Eigen::Index n_;
 };
 
+/// Runs a Spectra solver: Spectra reports most failures through info(), but its dense
+/// tridiagonal step throws std::runtime_error on non-finite input; either way the eigenpair is
+/// unknown, and the library throws nothing.
+template <class Solver>
+bool computed(Solver& eigs, Spectra::SortRule rule, Eigen::Index iterations, double tolerance) {
+  try {
+    eigs.init();
+    eigs.compute(rule, iterations, tolerance);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return eigs.info() == Spectra::CompInfo::Successful;
+}
+
 // Lanczos needs a subspace larger than the wanted count and smaller than n; below this size a
 // dense eigensolver is cheaper anyway.
 constexpr Eigen::Index kDenseBelow = 64;
@@ -61,9 +76,7 @@ bool smallestEigenpair(const Eigen::SparseMatrix<double>& H, double* value,
   Spectra::SparseSymMatProd<double> op(H);
   Spectra::SymEigsSolver<Spectra::SparseSymMatProd<double>> eigs(op, 1,
                                                                  std::min<Eigen::Index>(n, 80));
-  eigs.init();
-  eigs.compute(Spectra::SortRule::SmallestAlge, 5000, 1e-10);
-  if (eigs.info() != Spectra::CompInfo::Successful)
+  if (!computed(eigs, Spectra::SortRule::SmallestAlge, 5000, 1e-10))
     return false;
   *value = eigs.eigenvalues()(0);
   if (vector)
@@ -99,9 +112,8 @@ bool bucklingMode(const Eigen::SparseMatrix<double>& H, const Eigen::SparseMatri
     return false;
   Spectra::SymGEigsSolver<Op, BOp, Spectra::GEigsMode::Cholesky> eigs(
       op, bop, 1, std::min<Eigen::Index>(n, 40));
-  eigs.init();
-  eigs.compute(Spectra::SortRule::SmallestAlge, 2000, 1e-8);
-  if (eigs.info() != Spectra::CompInfo::Successful || !(eigs.eigenvalues()(0) < 0.0))
+  if (!computed(eigs, Spectra::SortRule::SmallestAlge, 2000, 1e-8) ||
+      !(eigs.eigenvalues()(0) < 0.0))
     return false;
   *mode = eigs.eigenvectors().col(0).normalized();
   return true;
@@ -140,9 +152,7 @@ StabilityReport analyzeStability(const Eigen::SparseMatrix<double>& H,
     if (r.stable && n >= kDenseBelow) {
       FactoredInverse op(ldlt, n);
       Spectra::SymEigsShiftSolver<FactoredInverse> eigs(op, 1, std::min<Eigen::Index>(n, 30), 0.0);
-      eigs.init();
-      eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10);
-      if (eigs.info() == Spectra::CompInfo::Successful)
+      if (computed(eigs, Spectra::SortRule::LargestMagn, 1000, 1e-10))
         r.min_eigenvalue = eigs.eigenvalues()(0);
     } else {
       r.min_eigenvalue = smallestEigenvalue(H);

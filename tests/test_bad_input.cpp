@@ -208,6 +208,31 @@ TEST(BadInputLattice, RejectsInvalidMaterial) {
   EXPECT_TRUE(hasWord(messageOf(r), "mu")) << messageOf(r);
 }
 
+// A material whose springs overflow or underflow a double is refused before anything is
+// computed, with the range that works and the factor to get there (E = 1e200 Pa threw from the
+// eigensolver and aborted; a denormal E never converged).
+TEST(BadInputLattice, RejectsAStiffnessBeyondDoublePrecisionAndSaysByHowMuch) {
+  for (const double scale : {1e300, 1e200, 1e-310, 1e-200}) {
+    SCOPED_TRACE(testing::Message() << "material times " << scale);
+    LatticeSettings s = validSettings();
+    s.material.lambda *= scale;
+    s.material.mu *= scale;
+    const auto r = Lattice::create(s);
+    ASSERT_FALSE(r.ok());
+    const std::string msg = messageOf(r);
+    EXPECT_TRUE(contains(msg, scale > 1 ? "too stiff" : "too soft")) << msg;
+    EXPECT_TRUE(contains(msg, scale > 1 ? "divide" : "multiply")) << msg;
+    EXPECT_TRUE(contains(msg, "1e-100 to 1e+100 N/m")) << msg;
+  }
+  for (const double l : {1e-9, 1e6}) {
+    LatticeSettings s = validSettings();
+    s.spacing[1] = l;
+    const auto r = Lattice::create(s);
+    ASSERT_FALSE(r.ok()) << l;
+    EXPECT_TRUE(contains(messageOf(r), "outside 1e-06 to 10000 m")) << messageOf(r);
+  }
+}
+
 TEST(BadInputLattice, AcceptsValidSettings) {
   EXPECT_TRUE(Lattice::create(validSettings()).ok());
   LatticeSettings s = validSettings();

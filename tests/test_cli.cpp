@@ -1,6 +1,7 @@
 // The defvol binary end to end: exit codes, one-line errors, the JSON it writes, no partial output.
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -568,7 +569,7 @@ TEST(Cli, RenderWithBadInputExits2AndCreatesNothing) {
            {not_json.string() + small, "not valid JSON"},
            {wrong_lattice.string() + small, "holds a 4x2x2 lattice"},
            {wrong_lattice.string(), "does not name its scenario file"},
-           {scratch("no_such_path.json").string(), "cannot read"}}) {
+           {scratch("no_such_path.json").string(), "path.json not found"}}) {
     const auto out = scratch("render_never");
     const CliRun r = run("render " + file + " --out " + out.string());
     EXPECT_EQ(r.code, 2) << file << "\n" << r.out;
@@ -576,6 +577,42 @@ TEST(Cli, RenderWithBadInputExits2AndCreatesNothing) {
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
     EXPECT_FALSE(std::filesystem::exists(out));
   }
+}
+
+// Issue 12's first classes: no exception escapes a verb (a material that overflows a double, a
+// number beyond one in path.json), and an input that is not a file is named as what it is (a
+// FIFO would have hung the reader). Each ends in one line and exit 2, and creates nothing.
+TEST(Cli, HostileInputsEndInOneLineAndExit2NeverAnAbortOrAHang) {
+  const auto dir = scratch("a_directory");
+  std::filesystem::create_directories(dir);
+  const auto fifo = scratch("a_fifo");
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const auto huge = scratch("huge_number.json");
+  std::ofstream(huge) << R"({"lattice": [2, 2, 2], "spacing": [1e999, 0.1, 0.1], "states": []})";
+  const auto png = scratch("fine.png");
+  ASSERT_TRUE(defvol::render::writePng(png.string(), gradient(4, 4)));
+  const std::string small = " --scenario " + std::string(SCENARIO_DIR) + "/small_post.yaml";
+  const auto out = scratch("hostile_never");
+  for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"minimize -E 1e300", "too stiff for double precision"},
+           {"minimize -E 1e200", "divide Young's modulus"},
+           {"minimize -E 1e-310", "too soft for double precision"},
+           {"render " + dir.string() + small + " --out " + out.string(), "is a directory"},
+           {"render " + fifo.string() + small + " --out " + out.string(), "is a FIFO"},
+           {"render " + huge.string() + small + " --out " + out.string(), "not valid JSON"},
+           {"check " + dir.string(), "the scenario file is a directory"},
+           {"check /dev/zero", "the scenario file is a character device"},
+           {"plan " + fifo.string() + " --out " + out.string(), "the scenario file is a FIFO"},
+           {"compare " + dir.string() + " " + png.string(), "the PNG image is a directory"},
+           {"compare " + png.string() + " " + fifo.string(), "the PNG image is a FIFO"}}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(expected), std::string::npos) << args << "\n" << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << "\n" << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+  std::filesystem::remove(fifo);
 }
 
 TEST(Cli, RunWithoutAPathExits1AndRendersNothing) {
