@@ -179,9 +179,9 @@ Runner addBenchPlanCommand(CLI::App& bench) {
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", opts->first_seed, "first seed (then +1 per run)")
       ->capture_default_str()
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
+      ->check(seedRange());
   cmd->add_option("--time-limit", opts->time_limit, "seconds per run (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(timeLimitRange());
   cmd->add_option("--log", opts->log, "benchmark log file (default out/bench_plan_NAME.log)");
   cmd->add_flag("--compare-classic", opts->compare_classic,
                 "also run the classic PRM: the planner before rigid edges, end shapes, several "

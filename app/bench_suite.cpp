@@ -209,9 +209,9 @@ Runner addBenchSuiteCommand(CLI::App& bench) {
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", opts->first_seed, "first seed (then +1 per run)")
       ->capture_default_str()
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
+      ->check(seedRange());
   cmd->add_option("--time-limit", opts->time_limit, "seconds per run (default: each scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(timeLimitRange());
   cmd->add_flag("--classic", opts->classic,
                 "plan with the classic PRM and the paper's spring model instead (the planner "
                 "before the suite: bench plan --compare-classic)");

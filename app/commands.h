@@ -30,4 +30,11 @@ int badInput(const std::string& message);
 void addThreadsOption(CLI::App& cmd, int& threads);
 int threadCount(int threads);
 
+/// `--seed`: a whole number from 1 to 2^62, in digits (CLI11 alone wraps -1 to 2^64 - 1 and
+/// saturates 2^64 and beyond), the range a scenario's planner.seed and bench's seed + run keep.
+CLI::Validator seedRange();
+/// `--time-limit`: finite seconds in (0, 1e7], as a scenario's planner.time_limit (CLI11's
+/// PositiveNumber lets NaN through, and the plan would never stop).
+CLI::Validator timeLimitRange();
+
 }  // namespace defvol::app

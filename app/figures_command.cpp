@@ -203,9 +203,8 @@ Runner addFiguresCommand(CLI::App& parent) {
                   "Fig. 6 from this path.json instead of planning");
   cmd->add_option("--l-hole-time", opts->l_hole_time,
                   "at most this many seconds to plan Fig. 6 (default: the scenario's limit; it "
-                  "plans in about "
-                  "30 s)")
-      ->check(CLI::PositiveNumber);
+                  "plans in about 10 s)")
+      ->check(timeLimitRange());
   cmd->add_option("--width", opts->flags.width, "figure width (default 1280)")
       ->check(CLI::Range(16, 8192));
   cmd->add_option("--height", opts->flags.height, "figure height (default 720)")

@@ -5,6 +5,9 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <exception>
 #include <new>
 #include <thread>
@@ -38,6 +41,35 @@ int guarded(const Runner& verb) {
     return badInput(std::string("internal error: ") + e.what() +
                     " (a defect of defvol: please report it with the command line and its input)");
   }
+}
+
+CLI::Validator seedRange() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        constexpr std::uint64_t kMax = std::uint64_t{1} << 62;
+        std::uint64_t value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value < 1 ||
+            value > kMax)
+          return "a seed is a whole number from 1 to 4611686018427387904 (2^62), got '" + text +
+                 "'";
+        return {};
+      },
+      "SEED in [1, 2^62]");
+}
+
+CLI::Validator timeLimitRange() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0.0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || ec != std::errc() || end != text.data() + text.size() ||
+            !std::isfinite(value) || value <= 0.0 || value > 1e7)
+          return "a time limit is a number of seconds greater than 0 and at most 1e7, got '" +
+                 text + "'";
+        return {};
+      },
+      "SECONDS in (0, 1e7]");
 }
 
 int threadCount(int threads) {

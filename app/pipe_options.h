@@ -6,9 +6,9 @@
 #include <string>
 
 #include "sim/lattice.h"
-#include "sim/shape_solver.h"
 #include "sim/pipe_constraint.h"
 #include "sim/shape_checks.h"
+#include "sim/shape_solver.h"
 
 namespace defvol::app {
 

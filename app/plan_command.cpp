@@ -60,9 +60,9 @@ Runner addPlanCommand(CLI::App& parent) {
   cmd->add_option("scenario", opts->scenario, "the scenario file (YAML)")->required();
   cmd->add_option("--out", opts->out, "output folder")->required();
   cmd->add_option("--seed", opts->seed, "random seed, at least 1 (default: the scenario's)")
-      ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
+      ->check(seedRange());
   cmd->add_option("--time-limit", opts->time_limit, "seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(timeLimitRange());
   cmd->add_option("--algorithm", opts->algorithm,
                   "the search: " + plannerAlgorithmNames() + " (default: the scenario's)");
   addThreadsOption(*cmd, opts->threads);

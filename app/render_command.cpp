@@ -238,9 +238,9 @@ Runner addRunCommand(CLI::App& parent) {
   cmd->add_option("scenario", opts->scenario, "the scenario file (default: cable_frame)");
   cmd->add_option("--out", opts->out, "output folder (default: out/NAME)");
   cmd->add_option("--seed", opts->seed, "random seed, at least 1 (default: the scenario's)")
-      ->check(CLI::Range(std::uint64_t{1}, std::numeric_limits<std::uint64_t>::max()));
+      ->check(seedRange());
   cmd->add_option("--time-limit", opts->time_limit, "planning seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(timeLimitRange());
   addThreadsOption(*cmd, opts->threads);
   addRenderFlags(*cmd, opts->flags, true);
   return [opts, cmd]() -> int { return runRun(*opts, *cmd); };

@@ -32,6 +32,10 @@ enum class PlannerAlgorithm { kPRM, kLazyPRM, kRRTConnect, kKPIECE, kBiEST, kBIT
 
 /// The planner's knobs, named as in the paper (§3), and the switches that turn our additions off
 /// (the benchmark compares against the paper's unmodified scheme).
+/// The finest step bound a scenario may ask for, in lattice spacings: a hundredth of a spacing
+/// already means thousands of steps per edge; finer, an edge would never finish.
+constexpr double kMinResolution = 0.01;
+
 struct PlannerSettings {
   PlannerAlgorithm algorithm = PlannerAlgorithm::kPRM;
   /// Tree planners: the largest extension per step, as a fraction of the pipe's length (the
@@ -54,7 +58,8 @@ struct PlannerSettings {
   std::uint64_t seed = 1;
   double time_limit = 60.0;  ///< [s]
   /// Local-planner step bound: between consecutive states no mass moves more than
-  /// resolution × the lattice's smallest spacing across its section (stepBound()).
+  /// resolution × the lattice's smallest spacing across its section (stepBound()), with
+  /// resolution in [kMinResolution, 1].
   double resolution = 0.25;
   /// Free objects: the fraction of placements drawn by the bridge test, the rest uniform.
   double bridge_fraction = 0.5;

@@ -65,15 +65,6 @@ std::string describe(PlanningContext& ctx, const Deformation& d) {
   return v.reasons.empty() ? toString(d.verdict) : v.reasons.front();
 }
 
-/// The corridor search's settings for a centre line that keeps `need` from the walls [m].
-CorridorSettings corridorSettings(double need) {
-  CorridorSettings settings;
-  settings.min_clearance = need;
-  settings.cell = std::clamp(need, 0.02, 0.1);
-  settings.avoid_radius = std::max(2.0 * need, 2.0 * settings.cell);
-  return settings;
-}
-
 /// Per point of the corridor: where its room is below `any_roll` (what the section needs at any
 /// roll), the long axis of the opening there; elsewhere zero.
 std::vector<Eigen::Vector3d> acrossAxes(CollisionWorld& world, const Corridor& corridor,
@@ -95,14 +86,14 @@ CorridorSet searchRoutes(PlanningContext& ctx, const Eigen::Vector3d& from,
                          const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
                          std::array<double, 2> needs, const std::function<bool()>& stop,
                          CorridorSettings& settings, bool& edgewise) {
-  settings = corridorSettings(needs[0]);
+  settings = CorridorSettings::forClearance(needs[0]);
   CorridorSet set =
       findCorridors(ctx.world(), from, to, box, settings, ctx.settings().corridors, stop);
   edgewise =
       needs[1] < needs[0] && set.corridors.empty() && set.outcome != CorridorOutcome::kStopped;
   if (!edgewise)
     return set;
-  settings = corridorSettings(needs[1]);
+  settings = CorridorSettings::forClearance(needs[1]);
   const long expanded = set.expanded;
   set = findCorridors(ctx.world(), from, to, box, settings, ctx.settings().corridors, stop);
   set.expanded += expanded;

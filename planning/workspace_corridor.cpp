@@ -83,6 +83,14 @@ Eigen::Vector3d Corridor::tangent(double s, double h) const {
   return (at(s + h) - at(s - h)).normalized();
 }
 
+CorridorSettings CorridorSettings::forClearance(double need) {
+  CorridorSettings settings;
+  settings.min_clearance = need;
+  settings.cell = std::clamp(need, 0.02, 0.1);
+  settings.avoid_radius = std::max(2.0 * need, 2.0 * settings.cell);
+  return settings;
+}
+
 double Corridor::project(const Eigen::Vector3d& p) const {
   double best = std::numeric_limits<double>::infinity(), best_s = 0.0;
   for (size_t i = 0; i + 1 < points_.size(); ++i) {

@@ -29,6 +29,10 @@ struct CorridorSettings {
   long max_cells = 400000;      ///< give up after expanding this many cells
   double avoid_radius = 0.1;    ///< findCorridors: the neighbourhood of an earlier route [m]
   double avoid_factor = 5.0;    ///< findCorridors: its cost factor
+
+  /// What plan() searches with for a centre line that keeps `need` from the walls [m]: cells of
+  /// about that size (within 2–10 cm), earlier routes avoided within two cells or two needs.
+  static CorridorSettings forClearance(double need);
 };
 
 /// A polyline with arc-length parametrization, extended straight beyond both ends.

@@ -94,6 +94,8 @@ LatticeSettings readObject(const Field& field) {
       positiveTriple(f.get(extent.c_str()), "a list of 3 numbers, like [0, 0.5, 1]");
   const std::array<double, 3> e{ext[0], ext[1], ext[2]};
   s.spacing = extent == "size" ? LatticeSettings::spacingForSize(s.dims, e) : e;
+  if (Status ok = checkSpacingRange(s.spacing); !ok)
+    f.get(extent.c_str()).fail(ok.error().message);
 
   const Field mat = f.get("material");
   const Fields m(mat, {"young", "poisson", "lambda", "mu"});
@@ -112,6 +114,8 @@ LatticeSettings readObject(const Field& field) {
   if (!material)
     mat.fail(material.error().message);
   s.material = material.value();
+  if (Status ok = checkStiffnessRange(s); !ok)
+    mat.fail(ok.error().message);
   if (f.has("zeta"))
     s.zeta = f.get("zeta").number(0.0, 1.0, false, true);
   if (f.has("model")) {
@@ -353,7 +357,7 @@ void readPlanner(const Field& field, PlannerSettings& p) {
   if (f.has("time_limit"))
     p.time_limit = f.get("time_limit").number(0.0, 1e7, true);
   if (f.has("resolution"))
-    p.resolution = f.get("resolution").number(0.0, 1.0, true);
+    p.resolution = f.get("resolution").number(kMinResolution, 1.0);
   if (f.has("bridge_fraction"))
     p.bridge_fraction = f.get("bridge_fraction").number(0.0, 1.0);
   if (f.has("corridor_fraction"))

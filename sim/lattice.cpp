@@ -42,18 +42,21 @@ std::string LatticeSettings::modelName() const {
   return "custom";
 }
 
-namespace {
+Status checkSpacingRange(const std::array<double, 3>& spacing) {
+  const auto [lo, hi] = std::minmax({spacing[0], spacing[1], spacing[2]});
+  if (lo >= kMinSpacing && hi <= kMaxSpacing)
+    return Ok{};
+  return Error{"lattice spacing " + formatNumber(lo < kMinSpacing ? lo : hi) + " m is outside " +
+               formatNumber(kMinSpacing) + " to " + formatNumber(kMaxSpacing) +
+               " m; give the size or spacing in metres"};
+}
 
-/// Spacings and stiffness within what double precision minimizes. Newton's Hessian and the
-/// stability analysis square the springs' stiffnesses: past about 1e150 N/m they overflow
-/// (E = 1e200 Pa on the default lattice threw from the eigensolver), and near 1e-300 they are
-/// denormal and every operation crawls. The caps leave fifty orders of magnitude either side.
-Status checkNumericRange(const LatticeSettings& s) {
-  const auto [lo, hi] = std::minmax({s.spacing[0], s.spacing[1], s.spacing[2]});
-  if (lo < kMinSpacing || hi > kMaxSpacing)
-    return Error{"lattice spacing " + formatNumber(lo < kMinSpacing ? lo : hi) + " m is outside " +
-                 formatNumber(kMinSpacing) + " to " + formatNumber(kMaxSpacing) +
-                 " m; give the size or spacing in metres"};
+Status checkStiffnessRange(const LatticeSettings& s) {
+  // Newton's Hessian and the stability analysis square the springs' stiffnesses: past about
+  // 1e150 N/m they overflow (E = 1e200 Pa on the default lattice threw from the eigensolver),
+  // and near 1e-300 they are denormal and every operation crawls. The caps leave fifty orders of
+  // magnitude either side.
+  const double lo = std::min({s.spacing[0], s.spacing[1], s.spacing[2]});
   const double area = std::max(
       {s.spacing[1] * s.spacing[2], s.spacing[0] * s.spacing[2], s.spacing[0] * s.spacing[1]});
   const double stiffness = 2.0 * (s.material.mu + 0.5 * s.material.lambda) * area / lo;
@@ -68,8 +71,6 @@ Status checkNumericRange(const LatticeSettings& s) {
                formatNumber(kMaxStiffness) + " N/m; " + (stiff ? "divide" : "multiply") +
                " Young's modulus (or lambda and mu) by at least " + formatNumber(factor)};
 }
-
-}  // namespace
 
 Result<Lattice> Lattice::create(const LatticeSettings& s) {
   static const char* kAxis = "xyz";
@@ -90,7 +91,9 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
   }
   if (auto m = materialFromLame(s.material.lambda, s.material.mu); !m)
     return m.error();
-  if (Status ok = checkNumericRange(s); !ok)
+  if (Status ok = checkSpacingRange(s.spacing); !ok)
+    return ok.error();
+  if (Status ok = checkStiffnessRange(s); !ok)
     return ok.error();
   if (!std::isfinite(s.zeta) || s.zeta < 0.0 || s.zeta >= 1.0) {
     return Error{

@@ -97,6 +97,11 @@ struct AngularSpring {
 /// 2 (μ + λ/2) max(l_b l_c) / min(l) [N/m], both far inside what a double represents.
 constexpr double kMinSpacing = 1e-6, kMaxSpacing = 1e4;
 constexpr double kMinStiffness = 1e-100, kMaxStiffness = 1e100;
+/// Why the spacings [m] are outside [kMinSpacing, kMaxSpacing], or Ok.
+Status checkSpacingRange(const std::array<double, 3>& spacing);
+/// Why the material's stiffness scale on this spacing is outside [kMinStiffness, kMaxStiffness]
+/// (and by what factor to change Young's modulus), or Ok. Assumes a valid spacing.
+Status checkStiffnessRange(const LatticeSettings& settings);
 
 class Lattice {
  public:

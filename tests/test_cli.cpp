@@ -1,8 +1,8 @@
 // The defvol binary end to end: exit codes, one-line errors, the JSON it writes, no partial output.
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -596,6 +596,19 @@ TEST(Cli, HostileInputsEndInOneLineAndExit2NeverAnAbortOrAHang) {
   const auto out = scratch("hostile_never");
   for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
            {"minimize -E 1e300", "too stiff for double precision"},
+           {"plan " + std::string(SCENARIO_DIR) + "/small_post.yaml --time-limit nan --out " +
+                out.string(),
+            "a time limit is a number of seconds"},
+           {"bench plan " + std::string(SCENARIO_DIR) + "/small_post.yaml --time-limit -1",
+            "a time limit is a number of seconds"},
+           {"plan " + std::string(SCENARIO_DIR) + "/small_post.yaml --seed -1 --out " +
+                out.string(),
+            "a seed is a whole number from 1"},
+           {"run " + std::string(SCENARIO_DIR) +
+                "/small_post.yaml --seed 18446744073709551616 "
+                "--out " +
+                out.string(),
+            "a seed is a whole number from 1"},
            {"minimize -E 1e200", "divide Young's modulus"},
            {"minimize -E 1e-310", "too soft for double precision"},
            {"render " + dir.string() + small + " --out " + out.string(), "is a directory"},

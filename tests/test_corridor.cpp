@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <random>
 
 #include "planning/opening_axis.h"
@@ -116,15 +115,6 @@ TEST(Corridor, ThreadsTheLHole) {
   EXPECT_EQ(sealed.outcome, CorridorOutcome::kBlockedEnd) << toString(sealed.outcome);
 }
 
-/// The settings plan() searches with for a centre line that needs `need` of clearance.
-CorridorSettings plannersSettings(double need) {
-  CorridorSettings settings;
-  settings.min_clearance = need;
-  settings.cell = std::clamp(need, 0.02, 0.1);
-  settings.avoid_radius = std::max(2.0 * need, 2.0 * settings.cell);
-  return settings;
-}
-
 // More routes only through other openings. The L-hole's tunnel (0.22 wide) is the only way
 // down, and the next-best route the search finds is the same tunnel along its wall, 0.09 m from
 // the first: counted as a route (the defect: routes near the avoid radius apart in one passage
@@ -134,7 +124,8 @@ TEST(CorridorSearch, FindsAnotherRouteOnlyThroughAnotherOpening) {
   const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
   CollisionWorld l_hole;
   addObstacles(sc, l_hole);
-  const CorridorSettings tunnel = plannersSettings(0.5 * std::hypot(0.04, 0.04) + 0.005);
+  const CorridorSettings tunnel =
+      CorridorSettings::forClearance(0.5 * std::hypot(0.04, 0.04) + 0.005);
   const Eigen::AlignedBox3d l_box(Eigen::Vector3d(-1.2, -1.2, -0.9),
                                   Eigen::Vector3d(1.2, 1.2, 1.8));
   const CorridorSet one = findCorridors(l_hole, Eigen::Vector3d(0, 0, 0.8),
@@ -156,7 +147,7 @@ TEST(CorridorSearch, FindsAnotherRouteOnlyThroughAnotherOpening) {
     add(y - half_hole, y + half_hole, -big, -half_hole);
     add(y - half_hole, y + half_hole, half_hole, big);
   }
-  const CorridorSettings settings = plannersSettings(0.05);
+  const CorridorSettings settings = CorridorSettings::forClearance(0.05);
   const Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1));
   const CorridorSet two = findCorridors(wall, Eigen::Vector3d(-0.6, 0, 0),
                                         Eigen::Vector3d(0.6, 0, 0), box, settings, 3);
