@@ -275,12 +275,18 @@ constexpr const char* kOmplAppSkip =
     "OMPL.app's meshes are not in assets/ompl_app/ (they may not be redistributed, so they are "
     "not shipped); copy them with tools/copy_ompl_app_meshes.sh OMPLAPP_DIR to run this test";
 
+/// The scenario files of a folder of scenarios/, named as loadShipped() takes them.
+std::vector<std::string> shippedIn(const std::string& folder) {
+  std::vector<std::string> names;
+  for (const fs::path& file : yamlFiles(std::string(SCENARIO_DIR) + "/" + folder))
+    names.push_back(folder + "/" + file.filename().string());
+  return names;
+}
+
 TEST(OmplAppScenarios, EachLoadsAndItsConfigurationsAreValid) {
   if (!omplAppMeshesPresent())
     GTEST_SKIP() << kOmplAppSkip;
-  std::vector<std::string> names;
-  for (const fs::path& file : yamlFiles(std::string(SCENARIO_DIR) + "/ompl_app"))
-    names.push_back("ompl_app/" + file.filename().string());
+  const std::vector<std::string> names = shippedIn("ompl_app");
   EXPECT_EQ(names.size(), 6u);
   expectEachLoadsAndIsValid(names);
 }
@@ -289,9 +295,7 @@ TEST(OmplAppScenarios, EachLoadsAndItsConfigurationsAreValid) {
 TEST(OmplAppScenarios, TheIndependentChecksLoadAndTheirEndsAreValid) {
   if (!omplAppMeshesPresent({"Twistycool_env.dae", "bugtrap_env.dae", "cubicles_env.dae"}))
     GTEST_SKIP() << kOmplAppSkip;
-  std::vector<std::string> names;
-  for (const fs::path& file : yamlFiles(std::string(SCENARIO_DIR) + "/ompl_app_check"))
-    names.push_back("ompl_app_check/" + file.filename().string());
+  const std::vector<std::string> names = shippedIn("ompl_app_check");
   EXPECT_EQ(names.size(), 3u);
   expectEachLoadsAndIsValid(names);
 }
