@@ -47,4 +47,15 @@ std::vector<PathState> replayEdge(PlanningContext& ctx, const ConfigurationSpace
   return segment;
 }
 
+std::size_t replayedSteps(const ConfigurationSpace& space,
+                          const ContinuationMotionValidator& validator, const ob::State* s1,
+                          const ob::State* s2) {
+  const auto k1 = space.key(s1), k2 = space.key(s2);
+  const MotionRecord* r = validator.record(k1, k2);
+  if (!r)
+    r = validator.record(k2, k1);
+  assert(r && "every edge of the path was checked by the motion validator");
+  return r->steps.size();
+}
+
 }  // namespace defvol

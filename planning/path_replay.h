@@ -23,4 +23,9 @@ std::vector<PathState> replayEdge(PlanningContext& ctx, const ConfigurationSpace
                                   const ContinuationMotionValidator& validator,
                                   const ompl::base::State* s1, const ompl::base::State* s2);
 
+/// How many states replaying the edge from s1 to s2 adds: its accepted steps.
+std::size_t replayedSteps(const ConfigurationSpace& space,
+                          const ContinuationMotionValidator& validator, const ompl::base::State* s1,
+                          const ompl::base::State* s2);
+
 }  // namespace defvol

@@ -37,6 +37,12 @@ namespace {
 /// it, so its cost grows with it, and beyond a few lattice spacings the number says little.
 constexpr double kClearanceCap = 0.25;
 
+/// The search leaves this share of the time limit, at most kMostReserved, to what follows it
+/// (smoothing, the dense path, its measures and check), so that a path found late still comes out
+/// within about the limit.
+constexpr double kReservedShare = 0.05;
+constexpr double kMostReserved = 5.0;  // [s]
+
 /// OMPL seeds every RNG it creates from a process-wide generator that, unless seeded once
 /// before any RNG exists, starts from the clock. Ours are all seeded locally per run; this only
 /// keeps the rest of OMPL from reading the clock.
@@ -273,6 +279,24 @@ void smooth(const OmplProblem& ompl, std::vector<ob::State*>& states, const Stop
   report.max_energy = after.max_energy;
 }
 
+/// What the dense path through `states` will take to replay, measure and check [s]: each state
+/// at the mean minimization and a few collision checks so far, shared by the threads. An
+/// estimate to stop smoothing by, from the work the search has timed.
+double densePathSeconds(const OmplProblem& ompl, const PlanningContext& ctx,
+                        const PlanningWorkers* workers, const std::vector<ob::State*>& states) {
+  constexpr double kChecksPerState = 10.0;  // measured: clearances, the check, their set-up
+  PlanningStats stats = ctx.stats;
+  if (workers)
+    workers->addStatsTo(stats);
+  const auto mean = [](double seconds, long count) { return count > 0 ? seconds / count : 0.0; };
+  const double per_state = mean(stats.minimization_seconds, stats.minimizations) +
+                           kChecksPerState * mean(stats.collision_seconds, stats.collision_checks);
+  std::size_t steps = 1;
+  for (size_t k = 0; k + 1 < states.size(); ++k)
+    steps += replayedSteps(ompl.space, *ompl.validator, states[k], states[k + 1]);
+  return per_state * static_cast<double>(steps) / std::max(1, ctx.settings().threads);
+}
+
 /// Every accepted step between the waypoints, recomputed exactly: each edge on its own (from the
 /// validator's records, which no one writes now), then joined in order.
 std::vector<PathState> densePath(const OmplProblem& ompl, PlanningContext& ctx,
@@ -368,9 +392,10 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
 
   if (!startAndGoalValid(ctx, report))
     return finish();
-  const StopCondition stopped = [&] {
-    return (callbacks.stop && callbacks.stop->load()) || watch.seconds() > settings.time_limit;
-  };
+  const auto stop_requested = [&] { return callbacks.stop && callbacks.stop->load(); };
+  const double search_limit =
+      settings.time_limit - std::min(kReservedShare * settings.time_limit, kMostReserved);
+  const StopCondition stopped = [&] { return stop_requested() || watch.seconds() > search_limit; };
   ctx.setStop(stopped);
   const OmplProblem ompl(lattice, ctx, settings, stopped);
   if (settings.threads > 1)
@@ -380,11 +405,17 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
       search(ompl, lattice, settings, workers.get(), stopped, callbacks, watch, report);
   report.roadmap_seconds = watch.seconds();
   if (states.empty()) {
-    report.status =
-        callbacks.stop && callbacks.stop->load() ? PlanStatus::kInterrupted : PlanStatus::kNoPath;
+    report.status = stop_requested() ? PlanStatus::kInterrupted : PlanStatus::kNoPath;
     return finish();
   }
-  smooth(ompl, states, stopped, report);
+  // Smoothing stops in time for the dense path of the path as it stands (smoothing only
+  // shortens it).
+  const double dense_seconds = densePathSeconds(ompl, ctx, workers.get(), states);
+  const StopCondition smoothing_stopped = [&] {
+    return stop_requested() || watch.seconds() > settings.time_limit - dense_seconds;
+  };
+  ctx.setStop(smoothing_stopped);
+  smooth(ompl, states, smoothing_stopped, report);
   ctx.setStop({});  // replays do not stop: their steps were all accepted
   const Stopwatch replay;
   for (const ob::State* s : states)

@@ -124,6 +124,58 @@ TEST(DensePath, MeasuresClearanceAtAndBetweenStatesPerObstacle) {
   EXPECT_EQ(pathProblem(ctx, path, m), "");
 }
 
+// The measures skip states whose clearance bound cannot decide a minimum. On random walks that
+// graze, touch and leave the obstacles (and pass beyond the cap), they must equal measuring
+// every state, bit for bit.
+TEST(DensePath, MeasuresEqualThoseOfMeasuringEveryState) {
+  Fixture f;
+  f.world.addBox({2, 2, 0.05}, at(0, 0, 0.35));        // a ceiling, underside z = 0.3
+  f.world.addBox({0.05, 0.3, 0.3}, at(0.7, 0, 0.1));   // a post beyond the bar's end
+  f.world.addCylinder(0.05, 0.4, at(-0.3, 0.2, 0.0));  // and one beside it
+  f.problem.anchor_base = {false, true, false};        // the post as if it were a base
+  PlanningContext ctx(f.lattice, f.problem, f.world, f.settings);
+  const double cap = 0.25, bound = ctx.stepBound();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> move(-1.0, 1.0);
+  for (int trial = 0; trial < 10; ++trial) {
+    std::vector<PathState> path = {state(f.lattice, at(0, 0, 0))};
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 300; ++k) {
+      const Eigen::Vector3d d(move(rng), move(rng), move(rng));
+      p += 0.9 * bound * d.normalized();
+      p.z() = std::clamp(p.z(), -0.4, 0.3);
+      path.push_back(state(f.lattice, at(p.x(), p.y(), p.z())));
+    }
+    PathMeasures every;
+    every.min_clearance = every.min_clearance_between = cap;
+    every.clearance_by_obstacle.assign(3, cap);
+    double previous = cap;
+    for (size_t k = 0; k < path.size(); ++k) {
+      ctx.world().updateLattice(path[k].shape, path[k].configuration.pose);
+      const std::vector<double> c = ctx.world().clearances(cap);
+      double here = cap;
+      for (size_t o = 0; o < c.size(); ++o) {
+        every.clearance_by_obstacle[o] = std::min(every.clearance_by_obstacle[o], c[o]);
+        if (!f.problem.anchor_base[o])
+          here = std::min(here, c[o]);
+      }
+      every.min_clearance = std::min(every.min_clearance, here);
+      if (k > 0) {
+        const double step = maxMassMotion(path[k - 1].shape, path[k - 1].configuration.pose,
+                                          path[k].shape, path[k].configuration.pose);
+        every.min_clearance_between =
+            std::min(every.min_clearance_between, 0.5 * (previous + here - step));
+      }
+      previous = here;
+    }
+    const PathMeasures m = measurePath(ctx, path, cap);
+    EXPECT_EQ(m.min_clearance, every.min_clearance) << "trial " << trial;
+    EXPECT_EQ(m.min_clearance_between, every.min_clearance_between) << "trial " << trial;
+    EXPECT_EQ(m.clearance_by_obstacle, every.clearance_by_obstacle) << "trial " << trial;
+    EXPECT_LT(m.min_clearance, cap) << "the walk should come within the cap";
+  }
+}
+
 TEST(DensePath, TheAnchoredFacesBaseIsNotThePathsClearance) {
   Fixture f;
   // The base 0.02 behind face A (x ≤ −0.02); a post 0.1 beyond the far end (x ≥ 0.5).
