@@ -5,9 +5,12 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <new>
 #include <thread>
@@ -28,12 +31,26 @@ void addThreadsOption(CLI::App& cmd, int& threads) {
       ->check(CLI::Range(1, 256));
 }
 
+/// Whether everything printed reached standard output; a full disk or a closed pipe is an error
+/// to say (a result the caller never got is not a success).
+bool stdoutWritten() {
+  errno = 0;
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout))
+    return true;
+  const int why = errno;
+  badInput(std::string("cannot write to standard output: ") +
+           (why != 0 ? std::strerror(why) : "write error") +
+           "; send it to a file or a device with room");
+  return false;
+}
+
 /// Every verb runs inside this boundary. Bad input is refused with its own message before any
 /// work; an exception that still escapes a verb is a defect, and it ends in one line on stderr and
 /// exit 2, never in an abort. Nothing half-written is left: every file is written atomically.
 int guarded(const Runner& verb) {
   try {
-    return verb();
+    const int code = verb();
+    return stdoutWritten() ? code : 2;
   } catch (const std::bad_alloc&) {
     return badInput(
         "out of memory: the input asks for more than this machine has; make it smaller");

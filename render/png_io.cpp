@@ -78,7 +78,19 @@ bool encode(std::string* out, const Image& image, int level, ErrorState& err) {
   return true;
 }
 
-bool decode(FILE* f, Image* out, ErrorState& err) {
+/// The largest image read: the largest defvol renders (--width, --height at most 8192).
+constexpr png_uint_32 kLargestSide = 8192;
+
+/// Deflate expands at most about 1032:1, so a file of `bytes` cannot hold more than this many
+/// bytes of rows; a header claiming more is forged or truncated, refused before the rows are
+/// allocated.
+std::size_t mostRowBytes(long bytes) {
+  constexpr std::size_t kDeflateRatio = 1100, kSlack = 1 << 16;
+  return kDeflateRatio * static_cast<std::size_t>(std::max(bytes, 0L)) + kSlack;
+}
+
+/// Decodes the PNG in f (`bytes` long) into 8-bit RGBA.
+bool decode(FILE* f, long bytes, Image* out, ErrorState& err) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, onPngError, onPngWarning);
   if (!png) {
     std::snprintf(err.message, sizeof err.message, "out of memory");
@@ -92,8 +104,17 @@ bool decode(FILE* f, Image* out, ErrorState& err) {
   png_init_io(png, f);
   png_read_info(png, info);
   const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
-  if (w == 0 || h == 0 || w > 32768 || h > 32768) {
-    std::snprintf(err.message, sizeof err.message, "unsupported size %ux%u (at most 32768)", w, h);
+  if (w == 0 || h == 0 || w > kLargestSide || h > kLargestSide) {
+    std::snprintf(err.message, sizeof err.message,
+                  "its header declares %ux%u pixels; at most %ux%u are read", w, h, kLargestSide,
+                  kLargestSide);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  if (std::size_t(h) * (png_get_rowbytes(png, info) + 1) > mostRowBytes(bytes)) {
+    std::snprintf(err.message, sizeof err.message,
+                  "its header declares %ux%u pixels, more than its %ld bytes can hold", w, h,
+                  bytes);
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
@@ -170,10 +191,12 @@ Result<Image> readPng(const std::string& path) {
   unsigned char sig[8] = {};
   if (std::fread(sig, 1, 8, f.get()) != 8 || png_sig_cmp(sig, 0, 8) != 0)
     return Error{path + ": not a PNG file (its first bytes are not the PNG signature)"};
+  std::fseek(f.get(), 0, SEEK_END);
+  const long bytes = std::ftell(f.get());
   std::rewind(f.get());
   Image image;
   ErrorState err;
-  if (!decode(f.get(), &image, err))
+  if (!decode(f.get(), bytes, &image, err))
     return Error{path + ": corrupt or truncated PNG (" + err.message + ")"};
   return image;
 }

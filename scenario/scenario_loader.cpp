@@ -1,5 +1,7 @@
 #include "scenario/scenario_loader.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -23,6 +25,9 @@ using yaml::parseYaml;
 using yaml::YamlError;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Obstacles, positions and sizes lie within this of the origin [m]: beyond it Bullet's distances
+/// (margins of millimetres on coordinates of 1e4 m) lose the precision the planner relies on.
+constexpr double kWorldExtent = 1e4;
 
 // ---- poses ------------------------------------------------------------------------------------
 
@@ -38,8 +43,12 @@ Eigen::Matrix3d rollPitchYaw(const Eigen::Vector3d& rpy_degrees) {
 /// The pose keys (position, and rpy or quaternion) of a mapping.
 Eigen::Isometry3d readPose(const Fields& f) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  if (f.has("position"))
+  if (f.has("position")) {
     pose.translation() = f.get("position").vec3();
+    if (pose.translation().lpNorm<Eigen::Infinity>() > kWorldExtent)
+      f.get("position")
+          .fail("a coordinate is beyond 1e4 m", "a position within 10 km (1e4 m) of the origin");
+  }
   if (f.has("rpy") && f.has("quaternion"))
     f.get("quaternion").fail("both 'rpy' and 'quaternion' are given", "one rotation");
   if (f.has("rpy")) {
@@ -59,7 +68,8 @@ Eigen::Isometry3d readPose(const Fields& f) {
 }
 
 /// Three positive numbers (a size, a spacing, a scale); `expected` says which, for the message.
-Eigen::Vector3d positiveTriple(const Field& field, const std::string& expected) {
+Eigen::Vector3d positiveTriple(const Field& field, const std::string& expected,
+                               double most = kInf) {
   if (!field.isSequence() || field.node().size() != 3) {
     field.fail(field.isSequence() ? "got a list of " + std::to_string(field.node().size())
                                   : "got '" + field.node().Scalar() + "'",
@@ -68,7 +78,7 @@ Eigen::Vector3d positiveTriple(const Field& field, const std::string& expected) 
   Eigen::Vector3d v;
   const auto items = field.items();
   for (int a = 0; a < 3; ++a)
-    v[a] = items[a].number(0.0, kInf, true);
+    v[a] = items[a].number(0.0, most, true);
   return v;
 }
 
@@ -195,17 +205,24 @@ Obstacle readObstacle(const Field& field, const fs::path& folder) {
       else
         o.scale = positiveTriple(sc, "a number or [sx, sy, sz]");
     }
+    const double reach =
+        (o.mesh.V.cwiseAbs().colwise().maxCoeff().transpose().array() * o.scale.array()).maxCoeff();
+    if (reach > kWorldExtent)
+      (f.has("scale") ? f.get("scale") : file)
+          .fail("the mesh, scaled, reaches " + formatNumber(reach) + " m from its origin",
+                "a mesh within 1e4 m of its origin once scaled (set 'scale' to its unit: 0.001 "
+                "for millimetres)");
   } else if (kind == "box") {
     o.kind = Obstacle::Kind::kBox;
-    o.size = positiveTriple(f.get("box"), "[sx, sy, sz], the full size");
+    o.size = positiveTriple(f.get("box"), "[sx, sy, sz], the full size", 2.0 * kWorldExtent);
   } else if (kind == "sphere") {
     o.kind = Obstacle::Kind::kSphere;
-    o.radius = f.get("sphere").number(0.0, kInf, true);
+    o.radius = f.get("sphere").number(0.0, kWorldExtent, true);
   } else {
     o.kind = Obstacle::Kind::kCylinder;
     const Fields c(f.get("cylinder"), {"radius", "height"});
-    o.radius = c.get("radius").number(0.0, kInf, true);
-    o.height = c.get("height").number(0.0, kInf, true);
+    o.radius = c.get("radius").number(0.0, kWorldExtent, true);
+    o.height = c.get("height").number(0.0, 2.0 * kWorldExtent, true);
   }
   return o;
 }
@@ -487,6 +504,22 @@ ShapeCase readShape(const Field& field, const Lattice& lattice, int number) {
 
 // ---- the whole file ---------------------------------------------------------------------------
 
+/// The scenario's name names its output folder (out/NAME), so it must be one plain folder name:
+/// "../x" or "/etc" would write outside out/.
+std::string readName(const Field& field) {
+  const std::string name = field.string();
+  constexpr size_t kLongest = 100;
+  const bool plain = !name.empty() && name.size() <= kLongest && name != "." && name != ".." &&
+                     std::all_of(name.begin(), name.end(), [](unsigned char c) {
+                       return std::isalnum(c) || c == '_' || c == '-' || c == '.' || c == ' ';
+                     });
+  if (!plain)
+    field.fail("got '" + name + "', which is not one plain folder name",
+               "letters, digits, '_', '-', '.' and spaces, at most 100 characters, not '.' or "
+               "'..' (it names the output folder out/NAME)");
+  return name;
+}
+
 Scenario readScenario(const Field& root, const std::string& path) {
   if (!root.node().IsDefined() || root.node().IsNull())
     root.fail("the file is empty", "a scenario mapping (see scenarios/README.md)");
@@ -494,7 +527,7 @@ Scenario readScenario(const Field& root, const std::string& path) {
                         "start", "goal", "bounds", "planner", "shapes", "render"});
   Scenario sc;
   sc.path = path;
-  sc.name = f.has("name") ? f.get("name").string() : fs::path(path).stem().string();
+  sc.name = f.has("name") ? readName(f.get("name")) : fs::path(path).stem().string();
   if (f.has("description"))
     f.get("description").string();
   if (f.has("kind"))

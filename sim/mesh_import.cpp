@@ -1,13 +1,18 @@
 #include "sim/mesh_import.h"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -53,6 +58,59 @@ Result<MeshFrame> statedFrame(const std::string& path) {
   return frame;
 }
 
+/// assimp's file access, limited to regular files: a mesh names other files (an OBJ's mtllib,
+/// a glTF's buffers, a COLLADA's images), and opening a FIFO or a device among them would hang or
+/// read forever. Such a file is treated as missing, which assimp reports or skips.
+class RegularFilesOnly : public Assimp::DefaultIOSystem {
+ public:
+  bool Exists(const char* file) const override {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(file, ec);
+  }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    return Exists(file) ? DefaultIOSystem::Open(file, mode) : nullptr;
+  }
+};
+
+/// The first vertex that is not finite, as "vertex N (x, y, z)", or "".
+std::string nonFiniteVertex(const std::vector<Eigen::Vector3d>& vertices) {
+  for (size_t i = 0; i < vertices.size(); ++i)
+    if (!vertices[i].allFinite()) {
+      std::ostringstream text;
+      text << "vertex " << i + 1 << " (" << vertices[i].x() << ", " << vertices[i].y() << ", "
+           << vertices[i].z() << ")";
+      return text.str();
+    }
+  return "";
+}
+
+/// An OBJ's first vertex line ("v x y z") holding a coordinate that is not a finite number,
+/// as "line N: ...", or "". assimp reads "nan" in an OBJ as 0, so the file itself is read.
+std::string nonFiniteObjVertex(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  for (long n = 1; std::getline(in, line); ++n) {
+    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t'))
+      continue;
+    std::istringstream fields(line.substr(2));
+    std::string token;
+    for (int axis = 0; axis < 3 && fields >> token; ++axis) {
+      char* end = nullptr;
+      const double x = std::strtod(token.c_str(), &end);
+      if (end != token.c_str() + token.size() || !std::isfinite(x))
+        return "line " + std::to_string(n) + ": coordinate '" + token + "'";
+    }
+  }
+  return "";
+}
+
+bool isObj(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == ".obj";
+}
+
 }  // namespace
 
 Result<ImportedMesh> loadMesh(const std::string& path) {
@@ -62,7 +120,11 @@ Result<ImportedMesh> loadMesh(const std::string& path) {
   Result<MeshFrame> frame = statedFrame(path);
   if (!frame)
     return frame.error();
+  if (isObj(path))
+    if (const std::string bad = nonFiniteObjVertex(path); !bad.empty())
+      return Error{"mesh " + path + ", " + bad + " is not a finite number; fix or remove it"};
   Assimp::Importer importer;
+  importer.SetIOHandler(new RegularFilesOnly);  // the importer owns and deletes it
   // Only positions matter here. Dropping the rest first lets JoinIdenticalVertices weld the
   // corners that STL's per-facet normals (or OBJ's texture coordinates) keep apart, so that a
   // closed surface comes out closed.
@@ -113,6 +175,8 @@ Result<ImportedMesh> loadMesh(const std::string& path) {
   }
   if (faces.empty())
     return Error{"mesh " + path + " has no triangles"};
+  if (const std::string bad = nonFiniteVertex(vertices); !bad.empty())
+    return Error{"mesh " + path + ": " + bad + " is not a finite number; fix or remove it"};
   TriangleMesh& mesh = out.mesh;
   mesh.V.resize(static_cast<Eigen::Index>(vertices.size()), 3);
   for (size_t i = 0; i < vertices.size(); ++i)

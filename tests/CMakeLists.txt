@@ -52,8 +52,9 @@ endif()
 
 # The renderer (OSMesa, headless): PNG files, comparison, projection, golden images.
 add_executable(defvol_render_tests test_render.cpp test_render_pipeline.cpp)
+find_package(ZLIB REQUIRED)  # to forge PNG headers (their CRC)
 target_link_libraries(defvol_render_tests PRIVATE defvol_render defvol_output defvol_options
-                                                  GTest::gtest_main)
+                                                  ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(defvol_render_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -27,9 +27,12 @@ struct CliRun {
   std::string out;  // stdout and stderr together
 };
 
-CliRun run(const std::string& args) {
+/// Runs defvol with args, its stderr (and its stdout, unless `stdout_to` names a file for it)
+/// captured.
+CliRun run(const std::string& args, const std::string& stdout_to = "") {
   CliRun r;
-  const std::string cmd = std::string(DEFVOL_BINARY) + " " + args + " 2>&1";
+  const std::string cmd = std::string(DEFVOL_BINARY) + " " + args + " 2>&1" +
+                          (stdout_to.empty() ? "" : " >" + stdout_to);
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe)
     return r;
@@ -626,6 +629,37 @@ TEST(Cli, HostileInputsEndInOneLineAndExit2NeverAnAbortOrAHang) {
     EXPECT_FALSE(std::filesystem::exists(out)) << args;
   }
   std::filesystem::remove(fifo);
+}
+
+// Outputs that cannot be written: a folder or a FIFO named as a file (renaming over a device
+// node would replace it), a full standard output. (A scenario name that would write outside
+// out/ is in the bad-scenario corpus.)
+TEST(Cli, OutputsThatCannotBeWrittenAreRefusedAndNothingIsReplaced) {
+  const auto dir = scratch("json_is_a_directory");
+  std::filesystem::create_directories(dir);
+  const auto fifo = scratch("json_is_a_fifo");
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const auto& [target, what] : std::vector<std::pair<std::string, std::string>>{
+           {dir.string(), "it is a directory, not a file"},
+           {fifo.string(), "it is a FIFO, not a file"}}) {
+    const CliRun r = run("minimize --json " + target);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find(what), std::string::npos) << r.out;
+  }
+  EXPECT_TRUE(std::filesystem::is_directory(dir));
+  EXPECT_EQ(std::filesystem::status(fifo).type(), std::filesystem::file_type::fifo);
+  std::filesystem::remove(fifo);
+
+  for (const std::string& args :
+       {std::string("minimize"), "check " + std::string(SCENARIO_DIR) + "/small_post.yaml"}) {
+    const CliRun full = run(args, "/dev/full");
+    EXPECT_EQ(full.code, 2) << args << "\n" << full.out;
+    EXPECT_NE(full.out.find("cannot write to standard output: No space left on device"),
+              std::string::npos)
+        << args << "\n"
+        << full.out;
+  }
 }
 
 TEST(Cli, RunWithoutAPathExits1AndRendersNothing) {

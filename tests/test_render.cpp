@@ -16,6 +16,7 @@
 // writes the current renders into /tmp/golden; look at them, then copy them to tests/data/golden/.
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -104,6 +105,39 @@ TEST(Png, CorruptTruncatedMissingAndForeignFilesAreErrorsNamingTheFile) {
     Result<Image> r = readPng(f);
     ASSERT_FALSE(r.ok()) << f;
     EXPECT_NE(r.error().message.find(f), std::string::npos) << r.error().message;
+  }
+}
+
+/// The PNG `bytes` with its header's size replaced (and the header's CRC made right again).
+std::string withDeclaredSize(std::string bytes, std::uint32_t w, std::uint32_t h) {
+  // Signature (8), IHDR length (4), "IHDR" (4), width (4), height (4), ..., CRC over type+data.
+  for (int i = 0; i < 4; ++i) {
+    bytes[16 + i] = static_cast<char>(w >> (24 - 8 * i));
+    bytes[20 + i] = static_cast<char>(h >> (24 - 8 * i));
+  }
+  const auto* data = reinterpret_cast<const Bytef*>(bytes.data() + 12);
+  const uLong crc = crc32(crc32(0L, Z_NULL, 0), data, 4 + 13);
+  for (int i = 0; i < 4; ++i)
+    bytes[29 + i] = static_cast<char>(crc >> (24 - 8 * i));
+  return bytes;
+}
+
+// A header may declare any size; the rows are allocated only for what the file can hold, so a
+// forged 30000² or 8000² header over 40×30 pixels of data is an error, not gigabytes.
+TEST(Png, AHeaderDeclaringMorePixelsThanTheFileHoldsIsRefusedBeforeAllocating) {
+  const std::string good = scratch("small.png").string();
+  ASSERT_TRUE(writePng(good, testImage(40, 30)).ok());
+  std::ifstream in(good, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_TRUE(readPng(good).ok());
+  for (const auto& [side, expected] : std::vector<std::pair<std::uint32_t, std::string>>{
+           {30000, "declares 30000x30000 pixels; at most 8192x8192 are read"},
+           {8000, "declares 8000x8000 pixels, more than its"}}) {
+    const std::string forged = scratch("forged.png").string();
+    std::ofstream(forged, std::ios::binary) << withDeclaredSize(bytes, side, side);
+    Result<Image> r = readPng(forged);
+    ASSERT_FALSE(r.ok()) << side;
+    EXPECT_NE(r.error().message.find(expected), std::string::npos) << r.error().message;
   }
 }
 

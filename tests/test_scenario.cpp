@@ -3,6 +3,7 @@
 // are valid, their straight-line motions collide), and the project's meshes.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -61,6 +62,21 @@ TEST(BrokenScenarios, EachGivesItsMessageAtItsLocation) {
     EXPECT_NE(msg.find(text), std::string::npos) << file << "\n  got: " << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
   }
+}
+
+// A mesh names other files (an OBJ's mtllib); one that is a FIFO would block the read forever.
+// It is skipped as missing (materials do not matter here): this test would hang otherwise.
+TEST(BrokenScenarios, AMeshNamingAFifoIsReadWithoutIt) {
+  const fs::path dir = fs::temp_directory_path() / ("defvol_fifo_mtl_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "materials.mtl";
+  fs::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::ofstream(dir / "tri.obj") << "mtllib materials.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const Result<ImportedMesh> mesh = loadMesh((dir / "tri.obj").string());
+  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+  EXPECT_EQ(mesh.value().mesh.F.rows(), 1);
+  fs::remove_all(dir);
 }
 
 TEST(BrokenScenarios, MissingFileIsAnError) {
