@@ -44,7 +44,8 @@ struct PlannerSettings {
   int nodes_per_deformation = 20;  ///< N: rigid placements tried per valid deformation
   int neighbours = 5;              ///< K: nearest neighbours a new node is connected to
   /// PRM: also connect a new node to this many nearest nodes of the same shape (rigid motions,
-  /// collision checks only; quasi_static_prm.h). 0: the paper's K nearest only.
+  /// collision checks only; quasi_static_prm.h), and bounce a free object rigidly in the
+  /// enhancement. 0: the paper's K nearest only, and bounces towards random shapes.
   int rigid_neighbours = 10;
   /// PRM: also try edges between nodes already connected (the paper's PRM does; they add
   /// cycles, not connectivity, and smoothing shortens the path anyway).

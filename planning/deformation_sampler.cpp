@@ -12,7 +12,13 @@ namespace defvol {
 
 namespace ob = ompl::base;
 
-namespace {}  // namespace
+namespace {
+
+/// The steepest slant of a straddling placement to its route: about what an opening as wide as
+/// two sections in a wall as thick as one admits.
+constexpr double kMostSlant = 60.0 * kDegree;
+
+}  // namespace
 
 DeformationSampler::DeformationSampler(const ob::SpaceInformation* si,
                                        const ConfigurationSpace& space, PlanningContext& ctx,
@@ -197,6 +203,14 @@ std::optional<Configuration> DeformationSampler::alongFaceBCorridor() {
   return cfg;
 }
 
+Eigen::Vector3d DeformationSampler::slanted(const Eigen::Vector3d& dir, double angle) {
+  Eigen::Vector3d v(rng_.gaussian01(), rng_.gaussian01(), rng_.gaussian01());
+  Eigen::Vector3d axis = v - v.dot(dir) * dir;
+  if (axis.norm() < 1e-9)
+    axis = dir.unitOrthogonal();
+  return Eigen::AngleAxisd(angle, axis.normalized()) * dir;
+}
+
 std::optional<Eigen::Isometry3d> DeformationSampler::straddlingNarrowPoint() {
   const CorridorGuide::Route& route = randomRoute();
   const Corridor& corridor = route.corridor;
@@ -208,7 +222,12 @@ std::optional<Eigen::Isometry3d> DeformationSampler::straddlingNarrowPoint() {
   if (chord.norm() < 1e-9)
     return std::nullopt;
   const double h = std::max(2.0 * ctx_.lattice().spacing()[0], 0.02);
-  const Eigen::Vector3d dir = (rng_.uniform01() < 0.5 ? 1.0 : -1.0) * corridor.tangent(s, h);
+  Eigen::Vector3d dir = (rng_.uniform01() < 0.5 ? 1.0 : -1.0) * corridor.tangent(s, h);
+  // Half of them at a slant to the route, up to 60°: an opening in a thin wall admits a pipe
+  // tilted, and where the room on either side is shallower than the pipe is long, tilted and
+  // slid along its own axis is the only way through.
+  if (rng_.uniform01() < 0.5)
+    dir = slanted(dir, rng_.uniformReal(0.0, kMostSlant));
   const Eigen::Quaterniond onto = Eigen::Quaterniond::FromTwoVectors(chord.normalized(), dir);
   const auto [sigma, sigma_angle] = noiseFor(corridor.room(s));
   // FromTwoVectors loses orthonormality near antiparallel vectors (1e-6): renormalized, since

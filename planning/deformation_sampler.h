@@ -53,6 +53,8 @@ class DeformationSampler : public ompl::base::ValidStateSampler {
   /// bounds. An end in a pocket (a cable in its clips) leaves it by a thin set of motions; these
   /// samples find them where uniform ones are too sparse.
   std::optional<PipeConstraint> nearAnEnd();
+  /// dir (a unit vector) turned by `angle` about a random axis across it.
+  Eigen::Vector3d slanted(const Eigen::Vector3d& dir, double angle);
   /// The current shape straddling a narrow point of a route, its chord along the route.
   std::optional<Eigen::Isometry3d> straddlingNarrowPoint();
   /// The current end shape at its own end pose, slid along its chord.

@@ -195,8 +195,11 @@ void QuasiStaticPRM::enhance(unsigned nodes, const std::function<bool()>& stop,
       b.from = pdf.sample(rng_.uniform01());
       b.states.resize(kBounceSteps);
       si_->allocStates(b.states);
-      for (ob::State* s : b.states)
+      for (ob::State* s : b.states) {
         simpleSampler_->sampleUniform(s);
+        if (keep_shape_)
+          keep_shape_(stateProperty_[b.from], s);
+      }
     }
     runBounces(batch);
     for (Bounce& b : batch) {

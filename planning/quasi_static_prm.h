@@ -37,6 +37,12 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   /// Tries no edge between two milestones already in one component: such an edge adds a cycle,
   /// not connectivity, and each costs a continuation of minimizations.
   void skipSameComponent();
+  /// Bounces towards samples of the bounce's start's own shape (`keep(from, sample)` gives a
+  /// uniform sample from's shape): rigid motions, checked for collision only, where a bounce
+  /// towards a random shape costs a continuation of minimizations and rarely gets far.
+  void bounceRigidly(std::function<void(const ompl::base::State*, ompl::base::State*)> keep) {
+    keep_shape_ = std::move(keep);
+  }
   /// Checks new milestones' edges and bounce motions on these workers (nullptr, the default: on
   /// this thread). The roadmap is the same either way.
   void setWorkers(PlanningWorkers* workers) { workers_ = workers; }
@@ -89,6 +95,7 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   std::map<std::array<double, 5>, std::vector<Vertex>> by_shape_;
   std::vector<Vertex> neighbours_;
   double max_deforming_edge_ = 0.0;
+  std::function<void(const ompl::base::State*, ompl::base::State*)> keep_shape_;
   PlanningWorkers* workers_ = nullptr;
 };
 

@@ -5,6 +5,8 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <cstdlib>
+
 #include "core/stopwatch.h"
 #include "planning/configuration_space.h"
 #include "planning/planner_algorithms.h"
@@ -32,6 +34,16 @@ SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemD
                            const PipeConstraint c = space.configuration(s).constraint;
                            return std::array<double, 5>{c.x, c.y, c.z, c.theta, c.phi};
                          });
+  }
+
+  // A free object's bounces keep their start's shape, with rigid edges on: a random pose costs
+  // collision checks only, where a random shape costs a continuation that rarely gets far.
+  if (!space.anchored() && settings.rigid_neighbours > 0) {
+    prm.bounceRigidly([&space](const ob::State* from, ob::State* sample) {
+      Configuration c = space.configuration(sample);
+      c.constraint = space.configuration(from).constraint;
+      space.setState(c, sample);
+    });
   }
 
   const ob::State* goal = pdef->getGoal()->as<ob::GoalState>()->getState();
