@@ -14,6 +14,7 @@ option(DEFVOL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DEFVOL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(DEFVOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DEFVOL_SANITIZE_THREAD "Build with ThreadSanitizer (the parallel edge checks)" OFF)
+option(DEFVOL_FUZZ "Build the libFuzzer targets (clang; implies ASan and UBSan)" OFF)
 
 # Third-party packages, all from Debian 12 (tools/install-deps.sh). Imported targets carry their
 # include directories as SYSTEM, so their warnings stay out of ours.
@@ -27,6 +28,13 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(defvol_options INTERFACE)
 target_compile_options(defvol_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                 -Wnon-virtual-dtor -Wcast-align)
+if(DEFVOL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DEFVOL_FUZZ needs clang (libFuzzer): CXX=clang++ cmake ...")
+  endif()
+  set(DEFVOL_SANITIZE ON)
+  target_compile_options(defvol_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 if(DEFVOL_SANITIZE)
   target_compile_options(defvol_options INTERFACE -fsanitize=address,undefined
                                                   -fno-sanitize-recover=undefined
@@ -56,4 +64,7 @@ add_subdirectory(app)
 if(DEFVOL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DEFVOL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -8,6 +8,7 @@ add_executable(defvol
   check_command.cpp
   compare_command.cpp
   figures_command.cpp
+  interrupt.cpp
   main.cpp
   minimize_command.cpp
   pipe_options.cpp

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "core/atomic_file.h"
 
 namespace defvol::app {
 
@@ -97,6 +98,7 @@ int threadCount(int threads) {
 
 int main(int argc, char** argv) {
   using namespace defvol::app;
+  defvol::removeTemporariesOnSignals();
   CLI::App app{"defvol: plans quasi-static paths for deformable volumes (pipes, cables, plates)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "defvol 0.1.0");

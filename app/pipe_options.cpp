@@ -1,8 +1,10 @@
 #include "app/pipe_options.h"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
+#include "core/parse_number.h"
 #include "core/units.h"
 
 namespace defvol::app {
@@ -10,18 +12,25 @@ namespace defvol::app {
 void PipeOptions::add(CLI::App& cmd) {
   cmd.add_option("--lattice", lattice, "masses along x (the pipe), y, z, as NXxNYxNZ")
       ->capture_default_str();
-  cmd.add_option("--size", size, "overall rest size length,width,height [m]")
-      ->capture_default_str();
-  cmd.add_option("--spacing", spacing, "rest spring lengths lx,ly,lz [m] (instead of --size)");
-  cmd.add_option("-E,--youngs-modulus", youngs_modulus, "Young's modulus E [Pa]")
-      ->capture_default_str();
-  cmd.add_option("--nu,--poisson-ratio", poisson_ratio, "Poisson's ratio, -1 < nu < 0.5")
-      ->capture_default_str();
+  auto* size_option = cmd.add_option("--size", size, "overall rest size length,width,height [m]")
+                          ->capture_default_str();
+  auto* spacing_option =
+      cmd.add_option("--spacing", spacing, "rest spring lengths lx,ly,lz [m] (instead of --size)");
+  auto* e = cmd.add_option("-E,--youngs-modulus", youngs_modulus, "Young's modulus E [Pa]")
+                ->capture_default_str()
+                ->check(CLI::Number);
+  auto* nu = cmd.add_option("--nu,--poisson-ratio", poisson_ratio, "Poisson's ratio, -1 < nu < 0.5")
+                 ->capture_default_str()
+                 ->check(CLI::Number);
   auto* l =
-      cmd.add_option("--lambda", lambda, "first Lame constant [Pa] (with --mu, replaces E, nu)");
-  auto* m = cmd.add_option("--mu", mu, "shear modulus [Pa] (with --lambda)");
+      cmd.add_option("--lambda", lambda, "first Lame constant [Pa] (with --mu, replaces E, nu)")
+          ->check(CLI::Number);
+  auto* m = cmd.add_option("--mu", mu, "shear modulus [Pa] (with --lambda)")->check(CLI::Number);
   l->needs(m);
   m->needs(l);
+  l->excludes(e)->excludes(nu);
+  m->excludes(e)->excludes(nu);
+  size_option->excludes(spacing_option);
   cmd.add_option("--zeta", zeta,
                  "cos^2 threshold of the extra bending energy (Eq. 11), 0 <= zeta < 1")
       ->capture_default_str();
@@ -64,15 +73,10 @@ Result<std::vector<double>> parseNumbers(const std::string& text, size_t n,
   std::string item;
   std::istringstream in(text);
   while (std::getline(in, item, ',')) {
-    try {
-      size_t used = 0;
-      const double v = std::stod(item, &used);
-      if (item.find_first_not_of(" \t", used) != std::string::npos)
-        throw std::invalid_argument(item);
-      out.push_back(v);
-    } catch (const std::exception&) {
+    const std::optional<double> v = parseNumber(item);
+    if (!v)
       return Error{what + ": '" + item + "' is not a number"};
-    }
+    out.push_back(*v);
   }
   if (out.size() != n) {
     return Error{what + " needs " + std::to_string(n) + " comma-separated numbers, got " +

@@ -4,10 +4,10 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <csignal>
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "output/json_file.h"
 #include "output/path_file.h"
 #include "output/report_file.h"
@@ -34,23 +34,14 @@ std::string corridorWhy(const std::string& outcome) {
 
 namespace {
 
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void onInterrupt(int) {
-  g_interrupted.store(true);
-}
-
-}  // namespace
-
-namespace {
-
 /// Plans with a progress line on a terminal's stderr; Ctrl-C stops the planner cleanly.
 PlanResult planWithProgress(const Scenario& sc, const PlannerSettings& settings) {
   CollisionWorld world;
   addObstacles(sc, world);
   const bool terminal = isatty(fileno(stderr)) != 0;
   PlanCallbacks callbacks;
-  callbacks.stop = &g_interrupted;
+  const InterruptScope interrupt;
+  callbacks.stop = &InterruptScope::flag();
   callbacks.progress = [terminal](const PlanProgress& p) {
     if (!terminal)
       return;
@@ -60,10 +51,7 @@ PlanResult planWithProgress(const Scenario& sc, const PlannerSettings& settings)
                p.nodes, p.edges, p.components, p.elapsed, p.closest);
     std::fflush(stderr);
   };
-  g_interrupted.store(false);
-  auto previous = std::signal(SIGINT, onInterrupt);
   PlanResult result = plan(sc.problem, world, settings, callbacks);
-  std::signal(SIGINT, previous);
   if (terminal)
     fmt::print(stderr, "\n");
   return result;
@@ -114,17 +102,22 @@ PlanRun planAndWrite(const Scenario& sc, const PlannerSettings& settings, const 
   const PlanReport& r = result.report;
   const std::string report_path = (std::filesystem::path(out) / "report.json").string();
   const std::string path_path = (std::filesystem::path(out) / "path.json").string();
-  if (auto ok = writeJsonFile(report_path, reportJson(sc, settings, result)); !ok) {
-    run.exit_code = badInput(ok.error().message);
-    return run;
-  }
+  // The path first, then the report that says it was written: a write that fails (a full
+  // disk) leaves neither, never a report saying "solved" beside no path. Nothing stale either:
+  // an earlier run's files go when this run's cannot be written.
   if (r.status == PlanStatus::kSolved) {
     if (auto ok = writePathFile(path_path, sc, settings, result); !ok) {
+      std::filesystem::remove(report_path, ec);
       run.exit_code = badInput(ok.error().message);
       return run;
     }
   } else {
-    std::filesystem::remove(path_path, ec);  // no stale path from an earlier run
+    std::filesystem::remove(path_path, ec);
+  }
+  if (auto ok = writeJsonFile(report_path, reportJson(sc, settings, result)); !ok) {
+    std::filesystem::remove(path_path, ec);
+    run.exit_code = badInput(ok.error().message);
+    return run;
   }
   printSummary(sc, settings, r);
   if (r.status == PlanStatus::kSolved) {

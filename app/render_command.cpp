@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "app/plan_pipeline.h"
 #include "app/render_options.h"
 #include "output/dense_path.h"
@@ -65,7 +66,13 @@ int renderPathOutputs(render::SceneRenderer& renderer, const Scenario& sc, const
     spec.strain_range = ro.strain_colours ? sc.problem.limits.strain : 0.0;
     spec.video = !flags.no_video;
     spec.progress = frameProgress;
+    const InterruptScope interrupt;
+    spec.stop = &InterruptScope::flag();
     Result<FramesSummary> written = writeFrames(renderer, sc, lattice, frames, spec, out);
+    if (!written && InterruptScope::raised()) {
+      fmt::print(stderr, "defvol: {}\n", written.error().message);
+      return 1;  // as an interrupted plan
+    }
     if (!written)
       return badInput(written.error().message);
     const FramesSummary& w = written.value();

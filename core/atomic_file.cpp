@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 
@@ -59,7 +60,34 @@ std::string notAFile(const fs::path& p) {
   }
 }
 
+/// The temporary file being written, for the signal handler: a process killed by SIGINT or
+/// SIGTERM mid-write removes it on the way out. Plain storage, since a handler may only touch
+/// that (and call unlink, which is async-signal-safe).
+char g_writing[4096] = {};
+volatile std::sig_atomic_t g_have_writing = 0;
+
+extern "C" void removeTemporaryAndDie(int sig) {
+  if (g_have_writing)
+    ::unlink(g_writing);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+/// Marks `tmp` as the file being written (or none, with an empty string).
+void setWriting(const std::string& tmp) {
+  g_have_writing = 0;
+  if (tmp.empty() || tmp.size() >= sizeof g_writing)
+    return;
+  std::memcpy(g_writing, tmp.c_str(), tmp.size() + 1);
+  g_have_writing = 1;
+}
+
 }  // namespace
+
+void removeTemporariesOnSignals() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP})
+    std::signal(sig, removeTemporaryAndDie);
+}
 
 Status writeFileAtomically(const std::string& path, std::string_view bytes) {
   const fs::path target(path);
@@ -73,21 +101,28 @@ Status writeFileAtomically(const std::string& path, std::string_view bytes) {
   if (ec)
     return Error{"cannot create directory " + target.parent_path().string() + ": " + ec.message()};
   const std::string tmp = path + ".tmp";
+  setWriting(tmp);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0)
-    return Error{"cannot write " + tmp + ": " + reason()};
+  if (fd < 0) {
+    const std::string why = reason();
+    setWriting("");
+    return Error{"cannot write " + tmp + ": " + why};
+  }
   const bool written = writeAll(fd, bytes) && ::fsync(fd) == 0;
   const std::string why = written ? std::string() : reason();
   if (::close(fd) != 0 || !written) {
     const std::string close_why = why.empty() ? reason() : why;
     fs::remove(tmp, ec);
+    setWriting("");
     return Error{"failed writing " + tmp + ": " + close_why};
   }
   fs::rename(tmp, target, ec);
   if (ec) {
     fs::remove(tmp, ec);
+    setWriting("");
     return Error{"cannot rename " + tmp + " to " + path + ": " + ec.message()};
   }
+  setWriting("");
   syncFolder(target.parent_path());
   return Ok{};
 }

@@ -14,4 +14,8 @@ namespace defvol {
 /// system's reason.
 Status writeFileAtomically(const std::string& path, std::string_view bytes);
 
+/// Makes SIGINT, SIGTERM and SIGHUP remove the temporary file being written before the process
+/// dies of them (verbs that stop cleanly on a signal install their own handler meanwhile).
+void removeTemporariesOnSignals();
+
 }  // namespace defvol

@@ -177,6 +177,21 @@ std::string findOnPath(const std::string& name) {
   return "";
 }
 
+namespace {
+
+/// The frame files (frame_NNNN.png, and a .tmp a signal left) in dir.
+void removeFrames(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("frame_", 0) == 0 &&
+        (e.path().extension() == ".png" || e.path().extension() == ".tmp"))
+      fs::remove(e.path(), ec);
+  }
+}
+
+}  // namespace
+
 Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenario& sc,
                                   const Lattice& lattice, const std::vector<Positions>& frames,
                                   const FramesSpec& spec, const std::string& out) {
@@ -187,11 +202,7 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
   fs::create_directories(dir, ec);
   if (ec)
     return Error{"cannot create " + dir.string() + ": " + ec.message()};
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("frame_", 0) == 0 && e.path().extension() == ".png")
-      fs::remove(e.path(), ec);
-  }
+  removeFrames(dir);
   const std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
   renderer.setObstacles(obstacles);
   renderer.setLattice(lattice);
@@ -203,6 +214,10 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
   render::Image image;
   std::vector<render::LatticeDrawing> drawing(1);
   for (size_t f = 0; f < frames.size(); ++f) {
+    if (spec.stop && spec.stop->load()) {
+      removeFrames(dir);
+      return Error{kFramesInterrupted};
+    }
     drawing[0].X = frames[f];
     renderer.render(view, drawing, image);
     if (image.empty())
@@ -217,6 +232,10 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
     ++summary.written;
     if (spec.progress)
       spec.progress(int(f + 1), int(frames.size()));
+  }
+  if (spec.stop && spec.stop->load()) {
+    removeFrames(dir);
+    return Error{kFramesInterrupted};
   }
   if (spec.video) {
     const std::string ffmpeg = findOnPath("ffmpeg");

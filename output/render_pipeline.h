@@ -1,6 +1,7 @@
 #pragma once
 // Rendering a planned path or a scenario's shapes into files: animation frames, the snapshot
 // figure, and an MP4 when ffmpeg is installed. docs/formats.md "Frames and figures".
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -40,7 +41,14 @@ struct FramesSpec {
   double strain_range = 0.0;
   bool video = true;  ///< an MP4 through ffmpeg when it is on PATH
   std::function<void(int done, int total)> progress;
+  /// Polled between frames: when it turns true the frames written so far are removed and the
+  /// call fails with kFramesInterrupted (optional).
+  const std::atomic<bool>* stop = nullptr;
 };
+
+/// writeFrames' error when `stop` turned true.
+inline constexpr const char* kFramesInterrupted =
+    "interrupted (SIGINT or SIGTERM): the frames written were removed";
 
 struct FramesSummary {
   int written = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <utility>
 
 #include "core/stopwatch.h"
 
@@ -35,10 +36,17 @@ void OrderedSpeculation::work(int worker) {
     const Check& check = *check_;
     lock.unlock();
     const Stopwatch watch;
-    const bool result = check(worker, index, slot.cancel);
+    bool result = false;
+    std::exception_ptr error;
+    try {
+      result = check(worker, index, slot.cancel);
+    } catch (...) {
+      error = std::current_exception();
+    }
     const double seconds = watch.seconds();
     lock.lock();
     slot.result = result;
+    slot.error = error;
     slot.seconds = seconds;
     slot.running = false;
     slot.done = true;
@@ -93,6 +101,9 @@ void OrderedSpeculation::collect(const Loop& loop, std::size_t next,
       continue;
     // A cancelled check's result is not the check's own (it stopped early): never keep it, and
     // let it run again should the cursor find it needed after all.
+    if (s.error && !failure_)
+      failure_ = s.error;
+    s.error = nullptr;
     if (s.cancel)
       launched[s.index] = 0;
     if (s.index >= next && !s.cancel) {
@@ -122,8 +133,11 @@ void OrderedSpeculation::run(const Loop& loop) {
   std::unique_lock<std::mutex> lock(mutex_);
   check_ = &loop.check;
   std::size_t next = 0;
+  failure_ = nullptr;
   while (next < loop.n) {
     collect(loop, next, results, launched);
+    if (failure_)
+      break;
     if (!loop.needed(next)) {
       for (Slot& s : slots_)
         if (s.busy && s.index == next)
@@ -163,6 +177,8 @@ void OrderedSpeculation::run(const Loop& loop) {
   check_ = nullptr;
   counts_.discarded += counts_.checks - checks_before - commits;
   counts_.run_seconds += watch.seconds();
+  if (failure_)
+    std::rethrow_exception(std::exchange(failure_, nullptr));
 }
 
 }  // namespace defvol

@@ -15,6 +15,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -55,6 +56,9 @@ class OrderedSpeculation {
   OrderedSpeculation& operator=(const OrderedSpeculation&) = delete;
 
   int workers() const { return static_cast<int>(slots_.size()); }
+  /// Runs the loop. A check that throws ends it: the running checks are cancelled and waited
+  /// for, and the exception is rethrown here, on the calling thread (a worker's would end the
+  /// process).
   void run(const Loop& loop);
   const Counts& counts() const { return counts_; }
 
@@ -65,7 +69,8 @@ class OrderedSpeculation {
     bool done = false;
     std::size_t index = 0;
     bool result = false;
-    double seconds = 0.0;  ///< the check's time, collected under the mutex
+    double seconds = 0.0;      ///< the check's time, collected under the mutex
+    std::exception_ptr error;  ///< what the check threw, if it did
     std::atomic<bool> cancel{false};
   };
   void work(int worker);
@@ -78,6 +83,7 @@ class OrderedSpeculation {
   std::mutex mutex_;
   std::condition_variable work_cv_, done_cv_;
   const Check* check_ = nullptr;  ///< the running loop's check, under mutex_
+  std::exception_ptr failure_;    ///< the first error collected in the running loop
   bool quit_ = false;
   Counts counts_;
 };

@@ -52,7 +52,11 @@ Eigen::Isometry3d readPose(const Fields& f) {
   if (f.has("rpy") && f.has("quaternion"))
     f.get("quaternion").fail("both 'rpy' and 'quaternion' are given", "one rotation");
   if (f.has("rpy")) {
-    pose.linear() = rollPitchYaw(f.get("rpy").vec3());
+    const Eigen::Vector3d rpy = f.get("rpy").vec3();
+    if (rpy.lpNorm<Eigen::Infinity>() > 360.0)
+      f.get("rpy").fail("an angle is beyond a full turn",
+                        "[roll, pitch, yaw] in degrees, each within [-360, 360]");
+    pose.linear() = rollPitchYaw(rpy);
   } else if (f.has("quaternion")) {
     const Field q = f.get("quaternion");
     const auto v = q.numbers(4);
@@ -225,6 +229,28 @@ Obstacle readObstacle(const Field& field, const fs::path& folder) {
     o.height = c.get("height").number(0.0, 2.0 * kWorldExtent, true);
   }
   return o;
+}
+
+/// The obstacle list, within what the collision world handles in reasonable time: a world of
+/// 100 001 boxes, or a 2-million-triangle floor, gave no answer in minutes.
+std::vector<Obstacle> readObstacles(const Field& list, const fs::path& folder) {
+  constexpr size_t kMostObstacles = 10000;
+  constexpr long kMostTriangles = 1'000'000;
+  const std::vector<Field> items = list.items();
+  if (items.size() > kMostObstacles)
+    list.fail(std::to_string(items.size()) + " obstacles are too many",
+              "at most 10000 obstacles (merge small ones into one mesh)");
+  std::vector<Obstacle> obstacles;
+  long triangles = 0;
+  for (const Field& o : items) {
+    obstacles.push_back(readObstacle(o, folder));
+    triangles += static_cast<long>(obstacles.back().mesh.F.rows());
+    if (triangles > kMostTriangles)
+      o.fail("the meshes so far hold " + std::to_string(triangles) + " triangles, too many",
+             "at most 1000000 triangles in all (decimate the mesh, e.g. with Blender's Decimate "
+             "modifier or meshlab)");
+  }
+  return obstacles;
 }
 
 // ---- configurations and bounds ----------------------------------------------------------------
@@ -542,10 +568,8 @@ Scenario readScenario(const Field& root, const std::string& path) {
     readLimits(f.get("limits"), sc);
 
   const fs::path folder = fs::path(path).parent_path();
-  if (f.has("obstacles")) {
-    for (const Field& o : f.get("obstacles").items())
-      sc.obstacles.push_back(readObstacle(o, folder));
-  }
+  if (f.has("obstacles"))
+    sc.obstacles = readObstacles(f.get("obstacles"), folder);
   if (f.has("render"))
     readRender(f.get("render"), sc.render);
 

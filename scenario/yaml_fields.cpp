@@ -1,5 +1,7 @@
 #include "scenario/yaml_fields.h"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -245,10 +247,33 @@ void Fields::forbid(std::initializer_list<const char*> keys, const std::string& 
   }
 }
 
+namespace {
+
+/// The text with CR LF and lone CR (old Mac files) as LF: YAML reads a lone CR as no line break
+/// at all, so a file saved that way was one long line and a syntax error.
+std::string withLineFeeds(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r')
+      out += text[i];
+    else if (i + 1 >= text.size() || text[i + 1] != '\n')
+      out += '\n';
+  }
+  return out;
+}
+
+}  // namespace
+
 Field parseYaml(const std::string& text, const std::string* file) {
   try {
-    YAML::Node root = YAML::Load(text);
+    YAML::Node root = YAML::Load(withLineFeeds(text));
     return Field(root, "", file, YAML::Mark());
+  } catch (const YAML::DeepRecursion& e) {
+    SourceLocation loc{*file, e.mark.line + 1, e.mark.column + 1};
+    throw YamlError(loc.str() + ": nested " + std::to_string(e.depth()) +
+                    " levels deep, deeper than YAML is read here; a scenario needs a few levels "
+                    "(see scenarios/README.md)");
   } catch (const YAML::ParserException& e) {
     SourceLocation loc{*file, e.mark.line + 1, e.mark.column + 1};
     throw YamlError(loc.str() + ": YAML syntax error: " + e.msg);

@@ -86,8 +86,11 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
                    formatNumber(s.spacing[a])};
     }
   }
-  if (static_cast<long long>(s.dims[0]) * s.dims[1] * s.dims[2] > 10'000'000) {
-    return Error{"lattice has more than 10 million masses; use fewer masses per axis"};
+  // The scenario loader's cap too: at 9 million masses the solver's set-up ran out of memory
+  // after 6 GB.
+  constexpr long long kMostMasses = 1'000'000;
+  if (static_cast<long long>(s.dims[0]) * s.dims[1] * s.dims[2] > kMostMasses) {
+    return Error{"lattice has more than a million masses; use fewer masses per axis"};
   }
   if (auto m = materialFromLame(s.material.lambda, s.material.mu); !m)
     return m.error();

@@ -1,9 +1,11 @@
 #include "sim/mesh_frame.h"
 
-#include <cstdlib>
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
+
+#include "core/parse_number.h"
 
 namespace defvol {
 
@@ -58,9 +60,8 @@ Result<MeshFrame> readColladaFrame(const std::string& path) {
   }
   if (std::regex_search(asset, m, std::regex(R"(<unit\b[^>]*\bmeter\s*=\s*["']([^"']*)["'])"))) {
     const std::string value = m[1];
-    char* stop = nullptr;
-    const double unit = std::strtod(value.c_str(), &stop);
-    if (value.empty() || *stop != '\0' || !(unit > 0.0))
+    const double unit = parseNumber(value).value_or(0.0);
+    if (!std::isfinite(unit) || !(unit > 0.0))
       return Error{"mesh " + path + ": <unit meter=\"" + value +
                    "\"> is not a positive number of metres"};
     frame.unit = unit;

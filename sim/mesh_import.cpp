@@ -8,13 +8,15 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <utility>
 #include <vector>
+
+#include "core/parse_number.h"
 
 namespace defvol {
 
@@ -95,9 +97,8 @@ std::string nonFiniteObjVertex(const std::string& path) {
     std::istringstream fields(line.substr(2));
     std::string token;
     for (int axis = 0; axis < 3 && fields >> token; ++axis) {
-      char* end = nullptr;
-      const double x = std::strtod(token.c_str(), &end);
-      if (end != token.c_str() + token.size() || !std::isfinite(x))
+      const std::optional<double> x = parseNumber(token);
+      if (!x || !std::isfinite(*x))
         return "line " + std::to_string(n) + ": coordinate '" + token + "'";
     }
   }
@@ -117,6 +118,13 @@ Result<ImportedMesh> loadMesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
     return Error{"mesh file " + path + " does not exist (paths are relative to the scenario file)"};
   }
+  // A million triangles (the scenario's cap) take well under this in any format assimp reads.
+  constexpr std::uintmax_t kMostBytes = std::uintmax_t{256} << 20;
+  std::error_code ec;
+  if (const std::uintmax_t bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMostBytes)
+    return Error{"mesh " + path + " is " + std::to_string(bytes >> 20) +
+                 " MB, more than the 256 MB defvol reads; decimate it (e.g. Blender's Decimate "
+                 "modifier)"};
   Result<MeshFrame> frame = statedFrame(path);
   if (!frame)
     return frame.error();

@@ -20,6 +20,21 @@ Status PipeConstraint::validate(const Lattice& lattice) const {
                    formatNumber(v[i])};
     }
   }
+  // Beyond a turn either way θ means nothing new, and |φ| > 90° is another (θ, φ) pair.
+  if (std::abs(theta) > 2.0 * M_PI * (1.0 + 1e-12))
+    return Error{"pipe constraint theta is " + formatNumber(theta * 180.0 / M_PI) +
+                 " degrees; give it within [-360, 360]"};
+  if (std::abs(phi) > 0.5 * M_PI * (1.0 + 1e-12))
+    return Error{"pipe constraint phi is " + formatNumber(phi * 180.0 / M_PI) +
+                 " degrees; give it within [-90, 90]"};
+  // Face B a thousand lengths away stretches the object a thousandfold: no material model means
+  // anything there, and the energy overflows long before.
+  const double max_distance = 1e3 * lattice.length();
+  if (centre().stableNorm() > max_distance)
+    return Error{"pipe constraint puts face B " + formatNumber(centre().stableNorm()) +
+                 " m from face A, over a thousand times the object's length (" +
+                 formatNumber(lattice.length()) + " m); bring it within " +
+                 formatNumber(max_distance) + " m"};
   const double min_distance = 1e-3 * lattice.length();
   if (centre().norm() < min_distance) {
     return Error{"pipe constraint puts face B's centre on face A's (distance " +

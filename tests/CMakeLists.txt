@@ -9,6 +9,7 @@ add_executable(defvol_unit_tests
   test_energy.cpp
   test_layering.cpp
   test_mesh_frames.cpp
+  test_parse_number.cpp
   test_scenario.cpp
   test_shape_checks.cpp
   test_solvers.cpp

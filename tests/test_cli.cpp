@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <clocale>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -28,10 +29,11 @@ struct CliRun {
 };
 
 /// Runs defvol with args, its stderr (and its stdout, unless `stdout_to` names a file for it)
-/// captured.
-CliRun run(const std::string& args, const std::string& stdout_to = "") {
+/// captured; `prefix` goes before the command (environment variables, a cd).
+CliRun run(const std::string& args, const std::string& stdout_to = "",
+           const std::string& prefix = "") {
   CliRun r;
-  const std::string cmd = std::string(DEFVOL_BINARY) + " " + args + " 2>&1" +
+  const std::string cmd = prefix + std::string(DEFVOL_BINARY) + " " + args + " 2>&1" +
                           (stdout_to.empty() ? "" : " >" + stdout_to);
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe)
@@ -379,30 +381,88 @@ TEST(Cli, CheckOnAnOmplAppSceneReadsColladaOrPointsAtTheCopyScript) {
       << r.out;
 }
 
-// Ctrl-C: the planner stops at its next check, and the report is still written.
+// Ctrl-C or a scheduler's SIGTERM: the planner stops at its next check, and the report is still
+// written.
 TEST(Cli, PlanInterruptedStopsCleanlyAndStillReports) {
-  const auto out = scratch("plan_interrupted");
-  const std::string scenario = std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml";
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const auto out = scratch("plan_interrupted_" + std::to_string(sig));
+    const std::string scenario = std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const int devnull = open("/dev/null", O_WRONLY);
+      dup2(devnull, 1);
+      dup2(devnull, 2);
+      execl(DEFVOL_BINARY, DEFVOL_BINARY, "plan", scenario.c_str(), "--out", out.c_str(),
+            "--time-limit", "600", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    // Wait until planning has begun (the output folder exists), then interrupt.
+    for (int i = 0; i < 200 && !std::filesystem::exists(out); ++i)
+      usleep(10000);
+    usleep(300000);
+    kill(pid, sig);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << sig << " instead of stopping";
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    EXPECT_EQ(nlohmann::json::parse(slurp(out / "report.json"))["status"], "interrupted");
+  }
+}
+
+// Ctrl-C while frames are written: no frame (and no .tmp) is left, and the exit is an
+// interrupted plan's, 1.
+TEST(Cli, RenderInterruptedRemovesTheFramesItWrote) {
+  const auto out = scratch("render_interrupted");
+  const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
+  ASSERT_EQ(run("plan " + scenario + " --out " + out.string()).code, 0);
+  const std::string path_json = (out / "path.json").string();
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const int devnull = open("/dev/null", O_WRONLY);
     dup2(devnull, 1);
     dup2(devnull, 2);
-    execl(DEFVOL_BINARY, DEFVOL_BINARY, "plan", scenario.c_str(), "--out", out.c_str(),
-          "--time-limit", "600", static_cast<char*>(nullptr));
+    execl(DEFVOL_BINARY, DEFVOL_BINARY, "render", path_json.c_str(), "--out", out.c_str(),
+          "--frames", "5000", "--width", "64", "--height", "48", "--no-video",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Wait until planning has begun (the output folder exists), then interrupt.
-  for (int i = 0; i < 200 && !std::filesystem::exists(out); ++i)
+  const auto third = out / "frames" / "frame_0003.png";
+  for (int i = 0; i < 3000 && !std::filesystem::exists(third); ++i)
     usleep(10000);
-  usleep(300000);
+  ASSERT_TRUE(std::filesystem::exists(third)) << "no frames written within 30 s";
   kill(pid, SIGINT);
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status)) << "killed instead of stopping";
   EXPECT_EQ(WEXITSTATUS(status), 1);
-  EXPECT_EQ(nlohmann::json::parse(slurp(out / "report.json"))["status"], "interrupted");
+  for (const auto& e : std::filesystem::directory_iterator(out / "frames"))
+    ADD_FAILURE() << "left behind: " << e.path();
+  EXPECT_FALSE(std::filesystem::exists(out / "snapshots.png"));
+}
+
+// The same scenario and seed give the same path.json bytes from another working directory, by
+// a relative or an absolute path, and under a locale whose decimal separator is a comma.
+TEST(Cli, PathBytesDoNotDependOnTheWorkingDirectoryThePathOrTheLocale) {
+  const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
+  const auto reference = scratch("determinism_reference");
+  ASSERT_EQ(run("plan " + scenario + " --out " + reference.string()).code, 0);
+  const std::string bytes = slurp(reference / "path.json");
+  const auto relative = scratch("determinism_relative");
+  const std::string from_scenarios = "cd " + std::string(SCENARIO_DIR) + " && ";
+  const CliRun r = run("plan small_post.yaml --out " + relative.string(), "", from_scenarios);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(slurp(relative / "path.json"), bytes) << "relative path, another directory";
+  const bool have_de = std::setlocale(LC_ALL, "de_DE.UTF-8") != nullptr;
+  std::setlocale(LC_ALL, "C");
+  if (!have_de)
+    GTEST_SKIP() << "no de_DE.UTF-8 locale here (tools/install-deps.sh generates it)";
+  const auto german = scratch("determinism_de");
+  const CliRun de = run("plan " + scenario + " --out " + german.string(), "",
+                        "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8 ");
+  ASSERT_EQ(de.code, 0) << de.out;
+  EXPECT_EQ(slurp(german / "path.json"), bytes) << "under LC_ALL=de_DE.UTF-8";
 }
 
 // ---- rendering ---------------------------------------------------------------------------------
@@ -614,6 +674,12 @@ TEST(Cli, HostileInputsEndInOneLineAndExit2NeverAnAbortOrAHang) {
             "a seed is a whole number from 1"},
            {"minimize -E 1e200", "divide Young's modulus"},
            {"minimize -E 1e-310", "too soft for double precision"},
+           {"minimize --nu ''", "--nu: Failed parsing"},
+           {"minimize --size 1,0.1,0.1 --spacing 0.1,0.1,0.1", "--size excludes --spacing"},
+           {"minimize --constraint 1e300,0,0,0,0", "over a thousand times the object's length"},
+           {"minimize --constraint 0.8,0,0,1e12,0", "theta is 1e+12 degrees"},
+           {"minimize --constraint 0.8,0,0,0,95", "phi is 95 degrees"},
+           {"minimize --lattice 1000000x3x3", "more than a million masses"},
            {"render " + dir.string() + small + " --out " + out.string(), "is a directory"},
            {"render " + fifo.string() + small + " --out " + out.string(), "is a FIFO"},
            {"render " + huge.string() + small + " --out " + out.string(), "not valid JSON"},

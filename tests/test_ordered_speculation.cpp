@@ -7,6 +7,7 @@
 #include <chrono>
 #include <numeric>
 #include <random>
+#include <stdexcept>
 #include <thread>
 
 #include "planning/ordered_speculation.h"
@@ -133,6 +134,33 @@ TEST(OrderedSpeculationThreads, RunsIndependentItemsOnEveryWorker) {
   EXPECT_EQ(std::unique(ran_on.begin(), ran_on.end()) - ran_on.begin(), 2)
       << "both workers took items";
   EXPECT_EQ(std::count(ran_on.begin(), ran_on.end(), std::this_thread::get_id()), 0);
+}
+
+// A check that throws on a worker thread would end the process there (std::terminate): the
+// exception comes out of run() on the calling thread instead, and the runner works on after.
+TEST(OrderedSpeculationThreads, ACheckThatThrowsIsRethrownOnTheCallingThread) {
+  OrderedSpeculation runner(2);
+  OrderedSpeculation::Loop loop;
+  loop.n = 40;
+  loop.needed = [](std::size_t) { return true; };
+  loop.check = [](int, std::size_t i, const std::atomic<bool>&) {
+    if (i == 17)
+      throw std::runtime_error("check 17 failed");
+    return true;
+  };
+  std::size_t committed = 0;
+  loop.commit = [&](std::size_t, bool) { ++committed; };
+  try {
+    runner.run(loop);
+    ADD_FAILURE() << "run() returned";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "check 17 failed");
+  }
+  EXPECT_LE(committed, 17u) << "nothing commits past the check that threw";
+  loop.check = [](int, std::size_t, const std::atomic<bool>&) { return true; };
+  committed = 0;
+  runner.run(loop);
+  EXPECT_EQ(committed, 40u);
 }
 
 TEST(OrderedSpeculationThreads, AnEmptyLoopCommitsNothing) {

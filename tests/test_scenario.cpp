@@ -79,6 +79,48 @@ TEST(BrokenScenarios, AMeshNamingAFifoIsReadWithoutIt) {
   fs::remove_all(dir);
 }
 
+// 100 001 obstacles gave no answer in minutes: the list is refused at its key, before any is
+// added to a collision world.
+TEST(BrokenScenarios, TooManyObstaclesAreRefusedAtTheList) {
+  std::string text = R"(
+object: {lattice: [6, 3, 3], spacing: [0.05, 0.02, 0.02], material: {young: 1.0e6, poisson: 0.3}}
+start: {constraint: rest, position: [0, 0, 0]}
+goal: {constraint: rest, position: [0.5, 0, 0]}
+bounds:
+  constraint: {x: [0.1, 0.3], y: [-0.1, 0.1], z: [-0.1, 0.1], theta: [-90, 90], phi: [-45, 45]}
+  position: {min: [-1, -1, -1], max: [1, 1, 1]}
+obstacles:
+)";
+  for (int i = 0; i < 10001; ++i)
+    text += "  - {box: [0.01, 0.01, 0.01], position: [" + std::to_string(i) + ", 5, 5]}\n";
+  const Result<Scenario> r = parseScenario(text, "many.yaml");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("obstacles: 10001 obstacles are too many"), std::string::npos)
+      << r.error().message;
+}
+
+// Valid YAML nested 10 000 deep was "YAML syntax error: bad file": now it says depth.
+TEST(BrokenScenarios, NestingTooDeepIsSaidAsDepth) {
+  const std::string text = "name: " + std::string(10000, '[') + std::string(10000, ']') + "\n";
+  const Result<Scenario> r = parseScenario(text, "deep.yaml");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("levels deep"), std::string::npos) << r.error().message;
+}
+
+// A file saved with old Mac line endings (CR only) reads as the same file with LF, line numbers
+// and all.
+TEST(BrokenScenarios, CarriageReturnsAloneAreLineBreaks) {
+  const std::string lf = "name: cr\nobject: {lattice: [4, 3, 3], size: [0.4, 0.04, 0.04]}\n";
+  std::string cr = lf;
+  std::replace(cr.begin(), cr.end(), '\n', '\r');
+  const Result<Scenario> a = parseScenario(lf, "lf.yaml"), b = parseScenario(cr, "cr.yaml");
+  ASSERT_FALSE(a.ok());  // no material: the same error at the same place in both
+  ASSERT_FALSE(b.ok());
+  EXPECT_EQ(a.error().message.substr(a.error().message.find(':')),
+            b.error().message.substr(b.error().message.find(':')));
+  EXPECT_NE(b.error().message.find("cr.yaml:2:"), std::string::npos) << b.error().message;
+}
+
 TEST(BrokenScenarios, MissingFileIsAnError) {
   const Result<Scenario> r = loadScenario("/nonexistent/scenario.yaml");
   ASSERT_FALSE(r.ok());

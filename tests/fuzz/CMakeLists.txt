@@ -1,0 +1,14 @@
+# libFuzzer targets (clang only; -DDEFVOL_FUZZ=ON, see tools/fuzz.sh): every project library is
+# built with coverage instrumentation and ASan/UBSan (the top CMakeLists.txt), and each target
+# links libFuzzer's main.
+foreach(target scenario mesh path_json png)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${target} PRIVATE defvol_options)
+endforeach()
+target_link_libraries(fuzz_scenario PRIVATE defvol_scenario)
+target_compile_definitions(fuzz_scenario PRIVATE
+  DEFVOL_FUZZ_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/tests/data/scenarios")
+target_link_libraries(fuzz_mesh PRIVATE defvol_sim)
+target_link_libraries(fuzz_path_json PRIVATE defvol_output)
+target_link_libraries(fuzz_png PRIVATE defvol_render)

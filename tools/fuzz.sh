@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Fuzzes one reader with libFuzzer (clang, ASan + UBSan), from a seed corpus of the shipped files.
+#   tools/fuzz.sh TARGET SECONDS     TARGET: scenario, mesh, path_json or png
+#   tools/fuzz.sh all SECONDS        each target in turn, SECONDS each
+# Builds in build/fuzz. The corpus grows in build/fuzz/corpus/TARGET (seeded on first use); a
+# crash is written to build/fuzz/crashes/TARGET/ and the script exits non-zero: make it a file
+# under tests/data/fuzz_regressions/TARGET/ (replayed by the test suite) and fix it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+target=${1:?usage: tools/fuzz.sh TARGET SECONDS (TARGET: scenario, mesh, path_json, png, all)}
+seconds=${2:?usage: tools/fuzz.sh TARGET SECONDS}
+if [ "$target" = all ]; then
+  for t in scenario mesh path_json png; do "$0" "$t" "$seconds"; done
+  exit 0
+fi
+case "$target" in scenario|mesh|path_json|png) ;; *) echo "unknown target $target" >&2; exit 2;; esac
+
+jobs=$(nproc 2>/dev/null || echo 2)
+CXX=clang++ CC=clang cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEFVOL_FUZZ=ON \
+  -DDEFVOL_BUILD_TESTS=OFF -DDEFVOL_BUILD_BENCHMARKS=OFF > /dev/null
+cmake --build build/fuzz -j"$jobs" --target "fuzz_$target"
+
+corpus=build/fuzz/corpus/$target
+crashes=build/fuzz/crashes/$target
+mkdir -p "$corpus" "$crashes"
+seed() {  # copies the shipped files of these kinds into the corpus (once)
+  find "$@" -type f 2>/dev/null | while read -r f; do cp -n "$f" "$corpus/" 2>/dev/null || true; done
+}
+if [ -z "$(ls -A "$corpus")" ]; then
+  case "$target" in
+    scenario) seed scenarios tests/data/bad_scenarios tests/data/scenarios -name '*.yaml' ;;
+    mesh) # the format byte first: 0 stl, 1 obj, 2 dae, 3 ply
+      i=0
+      for f in $(find assets tests/data -type f \( -name '*.stl' -o -name '*.obj' -o -name '*.dae' -o -name '*.ply' \) -size -2M); do
+        case "$f" in *.stl) b='\x00';; *.obj) b='\x01';; *.dae) b='\x02';; *.ply) b='\x03';; esac
+        { printf "$b"; cat "$f"; } > "$corpus/seed_$i"; i=$((i + 1))
+      done ;;
+    path_json) seed tests/data/fuzz_seeds/path_json -name '*.json' ;;
+    png) seed tests/data -name '*.png' ;;
+  esac
+fi
+regressions=tests/data/fuzz_regressions/$target
+[ -d "$regressions" ] && cp -n "$regressions"/* "$corpus/" 2>/dev/null || true
+
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS="suppressions=$PWD/tools/lsan_suppressions.txt"
+echo "fuzzing $target for $seconds s (corpus $corpus, $(ls "$corpus" | wc -l) files)"
+build/fuzz/bin/fuzz_"$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  -max_len=65536 -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus"
