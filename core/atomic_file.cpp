@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/input_file.h"
+
 namespace defvol {
 
 namespace {
@@ -39,25 +41,6 @@ void syncFolder(const fs::path& folder) {
     return;
   ::fsync(fd);
   ::close(fd);
-}
-
-/// What a path that exists but is not a regular file is, or "" (absent or a regular file).
-std::string notAFile(const fs::path& p) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(p, ec);
-  switch (st.type()) {
-    case fs::file_type::directory:
-      return "a directory";
-    case fs::file_type::character:
-    case fs::file_type::block:
-      return "a device";
-    case fs::file_type::fifo:
-      return "a FIFO";
-    case fs::file_type::socket:
-      return "a socket";
-    default:
-      return "";
-  }
 }
 
 /// The temporary file being written, for the signal handler: a process killed by SIGINT or
@@ -93,7 +76,7 @@ Status writeFileAtomically(const std::string& path, std::string_view bytes) {
   const fs::path target(path);
   // The file is renamed over the target, which would replace a device node (as root,
   // /dev/null itself) or fail on a folder with a confusing reason: refuse both up front.
-  if (const std::string what = notAFile(target); !what.empty())
+  if (const std::string what = notARegularFile(path); !what.empty())
     return Error{"cannot write " + path + ": it is " + what + ", not a file; name a file"};
   std::error_code ec;
   if (target.has_parent_path())

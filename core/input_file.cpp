@@ -35,6 +35,15 @@ std::string megabytes(std::uintmax_t bytes) {
 
 }  // namespace
 
+std::string notARegularFile(const std::string& path) {
+  std::error_code ec;
+  const fs::file_type type = fs::status(path, ec).type();
+  if (type == fs::file_type::regular || type == fs::file_type::not_found ||
+      type == fs::file_type::none)
+    return "";
+  return kindOf(type);
+}
+
 Status checkInputFile(const std::string& path, std::string_view what) {
   const std::string role(what);
   std::error_code ec;

@@ -11,6 +11,10 @@
 
 namespace defvol {
 
+/// What `path` is when it exists and is not a regular file ("a directory", "a FIFO (named
+/// pipe)", "a character device", ...), or "" (a regular file, or nothing there).
+std::string notARegularFile(const std::string& path);
+
 /// Why `path` cannot be read as an input file, or Ok: it must resolve to an existing regular
 /// file. `what` names the file's role in the message ("scenario file", "path.json").
 Status checkInputFile(const std::string& path, std::string_view what);

@@ -95,13 +95,7 @@ class SparseClearances {
   const std::vector<double>& value(size_t k) const { return value_[k]; }
 
   /// A measured state's clearance to the obstacles other than the anchor's base.
-  double here(size_t k) const {
-    double h = cap_;
-    for (size_t o = 0; o < obstacles_; ++o)
-      if (o >= base_.size() || !base_[o])
-        h = std::min(h, value_[k][o]);
-    return h;
-  }
+  double here(size_t k) const { return leavingOutTheBase(value_[k]); }
 
   /// The bound between states k − 1 and k with clearances a and b.
   double between(size_t k, double a, double b) const { return 0.5 * (a + b - step_[k]); }
@@ -158,13 +152,17 @@ class SparseClearances {
     }
   }
 
-  double hereBound(size_t k) const {
+  /// The smallest of per-obstacle clearances (or bounds), the anchor's base left out, at most
+  /// the cap.
+  double leavingOutTheBase(const std::vector<double>& per_obstacle) const {
     double h = cap_;
     for (size_t o = 0; o < obstacles_; ++o)
       if (o >= base_.size() || !base_[o])
-        h = std::min(h, bound_[k][o]);
+        h = std::min(h, per_obstacle[o]);
     return h;
   }
+
+  double hereBound(size_t k) const { return leavingOutTheBase(bound_[k]); }
 
   /// The measured clearance, or the lower bound of an unmeasured one.
   double lowest(size_t k) const { return measured(k) ? here(k) : hereBound(k); }

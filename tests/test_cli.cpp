@@ -381,22 +381,31 @@ TEST(Cli, CheckOnAnOmplAppSceneReadsColladaOrPointsAtTheCopyScript) {
       << r.out;
 }
 
+/// Starts defvol with args in the background, its output to /dev/null; its pid (or -1).
+pid_t spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv = {const_cast<char*>(DEFVOL_BINARY)};
+  for (const std::string& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execv(DEFVOL_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
 // Ctrl-C or a scheduler's SIGTERM: the planner stops at its next check, and the report is still
 // written.
 TEST(Cli, PlanInterruptedStopsCleanlyAndStillReports) {
   for (const int sig : {SIGINT, SIGTERM}) {
     const auto out = scratch("plan_interrupted_" + std::to_string(sig));
     const std::string scenario = std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml";
-    const pid_t pid = fork();
+    const pid_t pid = spawn({"plan", scenario, "--out", out.string(), "--time-limit", "600"});
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      const int devnull = open("/dev/null", O_WRONLY);
-      dup2(devnull, 1);
-      dup2(devnull, 2);
-      execl(DEFVOL_BINARY, DEFVOL_BINARY, "plan", scenario.c_str(), "--out", out.c_str(),
-            "--time-limit", "600", static_cast<char*>(nullptr));
-      _exit(127);
-    }
     // Wait until planning has begun (the output folder exists), then interrupt.
     for (int i = 0; i < 200 && !std::filesystem::exists(out); ++i)
       usleep(10000);
@@ -417,17 +426,9 @@ TEST(Cli, RenderInterruptedRemovesTheFramesItWrote) {
   const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
   ASSERT_EQ(run("plan " + scenario + " --out " + out.string()).code, 0);
   const std::string path_json = (out / "path.json").string();
-  const pid_t pid = fork();
+  const pid_t pid = spawn({"render", path_json, "--out", out.string(), "--frames", "5000",
+                           "--width", "64", "--height", "48", "--no-video"});
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int devnull = open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execl(DEFVOL_BINARY, DEFVOL_BINARY, "render", path_json.c_str(), "--out", out.c_str(),
-          "--frames", "5000", "--width", "64", "--height", "48", "--no-video",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
   const auto third = out / "frames" / "frame_0003.png";
   for (int i = 0; i < 3000 && !std::filesystem::exists(third); ++i)
     usleep(10000);
@@ -708,7 +709,7 @@ TEST(Cli, OutputsThatCannotBeWrittenAreRefusedAndNothingIsReplaced) {
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   for (const auto& [target, what] : std::vector<std::pair<std::string, std::string>>{
            {dir.string(), "it is a directory, not a file"},
-           {fifo.string(), "it is a FIFO, not a file"}}) {
+           {fifo.string(), "it is a FIFO (named pipe), not a file"}}) {
     const CliRun r = run("minimize --json " + target);
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_NE(r.out.find(what), std::string::npos) << r.out;
