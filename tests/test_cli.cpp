@@ -12,6 +12,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -441,6 +442,28 @@ TEST(Cli, RenderInterruptedRemovesTheFramesItWrote) {
   for (const auto& e : std::filesystem::directory_iterator(out / "frames"))
     ADD_FAILURE() << "left behind: " << e.path();
   EXPECT_FALSE(std::filesystem::exists(out / "snapshots.png"));
+}
+
+// A full disk mid-run (a real 512 kB tmpfs; small_post's path.json is about 1 MB): one clear
+// error with the system's reason, exit 2, and neither path.json nor a report saying "solved"
+// left. Needs root to mount; skipped without.
+TEST(Cli, AFullDiskLeavesNoPartialFilesAndSaysWhy) {
+  const auto mount_point = scratch("full_disk");
+  std::filesystem::create_directories(mount_point);
+  if (std::system(
+          ("mount -t tmpfs -o size=512k tmpfs " + mount_point.string() + " 2>/dev/null").c_str()) !=
+      0)
+    GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
+  const auto out = mount_point / "out";
+  const CliRun r = run("plan " + scenario + " --out " + out.string());
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::directory_iterator(out))
+    left.push_back(e.path().filename().string());
+  std::system(("umount " + mount_point.string()).c_str());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("No space left on device"), std::string::npos) << r.out;
+  EXPECT_TRUE(left.empty()) << "left behind: " << left.front();
 }
 
 // The same scenario and seed give the same path.json bytes from another working directory, by

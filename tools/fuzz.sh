@@ -2,6 +2,7 @@
 # Fuzzes one reader with libFuzzer (clang, ASan + UBSan), from a seed corpus of the shipped files.
 #   tools/fuzz.sh TARGET SECONDS     TARGET: scenario, mesh, path_json or png
 #   tools/fuzz.sh all SECONDS        each target in turn, SECONDS each
+#   FUZZ_SEED=1 tools/fuzz.sh ...    libFuzzer's random seed (CI fixes it; default: random)
 # Builds in build/fuzz. The corpus grows in build/fuzz/corpus/TARGET (seeded on first use); a
 # crash is written to build/fuzz/crashes/TARGET/ and the script exits non-zero: make it a file
 # under tests/data/fuzz_regressions/TARGET/ (replayed by the test suite) and fix it.
@@ -47,4 +48,5 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS="suppressions=$PWD/tools/lsan_suppressions.txt"
 echo "fuzzing $target for $seconds s (corpus $corpus, $(ls "$corpus" | wc -l) files)"
 build/fuzz/bin/fuzz_"$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-  -max_len=65536 -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus"
+  -max_len=65536 -print_final_stats=1 -seed="${FUZZ_SEED:-0}" -artifact_prefix="$crashes/" \
+  "$corpus"
