@@ -420,28 +420,30 @@ TEST(Cli, PlanInterruptedStopsCleanlyAndStillReports) {
   }
 }
 
-// Ctrl-C while frames are written: no frame (and no .tmp) is left, and the exit is an
-// interrupted plan's, 1.
+// Ctrl-C or SIGTERM while frames are written: no frame (and no .tmp) is left, and the exit is
+// an interrupted plan's, 1.
 TEST(Cli, RenderInterruptedRemovesTheFramesItWrote) {
-  const auto out = scratch("render_interrupted");
-  const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
-  ASSERT_EQ(run("plan " + scenario + " --out " + out.string()).code, 0);
-  const std::string path_json = (out / "path.json").string();
-  const pid_t pid = spawn({"render", path_json, "--out", out.string(), "--frames", "5000",
-                           "--width", "64", "--height", "48", "--no-video"});
-  ASSERT_GE(pid, 0);
-  const auto third = out / "frames" / "frame_0003.png";
-  for (int i = 0; i < 3000 && !std::filesystem::exists(third); ++i)
-    usleep(10000);
-  ASSERT_TRUE(std::filesystem::exists(third)) << "no frames written within 30 s";
-  kill(pid, SIGINT);
-  int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status)) << "killed instead of stopping";
-  EXPECT_EQ(WEXITSTATUS(status), 1);
-  for (const auto& e : std::filesystem::directory_iterator(out / "frames"))
-    ADD_FAILURE() << "left behind: " << e.path();
-  EXPECT_FALSE(std::filesystem::exists(out / "snapshots.png"));
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const auto out = scratch("render_interrupted_" + std::to_string(sig));
+    const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
+    ASSERT_EQ(run("plan " + scenario + " --out " + out.string()).code, 0);
+    const std::string path_json = (out / "path.json").string();
+    const pid_t pid = spawn({"render", path_json, "--out", out.string(), "--frames", "5000",
+                             "--width", "64", "--height", "48", "--no-video"});
+    ASSERT_GE(pid, 0);
+    const auto third = out / "frames" / "frame_0003.png";
+    for (int i = 0; i < 3000 && !std::filesystem::exists(third); ++i)
+      usleep(10000);
+    ASSERT_TRUE(std::filesystem::exists(third)) << "no frames written within 30 s";
+    kill(pid, sig);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << sig << " instead of stopping";
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    for (const auto& e : std::filesystem::directory_iterator(out / "frames"))
+      ADD_FAILURE() << "left behind: " << e.path();
+    EXPECT_FALSE(std::filesystem::exists(out / "snapshots.png"));
+  }
 }
 
 // A full disk mid-run (a real 512 kB tmpfs; small_post's path.json is about 1 MB): one clear
