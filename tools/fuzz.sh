@@ -2,13 +2,23 @@
 # Fuzzes one reader with libFuzzer (clang, ASan + UBSan), from a seed corpus of the shipped files.
 #   tools/fuzz.sh TARGET SECONDS     TARGET: scenario, mesh, path_json or png
 #   tools/fuzz.sh all SECONDS        each target in turn, SECONDS each
-#   FUZZ_SEED=1 tools/fuzz.sh ...    libFuzzer's random seed (CI fixes it; default: random)
+#   tools/fuzz.sh ci                 CI's budget: each target a fixed number of runs from seed 1
+#                                    in a fresh corpus, so the same commit gives the same verdict
+#   FUZZ_SEED=1 tools/fuzz.sh ...    libFuzzer's random seed (default: random)
 # Builds in build/fuzz. The corpus grows in build/fuzz/corpus/TARGET (seeded on first use); a
 # crash is written to build/fuzz/crashes/TARGET/ and the script exits non-zero: make it a file
 # under tests/data/fuzz_regressions/TARGET/ (replayed by the test suite) and fix it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-target=${1:?usage: tools/fuzz.sh TARGET SECONDS (TARGET: scenario, mesh, path_json, png, all)}
+target=${1:?usage: tools/fuzz.sh TARGET SECONDS (TARGET: scenario, mesh, path_json, png, all, ci)}
+if [ "$target" = ci ]; then
+  rm -rf build/fuzz/ci_corpus
+  # About a minute each here (mesh runs are slow: assimp sets up every importer per file).
+  for run in scenario:60000 mesh:2000 path_json:100000 png:50000; do
+    FUZZ_SEED=1 FUZZ_RUNS=${run#*:} FUZZ_CORPUS=build/fuzz/ci_corpus "$0" "${run%%:*}" 0
+  done
+  exit 0
+fi
 seconds=${2:?usage: tools/fuzz.sh TARGET SECONDS}
 if [ "$target" = all ]; then
   for t in scenario mesh path_json png; do "$0" "$t" "$seconds"; done
@@ -21,7 +31,7 @@ CXX=clang++ CC=clang cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo 
   -DDEFVOL_BUILD_TESTS=OFF -DDEFVOL_BUILD_BENCHMARKS=OFF > /dev/null
 cmake --build build/fuzz -j"$jobs" --target "fuzz_$target"
 
-corpus=build/fuzz/corpus/$target
+corpus=${FUZZ_CORPUS:-build/fuzz/corpus}/$target
 crashes=build/fuzz/crashes/$target
 mkdir -p "$corpus" "$crashes"
 seed() {  # copies the shipped files of these kinds into the corpus (once)
@@ -46,7 +56,9 @@ regressions=tests/data/fuzz_regressions/$target
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS="suppressions=$PWD/tools/lsan_suppressions.txt"
-echo "fuzzing $target for $seconds s (corpus $corpus, $(ls "$corpus" | wc -l) files)"
-build/fuzz/bin/fuzz_"$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+budget=(-max_total_time="$seconds")
+[ -n "${FUZZ_RUNS:-}" ] && budget=(-runs="$FUZZ_RUNS")
+echo "fuzzing $target: ${budget[*]} (corpus $corpus, $(ls "$corpus" | wc -l) files)"
+build/fuzz/bin/fuzz_"$target" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
   -max_len=65536 -print_final_stats=1 -seed="${FUZZ_SEED:-0}" -artifact_prefix="$crashes/" \
   "$corpus"
