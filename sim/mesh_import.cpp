@@ -8,6 +8,8 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/child_process.h"
 #include "core/parse_number.h"
 
 namespace defvol {
@@ -112,25 +115,14 @@ bool isObj(const std::string& path) {
   return ext == ".obj";
 }
 
-}  // namespace
+/// What assimp read: positions in the file's frame turned Z up, and triangles.
+struct Triangles {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> faces;
+};
 
-Result<ImportedMesh> loadMesh(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    return Error{"mesh file " + path + " does not exist (paths are relative to the scenario file)"};
-  }
-  // A million triangles (the scenario's cap) take well under this in any format assimp reads.
-  constexpr std::uintmax_t kMostBytes = std::uintmax_t{256} << 20;
-  std::error_code ec;
-  if (const std::uintmax_t bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMostBytes)
-    return Error{"mesh " + path + " is " + std::to_string(bytes >> 20) +
-                 " MB, more than the 256 MB defvol reads; decimate it (e.g. Blender's Decimate "
-                 "modifier)"};
-  Result<MeshFrame> frame = statedFrame(path);
-  if (!frame)
-    return frame.error();
-  if (isObj(path))
-    if (const std::string bad = nonFiniteObjVertex(path); !bad.empty())
-      return Error{"mesh " + path + ", " + bad + " is not a finite number; fix or remove it"};
+/// The triangles of the mesh file at `path` through assimp, or assimp's error.
+Result<Triangles> readTriangles(const std::string& path, bool y_up) {
   Assimp::Importer importer;
   importer.SetIOHandler(new RegularFilesOnly);  // the importer owns and deletes it
   // Only positions matter here. Dropping the rest first lets JoinIdenticalVertices weld the
@@ -152,16 +144,9 @@ Result<ImportedMesh> loadMesh(const std::string& path) {
       return Error{"mesh " + path + " has no triangles (assimp: " + why + ")"};
     return Error{"cannot read mesh " + path + ": " + why};
   }
-  // assimp 5.2 brings every COLLADA file to Y up (it turns the root node of a Z_UP or X_UP file)
-  // and applies <unit meter>, and leaves glTF in its Y up. It keeps no record of what the file
-  // said (the scene metadata holds no up axis or unit for COLLADA), hence readColladaFrame. So
-  // both formats arrive Y up, and one turn, +90 degrees about x, makes them Z up: a Z_UP file
-  // comes back exactly as written, since assimp's turn and ours are signed permutations.
-  const bool y_up = frame.value().up != UpAxis::kUnstated;
-  ImportedMesh out;
-  out.frame = std::move(frame).value();
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<Eigen::Vector3i> faces;
+  Triangles out;
+  std::vector<Eigen::Vector3d>& vertices = out.vertices;
+  std::vector<Eigen::Vector3i>& faces = out.faces;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
     const int base = static_cast<int>(vertices.size());
@@ -181,8 +166,95 @@ Result<ImportedMesh> loadMesh(const std::string& path) {
                          base + static_cast<int>(face.mIndices[2]));
     }
   }
+  return out;
+}
+
+/// Triangles (or an error) as bytes through the child's pipe, and back.
+std::string toBytes(const Result<Triangles>& r) {
+  if (!r)
+    return "E" + r.error().message;
+  const auto put = [](std::string& b, const void* data, size_t n) {
+    b.append(static_cast<const char*>(data), n);
+  };
+  std::string b = "T";
+  const std::uint64_t nv = r.value().vertices.size(), nf = r.value().faces.size();
+  put(b, &nv, sizeof nv);
+  for (const Eigen::Vector3d& v : r.value().vertices)
+    put(b, v.data(), 3 * sizeof(double));
+  put(b, &nf, sizeof nf);
+  for (const Eigen::Vector3i& f : r.value().faces)
+    put(b, f.data(), 3 * sizeof(int));
+  return b;
+}
+
+Result<Triangles> fromBytes(const std::string& b) {
+  if (!b.empty() && b[0] == 'E')
+    return Error{b.substr(1)};
+  size_t at = 1;
+  const auto get = [&](void* data, size_t n) {
+    if (at + n > b.size())
+      return false;
+    std::memcpy(data, b.data() + at, n);
+    at += n;
+    return true;
+  };
+  Triangles t;
+  std::uint64_t nv = 0, nf = 0;
+  bool ok = !b.empty() && b[0] == 'T' && get(&nv, sizeof nv) && nv <= b.size();
+  for (std::uint64_t i = 0; ok && i < nv; ++i)
+    ok = get(t.vertices.emplace_back().data(), 3 * sizeof(double));
+  ok = ok && get(&nf, sizeof nf) && nf <= b.size();
+  for (std::uint64_t i = 0; ok && i < nf; ++i)
+    ok = get(t.faces.emplace_back().data(), 3 * sizeof(int));
+  if (!ok || at != b.size())
+    return Error{"the mesh importer's child process sent a truncated reply"};
+  return t;
+}
+
+}  // namespace
+
+Result<ImportedMesh> loadMesh(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    return Error{"mesh file " + path + " does not exist (paths are relative to the scenario file)"};
+  }
+  // A million triangles (the scenario's cap) take well under this in any format assimp reads.
+  constexpr std::uintmax_t kMostBytes = std::uintmax_t{256} << 20;
+  std::error_code ec;
+  if (const std::uintmax_t bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMostBytes)
+    return Error{"mesh " + path + " is " + std::to_string(bytes >> 20) +
+                 " MB, more than the 256 MB defvol reads; decimate it (e.g. Blender's Decimate "
+                 "modifier)"};
+  Result<MeshFrame> frame = statedFrame(path);
+  if (!frame)
+    return frame.error();
+  if (isObj(path))
+    if (const std::string bad = nonFiniteObjVertex(path); !bad.empty())
+      return Error{"mesh " + path + ", " + bad + " is not a finite number; fix or remove it"};
+  // assimp 5.2 brings every COLLADA file to Y up (it turns the root node of a Z_UP or X_UP file)
+  // and applies <unit meter>, and leaves glTF in its Y up. It keeps no record of what the file
+  // said (the scene metadata holds no up axis or unit for COLLADA), hence readColladaFrame. So
+  // both formats arrive Y up, and one turn, +90 degrees about x, makes them Z up: a Z_UP file
+  // comes back exactly as written, since assimp's turn and ours are signed permutations.
+  const bool y_up = frame.value().up != UpAxis::kUnstated;
+  ImportedMesh out;
+  out.frame = std::move(frame).value();
+  // In a child process: assimp dereferences null on some malformed files (tools/fuzz.sh mesh found
+  // a COLLADA float_array shorter than its accessor), and that must end the child, not defvol.
+  Result<std::string> bytes = runInChildProcess([&] { return toBytes(readTriangles(path, y_up)); });
+  if (!bytes)
+    return Error{"cannot read mesh " + path + ": the importer (assimp) " + bytes.error().message +
+                 " on it; the file is malformed: re-export it"};
+  Result<Triangles> read = fromBytes(bytes.value());
+  if (!read)
+    return Error{read.error().message};
+  std::vector<Eigen::Vector3d>& vertices = read.value().vertices;
+  std::vector<Eigen::Vector3i>& faces = read.value().faces;
   if (faces.empty())
     return Error{"mesh " + path + " has no triangles"};
+  for (size_t f = 0; f < faces.size(); ++f)
+    if (faces[f].minCoeff() < 0 || faces[f].maxCoeff() >= static_cast<int>(vertices.size()))
+      return Error{"mesh " + path + ": face " + std::to_string(f + 1) +
+                   " names a vertex it does not have"};
   if (const std::string bad = nonFiniteVertex(vertices); !bad.empty())
     return Error{"mesh " + path + ": " + bad + " is not a finite number; fix or remove it"};
   TriangleMesh& mesh = out.mesh;
