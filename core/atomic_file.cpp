@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "core/input_file.h"
+#include "core/write_all.h"
 
 namespace defvol {
 
@@ -18,19 +19,6 @@ namespace fs = std::filesystem;
 
 std::string reason() {
   return std::strerror(errno);
-}
-
-/// write(2) until every byte is out (it may write less than asked).
-bool writeAll(int fd, std::string_view bytes) {
-  while (!bytes.empty()) {
-    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
-    if (n < 0 && errno == EINTR)
-      continue;
-    if (n <= 0)
-      return false;
-    bytes.remove_prefix(static_cast<size_t>(n));
-  }
-  return true;
 }
 
 /// The rename is durable only once the folder's entry is on disk too; a folder that cannot be

@@ -6,24 +6,9 @@
 #include <cerrno>
 #include <cstring>
 
+#include "core/write_all.h"
+
 namespace defvol {
-
-namespace {
-
-bool writeAll(int fd, const std::string& bytes) {
-  size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR)
-      continue;
-    if (n <= 0)
-      return false;
-    done += static_cast<size_t>(n);
-  }
-  return true;
-}
-
-}  // namespace
 
 Result<std::string> runInChildProcess(const std::function<std::string()>& work) {
   int fds[2];

@@ -246,7 +246,7 @@ Result<ImportedMesh> loadMesh(const std::string& path) {
                  " on it; the file is malformed: re-export it"};
   Result<Triangles> read = fromBytes(bytes.value());
   if (!read)
-    return Error{read.error().message};
+    return read.error();
   std::vector<Eigen::Vector3d>& vertices = read.value().vertices;
   std::vector<Eigen::Vector3i>& faces = read.value().faces;
   if (faces.empty())

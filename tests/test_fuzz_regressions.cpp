@@ -12,6 +12,7 @@
 #include "output/path_file.h"
 #include "scenario/scenario_loader.h"
 #include "sim/mesh_import.h"
+#include "tests/fuzz/fuzz_input_file.h"
 
 namespace defvol {
 namespace {
@@ -23,11 +24,8 @@ std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-std::string asFile(const std::string& bytes, const std::string& suffix) {
-  const fs::path p =
-      fs::temp_directory_path() / ("defvol_regression_" + std::to_string(getpid()) + suffix);
-  std::ofstream(p, std::ios::binary) << bytes;
-  return p.string();
+const std::uint8_t* bytesOf(const std::string& s) {
+  return reinterpret_cast<const std::uint8_t*>(s.data());
 }
 
 std::vector<fs::path> inputs(const std::string& target) {
@@ -46,17 +44,15 @@ TEST(FuzzRegressions, EveryInputGivesAResultOrAnError) {
     ++replayed;
   }
   for (const fs::path& f : inputs("mesh")) {
-    // The fuzz target's format: the first byte picks the extension.
     const std::string bytes = slurp(f);
-    ASSERT_FALSE(bytes.empty()) << f;
-    static const char* const kSuffixes[] = {".stl", ".obj", ".dae", ".ply"};
-    const std::string path =
-        asFile(bytes.substr(1), kSuffixes[static_cast<unsigned char>(bytes[0]) % 4]);
+    const std::string path = fuzz::meshAsFile(bytesOf(bytes), bytes.size());
+    ASSERT_FALSE(path.empty()) << f;
     EXPECT_FALSE(loadMesh(path).ok()) << f << " was refused when found";
     ++replayed;
   }
   for (const fs::path& f : inputs("path_json")) {
-    (void)readPathFile(asFile(slurp(f), ".json"));
+    const std::string bytes = slurp(f);
+    (void)readPathFile(fuzz::asFile(bytesOf(bytes), bytes.size(), ".json"));
     ++replayed;
   }
   EXPECT_GE(replayed, 1);

@@ -18,4 +18,13 @@ inline std::string asFile(const std::uint8_t* data, std::size_t size, const std:
   return path;
 }
 
+/// The mesh target's input format: the first byte picks the file's extension (assimp chooses its
+/// reader by it), the rest is the file. Its path, or "" for an empty input.
+inline std::string meshAsFile(const std::uint8_t* data, std::size_t size) {
+  static const char* const kSuffixes[] = {".stl", ".obj", ".dae", ".ply"};
+  if (size < 1)
+    return "";
+  return asFile(data + 1, size - 1, kSuffixes[data[0] % 4]);
+}
+
 }  // namespace defvol::fuzz

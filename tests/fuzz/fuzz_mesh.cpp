@@ -1,5 +1,5 @@
-// libFuzzer target: the mesh importer (assimp, then our checks) on arbitrary bytes. The first byte
-// picks the format by the file's extension (assimp chooses its reader by it), the rest is the file.
+// libFuzzer target: the mesh importer (assimp, then our checks) on arbitrary bytes, in
+// meshAsFile's format.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -8,10 +8,7 @@
 #include "sim/mesh_import.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const char* const kSuffixes[] = {".stl", ".obj", ".dae", ".ply"};
-  if (size < 1)
-    return 0;
-  const std::string path = defvol::fuzz::asFile(data + 1, size - 1, kSuffixes[data[0] % 4]);
-  (void)defvol::loadMesh(path);
+  if (const std::string path = defvol::fuzz::meshAsFile(data, size); !path.empty())
+    (void)defvol::loadMesh(path);
   return 0;
 }
