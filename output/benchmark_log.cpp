@@ -162,6 +162,7 @@ PlannerSettings classicSettings(PlannerSettings s) {
   s.face_b_corridor = false;
   s.narrow_laying = false;
   s.blend_probe = false;
+  s.conservative_advancement = false;
   s.threads = 1;
   return s;
 }

@@ -27,6 +27,7 @@ nlohmann::json settingsJson(const PlannerSettings& settings) {
           {"face_b_corridor", settings.face_b_corridor},
           {"narrow_laying", settings.narrow_laying},
           {"blend_probe", settings.blend_probe},
+          {"conservative_advancement", settings.conservative_advancement},
           {"solver", toString(settings.solver)},
           {"warm_start", settings.warm_start},
           {"cache", settings.cache},

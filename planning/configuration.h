@@ -83,6 +83,10 @@ struct PlannerSettings {
   /// at seven points along the motion, and reject the edge if one overlaps an obstacle
   /// (local_planner.h). Off: every edge is decided by its continuation alone.
   bool blend_probe = true;
+  /// Rigid motions (edges that keep the shape) by conservative advancement: each pose checked
+  /// measures its clearance, which certifies the motion onwards as far as it exceeds the margin
+  /// (local_planner.h). Off: every pose a step bound apart is checked.
+  bool conservative_advancement = true;
 
   /// Threads checking the PRM's edges (1: the calling thread only). The roadmap, the path and
   /// path.json are the same for any number; only the time is not.

@@ -107,6 +107,74 @@ bool blendCollides(PlanningContext& ctx, const Configuration& a, const Positions
   return false;
 }
 
+namespace {
+
+/// A bound of how fast any point of the body moves along a rigid motion from a to b [m per unit
+/// of t]: the translation's length plus the turn's angle times the farthest mass from face A's
+/// origin (the interpolation turns about that origin at a constant rate, slerp). A point of a
+/// cell's hull moves as the same convex combination of its masses, so no faster.
+double rigidSpeed(const Positions& X, const Configuration& a, const Configuration& b) {
+  const double turn = Eigen::AngleAxisd(a.pose.linear().transpose() * b.pose.linear()).angle();
+  return (b.pose.translation() - a.pose.translation()).norm() +
+         turn * X.rowwise().norm().maxCoeff();
+}
+
+/// A motion that keeps the shape (a and b share their constraint) by conservative advancement:
+/// a checked pose whose clearance d exceeds the margin certifies the motion onwards while no
+/// point has moved further than d − margin, so the next pose checked is that far on. Where d
+/// is under the margin plus the step bound, the step is the bound's, as a deforming motion's.
+/// The steps recorded are at most the bound apart (the dense path's promise) and cost nothing:
+/// the shape is known. In the open this checks a tenth of the poses stepping by the bound does.
+LocalPlan planRigidly(PlanningContext& ctx, const Configuration& a, const Deformation& shape,
+                      const Configuration& b, const Positions* shape_b) {
+  // How far beyond the margin the clearance is measured, in step bounds: farther certifies
+  // longer steps, but each query meets more of the obstacles and costs more. So the reach
+  // doubles while nothing is within it, up to kMaxReach, and shrinks to twice the room found.
+  constexpr double kMaxReach = 8.0;
+  LocalPlan plan;
+  plan.max_energy = shape.energy;
+  plan.last = shape;
+  const double margin = ctx.problem().clearance, bound = ctx.stepBound();
+  const double speed = rigidSpeed(shape.shape, a, b);
+  double reach = 1.0;
+  const auto clearanceAt = [&](double t) {
+    ++ctx.stats.collision_checks;
+    const double cap = margin + reach * bound;
+    const double d = ctx.clearance(shape.shape, interpolate(a, b, t).pose, cap);
+    reach = std::clamp(d >= cap ? 2.0 * reach : 2.0 * (d - margin) / bound, 1.0, kMaxReach);
+    return d;
+  };
+  double t = 0.0, d = clearanceAt(0.0);
+  while (t < 1.0) {
+    if (ctx.stopRequested()) {
+      plan.rejection = Rejection::kStopped;
+      break;
+    }
+    const double length = std::max(d - margin, bound);
+    const double t_next = speed > 0.0 ? std::min(1.0, t + length / speed) : 1.0;
+    d = clearanceAt(t_next);
+    if (d <= margin) {
+      plan.rejection = Rejection::kCollision;
+      break;
+    }
+    t = t_next;
+  }
+  // The steps recorded: evenly a step bound of motion apart, whatever poses were checked.
+  const double h = speed > 0.0 ? bound / speed : 1.0;
+  for (double k = 1.0; k * h < t; k += 1.0)
+    plan.steps.push_back(k * h);
+  if (t > 0.0)
+    plan.steps.push_back(t);
+  ctx.stats.local_steps += static_cast<long>(plan.steps.size());
+  plan.reached = t;
+  if (plan.valid() && shape_b &&
+      maxMassMotion(shape.shape, b.pose, *shape_b, b.pose) > ctx.stepBound())
+    plan.rejection = Rejection::kOtherEndShape;
+  return plan;
+}
+
+}  // namespace
+
 LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deformation& shape_a,
                       const Configuration& b, const Positions* shape_b) {
   LocalPlan plan;
@@ -116,6 +184,8 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
     plan.last = shape_a;
     return plan;
   }
+  if (sameConstraint(a.constraint, b.constraint) && ctx.settings().conservative_advancement)
+    return planRigidly(ctx, a, shape_a, b, shape_b);
   const double bound = ctx.stepBound();
   const double estimate = motionEstimate(ctx.lattice(), a, b);
   const double first = std::min(1.0, bound / std::max(estimate, 1e-12));

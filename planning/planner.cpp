@@ -136,15 +136,20 @@ std::optional<CorridorGuide> corridorGuide(PlanningContext& ctx,
     from = *problem.anchor * problem.start.constraint.centre();
     to = *problem.anchor * problem.goal.constraint.centre();
   } else {
-    // Face A stays in the position bounds; the pipe reaches at most its length beyond them.
-    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(lattice.length());
-    box = Eigen::AlignedBox3d(problem.bounds.position_min - reach,
-                              problem.bounds.position_max + reach);
+    // Face A stays in the position bounds, and where the way is narrow the pipe lies along the
+    // corridor, so face A goes where the centroid goes: a route outside the bounds (under an open
+    // floor, over a wall top) leads where face A cannot follow. So the box is the bounds, grown
+    // only to take in the start's and goal's centroids.
     const auto centroid = [&](const Configuration& c) -> Eigen::Vector3d {
       return c.pose * Eigen::Vector3d(ctx.deformation(c.constraint).shape.colwise().mean());
     };
     from = centroid(problem.start);
     to = centroid(problem.goal);
+    box = Eigen::AlignedBox3d(problem.bounds.position_min, problem.bounds.position_max);
+    box.extend(from);
+    box.extend(to);
+    const Eigen::Vector3d pad = Eigen::Vector3d::Constant(any_roll);
+    box = Eigen::AlignedBox3d(box.min() - pad, box.max() + pad);
   }
   // A flat free section also passes where only its thickness fits, rolled to match (a strip
   // through a slot): when there is no route for any roll, one edge-on. Only for a section at

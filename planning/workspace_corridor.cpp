@@ -107,16 +107,19 @@ double Corridor::project(const Eigen::Vector3d& p) const {
 
 namespace {
 
-// The grid and its lazily measured clearances.
+// The grid and its lazily measured clearances. Its cells are settings.cell wide, or wider
+// where the box would need more than kMaxGridCells of them (the grid is dense: a box of
+// kilometres at centimetres would not fit in memory).
 class ClearanceGrid {
  public:
   ClearanceGrid(CollisionWorld& world, const Eigen::AlignedBox3d& box,
                 const CorridorSettings& settings)
-      : world_(world), settings_(settings), origin_(box.min()) {
+      : world_(world), settings_(settings), origin_(box.min()), cell_(gridCell(box, settings)) {
     for (int a = 0; a < 3; ++a)
-      n_[a] = std::max(2, static_cast<int>(std::ceil(box.sizes()[a] / settings.cell)) + 1);
+      n_[a] = std::max(2, static_cast<int>(std::ceil(box.sizes()[a] / cell_)) + 1);
     clearance_.assign(size(), std::numeric_limits<float>::quiet_NaN());
   }
+  double cell() const { return cell_; }
   long size() const { return static_cast<long>(n_[0]) * n_[1] * n_[2]; }
   long index(int i, int j, int k) const { return (static_cast<long>(k) * n_[1] + j) * n_[0] + i; }
   Eigen::Vector3i cellOf(long id) const {
@@ -127,27 +130,36 @@ class ClearanceGrid {
     return (c.array() >= 0).all() && c[0] < n_[0] && c[1] < n_[1] && c[2] < n_[2];
   }
   Eigen::Vector3d centre(const Eigen::Vector3i& c) const {
-    return origin_ + settings_.cell * c.cast<double>();
+    return origin_ + cell_ * c.cast<double>();
   }
   Eigen::Vector3i nearest(const Eigen::Vector3d& p) const {
     Eigen::Vector3i c;
     for (int a = 0; a < 3; ++a)
-      c[a] = std::clamp(static_cast<int>(std::lround((p[a] - origin_[a]) / settings_.cell)), 0,
-                        n_[a] - 1);
+      c[a] = std::clamp(static_cast<int>(std::lround((p[a] - origin_[a]) / cell_)), 0, n_[a] - 1);
     return c;
   }
   double clearance(long id) {
     float& c = clearance_[id];
     if (std::isnan(c))
-      c = static_cast<float>(world_.pointClearance(centre(cellOf(id)), settings_.max_clearance));
+      c = static_cast<float>(
+          world_.pointClearance(centre(cellOf(id)), std::max(settings_.max_clearance, cell_)));
     return c;
   }
   bool admitted(long id) { return clearance(id) >= settings_.min_clearance; }
 
  private:
+  static double gridCell(const Eigen::AlignedBox3d& box, const CorridorSettings& settings) {
+    const Eigen::Array3d sizes = box.sizes().array().max(0.0);
+    const double cells = ((sizes / settings.cell).floor() + 2.0).prod();
+    if (cells <= static_cast<double>(kMaxGridCells))
+      return settings.cell;
+    return std::cbrt((sizes + 2.0 * settings.cell).prod() / static_cast<double>(kMaxGridCells));
+  }
+
   CollisionWorld& world_;
   const CorridorSettings& settings_;
   Eigen::Vector3d origin_;
+  double cell_;
   int n_[3];
   std::vector<float> clearance_;
 };
@@ -300,8 +312,14 @@ std::vector<Eigen::Vector3d> aStar(ClearanceGrid& grid, long source, long target
           if (!grid.admitted(nid))
             continue;
           const double room = grid.clearance(nid);
-          const double step = settings.cell * std::sqrt(double(di * di + dj * dj + dk * dk)) *
-                              (1.0 + (c0 / room) * (c0 / room)) * costFactor(nid, grid.centre(n));
+          const double length = grid.cell() * std::sqrt(double(di * di + dj * dj + dk * dk));
+          // The free balls around the two centres must overlap, or the move may cross a wall of
+          // no thickness (cells wider than the clearance): either side of such a wall the balls
+          // only touch, on it. With cells no wider than the clearance they always overlap.
+          if (grid.clearance(id) + room <= 1.001 * length)
+            continue;
+          const double step =
+              length * (1.0 + (c0 / room) * (c0 / room)) * costFactor(nid, grid.centre(n));
           const double g = cost[id] + step;
           if (g < cost[nid]) {
             cost[nid] = g;

@@ -22,13 +22,16 @@
 
 namespace defvol {
 
+/// The most cells a corridor grid holds (24 bytes each): a larger box gets wider cells.
+constexpr long kMaxGridCells = 4'000'000;
+
 struct CorridorSettings {
-  double cell = 0.04;           ///< grid spacing [m]
-  double min_clearance = 0.03;  ///< a centre-line point's least distance to an obstacle [m]
-  double max_clearance = 0.25;  ///< clearances are measured up to this [m]
-  long max_cells = 400000;      ///< give up after expanding this many cells
-  double avoid_radius = 0.1;    ///< findCorridors: the neighbourhood of an earlier route [m]
-  double avoid_factor = 5.0;    ///< findCorridors: its cost factor
+  double cell = 0.04;              ///< grid spacing [m]
+  double min_clearance = 0.03;     ///< a centre-line point's least distance to an obstacle [m]
+  double max_clearance = 0.25;     ///< clearances are measured up to this [m]
+  long max_cells = kMaxGridCells;  ///< give up after expanding this many cells
+  double avoid_radius = 0.1;       ///< findCorridors: the neighbourhood of an earlier route [m]
+  double avoid_factor = 5.0;       ///< findCorridors: its cost factor
 
   /// What plan() searches with for a centre line that keeps `need` from the walls [m]: cells of
   /// about that size (within 2–10 cm), earlier routes avoided within two cells or two needs.

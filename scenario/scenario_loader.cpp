@@ -370,7 +370,7 @@ void readPlanner(const Field& field, PlannerSettings& p) {
                          "rigid_neighbours", "connect_within_components", "max_deforming_edge",
                          "enhancement_nodes", "seed", "time_limit", "resolution", "bridge_fraction",
                          "corridor_fraction", "end_shape_fraction", "corridors", "face_b_corridor",
-                         "narrow_laying", "blend_probe"});
+                         "narrow_laying", "blend_probe", "conservative_advancement"});
   if (f.has("algorithm")) {
     const Field a = f.get("algorithm");
     const std::optional<PlannerAlgorithm> algorithm = plannerAlgorithm(a.string());
@@ -419,6 +419,8 @@ void readPlanner(const Field& field, PlannerSettings& p) {
     p.narrow_laying = f.get("narrow_laying").boolean();
   if (f.has("blend_probe"))
     p.blend_probe = f.get("blend_probe").boolean();
+  if (f.has("conservative_advancement"))
+    p.conservative_advancement = f.get("conservative_advancement").boolean();
   if (f.has("corridors"))
     p.corridors = static_cast<int>(f.get("corridors").integer(0, 20));
 }

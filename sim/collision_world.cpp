@@ -157,19 +157,37 @@ struct CollisionWorld::Impl {
   // Is point p inside a closed mesh: the parity of a ray's surface crossings.
   bool insideClosedMesh(const Eigen::Vector3d& p) { return insideClosedMesh(p, -1); }
 
-  // The same for one obstacle (only >= 0) or any.
+  // The same for one obstacle (only >= 0) or any, by the majority of three rays. One ray is not
+  // enough: Bullet widens each triangle a little for its ray test, so a ray passing near an
+  // edge may hit both triangles there at points microns apart, and one crossing counts twice.
   bool insideClosedMesh(const Eigen::Vector3d& p, int only) {
     bool any_closed = false;
     for (size_t i = 0; i < obstacles.size(); ++i)
       any_closed = any_closed || (obstacles[i].closed && (only < 0 || int(i) == only));
     if (!any_closed)
       return false;
-    // A direction unlikely to graze an edge or a vertex of a hand-made mesh.
-    const Eigen::Vector3d dir = Eigen::Vector3d(0.5901, 0.5519, 0.5893).normalized();
+    // Directions unlikely to graze an edge or a vertex of a hand-made mesh.
+    static const std::array<Eigen::Vector3d, 3> kDirections = {
+        Eigen::Vector3d(0.5901, 0.5519, 0.5893).normalized(),
+        Eigen::Vector3d(-0.6133, 0.4871, -0.6219).normalized(),
+        Eigen::Vector3d(0.3371, -0.8793, 0.3363).normalized()};
+    std::vector<int> odd(obstacles.size(), 0);
+    for (const Eigen::Vector3d& dir : kDirections) {
+      const std::vector<bool> parity = crossingParity(p, dir, only);
+      for (size_t i = 0; i < obstacles.size(); ++i)
+        odd[i] += parity[i] ? 1 : 0;
+    }
+    return std::any_of(odd.begin(), odd.end(), [](int n) { return n >= 2; });
+  }
+
+  // Per obstacle: is the number of surface crossings of the ray from p along dir odd (closed
+  // obstacles only, or only obstacle `only` when it is >= 0)?
+  std::vector<bool> crossingParity(const Eigen::Vector3d& p, const Eigen::Vector3d& dir, int only) {
     btCollisionWorld::AllHitsRayResultCallback hits(bt(p), bt(Eigen::Vector3d(p + 1e4 * dir)));
     hits.m_collisionFilterGroup = kCellGroup;
     hits.m_collisionFilterMask = kObstacleGroup;
     world.rayTest(hits.m_rayFromWorld, hits.m_rayToWorld, hits);
+    std::vector<bool> parity(obstacles.size(), false);
     for (size_t i = 0; i < obstacles.size(); ++i) {
       const Obstacle& o = obstacles[i];
       if (!o.closed || (only >= 0 && int(i) != only))
@@ -183,10 +201,9 @@ struct CollisionWorld::Impl {
       fractions.erase(std::unique(fractions.begin(), fractions.end(),
                                   [](double a, double b) { return std::abs(a - b) < 1e-12; }),
                       fractions.end());
-      if (fractions.size() % 2 == 1)
-        return true;
+      parity[i] = fractions.size() % 2 == 1;
     }
-    return false;
+    return parity;
   }
 };
 

@@ -266,6 +266,41 @@ TEST(CorridorSearch, FindsTheHoleInARandomWallOrSaysThereIsNone) {
   }
 }
 
+// A wall of no thickness (an open mesh, as walls in COLLADA files are): cells far wider than
+// the clearance still never step through it, diagonally or straight, for the free balls around
+// two cells' centres must cover the move between them.
+TEST(CorridorSearch, CellsWiderThanTheClearanceStepThroughNoThinWall) {
+  CollisionWorld world;
+  TriangleMesh wall;
+  wall.V.resize(4, 3);
+  wall.V << 0, -2, -2, 0, 2, -2, 0, 2, 2, 0, -2, 2;
+  wall.F.resize(2, 3);
+  wall.F << 0, 1, 2, 0, 2, 3;
+  world.addMesh(wall, Eigen::Isometry3d::Identity());
+  CorridorSettings settings;
+  settings.min_clearance = 0.02;
+  settings.cell = 0.1;
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-1.03, -1, -1), Eigen::Vector3d(1, 1, 1));
+  const CorridorSearch search =
+      findCorridor(world, {-0.5, 0.1, 0}, {0.5, -0.2, 0.3}, box, settings);
+  EXPECT_FALSE(search.corridor);
+  EXPECT_EQ(search.outcome, CorridorOutcome::kNoPassage) << toString(search.outcome);
+}
+
+// A box of kilometres at the default cell would be 10^16 cells: the grid widens its cells to
+// stay within kMaxGridCells and still joins two points in open space.
+TEST(CorridorSearch, AHugeBoxGetsWiderCellsNotAHugeGrid) {
+  CollisionWorld world;
+  world.addSphere(100.0, Eigen::Isometry3d::Identity());
+  const CorridorSettings settings = CorridorSettings::forClearance(0.05);
+  const Eigen::AlignedBox3d box(Eigen::Vector3d::Constant(-5000), Eigen::Vector3d::Constant(5000));
+  const CorridorSearch search = findCorridor(world, {-3000, 0, 0}, {3000, 0, 0}, box, settings);
+  ASSERT_EQ(search.outcome, CorridorOutcome::kFound) << toString(search.outcome);
+  // Round the sphere, not through it.
+  for (double s = 0.0; s <= search.corridor->length(); s += 1.0)
+    EXPECT_GT(search.corridor->at(s).norm(), 100.0);
+}
+
 TEST(CorridorSearch, SaysWhenAnEndHasNoRoomOrTheBudgetOrTimeRanOut) {
   CollisionWorld world;
   world.addSphere(0.3, Eigen::Isometry3d::Identity());

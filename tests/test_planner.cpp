@@ -206,6 +206,22 @@ TEST(Planner, SealedGoalEndsWithNoPathWithinTheTimeLimit) {
   EXPECT_GT(r.report.nodes, 2u);
 }
 
+// The corridor keeps to face A's bounds: where the only way round a wall is under it, below
+// the bounds, the search says there is no passage. With the bounds let down the same search
+// finds the way under.
+TEST(Planner, CorridorKeepsToTheBoundsOfFaceA) {
+  Scenario sc = load(std::string(TEST_DATA_DIR) + "/scenarios/wall_open_below.yaml");
+  PlannerSettings settings = sc.planner;
+  const PlanResult bounded = planScenario(sc, settings);
+  EXPECT_EQ(bounded.report.status, PlanStatus::kNoPath);
+  EXPECT_EQ(bounded.report.stats.corridor_outcome, "no_passage");
+  sc.problem.bounds.position_min.z() = -0.5;
+  settings.corridor_fraction = 0.5;
+  const PlanResult let_down = planScenario(sc, settings);
+  EXPECT_EQ(let_down.report.stats.corridor_outcome, "found");
+  EXPECT_GT(let_down.report.stats.corridor_length, 0.8);
+}
+
 TEST(Planner, InvalidStartOrGoalIsReportedBeforePlanning) {
   const Scenario sc = smallPost();
   PlanningProblem problem = sc.problem;
@@ -313,6 +329,66 @@ TEST(Planner, BlendProbeTurnsDownAMotionThroughTheSolidWithoutMinimizing) {
       EXPECT_GT(ctx.stats.minimizations, before);
     }
   }
+}
+
+// A rigid motion by conservative advancement is clear all the way, not only at the poses it
+// checks: random motions of the L-hole's straight pipe past its cube, each sampled at a
+// tenth of the step bound. Its recorded steps stay within the bound, and it checks a few
+// times fewer poses than stepping by the bound does, with the same verdicts on these motions.
+TEST(Planner, RigidMotionsByConservativeAdvancementAreClearAllTheWay) {
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
+  const Lattice lattice = Lattice::create(sc.problem.object).value();
+  CollisionWorld world;
+  addObstacles(sc, world);
+  PlannerSettings stepping_settings = sc.planner;
+  stepping_settings.conservative_advancement = false;
+  PlanningContext ctx(lattice, sc.problem, world, sc.planner);
+  PlanningContext stepping(lattice, sc.problem, world, stepping_settings);
+  const Deformation shape = ctx.deformation(sc.problem.start.constraint);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  const auto randomPose = [&](Configuration& c) {
+    c.pose.translation() = Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng) + 0.5);
+    c.pose.linear() =
+        Eigen::Quaterniond(coordinate(rng), coordinate(rng), coordinate(rng), coordinate(rng))
+            .normalized()
+            .toRotationMatrix();
+  };
+  long advancing_checks = 0, stepping_checks = 0;
+  int valid = 0, collided = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    Configuration a = sc.problem.start, b = sc.problem.start;
+    do
+      randomPose(a);
+    while (!ctx.collisionFree(shape.shape, a.pose));
+    randomPose(b);
+    const long before = ctx.stats.collision_checks,
+               stepping_before = stepping.stats.collision_checks;
+    const LocalPlan plan = planLocally(ctx, a, shape, b, nullptr);
+    const LocalPlan stepped = planLocally(stepping, a, shape, b, nullptr);
+    advancing_checks += ctx.stats.collision_checks - before;
+    stepping_checks += stepping.stats.collision_checks - stepping_before;
+    ASSERT_TRUE(plan.valid() || plan.rejection == Rejection::kCollision)
+        << toString(plan.rejection);
+    EXPECT_EQ(plan.valid(), stepped.valid());
+    (plan.valid() ? valid : collided) += 1;
+    const double bound = ctx.stepBound();
+    double t_before = 0.0;
+    for (const double t : plan.steps) {
+      EXPECT_LE(maxMassMotion(shape.shape, interpolate(a, b, t_before).pose, shape.shape,
+                              interpolate(a, b, t).pose),
+                bound * (1.0 + 1e-9));
+      t_before = t;
+    }
+    const double dt =
+        0.1 * bound / std::max(1e-12, maxMassMotion(shape.shape, a.pose, shape.shape, b.pose));
+    for (double t = 0.0; t <= plan.reached; t += dt)
+      ASSERT_TRUE(ctx.collisionFree(shape.shape, interpolate(a, b, t).pose)) << "t = " << t;
+  }
+  EXPECT_GT(valid, 5);
+  EXPECT_GT(collided, 5);
+  EXPECT_LT(3 * advancing_checks, stepping_checks);
 }
 
 }  // namespace
