@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "core/stopwatch.h"
 #include "output/benchmark_log.h"
 #include "output/json_file.h"
@@ -91,17 +92,28 @@ Result<std::vector<BenchmarkVariant>> variantsFor(const BenchPlanOptions& o,
 }
 
 /// Every seed with every variant, interleaved, so that drifts in machine load hit all alike.
-void planInterleaved(const Scenario& sc, const BenchPlanOptions& o,
+/// Ctrl-C (or SIGTERM) ends it after the seeds every variant finished: the seed under way is
+/// dropped from all of them, so that each compares like with like. Returns false then.
+bool planInterleaved(const Scenario& sc, const BenchPlanOptions& o,
                      std::vector<BenchmarkVariant>& variants) {
+  const InterruptScope interrupt;
   for (int i = 0; i < o.runs; ++i) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
     for (BenchmarkVariant& v : variants) {
-      const PlanResult r = planRun(sc, v, seed);
+      const PlanResult r = planRun(sc, v, seed, &InterruptScope::flag());
+      if (InterruptScope::raised()) {
+        for (BenchmarkVariant& w : variants)
+          if (!w.runs.empty() && w.runs.back().seed == seed)
+            w.runs.pop_back();
+        fmt::print("  seed {:<4} interrupted: kept the {} seed(s) before it\n", seed, i);
+        return false;
+      }
       fmt::print("  seed {:<4} {:<14} {:<12} {:8.3f} s  {:5} nodes\n", seed, v.label,
                  toString(r.report.status), r.report.seconds, r.report.nodes);
       std::fflush(stdout);
     }
   }
+  return true;
 }
 
 /// Each other variant's median time against the first's, in the same run.
@@ -128,7 +140,7 @@ void printRatios(const std::vector<BenchmarkVariant>& variants, double limit) {
 }
 
 int runBenchPlan(const BenchPlanOptions& o) {
-  Result<Scenario> loaded = loadScenario(o.scenario);
+  Result<Scenario> loaded = loadScenarioShowingProgress(o.scenario);
   if (!loaded)
     return badInput(loaded.error().message);
   const Scenario& sc = loaded.value();
@@ -148,7 +160,11 @@ int runBenchPlan(const BenchPlanOptions& o) {
   const Stopwatch watch;
   fmt::print("bench plan {}: {} runs from seed {}, time limit {:g} s per run, {} thread(s)\n",
              sc.name, o.runs, o.first_seed, base.time_limit, base.threads);
-  planInterleaved(sc, o, variants);
+  const bool complete = planInterleaved(sc, o, variants);
+  if (variants.front().runs.empty()) {
+    fmt::print(stderr, "defvol: interrupted before any seed was complete; no log written\n");
+    return 1;
+  }
   const double total = watch.seconds();
   fmt::print("{:<14} {:>7} {:>10} {:>10} {:>14} {:>16}\n", "planner", "solved", "median s",
              "mean s", "median length", "median max E [J]");
@@ -161,6 +177,11 @@ int runBenchPlan(const BenchPlanOptions& o) {
     return badInput(ok.error().message);
   fmt::print("wrote {} (OMPL benchmark log: ompl_benchmark_statistics.py {} -d bench.db)\n",
              log_path, log_path);
+  if (!complete) {
+    fmt::print(stderr, "defvol: interrupted: the table and the log hold the {} complete seed(s)\n",
+               variants.front().runs.size());
+    return 1;
+  }
   return 0;
 }
 

@@ -81,7 +81,7 @@ int runBenchRender(const BenchRenderOptions& o) {
       return badInput("the shipped scenarios are not found; pass a scenario file");
     file = (fs::path(dir) / "cable_frame.yaml").string();
   }
-  Result<Scenario> loaded = loadScenario(file);
+  Result<Scenario> loaded = loadScenarioShowingProgress(file);
   if (!loaded)
     return badInput(loaded.error().message);
   const Scenario& sc = loaded.value();

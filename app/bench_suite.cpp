@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "app/render_options.h"
 #include "core/stopwatch.h"
 #include "output/benchmark_log.h"
@@ -94,7 +95,7 @@ Result<std::vector<Scenario>> loadSuite(std::string& dir) {
   std::sort(files.begin(), files.end());
   std::vector<Scenario> scenarios;
   for (const std::string& file : files) {
-    Result<Scenario> loaded = loadScenario(file);
+    Result<Scenario> loaded = loadScenarioShowingProgress(file);
     if (!loaded)
       return loaded.error();
     if (loaded.value().kind != Scenario::Kind::kPlan) {
@@ -120,12 +121,17 @@ std::string recheckNote(const PathRecheck& again) {
 }
 
 /// One scenario with the variant's settings over the seeds, each solved path re-checked from
-/// scratch; one line per run. Returns how many paths held up.
+/// scratch; one line per run. Returns how many paths held up. Stops at Ctrl-C (or SIGTERM),
+/// keeping the runs before it.
 int planSeeds(const Scenario& sc, BenchmarkVariant& v, const BenchSuiteOptions& o) {
   int held_up = 0;
   for (int i = 0; i < o.runs; ++i) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
-    const PlanResult r = planRun(sc, v, seed);
+    const PlanResult r = planRun(sc, v, seed, &InterruptScope::flag());
+    if (InterruptScope::raised()) {
+      fmt::print("  {:<24} seed {:<4} interrupted\n", sc.name, seed);
+      break;
+    }
     std::string recheck;
     if (r.report.status == PlanStatus::kSolved) {
       CollisionWorld fresh;
@@ -170,6 +176,7 @@ int runBenchSuite(const BenchSuiteOptions& o) {
              o.time_limit > 0.0 ? fmt::format("{:g} s", o.time_limit) : "each scenario's");
   std::vector<Row> rows;
   std::vector<std::string> logs;
+  const InterruptScope interrupt;
   for (const Scenario& sc : scenarios) {
     BenchmarkVariant v{"QuasiStaticPRM", "defvol", sc.planner, {}, false};
     v.settings.threads = threadCount(o.threads);
@@ -181,15 +188,28 @@ int runBenchSuite(const BenchSuiteOptions& o) {
     const std::string started = utcTimestamp();
     const Stopwatch watch;
     const int held_up = planSeeds(sc, v, o);
+    if (v.runs.empty())
+      break;  // interrupted in its first run
     const std::string log = (fs::path(o.log_dir) / (sc.name + ".log")).string();
     if (auto ok = writeTextFile(log, benchmarkLog(sc, {v}, limit, watch.seconds(), started)); !ok)
       return badInput(ok.error().message);
     logs.push_back(log);
     rows.push_back(summarize(sc.name, v, limit, held_up));
+    if (InterruptScope::raised())
+      break;
+  }
+  if (rows.empty()) {
+    fmt::print(stderr, "defvol: interrupted before any run was complete; no log written\n");
+    return 1;
   }
   printTable(rows);
   fmt::print("wrote {} OMPL benchmark logs in {} (ompl_benchmark_statistics.py LOG -d bench.db)\n",
              logs.size(), o.log_dir);
+  if (InterruptScope::raised()) {
+    fmt::print(stderr,
+               "defvol: interrupted: the table and the logs hold the runs complete before it\n");
+    return 1;
+  }
   return 0;
 }
 

@@ -93,8 +93,12 @@ nlohmann::json printMeshFrames(const Scenario& sc) {
                  : fmt::format("; then the scenario's scale [{:g}, {:g}, {:g}]", ob.scale.x(),
                                ob.scale.y(), ob.scale.z());
     }
-    fmt::print("mesh {}: {}{}\n", file, describe(ob.mesh_frame), then);
+    const int flat = zeroAreaFaces(ob.mesh);
+    fmt::print("mesh {}: {}{}; {} triangles{}\n", file, describe(ob.mesh_frame), then,
+               ob.mesh.F.rows(), flat > 0 ? fmt::format(", {} of zero area (kept)", flat) : "");
     meshes.push_back({{"file", ob.mesh_path},
+                      {"triangles", ob.mesh.F.rows()},
+                      {"zero_area_triangles", flat},
                       {"frame", describe(ob.mesh_frame)},
                       {"unit", ob.mesh_frame.unit},
                       {"scale", {ob.scale.x(), ob.scale.y(), ob.scale.z()}}});
@@ -131,7 +135,7 @@ std::vector<Checked> checkAll(const Scenario& sc, const Lattice& lattice) {
 }
 
 int runCheck(const CheckOptions& o) {
-  Result<Scenario> loaded = loadScenario(o.scenario);
+  Result<Scenario> loaded = loadScenarioShowingProgress(o.scenario);
   if (!loaded)
     return badInput(loaded.error().message);
   const Scenario& sc = loaded.value();

@@ -5,6 +5,9 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+
+#include "scenario/scenario_loader.h"
 
 namespace defvol::app {
 
@@ -24,6 +27,9 @@ Runner addBenchRenderCommand(CLI::App& bench);
 
 /// One line on stderr, "defvol: error: ...", and the exit code for bad input.
 int badInput(const std::string& message);
+
+/// A scenario, with a line on stderr before and after each mesh that takes long to read.
+Result<Scenario> loadScenarioShowingProgress(const std::string& path);
 
 /// `--threads N` for the planning commands: threads checking roadmap edges. `threads` starts
 /// at 0, which threadCount() turns into every core; the plan does not depend on it.

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "app/render_options.h"
 #include "core/stopwatch.h"
 #include "output/figures.h"
@@ -42,7 +43,9 @@ std::optional<DensePath> planQuietly(const Scenario& sc, double time_limit, doub
   PlannerSettings settings = sc.planner;
   if (time_limit > 0.0)
     settings.time_limit = std::min(settings.time_limit, time_limit);
-  const PlanResult r = plan(sc.problem, world, settings);
+  PlanCallbacks callbacks;
+  callbacks.stop = &InterruptScope::flag();
+  const PlanResult r = plan(sc.problem, world, settings, callbacks);
   *seconds = r.report.seconds;
   if (r.report.status != PlanStatus::kSolved)
     return std::nullopt;
@@ -129,8 +132,8 @@ int runFigures(const FiguresOptions& o) {
   // Load everything first: a broken file is reported before anything is drawn or written.
   std::map<int, Scenario> scenarios;
   for (int fig : wanted) {
-    Result<Scenario> loaded =
-        loadScenario((fs::path(dir) / (std::string(kFigureFiles[fig - 3]) + ".yaml")).string());
+    Result<Scenario> loaded = loadScenarioShowingProgress(
+        (fs::path(dir) / (std::string(kFigureFiles[fig - 3]) + ".yaml")).string());
     if (!loaded)
       return badInput(loaded.error().message);
     scenarios.emplace(fig, std::move(loaded).value());
@@ -151,7 +154,16 @@ int runFigures(const FiguresOptions& o) {
   if (ec)
     return badInput("--out: cannot create the folder " + o.out + ": " + ec.message());
 
+  // Ctrl-C (or SIGTERM) stops after the figure being made, which is not written: the figures
+  // before it are whole files, and they stay.
+  const InterruptScope interrupt;
+  const auto interrupted = [] {
+    fmt::print(stderr, "defvol: interrupted; the figures written before it are kept\n");
+    return 1;
+  };
   for (auto& [fig, sc] : scenarios) {
+    if (InterruptScope::raised())
+      return interrupted();
     const Stopwatch watch;
     const Lattice lattice = Lattice::create(sc.problem.object).value();
     RenderOptions ro = applyRenderFlags(sc.render, o.flags);
@@ -169,6 +181,8 @@ int runFigures(const FiguresOptions& o) {
     }
     if (!spec)
       return badInput(spec.error().message);
+    if (InterruptScope::raised())
+      return interrupted();  // a planned figure would show a path cut short, or none
     const std::string file =
         (fs::path(o.out) / fmt::format("fig{}_{}.png", fig, kFigureFiles[fig - 3])).string();
     const render::Image image = drawFigure(renderer, sc, lattice, spec.value());

@@ -25,6 +25,13 @@ int badInput(const std::string& message) {
   return 2;
 }
 
+Result<Scenario> loadScenarioShowingProgress(const std::string& path) {
+  return loadScenario(path, [](const std::string& line) {
+    fmt::print(stderr, "{}\n", line);
+    std::fflush(stderr);
+  });
+}
+
 void addThreadsOption(CLI::App& cmd, int& threads) {
   cmd.add_option("--threads", threads,
                  "threads checking roadmap edges (default: every core); the path is the same "

@@ -12,6 +12,11 @@ namespace defvol::app {
 void PipeOptions::add(CLI::App& cmd) {
   cmd.add_option("--lattice", lattice, "masses along x (the pipe), y, z, as NXxNYxNZ")
       ->capture_default_str();
+  cmd.add_option("--max-masses", max_masses,
+                 "the most masses --lattice may have (the cap guards memory: 9 million took 6 GB "
+                 "and failed)")
+      ->capture_default_str()
+      ->check(CLI::Range(8LL, 1'000'000'000LL));
   auto* size_option = cmd.add_option("--size", size, "overall rest size length,width,height [m]")
                           ->capture_default_str();
   auto* spacing_option =
@@ -100,6 +105,7 @@ Result<PipeConstraint> parseConstraintDegrees(const std::string& text) {
 
 Result<LatticeSettings> PipeOptions::latticeSettings() const {
   LatticeSettings s;
+  s.max_masses = max_masses;
   auto dims = parseDims(lattice, "--lattice");
   if (!dims)
     return dims.error();

@@ -13,10 +13,11 @@
 namespace defvol::app {
 
 struct PipeOptions {
-  std::string lattice = "21x3x3";  ///< masses along x, y, z
-  std::string size = "1,0.1,0.1";  ///< overall rest size [m]
-  std::string spacing;             ///< or the spring lengths [m]
-  double youngs_modulus = 2e6;     ///< [Pa]
+  std::string lattice = "21x3x3";            ///< masses along x, y, z
+  long long max_masses = kDefaultMaxMasses;  ///< the lattice's cap
+  std::string size = "1,0.1,0.1";            ///< overall rest size [m]
+  std::string spacing;                       ///< or the spring lengths [m]
+  double youngs_modulus = 2e6;               ///< [Pa]
   double poisson_ratio = 0.3;
   double lambda = 0.0, mu = 0.0;  ///< Lamé constants instead of (E, ν), when both set
   bool lame_given = false;

@@ -21,7 +21,7 @@ struct PlanOptions {
 };
 
 int runPlan(const PlanOptions& o, const CLI::App& cmd) {
-  Result<Scenario> loaded = loadScenario(o.scenario);
+  Result<Scenario> loaded = loadScenarioShowingProgress(o.scenario);
   if (!loaded)
     return badInput(loaded.error().message);
   const Scenario& sc = loaded.value();

@@ -110,7 +110,7 @@ int runRender(const RenderCommandOptions& o) {
                     " does not name its scenario file (written by an older defvol?); pass "
                     "--scenario FILE");
   }
-  Result<Scenario> loaded = loadScenario(scenario_file);
+  Result<Scenario> loaded = loadScenarioShowingProgress(scenario_file);
   if (!loaded) {
     return badInput(loaded.error().message + (o.scenario.empty()
                                                   ? " (the scenario named in " + o.path_json +
@@ -150,7 +150,7 @@ int runRun(const RunOptions& o, const CLI::App& cmd) {
     scenario_file = (fs::path(dir) / "cable_frame.yaml").string();
     fmt::print("no scenario given: running the built-in default, {}\n", scenario_file);
   }
-  Result<Scenario> loaded = loadScenario(scenario_file);
+  Result<Scenario> loaded = loadScenarioShowingProgress(scenario_file);
   if (!loaded)
     return badInput(loaded.error().message);
   const Scenario& sc = loaded.value();

@@ -50,13 +50,17 @@ PlanningProblem variantProblem(const Scenario& sc, const BenchmarkVariant& v) {
   return problem;
 }
 
-PlanResult planRun(const Scenario& sc, BenchmarkVariant& v, std::uint64_t seed) {
+PlanResult planRun(const Scenario& sc, BenchmarkVariant& v, std::uint64_t seed,
+                   const std::atomic<bool>* stop) {
   PlannerSettings s = v.settings;
   s.seed = seed;
   CollisionWorld world;
   addObstacles(sc, world);
-  PlanResult r = plan(variantProblem(sc, v), world, s);
-  v.runs.push_back({seed, r.report});
+  PlanCallbacks callbacks;
+  callbacks.stop = stop;
+  PlanResult r = plan(variantProblem(sc, v), world, s, callbacks);
+  if (r.report.status != PlanStatus::kInterrupted)
+    v.runs.push_back({seed, r.report});
   return r;
 }
 

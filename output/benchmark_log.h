@@ -3,6 +3,7 @@
 // benchmark log they write (the format ompl_benchmark_statistics.py reads into a Planner Arena
 // database).
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -31,7 +32,9 @@ PlanningProblem variantProblem(const Scenario& scenario, const BenchmarkVariant&
 
 /// One run of the variant with this seed, in a fresh world of the scenario's obstacles; its
 /// report is appended to variant.runs.
-PlanResult planRun(const Scenario& scenario, BenchmarkVariant& variant, std::uint64_t seed);
+/// An interrupted run (stop raised, e.g. by Ctrl-C) is returned but not kept: it measured nothing.
+PlanResult planRun(const Scenario& scenario, BenchmarkVariant& variant, std::uint64_t seed,
+                   const std::atomic<bool>* stop = nullptr);
 
 /// A run's time, counting an unsolved run at the time limit (so statistics that include one are
 /// lower bounds).

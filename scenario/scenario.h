@@ -17,6 +17,7 @@
 #include "sim/fixed_masses.h"
 #include "sim/lattice.h"
 #include "sim/mesh_frame.h"
+#include "sim/mesh_import.h"
 #include "sim/pipe_constraint.h"
 #include "sim/shape_checks.h"
 #include "sim/triangle_mesh.h"
@@ -78,6 +79,16 @@ struct ShapeCase {
   SourceLocation where;
 };
 
+/// How much a scenario may ask for before it is refused (key `caps`; the masses' cap is the
+/// object's, LatticeSettings::max_masses). Each default guards against minutes of silence or
+/// gigabytes of memory: 100 001 boxes or a 2-million-triangle floor gave no answer in minutes.
+/// A scenario that needs more raises them.
+struct ResourceCaps {
+  long obstacles = 10000;
+  long triangles = 1'000'000;                        ///< over all the meshes
+  std::uintmax_t mesh_bytes = kDefaultMaxMeshBytes;  ///< per mesh file
+};
+
 struct Scenario {
   enum class Kind { kPlan, kShapes };
   Kind kind = Kind::kPlan;
@@ -86,6 +97,7 @@ struct Scenario {
   /// The object, its limits and margin, the anchor; for kPlan also the start, goal and bounds.
   PlanningProblem problem;
   std::vector<Obstacle> obstacles;
+  ResourceCaps caps;
   // kPlan
   SourceLocation start_where, goal_where;
   PlannerSettings planner;

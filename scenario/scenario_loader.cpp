@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/input_file.h"
+#include "core/stopwatch.h"
 #include "core/units.h"
 #include "planning/planner_algorithms.h"
 #include "scenario/yaml_fields.h"
@@ -88,7 +89,7 @@ Eigen::Vector3d positiveTriple(const Field& field, const std::string& expected,
 
 // ---- object and limits ------------------------------------------------------------------------
 
-LatticeSettings readObject(const Field& field) {
+LatticeSettings readObject(const Field& field, long long max_masses) {
   const Fields f(field, {"lattice", "size", "spacing", "material", "zeta", "model"});
   LatticeSettings s;
   const Field dims = f.get("lattice");
@@ -99,9 +100,11 @@ LatticeSettings readObject(const Field& field) {
     dims.fail("got a list of " + std::to_string(items.size()), "[nx, ny, nz], like [21, 3, 3]");
   for (int a = 0; a < 3; ++a)
     s.dims[a] = static_cast<int>(items[a].integer(2, 10000));
+  s.max_masses = max_masses;
   const long long masses = 1LL * s.dims[0] * s.dims[1] * s.dims[2];
-  if (masses > 1000000)
-    dims.fail(std::to_string(masses) + " masses is too many", "at most 1000000 masses");
+  if (masses > max_masses)
+    dims.fail(std::to_string(masses) + " masses, above the cap of " + std::to_string(max_masses),
+              "fewer masses per axis, or a higher cap (caps.masses)");
 
   const std::string extent = f.oneOf({"size", "spacing"});
   const Eigen::Vector3d ext =
@@ -152,7 +155,8 @@ void readLimits(const Field& field, Scenario& sc) {
 
 // ---- obstacles --------------------------------------------------------------------------------
 
-Obstacle readObstacle(const Field& field, const fs::path& folder) {
+Obstacle readObstacle(const Field& field, const fs::path& folder, const ResourceCaps& caps,
+                      const LoadProgress& progress) {
   const Fields f(field, {"name", "mesh", "scale", "box", "sphere", "cylinder", "position", "rpy",
                          "quaternion", "colour", "opacity"});
   Obstacle o;
@@ -197,7 +201,18 @@ Obstacle readObstacle(const Field& field, const fs::path& folder) {
                     fs::absolute(resolved).lexically_normal().string() + ")" + hint,
                 "a path relative to the scenario file");
     }
-    Result<ImportedMesh> mesh = loadMesh(o.mesh_path);
+    std::error_code size_error;
+    const std::uintmax_t bytes = fs::file_size(o.mesh_path, size_error);
+    const bool long_load = progress && !size_error && bytes >= kLongMeshBytes;
+    if (long_load)
+      progress("reading mesh " + relative.string() + " (" + std::to_string(bytes >> 20) +
+               " MB) ...");
+    const Stopwatch watch;
+    Result<ImportedMesh> mesh = loadMesh(o.mesh_path, caps.mesh_bytes);
+    if (long_load && mesh)
+      progress("read mesh " + relative.string() + ": " +
+               std::to_string(mesh.value().mesh.F.rows()) + " triangles in " +
+               std::to_string(static_cast<int>(std::lround(watch.seconds()))) + " s");
     if (!mesh)
       file.fail(mesh.error().message, "an OBJ, STL, PLY, COLLADA or glTF file with triangles");
     o.mesh = std::move(mesh.value().mesh);
@@ -231,26 +246,42 @@ Obstacle readObstacle(const Field& field, const fs::path& folder) {
   return o;
 }
 
-/// The obstacle list, within what the collision world handles in reasonable time: a world of
-/// 100 001 boxes, or a 2-million-triangle floor, gave no answer in minutes.
-std::vector<Obstacle> readObstacles(const Field& list, const fs::path& folder) {
-  constexpr size_t kMostObstacles = 10000;
-  constexpr long kMostTriangles = 1'000'000;
+/// The obstacle list, within the caps (what the collision world handles in reasonable time).
+std::vector<Obstacle> readObstacles(const Field& list, const fs::path& folder,
+                                    const ResourceCaps& caps, const LoadProgress& progress) {
   const std::vector<Field> items = list.items();
-  if (items.size() > kMostObstacles)
-    list.fail(std::to_string(items.size()) + " obstacles are too many",
-              "at most 10000 obstacles (merge small ones into one mesh)");
+  if (static_cast<long>(items.size()) > caps.obstacles)
+    list.fail(std::to_string(items.size()) + " obstacles, above the cap of " +
+                  std::to_string(caps.obstacles),
+              "fewer (merge small ones into one mesh), or a higher cap (caps.obstacles)");
   std::vector<Obstacle> obstacles;
   long triangles = 0;
   for (const Field& o : items) {
-    obstacles.push_back(readObstacle(o, folder));
+    obstacles.push_back(readObstacle(o, folder, caps, progress));
     triangles += static_cast<long>(obstacles.back().mesh.F.rows());
-    if (triangles > kMostTriangles)
-      o.fail("the meshes so far hold " + std::to_string(triangles) + " triangles, too many",
-             "at most 1000000 triangles in all (decimate the mesh, e.g. with Blender's Decimate "
-             "modifier or meshlab)");
+    if (triangles > caps.triangles)
+      o.fail("the meshes so far hold " + std::to_string(triangles) +
+                 " triangles, above the cap of " + std::to_string(caps.triangles),
+             "fewer (decimate the mesh, e.g. with Blender's Decimate modifier or meshlab), or a "
+             "higher cap (caps.triangles)");
   }
   return obstacles;
+}
+
+/// The resource caps a scenario raises (or lowers); the masses' cap goes to the object.
+ResourceCaps readCaps(const Field& field, long long& max_masses) {
+  const Fields f(field, {"masses", "obstacles", "triangles", "mesh_megabytes"});
+  ResourceCaps caps;
+  if (f.has("masses"))
+    max_masses = f.get("masses").integer(8, 1'000'000'000);
+  if (f.has("obstacles"))
+    caps.obstacles = static_cast<long>(f.get("obstacles").integer(1, 100'000'000));
+  if (f.has("triangles"))
+    caps.triangles = static_cast<long>(f.get("triangles").integer(1, 1'000'000'000));
+  if (f.has("mesh_megabytes"))
+    caps.mesh_bytes = static_cast<std::uintmax_t>(f.get("mesh_megabytes").integer(1, 1'000'000))
+                      << 20;
+  return caps;
 }
 
 // ---- configurations and bounds ----------------------------------------------------------------
@@ -548,11 +579,11 @@ std::string readName(const Field& field) {
   return name;
 }
 
-Scenario readScenario(const Field& root, const std::string& path) {
+Scenario readScenario(const Field& root, const std::string& path, const LoadProgress& progress) {
   if (!root.node().IsDefined() || root.node().IsNull())
     root.fail("the file is empty", "a scenario mapping (see scenarios/README.md)");
-  const Fields f(root, {"name", "description", "kind", "object", "limits", "anchor", "obstacles",
-                        "start", "goal", "bounds", "planner", "shapes", "render"});
+  const Fields f(root, {"name", "description", "kind", "caps", "object", "limits", "anchor",
+                        "obstacles", "start", "goal", "bounds", "planner", "shapes", "render"});
   Scenario sc;
   sc.path = path;
   sc.name = f.has("name") ? readName(f.get("name")) : fs::path(path).stem().string();
@@ -562,7 +593,10 @@ Scenario readScenario(const Field& root, const std::string& path) {
     sc.kind = f.get("kind").word({"plan", "shapes"}) == "plan" ? Scenario::Kind::kPlan
                                                                : Scenario::Kind::kShapes;
 
-  sc.problem.object = readObject(f.get("object"));
+  long long max_masses = kDefaultMaxMasses;
+  if (f.has("caps"))
+    sc.caps = readCaps(f.get("caps"), max_masses);
+  sc.problem.object = readObject(f.get("object"), max_masses);
   Result<Lattice> lattice = Lattice::create(sc.problem.object);
   if (!lattice)
     f.get("object").fail(lattice.error().message);
@@ -571,7 +605,7 @@ Scenario readScenario(const Field& root, const std::string& path) {
 
   const fs::path folder = fs::path(path).parent_path();
   if (f.has("obstacles"))
-    sc.obstacles = readObstacles(f.get("obstacles"), folder);
+    sc.obstacles = readObstacles(f.get("obstacles"), folder, sc.caps, progress);
   if (f.has("render"))
     readRender(f.get("render"), sc.render);
 
@@ -608,10 +642,11 @@ Scenario readScenario(const Field& root, const std::string& path) {
 
 }  // namespace
 
-Result<Scenario> parseScenario(const std::string& text, const std::string& path) {
+Result<Scenario> parseScenario(const std::string& text, const std::string& path,
+                               const LoadProgress& progress) {
   try {
     const Field root = parseYaml(text, &path);
-    return readScenario(root, path);
+    return readScenario(root, path, progress);
   } catch (const YamlError& e) {
     return Error{e.what()};
   } catch (const YAML::Exception& e) {
@@ -621,11 +656,11 @@ Result<Scenario> parseScenario(const std::string& text, const std::string& path)
   }
 }
 
-Result<Scenario> loadScenario(const std::string& path) {
+Result<Scenario> loadScenario(const std::string& path, const LoadProgress& progress) {
   Result<std::string> text = readInputFile(path, "scenario file", kMaxScenarioBytes);
   if (!text)
     return text.error();
-  return parseScenario(text.value(), path);
+  return parseScenario(text.value(), path, progress);
 }
 
 }  // namespace defvol

@@ -166,11 +166,14 @@ struct CollisionWorld::Impl {
       any_closed = any_closed || (obstacles[i].closed && (only < 0 || int(i) == only));
     if (!any_closed)
       return false;
-    // Directions unlikely to graze an edge or a vertex of a hand-made mesh.
+    // Directions unlikely to graze an edge or a vertex of a hand-made mesh, and no two alike in
+    // any ratio of two components: a ray travelling in a plane through an axis-aligned edge
+    // grazes it wherever it starts on that plane, so two rays with one ratio graze together
+    // (two with x:z near 1 both grazed the edge of flat_slot's slot from a point inside it).
     static const std::array<Eigen::Vector3d, 3> kDirections = {
         Eigen::Vector3d(0.5901, 0.5519, 0.5893).normalized(),
-        Eigen::Vector3d(-0.6133, 0.4871, -0.6219).normalized(),
-        Eigen::Vector3d(0.3371, -0.8793, 0.3363).normalized()};
+        Eigen::Vector3d(-0.2113, 0.8612, -0.3622).normalized(),
+        Eigen::Vector3d(0.7374, -0.2219, -0.6380).normalized()};
     std::vector<int> odd(obstacles.size(), 0);
     for (const Eigen::Vector3d& dir : kDirections) {
       const std::vector<bool> parity = crossingParity(p, dir, only);
@@ -349,9 +352,11 @@ std::vector<double> CollisionWorld::clearances(double max_distance) {
                      : Eigen::Vector3d::Zero();
   for (size_t i = 0; i < out.size(); ++i) {
     const double reported = result.min[i];
-    const bool inside = w.X.rows() > 0 && w.insideClosedMesh(mass0, static_cast<int>(i));
-    out[i] = !std::isfinite(reported) ? (inside ? -max_distance : max_distance)
-                                      : std::min(reported + max_distance, max_distance);
+    const double distance =
+        std::isfinite(reported) ? std::min(reported + max_distance, max_distance) : max_distance;
+    const bool inside =
+        distance > 0.0 && w.X.rows() > 0 && w.insideClosedMesh(mass0, static_cast<int>(i));
+    out[i] = inside ? -distance : distance;
   }
   return out;
 }
@@ -359,10 +364,14 @@ std::vector<double> CollisionWorld::clearances(double max_distance) {
 double CollisionWorld::clearance(double max_distance) {
   assert(max_distance > 0.0);
   const double reported = impl_->minReported(max_distance);
-  const bool inside = impl_->insideClosedMesh();
-  if (!std::isfinite(reported))
-    return inside ? -max_distance : max_distance;
-  return std::min(reported + max_distance, max_distance);
+  const double distance =
+      std::isfinite(reported) ? std::min(reported + max_distance, max_distance) : max_distance;
+  // Apart from every surface the lattice is wholly inside a closed mesh or wholly outside, and
+  // one mass tells which, as inCollision() asks: near a surface is not outside (a pipe inside a
+  // solid, near its face, is in collision), so the two agree that clearance() <= margin exactly
+  // when inCollision(margin). (They did not, and a rigid motion certified by clearance() failed
+  // the path's check by inCollision().)
+  return distance > 0.0 && impl_->insideClosedMesh() ? -distance : distance;
 }
 
 }  // namespace defvol

@@ -42,8 +42,9 @@ class CollisionWorld {
 
   /// Is any cell closer than margin ≥ 0 to an obstacle, overlapping it, or inside a closed mesh?
   bool inCollision(double margin = 0.0);
-  /// The smallest distance between a cell and an obstacle [m], negative for penetration depth,
-  /// and at most max_distance (returned when nothing is nearer).
+  /// The smallest distance between a cell and an obstacle [m], negative for penetration depth or
+  /// inside a closed mesh, and at most max_distance (returned when nothing is nearer). For any
+  /// max_distance > margin: clearance(max_distance) <= margin exactly when inCollision(margin).
   double clearance(double max_distance);
   /// clearance(max_distance) per obstacle, in the order they were added (#obstacles).
   std::vector<double> clearances(double max_distance);

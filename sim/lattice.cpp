@@ -86,11 +86,12 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
                    formatNumber(s.spacing[a])};
     }
   }
-  // The scenario loader's cap too: at 9 million masses the solver's set-up ran out of memory
-  // after 6 GB.
-  constexpr long long kMostMasses = 1'000'000;
-  if (static_cast<long long>(s.dims[0]) * s.dims[1] * s.dims[2] > kMostMasses) {
-    return Error{"lattice has more than a million masses; use fewer masses per axis"};
+  if (const long long masses = static_cast<long long>(s.dims[0]) * s.dims[1] * s.dims[2];
+      masses > s.max_masses) {
+    return Error{"lattice has " + std::to_string(masses) + " masses, above the cap of " +
+                 std::to_string(s.max_masses) +
+                 "; use fewer masses per axis, or raise the cap (scenario key caps.masses, "
+                 "option --max-masses)"};
   }
   if (auto m = materialFromLame(s.material.lambda, s.material.mu); !m)
     return m.error();

@@ -51,6 +51,9 @@ enum class ExtraBending {
   kScaled,
 };
 
+/// The default cap on a lattice's masses.
+constexpr long long kDefaultMaxMasses = 1'000'000;
+
 struct LatticeSettings {
   std::array<int, 3> dims{21, 3, 3};                ///< masses along x (the pipe), y, z; each ≥ 2
   std::array<double, 3> spacing{0.05, 0.05, 0.05};  ///< rest spring lengths lx, ly, lz [m]
@@ -59,6 +62,9 @@ struct LatticeSettings {
   AngularSpringSet angular_springs = AngularSpringSet::kOppositeQuadrants;  ///< Eq. 10's angles
   ExtraBending extra_bending = ExtraBending::kScaled;  ///< Eq. 11's weight and form
   double extra_bending_factor = 1.0;  ///< β of ExtraBending::kScaled (dimensionless), ≥ 0
+  /// Lattice::create refuses more masses than this (scenario key caps.masses, --max-masses):
+  /// at 9 million the solver's set-up ran out of memory after 6 GB.
+  long long max_masses = kDefaultMaxMasses;
 
   /// The paper's model exactly: its angular spring set and Eq. 11 in bare joules.
   static LatticeSettings paper();

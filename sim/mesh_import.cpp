@@ -4,6 +4,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cctype>
@@ -36,6 +37,19 @@ bool isClosed(const TriangleMesh& mesh) {
     if (count != 2)
       return false;
   return true;
+}
+
+int zeroAreaFaces(const TriangleMesh& mesh) {
+  int count = 0;
+  for (int f = 0; f < mesh.F.rows(); ++f) {
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)),
+                          c = mesh.V.row(mesh.F(f, 2));
+    const Eigen::Vector3d u = b - a, v = c - a;
+    // Twice the area against the longer edge squared: zero for collinear corners.
+    if (u.cross(v).norm() <= 1e-12 * std::max(u.squaredNorm(), v.squaredNorm()))
+      ++count;
+  }
+  return count;
 }
 
 namespace {
@@ -213,17 +227,16 @@ Result<Triangles> fromBytes(const std::string& b) {
 
 }  // namespace
 
-Result<ImportedMesh> loadMesh(const std::string& path) {
+Result<ImportedMesh> loadMesh(const std::string& path, std::uintmax_t max_bytes) {
   if (!std::filesystem::is_regular_file(path)) {
     return Error{"mesh file " + path + " does not exist (paths are relative to the scenario file)"};
   }
-  // A million triangles (the scenario's cap) take well under this in any format assimp reads.
-  constexpr std::uintmax_t kMostBytes = std::uintmax_t{256} << 20;
   std::error_code ec;
-  if (const std::uintmax_t bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMostBytes)
-    return Error{"mesh " + path + " is " + std::to_string(bytes >> 20) +
-                 " MB, more than the 256 MB defvol reads; decimate it (e.g. Blender's Decimate "
-                 "modifier)"};
+  if (const std::uintmax_t bytes = std::filesystem::file_size(path, ec); !ec && bytes > max_bytes)
+    return Error{"mesh " + path + " is " + std::to_string(bytes) + " bytes, above the cap of " +
+                 std::to_string(max_bytes) +
+                 " bytes; decimate it (e.g. Blender's Decimate modifier), or raise the cap "
+                 "(scenario key caps.mesh_megabytes)"};
   Result<MeshFrame> frame = statedFrame(path);
   if (!frame)
     return frame.error();

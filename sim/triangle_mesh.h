@@ -14,4 +14,8 @@ struct TriangleMesh {
 /// "inside the mesh" mean something.
 bool isClosed(const TriangleMesh& mesh);
 
+/// Faces whose area is zero to round-off (collinear corners): they have no surface, and `check`
+/// counts them, since a mesh exporter that leaves them may leave other damage.
+int zeroAreaFaces(const TriangleMesh& mesh);
+
 }  // namespace defvol

@@ -382,15 +382,32 @@ TEST(Cli, CheckOnAnOmplAppSceneReadsColladaOrPointsAtTheCopyScript) {
       << r.out;
 }
 
-/// Starts defvol with args in the background, its output to /dev/null; its pid (or -1).
-pid_t spawn(const std::vector<std::string>& args) {
+// A mesh that takes long to read says so before and after (here 9 MB, mostly a comment).
+TEST(Cli, ALargeMeshShowsItsLoadOnStderr) {
+  const auto dir = scratch("large_mesh");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "big.obj") << "# " << std::string(9 << 20, 'x')
+                                 << "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::string text = slurp(std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml");
+  text.replace(text.find("obstacles:"), 10, "obstacles:\n  - {mesh: big.obj, position: [0, 3, 0]}");
+  std::ofstream(dir / "large.yaml") << text;
+  const CliRun r = run("check " + (dir / "large.yaml").string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("reading mesh big.obj (9 MB) ..."), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("read mesh big.obj: 1 triangles in"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 triangles"), std::string::npos);
+}
+
+/// Starts defvol with args in the background, its output to `output` (stdout and stderr); its
+/// pid (or -1).
+pid_t spawn(const std::vector<std::string>& args, const std::string& output = "/dev/null") {
   std::vector<char*> argv = {const_cast<char*>(DEFVOL_BINARY)};
   for (const std::string& a : args)
     argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
-    const int devnull = open("/dev/null", O_WRONLY);
+    const int devnull = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(devnull, 1);
     dup2(devnull, 2);
     execv(DEFVOL_BINARY, argv.data());
@@ -420,6 +437,87 @@ TEST(Cli, PlanInterruptedStopsCleanlyAndStillReports) {
   }
 }
 
+/// Waits up to `seconds` for `text` to appear in the file; whether it did.
+bool waitForText(const std::filesystem::path& file, const std::string& text, double seconds) {
+  for (int i = 0; i < seconds * 100; ++i) {
+    if (std::filesystem::exists(file) && slurp(file).find(text) != std::string::npos)
+      return true;
+    usleep(10000);
+  }
+  return false;
+}
+
+/// Sends sig to pid and waits; its exit code, or -1 when it died by a signal.
+int interruptAndWait(pid_t pid, int sig) {
+  kill(pid, sig);
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status))
+    return -1;
+  return WEXITSTATUS(status);
+}
+
+/// The names in a folder that end in .tmp (a half-written file).
+std::vector<std::string> temporariesIn(const std::filesystem::path& dir) {
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.path().extension() == ".tmp")
+      left.push_back(e.path().string());
+  return left;
+}
+
+// Ctrl-C or SIGTERM during a benchmark: it stops, prints the table of the seeds complete before
+// it and writes their log (the seed under way dropped from every variant), exit 1.
+TEST(Cli, BenchInterruptedKeepsTheCompleteSeeds) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const auto out = scratch("bench_interrupted_" + std::to_string(sig));
+    std::filesystem::create_directories(out);
+    const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
+    const auto log = out / "bench.log", printed = out / "stdout.txt";
+    const pid_t pid = spawn(
+        {"bench", "plan", scenario, "--runs", "1000", "--threads", "1", "--log", log.string()},
+        printed.string());
+    ASSERT_GE(pid, 0);
+    const bool two = waitForText(printed, "seed 2 ", 120.0);
+    const int code = interruptAndWait(pid, sig);
+    ASSERT_TRUE(two) << slurp(printed);
+    EXPECT_EQ(code, 1) << slurp(printed);
+    const std::string text = slurp(printed);
+    EXPECT_NE(text.find("interrupted: kept the"), std::string::npos) << text;
+    EXPECT_NE(text.find("the table and the log hold the"), std::string::npos) << text;
+    ASSERT_TRUE(std::filesystem::exists(log));
+    EXPECT_NE(slurp(log).find("runs"), std::string::npos);
+    EXPECT_TRUE(temporariesIn(out).empty());
+  }
+}
+
+// Ctrl-C during `figures`: the figures written before it stay, the one being made (here Fig. 6,
+// planning a sealed goal) is not written, exit 1.
+TEST(Cli, FiguresInterruptedKeepTheFiguresWritten) {
+  const auto dir = scratch("figures_interrupted_scenarios"), out = scratch("figures_interrupted");
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(std::string(SCENARIO_DIR) + "/plate_poke.yaml",
+                             dir / "plate_poke.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::string sealed = slurp(std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml");
+  sealed.replace(sealed.find("time_limit: 3"), 13, "time_limit: 600");
+  std::ofstream(dir / "l_hole.yaml") << sealed;
+  const auto printed = out.string() + ".txt";
+  const pid_t pid = spawn({"figures", "--out", out.string(), "--only", "3,6", "--scenarios",
+                           dir.string(), "--width", "64", "--height", "48"},
+                          printed);
+  ASSERT_GE(pid, 0);
+  const bool planning = waitForText(printed, "Fig. 6: planning", 60.0);
+  usleep(500000);
+  const int code = interruptAndWait(pid, SIGINT);
+  ASSERT_TRUE(planning) << slurp(printed);
+  EXPECT_EQ(code, 1) << slurp(printed);
+  EXPECT_TRUE(std::filesystem::exists(out / "fig3_plate_poke.png"));
+  EXPECT_FALSE(std::filesystem::exists(out / "fig6_l_hole.png"));
+  EXPECT_TRUE(temporariesIn(out).empty());
+  EXPECT_NE(slurp(printed).find("interrupted; the figures written before it are kept"),
+            std::string::npos);
+}
+
 // Ctrl-C or SIGTERM while frames are written: no frame (and no .tmp) is left, and the exit is
 // an interrupted plan's, 1.
 TEST(Cli, RenderInterruptedRemovesTheFramesItWrote) {
@@ -444,6 +542,36 @@ TEST(Cli, RenderInterruptedRemovesTheFramesItWrote) {
       ADD_FAILURE() << "left behind: " << e.path();
     EXPECT_FALSE(std::filesystem::exists(out / "snapshots.png"));
   }
+}
+
+// The output folder turned read-only mid-run (a real tmpfs remounted read-only while the plan
+// runs): one clear error with the system's reason, exit 2, no file left. Needs root.
+TEST(Cli, AReadOnlyOutputFolderMidRunLeavesNoPartialFilesAndSaysWhy) {
+  const auto mount_point = scratch("read_only");
+  std::filesystem::create_directories(mount_point);
+  if (std::system(
+          ("mount -t tmpfs -o size=8m tmpfs " + mount_point.string() + " 2>/dev/null").c_str()) !=
+      0)
+    GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  const auto out = mount_point / "out", printed = scratch("read_only.txt");
+  const pid_t pid = spawn({"plan", std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml",
+                           "--out", out.string(), "--time-limit", "4"},
+                          printed.string());
+  for (int i = 0; i < 500 && !std::filesystem::exists(out); ++i)
+    usleep(10000);
+  const bool remounted = std::system(("mount -o remount,ro " + mount_point.string()).c_str()) == 0;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::vector<std::string> left;
+  if (std::filesystem::exists(out))
+    for (const auto& e : std::filesystem::directory_iterator(out))
+      left.push_back(e.path().filename().string());
+  std::system(("umount " + mount_point.string()).c_str());
+  ASSERT_TRUE(remounted);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2) << slurp(printed);
+  EXPECT_NE(slurp(printed).find("Read-only file system"), std::string::npos) << slurp(printed);
+  EXPECT_TRUE(left.empty()) << "left behind: " << left.front();
 }
 
 // A full disk mid-run (a real 512 kB tmpfs; small_post's path.json is about 1 MB): one clear
@@ -705,7 +833,10 @@ TEST(Cli, HostileInputsEndInOneLineAndExit2NeverAnAbortOrAHang) {
            {"minimize --constraint 1e300,0,0,0,0", "over a thousand times the object's length"},
            {"minimize --constraint 0.8,0,0,1e12,0", "theta is 1e+12 degrees"},
            {"minimize --constraint 0.8,0,0,0,95", "phi is 95 degrees"},
-           {"minimize --lattice 1000000x3x3", "more than a million masses"},
+           {"minimize --lattice 1000000x3x3",
+            "9000000 masses, above the cap of 1000000; use fewer masses per axis, or raise the "
+            "cap (scenario key caps.masses, option --max-masses)"},
+           {"minimize --lattice 5x3x3 --max-masses 44", "45 masses, above the cap of 44"},
            {"render " + dir.string() + small + " --out " + out.string(), "is a directory"},
            {"render " + fifo.string() + small + " --out " + out.string(), "is a FIFO"},
            {"render " + huge.string() + small + " --out " + out.string(), "not valid JSON"},

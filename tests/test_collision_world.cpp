@@ -117,6 +117,38 @@ TEST(CollisionWorld, InsideAClosedMeshCollides) {
   EXPECT_NEAR(world.clearance(10.0), 3.0, kTol);
 }
 
+// Inside a closed mesh near its face, a clearance that reaches the face is still an inside one:
+// negative, as inCollision says (it was the distance to the face, and a motion certified by it
+// broke the path's check). Outside near the face, the distance; both queries agree at any cap.
+TEST(CollisionWorld, ClearanceAgreesWithInCollisionNearTheInsideOfAClosedMesh) {
+  const Lattice lattice = cube();
+  CollisionWorld world;
+  world.addMesh(boxMesh(2.0), at(0, 0, 0));
+  world.setLattice(lattice);
+  const Eigen::Vector3d extent = lattice.rest().colwise().maxCoeff().transpose();
+  for (const double cap : {0.06, 0.5, 10.0}) {
+    SCOPED_TRACE("cap " + std::to_string(cap));
+    world.updateLattice(lattice.rest(), at(2.0 - extent.x() - 0.05, 0, 0));  // 5 cm from +x inside
+    EXPECT_TRUE(world.inCollision(0.01));
+    EXPECT_NEAR(world.clearance(cap), -0.05, kTol);
+    EXPECT_NEAR(world.clearances(cap)[0], -0.05, kTol);
+    world.updateLattice(lattice.rest(), at(2.05, 0, 0));  // 5 cm from +x outside
+    EXPECT_FALSE(world.inCollision(0.01));
+    EXPECT_NEAR(world.clearance(cap), 0.05, kTol);
+  }
+}
+
+// A point inside flat_slot's slot (free space) from which two rays of an earlier set grazed
+// the slot's edge, both counting a crossing twice: it was "inside" the wall, and a plan failed
+// its own check. Every ray's parity may fail near an edge; the majority of three must not.
+TEST(CollisionWorld, APointInASlotNearItsEdgeIsNotInsideTheWall) {
+  const Result<ImportedMesh> wall = loadMesh(std::string(ASSET_DIR) + "/slot_wall.obj");
+  ASSERT_TRUE(wall.ok());
+  CollisionWorld world;
+  world.addMesh(wall.value().mesh, Eigen::Isometry3d::Identity());
+  EXPECT_NEAR(world.pointClearance({0.033911, 0.089140, 0.018908}, 1.0), 0.0161, 1e-3);
+}
+
 TEST(CollisionWorld, PointClearance) {
   for (const bool mesh : {false, true}) {
     SCOPED_TRACE(mesh ? "box mesh" : "box primitive");

@@ -119,5 +119,16 @@ TEST(MeshFrames, AnUnknownUpAxisIsAnError) {
       << m.error().message;
 }
 
+// Real meshes hold faces of zero area (OMPL.app's cubicles 16, its Twistycool 2): counted for
+// `check`, not refused. Collinear corners count, however long the edges; a thin sliver does not.
+TEST(MeshFaces, ZeroAreaFacesAreCounted) {
+  TriangleMesh m;
+  m.V.resize(5, 3);
+  m.V << 0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 1, 0, 1e3, 1e-6, 0;
+  m.F.resize(3, 3);
+  m.F << 0, 1, 2, 0, 1, 3, 0, 2, 4;
+  EXPECT_EQ(zeroAreaFaces(m), 1);
+}
+
 }  // namespace
 }  // namespace defvol

@@ -95,8 +95,72 @@ obstacles:
     text += "  - {box: [0.01, 0.01, 0.01], position: [" + std::to_string(i) + ", 5, 5]}\n";
   const Result<Scenario> r = parseScenario(text, "many.yaml");
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("obstacles: 10001 obstacles are too many"), std::string::npos)
+  EXPECT_NE(r.error().message.find("obstacles: 10001 obstacles, above the cap of 10000; expected "
+                                   "fewer (merge small ones into one mesh), or a higher cap "
+                                   "(caps.obstacles)"),
+            std::string::npos)
       << r.error().message;
+  // A scenario that needs more says so.
+  const Result<Scenario> raised = parseScenario("caps: {obstacles: 10001}\n" + text, "many.yaml");
+  EXPECT_TRUE(raised.ok()) << raised.error().message;
+}
+
+// Every cap refuses at its key with the cap and the key that raises it, and a scenario that
+// sets the key higher is read: the masses, the triangles over all meshes, a mesh file's bytes.
+TEST(BrokenScenarios, CapsSayWhatTheyAreAndTheKeyThatRaisesThem) {
+  const std::string rest = R"(
+object: {lattice: [6, 3, 3], spacing: [0.05, 0.02, 0.02], material: {young: 1.0e6, poisson: 0.3}}
+start: {constraint: rest, position: [0, 0, 0]}
+goal: {constraint: rest, position: [0.5, 0, 0]}
+bounds:
+  constraint: {x: [0.1, 0.3], y: [-0.1, 0.1], z: [-0.1, 0.1], theta: [-90, 90], phi: [-45, 45]}
+  position: {min: [-1, -1, -1], max: [1, 1, 1]}
+obstacles:
+  - {mesh: )" + std::string(SCENARIO_DIR) +
+                           R"(/../assets/l_hole_block.obj, position: [0, 3, 0]}
+  - {mesh: )" + std::string(SCENARIO_DIR) +
+                           R"(/../assets/l_hole_block.obj, position: [0, 6, 0]}
+)";
+  const Result<Scenario> plain = parseScenario(rest, "caps.yaml");
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  const long block = static_cast<long>(plain.value().obstacles[0].mesh.F.rows());
+  const struct {
+    std::string caps, expected;
+  } cases[] = {
+      {"{masses: 53}",
+       "2:19: object.lattice: 54 masses, above the cap of 53; expected fewer "
+       "masses per axis, or a higher cap (caps.masses)"},
+      {"{triangles: " + std::to_string(2 * block - 1) + "}",
+       "10:5: obstacles[1]: the meshes so far hold " + std::to_string(2 * block) +
+           " triangles, above the cap of " + std::to_string(2 * block - 1) +
+           "; expected fewer (decimate the mesh"},
+      {"{obstacles: 1}", "9:3: obstacles: 2 obstacles, above the cap of 1"},
+  };
+  for (const auto& c : cases) {
+    const Result<Scenario> r = parseScenario("caps: " + c.caps + rest, "caps.yaml");
+    ASSERT_FALSE(r.ok()) << c.caps;
+    EXPECT_NE(r.error().message.find("caps.yaml:" + c.expected), std::string::npos)
+        << r.error().message;
+  }
+  EXPECT_TRUE(parseScenario("caps: {masses: 54, triangles: " + std::to_string(2 * block) +
+                                ", obstacles: 2}" + rest,
+                            "caps.yaml")
+                  .ok());
+  // A mesh file over a megabyte (one triangle after a long comment) against a cap of one.
+  const std::string big = testing::TempDir() + "/defvol_big_mesh.obj";
+  std::ofstream(big) << "# " << std::string(1 << 20, 'x')
+                     << "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const std::string one_mesh =
+      rest.substr(0, rest.find("  - {mesh:")) + "  - {mesh: " + big + "}\n";
+  ASSERT_TRUE(parseScenario(one_mesh, "caps.yaml").ok());
+  const Result<Scenario> r = parseScenario("caps: {mesh_megabytes: 1}" + one_mesh, "caps.yaml");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("bytes, above the cap of 1048576 bytes; decimate it"),
+            std::string::npos)
+      << r.error().message;
+  EXPECT_NE(r.error().message.find("raise the cap (scenario key caps.mesh_megabytes)"),
+            std::string::npos);
+  std::filesystem::remove(big);
 }
 
 // Valid YAML nested 10 000 deep was "YAML syntax error: bad file": now it says depth.
@@ -351,10 +415,11 @@ TEST(OmplAppScenarios, EachLoadsAndItsConfigurationsAreValid) {
 
 // The independent check of generality: OMPL.app's worlds that the suite leaves alone.
 TEST(OmplAppScenarios, TheIndependentChecksLoadAndTheirEndsAreValid) {
-  if (!omplAppMeshesPresent({"Twistycool_env.dae", "bugtrap_env.dae", "cubicles_env.dae"}))
+  if (!omplAppMeshesPresent(
+          {"Twistycool_env.dae", "bugtrap_env.dae", "cubicles_env.dae", "Apartment_env.dae"}))
     GTEST_SKIP() << kOmplAppSkip;
   const std::vector<std::string> names = shippedIn("ompl_app_check");
-  EXPECT_EQ(names.size(), 3u);
+  EXPECT_EQ(names.size(), 4u);
   expectEachLoadsAndIsValid(names);
 }
 
