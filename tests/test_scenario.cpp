@@ -81,8 +81,8 @@ TEST(BrokenScenarios, AMeshNamingAFifoIsReadWithoutIt) {
 
 // 100 001 obstacles gave no answer in minutes: the list is refused at its key, before any is
 // added to a collision world.
-TEST(BrokenScenarios, TooManyObstaclesAreRefusedAtTheList) {
-  std::string text = R"(
+/// A small free scene up to its obstacle list, which the test appends.
+const char* const kSceneBeforeObstacles = R"(
 object: {lattice: [6, 3, 3], spacing: [0.05, 0.02, 0.02], material: {young: 1.0e6, poisson: 0.3}}
 start: {constraint: rest, position: [0, 0, 0]}
 goal: {constraint: rest, position: [0.5, 0, 0]}
@@ -91,6 +91,9 @@ bounds:
   position: {min: [-1, -1, -1], max: [1, 1, 1]}
 obstacles:
 )";
+
+TEST(BrokenScenarios, TooManyObstaclesAreRefusedAtTheList) {
+  std::string text = kSceneBeforeObstacles;
   for (int i = 0; i < 10001; ++i)
     text += "  - {box: [0.01, 0.01, 0.01], position: [" + std::to_string(i) + ", 5, 5]}\n";
   const Result<Scenario> r = parseScenario(text, "many.yaml");
@@ -108,15 +111,8 @@ obstacles:
 // Every cap refuses at its key with the cap and the key that raises it, and a scenario that
 // sets the key higher is read: the masses, the triangles over all meshes, a mesh file's bytes.
 TEST(BrokenScenarios, CapsSayWhatTheyAreAndTheKeyThatRaisesThem) {
-  const std::string rest = R"(
-object: {lattice: [6, 3, 3], spacing: [0.05, 0.02, 0.02], material: {young: 1.0e6, poisson: 0.3}}
-start: {constraint: rest, position: [0, 0, 0]}
-goal: {constraint: rest, position: [0.5, 0, 0]}
-bounds:
-  constraint: {x: [0.1, 0.3], y: [-0.1, 0.1], z: [-0.1, 0.1], theta: [-90, 90], phi: [-45, 45]}
-  position: {min: [-1, -1, -1], max: [1, 1, 1]}
-obstacles:
-  - {mesh: )" + std::string(SCENARIO_DIR) +
+  const std::string rest = std::string(kSceneBeforeObstacles) +
+                           "  - {mesh: " + std::string(SCENARIO_DIR) +
                            R"(/../assets/l_hole_block.obj, position: [0, 3, 0]}
   - {mesh: )" + std::string(SCENARIO_DIR) +
                            R"(/../assets/l_hole_block.obj, position: [0, 6, 0]}
