@@ -154,6 +154,15 @@ struct CollisionWorld::Impl {
     return insideClosedMesh(pose * Eigen::Vector3d(X.row(0).transpose()));
   }
 
+  // Directions unlikely to graze an edge or a vertex of a hand-made mesh, and no two alike in
+  // any ratio of two components: a ray travelling in a plane through an axis-aligned edge
+  // grazes it wherever it starts on that plane, so two rays with one ratio graze together
+  // (two with x:z near 1 both grazed the edge of flat_slot's slot from a point inside it).
+  inline static const std::array<Eigen::Vector3d, 3> kDirections = {
+      Eigen::Vector3d(0.5901, 0.5519, 0.5893).normalized(),
+      Eigen::Vector3d(-0.2113, 0.8612, -0.3622).normalized(),
+      Eigen::Vector3d(0.7374, -0.2219, -0.6380).normalized()};
+
   // Is point p inside a closed mesh: the parity of a ray's surface crossings.
   bool insideClosedMesh(const Eigen::Vector3d& p) { return insideClosedMesh(p, -1); }
 
@@ -161,26 +170,28 @@ struct CollisionWorld::Impl {
   // enough: Bullet widens each triangle a little for its ray test, so a ray passing near an
   // edge may hit both triangles there at points microns apart, and one crossing counts twice.
   bool insideClosedMesh(const Eigen::Vector3d& p, int only) {
+    const std::vector<bool> inside = insideEach(p, only);
+    return std::any_of(inside.begin(), inside.end(), [](bool b) { return b; });
+  }
+
+  // Per obstacle (only obstacle `only` when it is >= 0): is p inside it, by the majority of the
+  // three rays, each cast once for all obstacles.
+  std::vector<bool> insideEach(const Eigen::Vector3d& p, int only) {
     bool any_closed = false;
     for (size_t i = 0; i < obstacles.size(); ++i)
       any_closed = any_closed || (obstacles[i].closed && (only < 0 || int(i) == only));
     if (!any_closed)
-      return false;
-    // Directions unlikely to graze an edge or a vertex of a hand-made mesh, and no two alike in
-    // any ratio of two components: a ray travelling in a plane through an axis-aligned edge
-    // grazes it wherever it starts on that plane, so two rays with one ratio graze together
-    // (two with x:z near 1 both grazed the edge of flat_slot's slot from a point inside it).
-    static const std::array<Eigen::Vector3d, 3> kDirections = {
-        Eigen::Vector3d(0.5901, 0.5519, 0.5893).normalized(),
-        Eigen::Vector3d(-0.2113, 0.8612, -0.3622).normalized(),
-        Eigen::Vector3d(0.7374, -0.2219, -0.6380).normalized()};
+      return std::vector<bool>(obstacles.size(), false);
     std::vector<int> odd(obstacles.size(), 0);
     for (const Eigen::Vector3d& dir : kDirections) {
       const std::vector<bool> parity = crossingParity(p, dir, only);
       for (size_t i = 0; i < obstacles.size(); ++i)
         odd[i] += parity[i] ? 1 : 0;
     }
-    return std::any_of(odd.begin(), odd.end(), [](int n) { return n >= 2; });
+    std::vector<bool> inside(obstacles.size());
+    for (size_t i = 0; i < obstacles.size(); ++i)
+      inside[i] = odd[i] >= 2;
+    return inside;
   }
 
   // Per obstacle: is the number of surface crossings of the ray from p along dir odd (closed
@@ -350,13 +361,13 @@ std::vector<double> CollisionWorld::clearances(double max_distance) {
   const Eigen::Vector3d mass0 =
       w.X.rows() > 0 ? Eigen::Vector3d(w.pose * Eigen::Vector3d(w.X.row(0).transpose()))
                      : Eigen::Vector3d::Zero();
+  const std::vector<bool> inside =
+      w.X.rows() > 0 ? w.insideEach(mass0, -1) : std::vector<bool>(w.obstacles.size(), false);
   for (size_t i = 0; i < out.size(); ++i) {
     const double reported = result.min[i];
     const double distance =
         std::isfinite(reported) ? std::min(reported + max_distance, max_distance) : max_distance;
-    const bool inside =
-        distance > 0.0 && w.X.rows() > 0 && w.insideClosedMesh(mass0, static_cast<int>(i));
-    out[i] = inside ? -distance : distance;
+    out[i] = distance > 0.0 && inside[i] ? -distance : distance;
   }
   return out;
 }

@@ -544,14 +544,19 @@ TEST(Cli, RenderInterruptedRemovesTheFramesItWrote) {
   }
 }
 
+/// Mounts a tmpfs of `size` (e.g. "8m") at mount_point; false without root.
+bool mountTmpfs(const std::filesystem::path& mount_point, const std::string& size) {
+  std::filesystem::create_directories(mount_point);
+  return std::system(
+             ("mount -t tmpfs -o size=" + size + " tmpfs " + mount_point.string() + " 2>/dev/null")
+                 .c_str()) == 0;
+}
+
 // The output folder turned read-only mid-run (a real tmpfs remounted read-only while the plan
 // runs): one clear error with the system's reason, exit 2, no file left. Needs root.
 TEST(Cli, AReadOnlyOutputFolderMidRunLeavesNoPartialFilesAndSaysWhy) {
   const auto mount_point = scratch("read_only");
-  std::filesystem::create_directories(mount_point);
-  if (std::system(
-          ("mount -t tmpfs -o size=8m tmpfs " + mount_point.string() + " 2>/dev/null").c_str()) !=
-      0)
+  if (!mountTmpfs(mount_point, "8m"))
     GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
   const auto out = mount_point / "out", printed = scratch("read_only.txt");
   const pid_t pid = spawn({"plan", std::string(TEST_DATA_DIR) + "/scenarios/sealed_goal.yaml",
@@ -579,10 +584,7 @@ TEST(Cli, AReadOnlyOutputFolderMidRunLeavesNoPartialFilesAndSaysWhy) {
 // left. Needs root to mount; skipped without.
 TEST(Cli, AFullDiskLeavesNoPartialFilesAndSaysWhy) {
   const auto mount_point = scratch("full_disk");
-  std::filesystem::create_directories(mount_point);
-  if (std::system(
-          ("mount -t tmpfs -o size=512k tmpfs " + mount_point.string() + " 2>/dev/null").c_str()) !=
-      0)
+  if (!mountTmpfs(mount_point, "512k"))
     GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
   const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
   const auto out = mount_point / "out";
