@@ -1,6 +1,7 @@
 # app/: the command-line verbs, a thin layer over the libraries: parse options, call them, print,
 # write files.
 add_executable(defvol
+  bench_fidelity.cpp
   bench_minimize.cpp
   bench_plan.cpp
   bench_render.cpp

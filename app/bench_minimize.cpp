@@ -7,6 +7,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <random>
 
 #include "app/commands.h"
@@ -88,7 +89,15 @@ std::vector<PipeConstraint> randomConstraints(double length, int count, unsigned
   return out;
 }
 
+/// A solver on a lattice: the benchmark's unit of comparison.
+struct Contender {
+  std::string label;  ///< in the table and the JSON: the solver's name, or "newton springs"
+  const Lattice* lattice;
+  SolverKind kind;
+};
+
 struct Run {
+  std::string label;
   SolverKind kind;
   std::vector<SolveResult> results;  // positions dropped to keep memory flat
 
@@ -110,26 +119,35 @@ struct Run {
   }
 };
 
-// Each solver keeps one ShapeSolver for all cases, as the planner does: the fixed faces are the
-// same, so the sparsity pattern and symbolic factorization are shared by every case. A case's
+std::vector<Contender> solversOn(const Lattice& lattice, const std::vector<SolverKind>& kinds) {
+  std::vector<Contender> out;
+  for (SolverKind k : kinds)
+    out.push_back({toString(k), &lattice, k});
+  return out;
+}
+
+// Each contender keeps one ShapeSolver for all cases, as the planner does: the fixed faces are
+// the same, so the sparsity pattern and symbolic factorization are shared by every case. A case's
 // time is the best of `repeats` solves: solves are deterministic (same iterations, same result),
 // so repeating only filters out a shared machine's interference, which otherwise moved the
-// scaling exponent between 1.22 and 1.45 from run to run.
-std::vector<Run> runCases(const Lattice& lattice, const std::vector<PipeConstraint>& constraints,
-                          const std::vector<SolverKind>& kinds, const SolverSettings& base,
-                          int repeats) {
+// scaling exponent between 1.22 and 1.45 from run to run. The contenders' lattices share one
+// geometry (they differ in model at most), so one constraint fixes the same masses in each.
+std::vector<Run> runCases(const std::vector<Contender>& contenders,
+                          const std::vector<PipeConstraint>& constraints,
+                          const SolverSettings& base, int repeats) {
   std::vector<Run> runs;
   std::vector<ShapeSolver> solvers;
-  for (SolverKind k : kinds) {
+  for (const Contender& c : contenders) {
     SolverSettings s = base;
-    s.kind = k;
-    solvers.emplace_back(lattice, s);
-    runs.push_back({k, {}});
+    s.kind = c.kind;
+    solvers.emplace_back(*c.lattice, s);
+    runs.push_back({c.label, c.kind, {}});
   }
+  const Lattice& lattice = *contenders.front().lattice;
   for (const PipeConstraint& c : constraints) {
     const FixedMasses fixed = c.fixedMasses(lattice);
     const Positions guess = hermiteGuess(lattice, c);
-    for (size_t k = 0; k < kinds.size(); ++k) {  // interleaved, so machine noise hits both alike
+    for (size_t k = 0; k < contenders.size(); ++k) {  // interleaved: machine noise hits all alike
       SolveResult r = solvers[k].solve(fixed, guess);
       for (int rep = 1; rep < repeats; ++rep)
         r.seconds = std::min(r.seconds, solvers[k].solve(fixed, guess).seconds);
@@ -173,14 +191,14 @@ Result<std::vector<int>> parseSizes(const std::string& text) {
 
 /// One row per solver: converged count, time and iteration statistics.
 void printSolvers(const std::vector<Run>& runs, int cases, nlohmann::json& j) {
-  fmt::print("{:<7} {:>10} | {:>9} {:>9} {:>9} {:>9} ms | {:>8} {:>7} {:>8} {:>7} iterations\n",
+  fmt::print("{:<14} {:>10} | {:>9} {:>9} {:>9} {:>9} ms | {:>8} {:>7} {:>8} {:>7} iterations\n",
              "solver", "converged", "mean", "median", "std", "p95", "mean", "median", "std", "p95");
   for (const Run& run : runs) {
     const Stats t = stats(run.times()), it = stats(run.iterations());
     fmt::print(
-        "{:<7} {:>4}/{:<5} | {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} ms | {:>8.1f} {:>7.1f} {:>8.1f} "
+        "{:<14} {:>4}/{:<5} | {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} ms | {:>8.1f} {:>7.1f} {:>8.1f} "
         "{:>7.1f} iterations\n",
-        toString(run.kind), run.converged(), cases, t.mean, t.median, t.stddev, t.p95, it.mean,
+        run.label, run.converged(), cases, t.mean, t.median, t.stddev, t.p95, it.mean,
         it.median, it.stddev, it.p95);
     nlohmann::json per_case = nlohmann::json::array();
     for (const auto& r : run.results)
@@ -189,7 +207,7 @@ void printSolvers(const std::vector<Run>& runs, int cases, nlohmann::json& j) {
                           {"iterations", r.iterations},
                           {"energy", r.energy},
                           {"saddle_escapes", r.saddle_escapes}});
-    j["solvers"][toString(run.kind)] = {
+    j["solvers"][run.label] = {
         {"converged", run.converged()},
         {"converged_fraction", static_cast<double>(run.converged()) / cases},
         {"time_ms", statsJson(t)},
@@ -250,7 +268,7 @@ Status runScaling(const Lattice& lattice, const std::vector<int>& sizes,
     if (!sized)
       return sized.error();
     const auto cs = randomConstraints(sized.value().length(), o.scaling_cases, o.seed);
-    const auto sruns = runCases(sized.value(), cs, kinds, base, o.repeats);
+    const auto sruns = runCases(solversOn(sized.value(), kinds), cs, base, o.repeats);
     masses.push_back(sized.value().massCount());
     nlohmann::json row = {{"nx", nx}, {"masses", sized.value().massCount()}};
     std::string line =
@@ -300,8 +318,17 @@ int runBench(const BenchOptions& o) {
   const Lattice& lattice = lattice_result.value();
   const auto& dims = lattice.settings().dims;
   const auto constraints = randomConstraints(lattice.length(), o.cases, o.seed);
-  const std::vector<SolverKind> kinds = {SolverKind::kNewton, SolverKind::kConjugateGradient};
-  const auto runs = runCases(lattice, constraints, kinds, base.value(), o.repeats);
+  std::vector<Contender> contenders =
+      solversOn(lattice, {SolverKind::kNewton, SolverKind::kConjugateGradient});
+  // Another model is timed against the springs' Newton on the same constraints, in the same run.
+  std::optional<Lattice> springs;
+  if (lattice.fem()) {
+    LatticeSettings ls = lattice.settings();
+    ls.energy_model = EnergyModel::kSprings;
+    springs = Lattice::create(ls).value();  // the same settings passed create() as fem
+    contenders.push_back({"newton springs", &*springs, SolverKind::kNewton});
+  }
+  const auto runs = runCases(contenders, constraints, base.value(), o.repeats);
 
   nlohmann::json j;
   j["lattice"] = {dims[0], dims[1], dims[2]};
@@ -310,12 +337,20 @@ int runBench(const BenchOptions& o) {
   j["tolerance"] = base.value().tolerance;
   j["repeats"] = o.repeats;
   fmt::print(
-      "bench minimize: {} random constraints on the {}x{}x{} pipe (seed {}), tolerance {:g} "
-      "x force scale {:.4g} N, best of {} solves per case\n",
-      o.cases, dims[0], dims[1], dims[2], o.seed, base.value().tolerance, lattice.forceScale(),
-      o.repeats);
+      "bench minimize: {} random constraints on the {}x{}x{} pipe (seed {}), model {}{}, "
+      "tolerance {:g} x force scale {:.4g} N, best of {} solves per case\n",
+      o.cases, dims[0], dims[1], dims[2], o.seed, lattice.settings().modelName(),
+      lattice.fem() ? std::string(" (") + toString(lattice.settings().law) + ")" : "",
+      base.value().tolerance, lattice.forceScale(), o.repeats);
+  j["model"] = lattice.settings().modelName();
   printSolvers(runs, o.cases, j);
   compareSolvers(runs, o.cases, j);
+  if (springs) {
+    const double ratio = stats(runs[0].times()).median / stats(runs[2].times()).median;
+    fmt::print("median time ratio newton {} / newton springs: {:.2f}x\n",
+               lattice.settings().modelName(), ratio);
+    j["median_time_ratio_over_springs_newton"] = ratio;
+  }
   if (!sizes.value().empty()) {
     if (Status ok = runScaling(lattice, sizes.value(), scaling_kinds.value(), base.value(), o, j);
         !ok)

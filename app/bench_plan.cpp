@@ -30,6 +30,7 @@ struct BenchPlanOptions {
   bool compare_paper = false;
   bool compare_classic = false;
   std::vector<std::string> algorithms;  ///< empty: the scenario's
+  std::vector<std::string> models;      ///< object models to compare; empty: the scenario's
   int threads = 0;                      ///< 0: every core (the classic and paper runs: 1)
 };
 
@@ -67,8 +68,15 @@ void printSummary(const BenchmarkVariant& v, double limit) {
 Result<std::vector<BenchmarkVariant>> variantsFor(const BenchPlanOptions& o,
                                                   const PlannerSettings& base) {
   std::vector<BenchmarkVariant> variants;
-  if (o.algorithms.empty())
-    variants.push_back({"QuasiStaticPRM", "defvol", base, {}, false});
+  if (!o.models.empty() && !o.algorithms.empty())
+    return Error{"--models and --algorithms: compare one thing at a time"};
+  for (const std::string& model : o.models) {
+    if (LatticeSettings probe; !probe.setModel(model))
+      return Error{"--models: unknown model '" + model + "'; expected springs, paper or fem"};
+    variants.push_back({"QuasiStaticPRM_" + model, "defvol " + model, base, {}, model});
+  }
+  if (o.algorithms.empty() && o.models.empty())
+    variants.push_back({"QuasiStaticPRM", "defvol", base, {}, ""});
   for (const std::string& name : o.algorithms) {
     const std::optional<PlannerAlgorithm> a = plannerAlgorithm(name);
     if (!a)
@@ -77,16 +85,16 @@ Result<std::vector<BenchmarkVariant>> variantsFor(const BenchPlanOptions& o,
     PlannerSettings s = base;
     s.algorithm = *a;
     variants.push_back(
-        {std::string("defvol_") + name, std::string("defvol ") + name, s, {}, false});
+        {std::string("defvol_") + name, std::string("defvol ") + name, s, {}, ""});
   }
   if (o.compare_classic)
-    variants.push_back({"ClassicPRM", "classic PRM", classicSettings(base), {}, true});
+    variants.push_back({"ClassicPRM", "classic PRM", classicSettings(base), {}, "paper"});
   if (o.compare_paper) {
     PlannerSettings paper = classicSettings(base);
     paper.solver = SolverKind::kConjugateGradient;
     paper.warm_start = false;
     paper.cache = false;
-    variants.push_back({"PaperPRM", "paper scheme", paper, {}, true});
+    variants.push_back({"PaperPRM", "paper scheme", paper, {}, "paper"});
   }
   return variants;
 }
@@ -211,6 +219,10 @@ Runner addBenchPlanCommand(CLI::App& bench) {
                   "plan with each of these (" + plannerAlgorithmNames() +
                       ") instead of the "
                       "scenario's, interleaved")
+      ->delimiter(',');
+  cmd->add_option("--models", opts->models,
+                  "plan with each of these object models (springs, paper, fem; fem with the "
+                  "scenario's law) instead of the scenario's, interleaved")
       ->delimiter(',');
   cmd->add_flag("--compare-paper", opts->compare_paper,
                 "also run the paper's scheme: its model (angular springs, Eq. 11), no warm start, "

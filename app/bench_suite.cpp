@@ -178,10 +178,10 @@ int runBenchSuite(const BenchSuiteOptions& o) {
   std::vector<std::string> logs;
   const InterruptScope interrupt;
   for (const Scenario& sc : scenarios) {
-    BenchmarkVariant v{"QuasiStaticPRM", "defvol", sc.planner, {}, false};
+    BenchmarkVariant v{"QuasiStaticPRM", "defvol", sc.planner, {}, ""};
     v.settings.threads = threadCount(o.threads);
     if (o.classic)
-      v = {"ClassicPRM", "classic PRM", classicSettings(sc.planner), {}, true};
+      v = {"ClassicPRM", "classic PRM", classicSettings(sc.planner), {}, "paper"};
     if (o.time_limit > 0.0)
       v.settings.time_limit = o.time_limit;
     const double limit = v.settings.time_limit;

@@ -22,7 +22,27 @@ namespace {
 struct CheckOptions {
   std::string scenario;
   std::string json;
+  std::string model;  ///< empty: the scenario's
+  std::string law;    ///< empty: the scenario's (with model fem)
 };
+
+/// The scenario's object with --model and --law applied.
+Status overrideModel(const CheckOptions& o, LatticeSettings& object) {
+  if (!o.model.empty()) {
+    if (Status ok = object.setModel(o.model); !ok)
+      return Error{"--model: " + ok.error().message};
+  }
+  if (!o.law.empty()) {
+    if (object.energy_model != EnergyModel::kFem)
+      return Error{"--law: a material law needs the finite elements (--model fem, or model: fem "
+                   "in the scenario)"};
+    const Result<FemLaw> law = femLawFromString(o.law);
+    if (!law)
+      return Error{"--law: " + law.error().message};
+    object.law = law.value();
+  }
+  return Ok{};
+}
 
 /// Clearances beyond this are reported as "at least": the query's cost grows with its radius.
 constexpr double kClearanceCap = 1.0;
@@ -138,15 +158,19 @@ int runCheck(const CheckOptions& o) {
   Result<Scenario> loaded = loadScenarioShowingProgress(o.scenario);
   if (!loaded)
     return badInput(loaded.error().message);
-  const Scenario& sc = loaded.value();
+  Scenario& sc = loaded.value();
+  if (Status ok = overrideModel(o, sc.problem.object); !ok)
+    return badInput(ok.error().message);
   Result<Lattice> lattice_result = Lattice::create(sc.problem.object);
   assert(lattice_result.ok());  // the loader validated the object
   const Lattice& lattice = lattice_result.value();
   const auto& d = sc.problem.object.dims;
   fmt::print(
-      "scenario '{}' ({}): {}, {}x{}x{} masses, {} obstacles{}\n", sc.name, sc.path,
+      "scenario '{}' ({}): {}, {}x{}x{} masses, {} obstacles{}{}\n", sc.name, sc.path,
       sc.kind == Scenario::Kind::kPlan ? "plan" : "shapes", d[0], d[1], d[2], sc.obstacles.size(),
-      sc.kind == Scenario::Kind::kPlan ? (sc.anchored() ? ", anchored" : ", free-flying") : "");
+      sc.kind == Scenario::Kind::kPlan ? (sc.anchored() ? ", anchored" : ", free-flying") : "",
+      lattice.fem() ? fmt::format(", finite elements ({})", toString(sc.problem.object.law))
+                    : "");
   const nlohmann::json meshes = printMeshFrames(sc);
   const std::vector<Checked> checked = checkAll(sc, lattice);
   bool all_valid = true;
@@ -186,6 +210,9 @@ Runner addCheckCommand(CLI::App& parent) {
       "all are valid, 1 when one is not, 2 for a bad file.");
   cmd->add_option("scenario", opts->scenario, "the scenario file (YAML)")->required();
   cmd->add_option("--json", opts->json, "also write the report to this file");
+  cmd->add_option("--model", opts->model,
+                  "check with this object model instead of the scenario's: springs, paper or fem");
+  cmd->add_option("--law", opts->law, "with fem: neo-hookean or stvk (default: the scenario's)");
   return [opts]() -> int { return runCheck(*opts); };
 }
 

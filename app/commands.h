@@ -19,6 +19,7 @@ Runner addPlanCommand(CLI::App& parent);
 Runner addBenchMinimizeCommand(CLI::App& bench);
 Runner addBenchPlanCommand(CLI::App& bench);
 Runner addBenchSuiteCommand(CLI::App& bench);
+Runner addBenchFidelityCommand(CLI::App& bench);
 Runner addRenderCommand(CLI::App& parent);
 Runner addRunCommand(CLI::App& parent);
 Runner addFiguresCommand(CLI::App& parent);

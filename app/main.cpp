@@ -123,6 +123,7 @@ int main(int argc, char** argv) {
   const Runner bench_plan = addBenchPlanCommand(*bench);
   const Runner bench_suite = addBenchSuiteCommand(*bench);
   const Runner bench_render = addBenchRenderCommand(*bench);
+  const Runner bench_fidelity = addBenchFidelityCommand(*bench);
 
   try {
     app.parse(argc, argv);
@@ -158,5 +159,7 @@ int main(int argc, char** argv) {
     return guarded(bench_suite);
   if (bench->got_subcommand("render"))
     return guarded(bench_render);
+  if (bench->got_subcommand("fidelity"))
+    return guarded(bench_fidelity);
   return badInput("no command given (run with --help)");
 }

@@ -43,6 +43,9 @@ nlohmann::json minimizeJson(const Lattice& lattice, const PipeConstraint& c,
   j["lattice"] = {s.dims[0], s.dims[1], s.dims[2]};
   j["spacing"] = {sp[0], sp[1], sp[2]};
   j["material"] = {{"lambda", s.material.lambda}, {"mu", s.material.mu}, {"zeta", s.zeta}};
+  j["model"] = s.modelName();
+  if (s.energy_model == EnergyModel::kFem)
+    j["law"] = toString(s.law);
   j["constraint"] = {{"x", c.x}, {"y", c.y}, {"z", c.z}, {"theta", c.theta}, {"phi", c.phi}};
   j["solver"] = toString(settings.kind);
   j["tolerance"] = settings.tolerance;
@@ -93,6 +96,9 @@ int runMinimize(const MinimizeOptions& o) {
       "{:.4g} Pa, zeta {:g}\n",
       s.dims[0], s.dims[1], s.dims[2], sp[0], sp[1], sp[2], s.material.lambda, s.material.mu,
       s.zeta);
+  if (s.energy_model == EnergyModel::kFem)
+    fmt::print("model: finite elements ({} {} elements), law {}\n", lattice.fem()->elementCount(),
+               toString(s.fem_element), toString(s.law));
   fmt::print("constraint: B at ({:g}, {:g}, {:g}) m, theta {:g} deg, phi {:g} deg\n", c.x, c.y, c.z,
              c.theta * deg, c.phi * deg);
   fmt::print(

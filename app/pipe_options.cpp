@@ -40,8 +40,10 @@ void PipeOptions::add(CLI::App& cmd) {
                  "cos^2 threshold of the extra bending energy (Eq. 11), 0 <= zeta < 1")
       ->capture_default_str();
   cmd.add_option("--model", model,
-                 "default, or paper: the paper's angular springs and Eq. 11 as printed (README "
-                 "\"Model\")")
+                 "springs; paper: the paper's angular springs and Eq. 11 as printed; or fem: "
+                 "finite elements over the lattice's hull (README \"Model\")")
+      ->capture_default_str();
+  cmd.add_option("--law", law, "the finite elements' material law: neo-hookean or stvk")
       ->capture_default_str();
   cmd.add_option("--solver", solver, "newton or cg")->capture_default_str();
   cmd.add_option(
@@ -139,6 +141,10 @@ Result<LatticeSettings> PipeOptions::latticeSettings() const {
   s.zeta = zeta;
   if (auto m = s.setModel(model); !m)
     return Error{"--model: " + m.error().message};
+  const Result<FemLaw> parsed = femLawFromString(law);
+  if (!parsed)
+    return Error{"--law: " + parsed.error().message};
+  s.law = parsed.value();
   return s;
 }
 

@@ -22,7 +22,8 @@ struct PipeOptions {
   double lambda = 0.0, mu = 0.0;  ///< Lamé constants instead of (E, ν), when both set
   bool lame_given = false;
   double zeta = 0.5;
-  std::string model = "default";
+  std::string model = "springs";
+  std::string law = "neo-hookean";  ///< with model fem
   std::string solver = "newton";
   std::string psd_model = "gauss-newton";
   double tolerance = 1e-6;

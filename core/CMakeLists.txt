@@ -1,6 +1,6 @@
 # core/: the floor every module stands on — Result/Error, the atomic file writer, the stopwatch,
 # unit constants. Depends on the standard library alone.
-add_library(defvol_core STATIC atomic_file.cpp child_process.cpp input_file.cpp parse_number.cpp
+add_library(defvol_core STATIC atomic_file.cpp child_process.cpp external_program.cpp input_file.cpp parse_number.cpp
                                write_all.cpp)
 target_include_directories(defvol_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(defvol_core PRIVATE defvol_options)

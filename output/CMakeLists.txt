@@ -3,6 +3,7 @@
 # that tests and tools call it without the command line.
 add_library(defvol_output STATIC
   benchmark_log.cpp
+  calculix_reference.cpp
   dense_path.cpp
   figures.cpp
   json_file.cpp

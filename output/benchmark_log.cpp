@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <ctime>
 #include <map>
@@ -45,8 +46,10 @@ std::string hostName() {
 
 PlanningProblem variantProblem(const Scenario& sc, const BenchmarkVariant& v) {
   PlanningProblem problem = sc.problem;
-  if (v.paper_model)
-    (void)problem.object.setModel("paper");
+  if (!v.model.empty()) {
+    [[maybe_unused]] const Status known = problem.object.setModel(v.model);
+    assert(known.ok());  // the commands pass only names they checked
+  }
   return problem;
 }
 

@@ -24,10 +24,12 @@ struct BenchmarkVariant {
   std::string label;  ///< in the printed summary
   PlannerSettings settings;
   std::vector<BenchmarkRun> runs;
-  bool paper_model = false;  ///< the paper's angular springs and Eq. 11 (LatticeSettings::paper)
+  /// The object model the variant plans with, a name LatticeSettings::setModel takes ("paper":
+  /// the paper's springs; "fem"), or empty for the scenario's own.
+  std::string model;
 };
 
-/// The scenario's problem as the variant plans it (with the paper's spring model when it asks).
+/// The scenario's problem as the variant plans it (with its model when it names one).
 PlanningProblem variantProblem(const Scenario& scenario, const BenchmarkVariant& variant);
 
 /// One run of the variant with this seed, in a fresh world of the scenario's obstacles; its

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/external_program.h"
 #include "core/stopwatch.h"
 #include "output/render_scene.h"
 #include "render/colour_map.h"
@@ -28,17 +29,6 @@ std::vector<const Positions*> pointers(const std::vector<Positions>& states) {
   return p;
 }
 
-std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'')
-      q += "'\\''";
-    else
-      q += c;
-  }
-  return q + "'";
-}
-
 /// Face B's centre: the mean of the last cross-section's masses.
 Eigen::Vector3d freeEnd(const Lattice& lattice, const Positions& X) {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -46,6 +36,13 @@ Eigen::Vector3d freeEnd(const Lattice& lattice, const Positions& X) {
   for (int m : face)
     c += X.row(m).transpose();
   return c / double(face.size());
+}
+
+// The legend names the strain the colours show: the springs' (l − l0)/l0, or the elements'
+// principal Green–Lagrange strain (shape_checks.h massStrain).
+std::string strainTitle(const LatticeSettings& object) {
+  return object.energy_model == EnergyModel::kFem ? "Green-Lagrange strain"
+                                                  : "strain (l - l0) / l0";
 }
 
 }  // namespace
@@ -73,8 +70,9 @@ render::Image drawPanels(render::SceneRenderer& renderer, const Scenario& sc,
   const double aspect = screen.isEmpty()
                             ? 1.6
                             : std::max(0.1, screen.sizes().x() / std::max(1.0, screen.sizes().y()));
+  const std::string title = strainTitle(sc.problem.object);
   const int legend_w = spec.strain_range > 0.0
-                           ? render::strainLegendWidth(spec.strain_range, font, spec.width) + font
+                           ? render::strainLegendWidth(spec.strain_range, font, spec.width, title) + font
                            : 0;
   const int caption_h =
       spec.caption.empty() ? 0 : render::captionHeight(spec.caption, spec.width, font);
@@ -152,29 +150,11 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
     return {};
   if (spec.strain_range > 0.0) {
     render::drawStrainLegend(figure, spec.strain_range, figure.width - font, font,
-                             std::max(60, spec.height / 4), font);
+                             std::max(60, spec.height / 4), font, strainTitle(lattice.settings()));
   }
   if (!spec.caption.empty())
     render::drawCaption(figure, spec.caption, true, font);
   return figure;
-}
-
-std::string findOnPath(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  if (!path)
-    return "";
-  std::string dirs = path;
-  size_t at = 0;
-  while (at <= dirs.size()) {
-    const size_t end = std::min(dirs.find(':', at), dirs.size());
-    const fs::path candidate = fs::path(dirs.substr(at, end - at)) / name;
-    std::error_code ec;
-    if (end > at && fs::is_regular_file(candidate, ec) &&
-        (fs::status(candidate, ec).permissions() & fs::perms::owner_exec) != fs::perms::none)
-      return candidate.string();
-    at = end + 1;
-  }
-  return "";
 }
 
 namespace {
@@ -224,7 +204,7 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
       return Error{renderer.lastError()};
     if (spec.strain_range > 0.0)
       render::drawStrainLegend(image, spec.strain_range, image.width - font, font,
-                               std::max(60, spec.height / 4), font);
+                               std::max(60, spec.height / 4), font, strainTitle(lattice.settings()));
     char name[32];
     std::snprintf(name, sizeof name, "frame_%04zu.png", f);
     if (auto ok = render::writePng((dir / name).string(), image, png); !ok)

@@ -68,7 +68,4 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
 /// The bounds of the scenario's obstacles and the given states.
 Eigen::AlignedBox3d figureBounds(const Scenario& scenario, const std::vector<Positions>& states);
 
-/// The full path of an executable on PATH, or "".
-std::string findOnPath(const std::string& name);
-
 }  // namespace defvol

@@ -129,6 +129,8 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
       {"spacing",
        {sc.problem.object.spacing[0], sc.problem.object.spacing[1], sc.problem.object.spacing[2]}},
       {"zeta", sc.problem.object.zeta}};
+  if (sc.problem.object.energy_model == EnergyModel::kFem)
+    j["object"]["law"] = toString(sc.problem.object.law);
   j["settings"] = settingsJson(settings);
   j["time"] = timeJson(r);
   j["roadmap"] = roadmapJson(r);

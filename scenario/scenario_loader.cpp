@@ -90,7 +90,7 @@ Eigen::Vector3d positiveTriple(const Field& field, const std::string& expected,
 // ---- object and limits ------------------------------------------------------------------------
 
 LatticeSettings readObject(const Field& field, long long max_masses) {
-  const Fields f(field, {"lattice", "size", "spacing", "material", "zeta", "model"});
+  const Fields f(field, {"lattice", "size", "spacing", "material", "zeta", "model", "law"});
   LatticeSettings s;
   const Field dims = f.get("lattice");
   if (!dims.isSequence())
@@ -138,7 +138,16 @@ LatticeSettings readObject(const Field& field, long long max_masses) {
   if (f.has("model")) {
     const Field model = f.get("model");
     if (!s.setModel(model.node().Scalar()))
-      model.fail("got '" + model.node().Scalar() + "'", "paper or default");
+      model.fail("got '" + model.node().Scalar() + "'", "springs, paper or fem");
+  }
+  if (f.has("law")) {
+    const Field law = f.get("law");
+    if (s.energy_model != EnergyModel::kFem)
+      law.fail("a material law with the spring model", "model: fem, or no law");
+    const Result<FemLaw> parsed = femLawFromString(law.node().Scalar());
+    if (!parsed)
+      law.fail("got '" + law.node().Scalar() + "'", "neo-hookean or stvk");
+    s.law = parsed.value();
   }
   return s;
 }

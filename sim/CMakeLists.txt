@@ -8,8 +8,11 @@ add_library(defvol_sim
   cylinder_collision_algorithm.cpp
   cylinder_distance.cpp
   energy.cpp
+  fem_energy.cpp
+  fem_mesh.cpp
   equilibrium_check.cpp
   fixed_masses.cpp
+  hyperelastic_law.cpp
   initial_guess.cpp
   lattice.cpp
   line_search.cpp

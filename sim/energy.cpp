@@ -1,5 +1,6 @@
 #include "sim/energy.h"
 
+#include "sim/fem_energy.h"
 #include "sim/reduced_hessian.h"
 #include "sim/spring_terms.h"
 
@@ -9,6 +10,8 @@ using Eigen::Vector3d;
 
 double energy(const Lattice& lattice, const Positions& X) {
   assert(X.rows() == lattice.massCount());
+  if (lattice.fem())
+    return femEnergy(lattice, X);
   double e = 0.0;
   for (const auto& s : lattice.straightSprings()) {
     const Vector3d d = X.row(s.q) - X.row(s.p);
@@ -26,6 +29,8 @@ double energy(const Lattice& lattice, const Positions& X) {
 
 double energyAndGradient(const Lattice& lattice, const Positions& X, Positions& G) {
   assert(X.rows() == lattice.massCount());
+  if (lattice.fem())
+    return femEnergyAndGradient(lattice, X, G);
   G.setZero(X.rows(), 3);
   double e = 0.0;
   Vector3d g;

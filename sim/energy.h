@@ -1,6 +1,8 @@
 #pragma once
-// The lattice's elastic energy (Eq. 7, 10, 11) as pure functions of positions.
-// Outside the energy's domain (coincident masses, an angle with cos² θ ≥ 1) the energy is +∞.
+// The lattice's elastic energy as pure functions of positions: the springs' (Eq. 7, 10, 11) or,
+// for EnergyModel::kFem, the finite elements' (fem_energy.h), whichever the lattice was built with.
+// Outside the energy's domain (coincident masses, an angle with cos² θ ≥ 1; for neo-Hookean
+// elements a quadrature point with J ≤ 0) the energy is +∞.
 
 #include <Eigen/SparseCore>
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/units.h"
+#include "sim/energy.h"
 
 namespace defvol {
 
@@ -101,12 +102,8 @@ double tangentScale(const Vector3d& b, const Vector3d& b_axis, double rest_lengt
   return best_s;
 }
 
-}  // namespace
-
-Positions hermiteGuess(const Lattice& lattice, const PipeConstraint& constraint) {
-  const Vector3d b_axis = constraint.axis();
-  const double scale = tangentScale(constraint.centre(), b_axis, lattice.length());
-  const Hermite curve = curveWithScale(constraint.centre(), b_axis, scale);
+Positions guessWithScale(const Lattice& lattice, const PipeConstraint& constraint, double scale) {
+  const Hermite curve = curveWithScale(constraint.centre(), constraint.axis(), scale);
 
   // The minimal rotation onto B's axis and B's own orientation R_B differ by a roll about that
   // axis (R_B has no roll in yaw–pitch terms, which is not the same as "no rotation about the
@@ -152,6 +149,28 @@ Positions hermiteGuess(const Lattice& lattice, const PipeConstraint& constraint)
       }
   }
   constraint.fixedMasses(lattice).apply(X);
+  return X;
+}
+
+}  // namespace
+
+Positions hermiteGuess(const Lattice& lattice, const PipeConstraint& constraint) {
+  const double d = constraint.centre().norm();
+  const double scale = tangentScale(constraint.centre(), constraint.axis(), lattice.length());
+  Positions X = guessWithScale(lattice, constraint, scale);
+  // A curve as long as the pipe between faces pushed together curls: where its radius is below
+  // half the section, cells turn inside out, outside the finite elements' domain (neo-Hookean:
+  // J ≤ 0; measured on the default pipe at 0.7,0.2,0.05,40,10: two cells). Shorter tangents
+  // trade the curl for compression along the curve; take the longest whose energy is finite.
+  // The springs' energy is finite on any curl, and their guess is left as it was.
+  if (!lattice.fem() || std::isfinite(energy(lattice, X)))
+    return X;
+  constexpr int kTries = 8;
+  for (int k = 1; k <= kTries; ++k) {
+    Positions Y = guessWithScale(lattice, constraint, scale + (d - scale) * k / kTries);
+    if (std::isfinite(energy(lattice, Y)))
+      return Y;
+  }
   return X;
 }
 

@@ -18,7 +18,9 @@ namespace defvol {
 /// the curve's tangent there (no twist; a tangent opposite to e_x turns by π about z), then rolled
 /// about its axis by t·ψ, where ψ is the roll that separates the minimal rotation onto B's axis
 /// from B's orientation R_B (zero for bends in a plane through the x axis). Faces A and B are then
-/// set to the constraint's targets.
+/// set to the constraint's targets. For the finite elements, a guess outside the energy's domain
+/// (a curl tighter than the section) is replaced by the one of the longest shorter tangents that
+/// is inside it.
 ///   returns #N by 3 positions
 Positions hermiteGuess(const Lattice& lattice, const PipeConstraint& constraint);
 

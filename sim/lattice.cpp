@@ -22,10 +22,15 @@ LatticeSettings LatticeSettings::paper() {
 }
 
 Status LatticeSettings::setModel(const std::string& name) {
+  if (name == "fem") {
+    energy_model = EnergyModel::kFem;
+    return Ok{};
+  }
   const LatticeSettings defaults;
   const LatticeSettings& m = name == "paper" ? paper() : defaults;
-  if (name != "paper" && name != "default")
-    return Error{"unknown model '" + name + "'; expected 'paper' or 'default'"};
+  if (name != "paper" && name != "default" && name != "springs")
+    return Error{"unknown model '" + name + "'; expected 'springs', 'paper' or 'fem'"};
+  energy_model = EnergyModel::kSprings;
   angular_springs = m.angular_springs;
   extra_bending = m.extra_bending;
   extra_bending_factor = m.extra_bending_factor;
@@ -33,6 +38,8 @@ Status LatticeSettings::setModel(const std::string& name) {
 }
 
 std::string LatticeSettings::modelName() const {
+  if (energy_model == EnergyModel::kFem)
+    return "fem";
   for (const char* name : {"default", "paper"}) {
     const LatticeSettings m = std::string(name) == "paper" ? paper() : LatticeSettings{};
     if (angular_springs == m.angular_springs && extra_bending == m.extra_bending &&
@@ -150,6 +157,8 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
           lat.angular_.push_back({p, p - stride[a], p - stride[b], a, b, k_angular, k_extra});
       }
   }
+  if (s.energy_model == EnergyModel::kFem)
+    lat.fem_ = std::make_shared<const FemMesh>(FemMesh::build(s.dims, s.spacing, s.fem_element));
   return lat;
 }
 

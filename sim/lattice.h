@@ -7,7 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
 #include "core/result.h"
+#include "sim/fem_mesh.h"
+#include "sim/hyperelastic_law.h"
 #include "sim/material.h"
 
 namespace defvol {
@@ -51,6 +55,15 @@ enum class ExtraBending {
   kScaled,
 };
 
+/// Which energy the lattice's shape minimizes (docs/model.md "Which model").
+enum class EnergyModel {
+  /// The paper's springs, Eq. 7, 10 and 11 (with the variants above).
+  kSprings,
+  /// Finite elements over the lattice's hull with a hyperelastic law (fem_energy.h): the energy
+  /// of the solid the lattice draws.
+  kFem,
+};
+
 /// The default cap on a lattice's masses.
 constexpr long long kDefaultMaxMasses = 1'000'000;
 
@@ -62,16 +75,21 @@ struct LatticeSettings {
   AngularSpringSet angular_springs = AngularSpringSet::kOppositeQuadrants;  ///< Eq. 10's angles
   ExtraBending extra_bending = ExtraBending::kScaled;  ///< Eq. 11's weight and form
   double extra_bending_factor = 1.0;  ///< β of ExtraBending::kScaled (dimensionless), ≥ 0
+  EnergyModel energy_model = EnergyModel::kSprings;
+  FemLaw law = FemLaw::kNeoHookean;  ///< the finite elements' law (ignored by the springs)
+  FemElementKind fem_element = FemElementKind::kQuadratic;  ///< the finite elements' grouping
   /// Lattice::create refuses more masses than this (scenario key caps.masses, --max-masses):
   /// at 9 million the solver's set-up ran out of memory after 6 GB.
   long long max_masses = kDefaultMaxMasses;
 
   /// The paper's model exactly: its angular spring set and Eq. 11 in bare joules.
   static LatticeSettings paper();
-  /// Sets the model by name, keeping everything else: "paper" (as paper()) or "default"
-  /// (opposite quadrants, scaled smooth Eq. 11 with β = 1).
+  /// Sets the model by name, keeping everything else: "springs" (or its older name "default":
+  /// opposite quadrants, scaled smooth Eq. 11 with β = 1), "paper" (the springs as paper()) or
+  /// "fem" (finite elements with `law`).
   Status setModel(const std::string& name);
-  /// The model's name as setModel takes it, or "custom" when its terms match neither.
+  /// The model's name as setModel takes it ("default" for the default springs, as reports have
+  /// always said), or "custom" for springs whose terms match neither.
   std::string modelName() const;
 
   /// Spacing from the overall rest size (length, width, height) of the volume: size/(dims−1).
@@ -136,6 +154,9 @@ class Lattice {
   const Positions& rest() const { return rest_; }
   const std::vector<StraightSpring>& straightSprings() const { return straight_; }
   const std::vector<AngularSpring>& angularSprings() const { return angular_; }
+  /// The finite-element partition when the model is EnergyModel::kFem, else null. (The springs
+  /// are built for either model: the curvature limit and the initial guess use their geometry.)
+  const FemMesh* fem() const { return fem_.get(); }
 
   /// Masses of the cross-section i (face A is i = 0, face B is i = nx−1), in (j, k) order.
   std::vector<int> face(int i) const;
@@ -154,6 +175,7 @@ class Lattice {
   Positions rest_;
   std::vector<StraightSpring> straight_;
   std::vector<AngularSpring> angular_;
+  std::shared_ptr<const FemMesh> fem_;  // immutable, shared by copies
 };
 
 }  // namespace defvol

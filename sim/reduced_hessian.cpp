@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 
+#include "sim/fem_energy.h"
 #include "sim/spring_terms.h"
 
 namespace defvol {
@@ -29,14 +30,25 @@ ReducedHessian::ReducedHessian(const Lattice& lattice, const std::vector<bool>& 
     if (I >= 0 && J >= 0)
       rows_of[J].push_back(I);
   };
-  for (const auto& s : lattice.straightSprings()) {
-    couple(s.p, s.p), couple(s.p, s.q), couple(s.q, s.p), couple(s.q, s.q);
-  }
-  for (const auto& s : lattice.angularSprings()) {
-    const int m[3] = {s.p, s.a, s.b};
-    for (int x : m)
-      for (int y : m)
-        couple(x, y);
+  const FemMesh* fem = lattice.fem();
+  if (fem) {
+    for (int e = 0; e < fem->elementCount(); ++e) {
+      const int* nodes = fem->nodesOf(e);
+      const int n = fem->typeOf(e).node_count;
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b)
+          couple(nodes[a], nodes[b]);
+    }
+  } else {
+    for (const auto& s : lattice.straightSprings()) {
+      couple(s.p, s.p), couple(s.p, s.q), couple(s.q, s.p), couple(s.q, s.q);
+    }
+    for (const auto& s : lattice.angularSprings()) {
+      const int m[3] = {s.p, s.a, s.b};
+      for (int x : m)
+        for (int y : m)
+          couple(x, y);
+    }
   }
   std::vector<int> outer(3 * F + 1, 0);
   for (int J = 0; J < F; ++J) {
@@ -71,6 +83,18 @@ ReducedHessian::ReducedHessian(const Lattice& lattice, const std::vector<bool>& 
     s.column_stride = 3 * static_cast<int>(r.size());
     return s;
   };
+  if (fem) {
+    element_slot_offset_.push_back(0);
+    for (int e = 0; e < fem->elementCount(); ++e) {
+      const int* nodes = fem->nodesOf(e);
+      const int n = fem->typeOf(e).node_count;
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b)
+          element_slots_.push_back(slot(nodes[a], nodes[b]));
+      element_slot_offset_.push_back(static_cast<int>(element_slots_.size()));
+    }
+    return;
+  }
   for (const auto& s : lattice.straightSprings()) {
     straight_slots_.push_back(slot(s.p, s.p));
     straight_slots_.push_back(slot(s.p, s.q));
@@ -103,7 +127,34 @@ void ReducedHessian::assemble(const Lattice& lattice, const Positions& X, Hessia
   assert(H.nonZeros() == pattern_.nonZeros());
   double* values = H.valuePtr();
   std::fill(values, values + H.nonZeros(), 0.0);
+  if (lattice.fem())
+    assembleElements(lattice, X, model, values);
+  else
+    assembleSprings(lattice, X, model, values);
+}
 
+void ReducedHessian::assembleElements(const Lattice& lattice, const Positions& X,
+                                      HessianModel model, double* values) const {
+  const FemMesh& fem = *lattice.fem();
+  Eigen::MatrixXd K;
+  for (int e = 0; e < fem.elementCount(); ++e) {
+    const int* nodes = fem.nodesOf(e);
+    const int n = fem.typeOf(e).node_count;
+    bool any_free = false;
+    for (int a = 0; a < n && !any_free; ++a)
+      any_free = !fixed_[nodes[a]];
+    if (!any_free)
+      continue;
+    femElementHessian(lattice, e, X, model, K);
+    const BlockSlot* slots = &element_slots_[element_slot_offset_[e]];
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        addBlock(values, slots[a * n + b], K.block<3, 3>(3 * a, 3 * b));
+  }
+}
+
+void ReducedHessian::assembleSprings(const Lattice& lattice, const Positions& X,
+                                     HessianModel model, double* values) const {
   Matrix3d h;
   const auto& straight = lattice.straightSprings();
   for (size_t i = 0; i < straight.size(); ++i) {

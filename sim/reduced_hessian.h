@@ -50,6 +50,13 @@ class ReducedHessian {
   Eigen::SparseMatrix<double> pattern_;
   std::vector<BlockSlot> straight_slots_;  // 4 per straight spring: (p,p) (p,q) (q,p) (q,q)
   std::vector<BlockSlot> angular_slots_;   // 9 per angular spring over (p, a, b)²
+  std::vector<BlockSlot> element_slots_;   // n² per finite element over its nodes², row-major
+  std::vector<int> element_slot_offset_;   // #E + 1 into element_slots_
+
+  void assembleSprings(const Lattice& lattice, const Positions& X, HessianModel model,
+                       double* values) const;
+  void assembleElements(const Lattice& lattice, const Positions& X, HessianModel model,
+                        double* values) const;
 };
 
 }  // namespace defvol

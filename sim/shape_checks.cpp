@@ -11,6 +11,7 @@
 #include <string>
 
 #include "sim/cell_gjk.h"
+#include "sim/fem_energy.h"
 
 namespace defvol {
 
@@ -121,6 +122,8 @@ int cellCount(const Lattice& lattice) {
 
 double maxStrain(const Lattice& lattice, const Positions& X) {
   assert(X.rows() == lattice.massCount());
+  if (lattice.fem())
+    return femMassStrain(lattice, X).cwiseAbs().maxCoeff();
   double m = 0.0;
   for (const auto& s : lattice.straightSprings()) {
     const double l = (X.row(s.q) - X.row(s.p)).norm();
@@ -135,6 +138,8 @@ double maxStrain(const Lattice& lattice, const Positions& X) {
 }
 
 Eigen::VectorXd massStrain(const Lattice& lattice, const Positions& X) {
+  if (lattice.fem())
+    return femMassStrain(lattice, X);
   Eigen::VectorXd s = Eigen::VectorXd::Zero(lattice.massCount());
   for (const StraightSpring& sp : lattice.straightSprings()) {
     const double e = ((X.row(sp.q) - X.row(sp.p)).norm() - sp.rest) / sp.rest;

@@ -12,7 +12,9 @@ namespace defvol {
 
 /// The material's elastic limits.
 struct ShapeLimits {
-  double strain = 0.1;      ///< max |l − l0| / l0 over straight springs (dimensionless)
+  /// max |l − l0| / l0 over straight springs, or for finite elements the largest principal
+  /// Green–Lagrange strain at a mass (dimensionless; the two agree to first order)
+  double strain = 0.1;
   double curvature = 10.0;  ///< max |cos θ| / (l_a + l_b) over angular springs [1/m]
 
   /// Both finite and positive.
@@ -23,12 +25,14 @@ struct ShapeLimits {
 /// has index (i*(ny−1) + j)*(nz−1) + k and its base corner at mass (i, j, k).
 int cellCount(const Lattice& lattice);
 
-/// max |l − l0| / l0 over straight springs.
+/// max |l − l0| / l0 over straight springs; for EnergyModel::kFem, the largest |principal
+/// Green–Lagrange strain| at a mass (femMassStrain).
 ///   X  #N by 3 positions
 double maxStrain(const Lattice& lattice, const Positions& X);
 
 /// Signed local strain at each mass: of the straight springs at the mass, the one with the
-/// largest |l − l0| / l0, with its sign (negative: compressed, positive: stretched). The largest
+/// largest |l − l0| / l0, with its sign (negative: compressed, positive: stretched); for
+/// EnergyModel::kFem the signed principal Green–Lagrange strain (femMassStrain). The largest
 /// |value| over all masses equals maxStrain. The renderer's strain colours.
 ///   X  #N by 3 positions
 ///   returns #N values

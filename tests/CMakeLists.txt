@@ -7,6 +7,7 @@ add_executable(defvol_unit_tests
   test_collision_world.cpp
   test_cylinder_distance.cpp
   test_energy.cpp
+  test_fem.cpp
   test_fuzz_regressions.cpp
   test_layering.cpp
   test_mesh_frames.cpp

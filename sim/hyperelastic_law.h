@@ -1,0 +1,42 @@
+#pragma once
+// Hyperelastic energy densities Ψ(F) of the finite-element model (docs/model.md "Finite
+// elements"): the first Piola–Kirchhoff stress P = ∂Ψ/∂F and the tangent A = ∂²Ψ/∂F², pure
+// functions of the deformation gradient F at one quadrature point.
+//
+// Indexing: F_ij (i the spatial axis, j the rest axis) is entry 3i + j of the 9-vector vec F, so
+// A(3i + j, 3k + l) = ∂²Ψ/∂F_ij ∂F_kl.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "core/result.h"
+#include "sim/material.h"
+
+namespace defvol {
+
+using Matrix9d = Eigen::Matrix<double, 9, 9>;
+
+enum class FemLaw {
+  /// Ψ = μ/2 (tr FᵀF − 3) − μ ln J + λ/2 (ln J)², J = det F; +∞ for J ≤ 0. Its barrier at J → 0
+  /// keeps every quadrature point's volume positive: a line search that starts inside never
+  /// leaves, so no element inverts.
+  kNeoHookean,
+  /// Ψ = μ E:E + λ/2 (tr E)², E = ½(FᵀF − I): linear elasticity in the Green–Lagrange strain,
+  /// CalculiX's *ELASTIC under NLGEOM. Defined for every F (it does not resist inversion: under
+  /// strong compression its energy falls again past J ≈ 0.58 uniaxially).
+  kStVenantKirchhoff,
+};
+const char* toString(FemLaw law);
+/// "neo-hookean" or "stvk".
+Result<FemLaw> femLawFromString(const std::string& name);
+
+/// Ψ(F) [J/m³]; P (3×3) and A (9×9) when asked. +∞ outside the law's domain (P, A then
+/// unspecified).
+double energyDensity(FemLaw law, const Material& material, const Eigen::Matrix3d& F,
+                     Eigen::Matrix3d* P = nullptr, Matrix9d* A = nullptr);
+
+/// A with its negative eigenvalues set to zero, the closest positive semidefinite tangent: the
+/// finite elements' semidefinite Hessian model, assembled per quadrature point.
+Matrix9d projectedTangent(const Matrix9d& A);
+
+}  // namespace defvol
