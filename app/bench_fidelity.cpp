@@ -40,6 +40,15 @@ std::vector<FidelityCase> fidelityCases() {
                           angle, 0.0};
   };
   auto bending = [&](double angle) { return 0.5 * EI * std::pow(angle / L, 2) * L; };
+  // The arc above in the plane through x tilted by `tilt` about x. Face B keeps the constraint's
+  // roll-free orientation, which is not the arc's transported frame: some twist too.
+  auto tilted = [&](double angle, double tilt) {
+    const PipeConstraint a = arc(angle);
+    const Eigen::Vector3d axis(std::cos(angle), std::sin(angle) * std::cos(tilt),
+                               std::sin(angle) * std::sin(tilt));
+    return PipeConstraint{a.x, a.y * std::cos(tilt), a.y * std::sin(tilt),
+                          std::atan2(axis.y(), axis.x()), std::asin(axis.z())};
+  };
   // Guided end offset δ with the ends held apart at L: the clamped-guided cubic, 6EIδ²/L³, plus
   // the stretch its extra arc length 0.6δ²/L costs, EA(0.6δ²/L)²/(2L).
   const double d = 0.05;
@@ -49,7 +58,7 @@ std::vector<FidelityCase> fidelityCases() {
       {"offset 0.05 m", {L, d, 0, 0, 0}, 0.0039007, offset},
       {"bend 30 deg", arc(pi / 6), 0.011596, bending(pi / 6)},
       {"bend 90 deg", arc(pi / 2), 0.10429, bending(pi / 2)},
-      {"3-D 0.7,0.2,0.1,30,15", {0.7, 0.2, 0.1, 30 * kDegree, 15 * kDegree}, 0.0, std::nullopt},
+      {"arc 60 deg tilted 30", tilted(pi / 3, pi / 6), 0.048064, std::nullopt},
   };
 }
 

@@ -14,8 +14,8 @@ object:
   law: neo-hookean
 
 limits:
-  strain: 0.15
-  curvature: 10
+  strain: 0.35                 # the Green-Lagrange strain at the arch's crown and clamped ends:
+  curvature: 10                # 0.13, 0.21 and 0.29 at 10, 20 and 30 %
 
 shapes:
   - name: 10 percent           # face B moved from x = 1.0 to 0.9
@@ -31,3 +31,4 @@ render:
   frames: 1
   snapshots: 3
   snapshot_style: panels
+  camera: {eye: [0.5, -1.9, 1.1], target: [0.5, 0, 0.05], up: [0, 0, 1], fov: 40}

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/wide_simd.h"
 #include "sim/hyperelastic_law.h"
 
 namespace defvol {
@@ -29,23 +30,151 @@ Matrix3d deformationGradient(const Positions& X, const int* nodes, int node_coun
   return F;
 }
 
-// Adds to K (3n × 3n) w × the tangent A contracted with the shape-function gradients g:
-// K_ab[i][k] += w Σ_jl g_a[j] A(3i+j, 3k+l) g_b[l], upper node triangle only (a ≤ b).
-void addTangent(const Matrix9d& A, const double* g, int n, double w, Eigen::MatrixXd& K) {
-  for (int b = 0; b < n; ++b) {
-    const double* gb = g + 3 * b;
-    double T[9][3];  // T[3i+j][k] = Σ_l A(3i+j, 3k+l) g_b[l]
-    for (int p = 0; p < 9; ++p)
-      for (int k = 0; k < 3; ++k)
-        T[p][k] = w * (A(p, 3 * k) * gb[0] + A(p, 3 * k + 1) * gb[1] + A(p, 3 * k + 2) * gb[2]);
-    for (int a = 0; a <= b; ++a) {
-      const double* ga = g + 3 * a;
-      for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k)
-          K(3 * a + i, 3 * b + k) +=
-              ga[0] * T[3 * i][k] + ga[1] * T[3 * i + 1][k] + ga[2] * T[3 * i + 2][k];
-    }
+constexpr int kMaxNodes = 64;  // (3 + 1)³: cubic along every axis
+
+// Node loops run to the node count rounded up to a multiple of 4 (the padding zero): whole AVX2
+// vectors, no remainder loops (measured: a third off the kernels' time at 27 nodes).
+int padded(int n) { return (n + 3) & ~3; }
+
+// The gradients of one quadrature point, axis by axis: g[d][a] = ∂N_a/∂X_d, zero past the nodes.
+struct PointGradients {
+  double g[3][kMaxNodes];
+  PointGradients(const double* aos, int n) {
+    for (int d = 0; d < 3; ++d)
+      for (int a = n; a < padded(n); ++a)
+        g[d][a] = 0.0;
+    for (int a = 0; a < n; ++a)
+      for (int d = 0; d < 3; ++d)
+        g[d][a] = aos[3 * a + d];
   }
+};
+
+// v[d][a] = (M ∇N_a)_d for every node: F∇N_a, F⁻ᵀ∇N_a (zero in the padding).
+void mapGradients(const Matrix3d& M, const PointGradients& p, int n, double v[3][kMaxNodes]) {
+  for (int d = 0; d < 3; ++d)
+    for (int a = 0; a < padded(n); ++a)
+      v[d][a] = M(d, 0) * p.g[0][a] + M(d, 1) * p.g[1][a] + M(d, 2) * p.g[2][a];
+}
+
+// One quadrature point's rank-one parts, α v_a,i v_b,k + β v_b,i v_a,k in K_(a,i),(b,k) (α
+// λ-like, β μ-like): every law here has them, v its mapped gradients (F⁻ᵀ∇N or F∇N).
+struct OuterTerms {
+  double v[3][kMaxNodes];
+  double alpha, beta;
+};
+
+// Adds every point's outer terms to the blocks i ≤ k. Each column is summed over the points and
+// written once: a point at a time, the element matrix (54 KB at 27 nodes) went through the cache
+// 18 times and the stores bounded the kernel (measured). LD, the padded node count, is a constant
+// where it is known, so that a column's sum stays in registers. Two multiply-adds per entry and
+// point, a contiguous.
+template <int LD>
+DEFVOL_WIDE_SIMD void addOuterTermsFixed(const std::vector<OuterTerms>& points, int n, int ld,
+                                         FemElementMatrix& K) {
+  const int width = LD > 0 ? LD : ld;
+  double sum[kMaxNodes];
+  for (int i = 0; i < 3; ++i)
+    for (int k = i; k < 3; ++k)
+      for (int b = 0; b < n; ++b) {
+        for (int a = 0; a < width; ++a)
+          sum[a] = 0.0;
+        for (const OuterTerms& p : points) {
+          const double sk = p.alpha * p.v[k][b], si = p.beta * p.v[i][b];
+          for (int a = 0; a < width; ++a)
+            sum[a] += p.v[i][a] * sk + p.v[k][a] * si;
+        }
+        double* col = K.v.data() + ((3 * i + k) * n + b) * width;
+        for (int a = 0; a < width; ++a)
+          col[a] += sum[a];
+      }
+}
+
+void addOuterTerms(const std::vector<OuterTerms>& points, int n, FemElementMatrix& K) {
+  switch (K.ld) {
+    case 28:  // 27 nodes: quadratic blocks
+      return addOuterTermsFixed<28>(points, n, K.ld, K);
+    case 36:  // 36: cubic along the pipe
+      return addOuterTermsFixed<36>(points, n, K.ld, K);
+    default:
+      return addOuterTermsFixed<0>(points, n, K.ld, K);
+  }
+}
+
+// K_ab += (∇N_a·∇N_b) B + (∇N_aᵀ S ∇N_b) I for every node pair, into the blocks i ≤ k: the laws'
+// terms that pair two gradients through a 3×3 matrix.
+DEFVOL_WIDE_SIMD void addGradientPairTerms(const PointGradients& p, int n, const Matrix3d& B,
+                                           const Matrix3d& S, FemElementMatrix& K) {
+  const int ld = K.ld;
+  double sg[3][kMaxNodes];
+  mapGradients(S, p, n, sg);
+  for (int b = 0; b < n; ++b) {
+    double d[kMaxNodes], s[kMaxNodes];
+    for (int a = 0; a < ld; ++a) {
+      d[a] = p.g[0][a] * p.g[0][b] + p.g[1][a] * p.g[1][b] + p.g[2][a] * p.g[2][b];
+      s[a] = p.g[0][a] * sg[0][b] + p.g[1][a] * sg[1][b] + p.g[2][a] * sg[2][b];
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int k = i; k < 3; ++k) {
+        double* col = K.v.data() + ((3 * i + k) * n + b) * ld;
+        const double bik = B(i, k);
+        if (i == k) {
+          for (int a = 0; a < ld; ++a)
+            col[a] += bik * d[a] + s[a];
+        } else {
+          for (int a = 0; a < ld; ++a)
+            col[a] += bik * d[a];
+        }
+      }
+  }
+}
+
+// Neo-Hookean. The tangent's quadratic form in dF, with M = F⁻¹dF and c = μ − λ ln J, is
+// μ‖dF‖² + λ (tr M)² + c tr(M²); with h = F⁻ᵀ∇N the exact blocks are
+// K_ab = w[μ (∇N_a·∇N_b) I + λ h_a h_bᵀ + c h_b h_aᵀ], the first μ times the type's gram, added
+// once per element. tr(M²) = ‖sym M‖² − ‖skew M‖², and only the part against c's sign can be
+// negative; since ‖M‖ ≤ ‖dF‖/σ_min (σ_min F's smallest singular value), μ‖dF‖² covers up to
+// μσ²_min of it. The semidefinite model (psd) keeps that much and drops the rest:
+// c_s‖sym M‖² − c_k‖skew M‖² = ((c_s − c_k)/2)‖M‖² + ((c_s + c_k)/2) tr(M²), whose ‖M‖² part pairs
+// gradients through F⁻ᵀF⁻¹. Exact wherever the exact form is positive (near rest), and a
+// closed form: measured, the same Newton iterations as projecting each point's 9×9 tangent on its
+// eigenvalues, at a fraction of the cost.
+void addNeoHookeanPoint(const Material& m, const Matrix3d& F, const PointGradients& p, int n,
+                        double w, bool psd, OuterTerms& outer, FemElementMatrix& K) {
+  const Matrix3d G = F.inverse().transpose();
+  const double c = m.mu - m.lambda * std::log(F.determinant());
+  double c_sym = c, c_skew = c;
+  if (psd) {
+    Eigen::SelfAdjointEigenSolver<Matrix3d> eig;
+    eig.computeDirect(F.transpose() * F, Eigen::EigenvaluesOnly);
+    const double cover = m.mu * std::max(eig.eigenvalues()(0), 0.0);
+    (c >= 0.0 ? c_skew : c_sym) = c >= 0.0 ? std::min(c, cover) : std::max(c, -cover);
+  }
+  mapGradients(G, p, n, outer.v);
+  outer.alpha = w * m.lambda;
+  outer.beta = 0.5 * w * (c_sym + c_skew);
+  if (c_sym != c_skew)
+    addGradientPairTerms(p, n, (0.5 * w * (c_sym - c_skew)) * G * G.transpose(),
+                         Matrix3d::Zero(), K);
+}
+
+// St. Venant–Kirchhoff: K_ab = w[(∇N_aᵀ S ∇N_b) I + μ (∇N_a·∇N_b) F Fᵀ + λ f_a f_bᵀ + μ f_b f_aᵀ],
+// f = F∇N, S the second Piola–Kirchhoff stress. All but the S term (the material part,
+// 2μ‖sym(FᵀdF)‖² + λ (tr FᵀdF)²) are semidefinite; the model (psd) clamps S's negative
+// principal stresses to zero.
+void addStVenantKirchhoffPoint(const Material& m, const Matrix3d& F, const PointGradients& p,
+                               int n, double w, bool psd, OuterTerms& outer, FemElementMatrix& K) {
+  const Matrix3d E = 0.5 * (F.transpose() * F - Matrix3d::Identity());
+  Matrix3d S = m.lambda * E.trace() * Matrix3d::Identity() + 2.0 * m.mu * E;
+  if (psd) {
+    Eigen::SelfAdjointEigenSolver<Matrix3d> eig;
+    eig.computeDirect(S);
+    S = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() *
+        eig.eigenvectors().transpose();
+  }
+  mapGradients(F, p, n, outer.v);
+  outer.alpha = w * m.lambda;
+  outer.beta = w * m.mu;
+  addGradientPairTerms(p, n, w * m.mu * F * F.transpose(), w * S, K);
 }
 
 }  // namespace
@@ -100,22 +229,41 @@ double femEnergyAndGradient(const Lattice& lattice, const Positions& X, Position
 }
 
 void femElementHessian(const Lattice& lattice, int element, const Positions& X, HessianModel model,
-                       Eigen::MatrixXd& K) {
+                       FemElementMatrix& K) {
   const FemMesh& mesh = *lattice.fem();
   const FemElementType& t = mesh.typeOf(element);
   const int* nodes = mesh.nodesOf(element);
   const int n = t.node_count;
-  K.setZero(3 * n, 3 * n);
-  Matrix9d A;
+  assert(n <= kMaxNodes);
+  const FemLaw law = lattice.settings().law;
+  const Material& material = lattice.settings().material;
+  K.n = n;
+  K.ld = padded(n);
+  K.v.assign(9 * n * K.ld, 0.0);
+  const bool psd = model != HessianModel::kExact;
+  std::vector<OuterTerms> outer(t.point_count);
   for (int q = 0; q < t.point_count; ++q) {
-    const double* g = t.gradAt(q);
-    const Matrix3d F = deformationGradient(X, nodes, n, g);
-    energyDensity(lattice.settings().law, lattice.settings().material, F, nullptr, &A);
-    if (model != HessianModel::kExact)
-      A = projectedTangent(A);
-    addTangent(A, g, n, t.weight[q], K);
+    const PointGradients p(t.gradAt(q), n);
+    const Matrix3d F = deformationGradient(X, nodes, n, t.gradAt(q));
+    if (law == FemLaw::kNeoHookean)
+      addNeoHookeanPoint(material, F, p, n, t.weight[q], psd, outer[q], K);
+    else
+      addStVenantKirchhoffPoint(material, F, p, n, t.weight[q], psd, outer[q], K);
   }
-  K.triangularView<Eigen::StrictlyLower>() = K.transpose();
+  addOuterTerms(outer, n, K);
+  const int ld = K.ld;
+  if (law == FemLaw::kNeoHookean) {
+    for (int i = 0; i < 3; ++i)
+      for (int b = 0; b < n; ++b)
+        for (int a = 0; a < n; ++a)
+          K.v[((3 * i + i) * n + b) * ld + a] += material.mu * t.gram[b * n + a];
+  }
+  // The blocks k < i are the transposes of the blocks i < k.
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < i; ++k)
+      for (int b = 0; b < n; ++b)
+        for (int a = 0; a < n; ++a)
+          K.v[((3 * i + k) * n + b) * ld + a] = K.v[((3 * k + i) * n + a) * ld + b];
 }
 
 Eigen::VectorXd femMassStrain(const Lattice& lattice, const Positions& X) {

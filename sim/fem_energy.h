@@ -17,12 +17,24 @@ double femEnergy(const Lattice& lattice, const Positions& X);
 /// The energy and G (#N by 3) = ∂E/∂X; G unspecified when the energy is +∞.
 double femEnergyAndGradient(const Lattice& lattice, const Positions& X, Positions& G);
 
-/// Element e's Hessian, 3n by 3n for its n nodes, DOF 3·local node + axis (FemMesh's order).
-/// model kExact: the exact one; the semidefinite models: every quadrature point's tangent
-/// projected (projectedTangent), so the sum is positive semidefinite.
+/// An element's Hessian over its n nodes in component blocks: ∂²E/∂x_(a,i)∂x_(b,k) (local nodes
+/// a, b in FemMesh's order, axes i, k) at v[((3i + k)·n + b)·ld + a]. Laid out so that the
+/// kernels' inner loops run over a contiguous a, padded to ld ≥ n.
+struct FemElementMatrix {
+  int n = 0;
+  int ld = 0;
+  std::vector<double> v;  ///< 9 n·ld entries
+
+  double at(int a, int i, int b, int k) const { return v[((3 * i + k) * n + b) * ld + a]; }
+};
+
+/// Element e's Hessian. model kExact: the exact one; the semidefinite models (both the same
+/// here): at every quadrature point the law's tangent with its indefinite part dropped in closed
+/// form (neo-Hookean: the part of c·tr((F⁻¹dF)²) against c's sign; St. Venant–Kirchhoff: the
+/// negative principal stresses), so the sum is positive semidefinite.
 ///   X  #N by 3 positions inside the energy's domain
 void femElementHessian(const Lattice& lattice, int element, const Positions& X, HessianModel model,
-                       Eigen::MatrixXd& K);
+                       FemElementMatrix& K);
 
 /// Signed Green–Lagrange strain at each mass: the principal strain of largest magnitude of
 /// E = ½(FᵀF − I), F evaluated at the mass in each element holding it, the largest over those.

@@ -100,10 +100,16 @@ FemElementType makeType(const std::array<int, 3>& order, const std::array<double
   FemElementType t;
   t.order = order;
   t.node_count = (order[0] + 1) * (order[1] + 1) * (order[2] + 1);
-  t.point_count = t.node_count;
+  // Gauss–Legendre with order + 1 points across the section (full) and order points along the
+  // pipe where the order is 2 or 3: the classical reduced integration along a beam's axis, which
+  // takes out the element's residual bending stiffness (fidelity bar: within 0.1 % of CalculiX
+  // against 1.6 % with full integration) and a third of its cost, and which leaves no spurious
+  // zero-energy mode (tests/test_fem.cpp: six rigid modes, no more, on every shape tried, single
+  // elements included). Reducing across the section does leave such modes.
   std::vector<double> pt[3], pw[3];
   for (int d = 0; d < 3; ++d)
-    gaussLegendre(order[d] + 1, pt[d], pw[d]);
+    gaussLegendre(d == 0 && order[d] >= 2 ? order[d] : order[d] + 1, pt[d], pw[d]);
+  t.point_count = static_cast<int>(pt[0].size() * pt[1].size() * pt[2].size());
   t.grad.resize(3 * t.point_count * t.node_count);
   for (size_t a = 0; a < pt[0].size(); ++a)
     for (size_t b = 0; b < pt[1].size(); ++b)
@@ -120,6 +126,15 @@ FemElementType makeType(const std::array<int, 3>& order, const std::array<double
         t.weight.push_back(w);
         gradientsAt(order, h, x, t.grad.data() + 3 * q * t.node_count);
       }
+  t.gram.assign(t.node_count * t.node_count, 0.0);
+  for (int q = 0; q < t.point_count; ++q) {
+    const double* g = t.grad.data() + 3 * q * t.node_count;
+    for (int b = 0; b < t.node_count; ++b)
+      for (int a = 0; a < t.node_count; ++a)
+        t.gram[b * t.node_count + a] += t.weight[q] * (g[3 * a] * g[3 * b] +
+                                                        g[3 * a + 1] * g[3 * b + 1] +
+                                                        g[3 * a + 2] * g[3 * b + 2]);
+  }
   t.node_grad.resize(3 * t.node_count * t.node_count);
   int b = 0;
   for (int i = 0; i <= order[0]; ++i)

@@ -18,12 +18,17 @@ namespace defvol {
 struct FemElementType {
   std::array<int, 3> order{};  ///< polynomial degree along x, y, z: cells of the block (1–3)
   int node_count = 0;          ///< ∏(order + 1); local node (i, j, k) is (i·(oy+1) + j)·(oz+1) + k
-  int point_count = 0;         ///< Gauss–Legendre points, order + 1 per axis (full integration)
+  /// Gauss–Legendre points: order + 1 per axis across the section, order along the pipe (x)
+  /// where the order is 2 or 3 (reduced there, see makeType)
+  int point_count = 0;
   std::vector<double> weight;  ///< #Q: quadrature weight × rest volume [m³]; they sum to the block's
   /// #Q × #nodes × 3, ∂N_a/∂X at point q, entry (q·nodes + a)·3 + d [1/m]
   std::vector<double> grad;
   /// #nodes × #nodes × 3, ∂N_a/∂X at node b, entry (b·nodes + a)·3 + d [1/m]
   std::vector<double> node_grad;
+  /// #nodes × #nodes, Σ_q w_q ∇N_a·∇N_b at entry b·nodes + a [m]: the rest-geometry part of every
+  /// law's stiffness that does not depend on the shape (neo-Hookean: μ times it)
+  std::vector<double> gram;
 
   const double* gradAt(int q) const { return grad.data() + 3 * q * node_count; }
   const double* nodeGradAt(int b) const { return node_grad.data() + 3 * b * node_count; }

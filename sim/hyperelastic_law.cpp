@@ -1,6 +1,5 @@
 #include "sim/hyperelastic_law.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
@@ -81,10 +80,5 @@ double energyDensity(FemLaw law, const Material& material, const Matrix3d& F, Ma
                                     : stVenantKirchhoff(material, F, P, A);
 }
 
-Matrix9d projectedTangent(const Matrix9d& A) {
-  const Eigen::SelfAdjointEigenSolver<Matrix9d> eig(A);
-  const Eigen::Matrix<double, 9, 1> lam = eig.eigenvalues().cwiseMax(0.0);
-  return eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
-}
 
 }  // namespace defvol

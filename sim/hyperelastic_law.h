@@ -35,8 +35,5 @@ Result<FemLaw> femLawFromString(const std::string& name);
 double energyDensity(FemLaw law, const Material& material, const Eigen::Matrix3d& F,
                      Eigen::Matrix3d* P = nullptr, Matrix9d* A = nullptr);
 
-/// A with its negative eigenvalues set to zero, the closest positive semidefinite tangent: the
-/// finite elements' semidefinite Hessian model, assembled per quadrature point.
-Matrix9d projectedTangent(const Matrix9d& A);
 
 }  // namespace defvol

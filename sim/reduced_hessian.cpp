@@ -136,7 +136,7 @@ void ReducedHessian::assemble(const Lattice& lattice, const Positions& X, Hessia
 void ReducedHessian::assembleElements(const Lattice& lattice, const Positions& X,
                                       HessianModel model, double* values) const {
   const FemMesh& fem = *lattice.fem();
-  Eigen::MatrixXd K;
+  FemElementMatrix K;
   for (int e = 0; e < fem.elementCount(); ++e) {
     const int* nodes = fem.nodesOf(e);
     const int n = fem.typeOf(e).node_count;
@@ -148,8 +148,16 @@ void ReducedHessian::assembleElements(const Lattice& lattice, const Positions& X
     femElementHessian(lattice, e, X, model, K);
     const BlockSlot* slots = &element_slots_[element_slot_offset_[e]];
     for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n; ++b)
-        addBlock(values, slots[a * n + b], K.block<3, 3>(3 * a, 3 * b));
+      for (int b = 0; b < n; ++b) {
+        const BlockSlot& slot = slots[a * n + b];
+        if (slot.start < 0)
+          continue;
+        for (int k = 0; k < 3; ++k) {
+          double* col = values + slot.start + k * slot.column_stride;
+          for (int i = 0; i < 3; ++i)
+            col[i] += K.at(a, i, b, k);
+        }
+      }
   }
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 
+#include "core/wide_simd.h"
+
 namespace defvol {
 
 void SkylineLdlt::analyzePattern(const Eigen::SparseMatrix<double>& A) {
@@ -27,29 +29,15 @@ void SkylineLdlt::analyzePattern(const Eigen::SparseMatrix<double>& A) {
   d_.assign(n_, 0.0);
 }
 
-bool SkylineLdlt::factorize(const Eigen::SparseMatrix<double>& A, double shift) {
-  assert(A.rows() == n_);
-  for (Eigen::Index j = 0; j < n_; ++j) {  // copy A's lower columns, zeros in the gaps
-    double* col = values_.data() + start_[j] - (j + 1);  // col[i] = entry (i, j), i > j
-    d_[j] = shift;
-    Eigen::Index next = j + 1;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
-      const Eigen::Index i = it.row();
-      if (i == j)
-        d_[j] += it.value();
-      if (i <= j)
-        continue;
-      while (next < i)
-        col[next++] = 0.0;
-      col[i] = it.value();
-      next = i + 1;
-    }
-    while (next <= last_[j])
-      col[next++] = 0.0;
-  }
-  // Right-looking: eliminating column j subtracts u_k u_i / d_j from every (i, k), j < k ≤ i,
-  // u = the column before division. Each update is an axpy over contiguous rows (no reduction,
-  // so the compiler vectorizes it); columns k go two at a time so each u_i is loaded once.
+namespace {
+
+// Right-looking: eliminating column j subtracts u_k u_i / d_j from every (i, k), j < k ≤ i,
+// u = the column before division. Each update is an axpy over contiguous rows (no reduction,
+// so the compiler vectorizes it, and DEFVOL_WIDE_SIMD widens it without changing a bit); columns
+// k go two at a time so each u_i is loaded once.
+DEFVOL_WIDE_SIMD bool eliminate(std::vector<double>& values_, const std::vector<size_t>& start_,
+                                const std::vector<int>& last_, std::vector<double>& d_,
+                                Eigen::Index n_) {
   for (Eigen::Index j = 0; j < n_; ++j) {
     const double dj = d_[j];
     if (!(dj > 0.0))
@@ -79,6 +67,31 @@ bool SkylineLdlt::factorize(const Eigen::SparseMatrix<double>& A, double shift) 
       lj[i] /= dj;
   }
   return true;
+}
+
+}  // namespace
+
+bool SkylineLdlt::factorize(const Eigen::SparseMatrix<double>& A, double shift) {
+  assert(A.rows() == n_);
+  for (Eigen::Index j = 0; j < n_; ++j) {  // copy A's lower columns, zeros in the gaps
+    double* col = values_.data() + start_[j] - (j + 1);  // col[i] = entry (i, j), i > j
+    d_[j] = shift;
+    Eigen::Index next = j + 1;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
+      const Eigen::Index i = it.row();
+      if (i == j)
+        d_[j] += it.value();
+      if (i <= j)
+        continue;
+      while (next < i)
+        col[next++] = 0.0;
+      col[i] = it.value();
+      next = i + 1;
+    }
+    while (next <= last_[j])
+      col[next++] = 0.0;
+  }
+  return eliminate(values_, start_, last_, d_, n_);
 }
 
 Eigen::VectorXd SkylineLdlt::solve(const Eigen::VectorXd& b) const {

@@ -103,6 +103,50 @@ TEST(FemMesh, EveryMassIsANodeAndTheWeightsSumToTheHull) {
   EXPECT_EQ(mesh.types.size(), 2u);
 }
 
+// The reduced integration along the pipe must not leave a deformation that costs nothing: the
+// free lattice's rest Hessian has exactly the six rigid motions as its null space, on lattices
+// of every block shape (single elements, cubic blocks, a linear cross-section).
+TEST(FemMesh, NoZeroEnergyModeButTheRigidMotions) {
+  for (const std::array<int, 3> dims : {std::array<int, 3>{3, 3, 3}, {4, 3, 3}, {6, 3, 3},
+                                        {8, 2, 2}, {10, 3, 2}, {7, 5, 3}, {32, 3, 3}}) {
+    const Lattice lattice = femLattice(dims, {0.04 * (dims[0] - 1), 0.03, 0.04},
+                                       FemLaw::kStVenantKirchhoff);
+    const Eigen::MatrixXd H(hessian(lattice, lattice.rest()));
+    const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues();
+    const double scale = ev(ev.size() - 1);
+    int zero = 0;
+    for (int i = 0; i < ev.size(); ++i)
+      zero += std::abs(ev(i)) <= 1e-9 * scale;
+    EXPECT_EQ(zero, 6) << dims[0] << "x" << dims[1] << "x" << dims[2];
+    EXPECT_GT(ev(6), 1e-7 * scale) << dims[0] << "x" << dims[1] << "x" << dims[2];
+  }
+}
+
+// The laws' stress and tangent are the derivatives of their densities (central differences).
+TEST(HyperelasticLaw, StressAndTangentAreTheDerivatives) {
+  const Material m = materialFromYoungPoisson(1e6, 0.3).value();
+  Eigen::Matrix3d F;
+  F << 1.1, 0.2, -0.1, 0.05, 0.9, 0.15, -0.2, 0.1, 1.05;
+  for (FemLaw law : {FemLaw::kNeoHookean, FemLaw::kStVenantKirchhoff}) {
+    Eigen::Matrix3d P;
+    Matrix9d A;
+    energyDensity(law, m, F, &P, &A);
+    const double h = 1e-6;
+    for (int p = 0; p < 9; ++p) {
+      Eigen::Matrix3d Fp = F, Fm = F;
+      Fp(p / 3, p % 3) += h;
+      Fm(p / 3, p % 3) -= h;
+      Eigen::Matrix3d Pp, Pm;
+      const double dpsi = (energyDensity(law, m, Fp, &Pp) - energyDensity(law, m, Fm, &Pm)) / (2 * h);
+      EXPECT_NEAR(dpsi, P(p / 3, p % 3), 1e-6 * P.cwiseAbs().maxCoeff()) << toString(law);
+      for (int q = 0; q < 9; ++q)
+        EXPECT_NEAR((Pp(q / 3, q % 3) - Pm(q / 3, q % 3)) / (2 * h), A(q, p),
+                    1e-6 * A.cwiseAbs().maxCoeff())
+            << toString(law);
+    }
+  }
+}
+
 TEST(FemEnergy, RestIsFreeOfEnergyAndForce) {
   for (FemLaw law : {FemLaw::kNeoHookean, FemLaw::kStVenantKirchhoff}) {
     const Lattice lattice = femLattice({7, 3, 4}, {0.6, 0.05, 0.08}, law);
@@ -147,18 +191,27 @@ TEST(FemEnergy, GradientAndHessianMatchFiniteDifferences) {
   }
 }
 
+// Squashed along the pipe to 70 % (the exact Hessian indefinite) or stretched to 180 % (where
+// the neo-Hookean c = μ − λ ln J turns negative), twisted and jittered: the semidefinite model
+// has no negative eigenvalue.
 TEST(FemEnergy, SemidefiniteModelHasNoNegativeEigenvalue) {
-  const Lattice lattice = femLattice({5, 3, 3}, {0.3, 0.06, 0.06}, FemLaw::kNeoHookean);
-  // Squashed along the pipe to 70 %: the exact Hessian is indefinite there.
-  Positions X = lattice.rest();
-  X.col(0) *= 0.7;
-  const Eigen::MatrixXd exact(hessian(lattice, X));
-  const Eigen::MatrixXd model(hessian(lattice, X, HessianModel::kGaussNewton));
-  const double scale = exact.cwiseAbs().maxCoeff();
-  EXPECT_LT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(exact).eigenvalues().minCoeff(),
-            -1e-6 * scale);
-  EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(model).eigenvalues().minCoeff(),
-            -1e-10 * scale);
+  for (FemLaw law : {FemLaw::kNeoHookean, FemLaw::kStVenantKirchhoff})
+    for (double stretch : {0.7, 1.8}) {
+      const Lattice lattice = femLattice({5, 3, 3}, {0.3, 0.06, 0.06}, law);
+      Positions X = deformed(lattice, 11);
+      X.col(0) *= stretch;
+      const Eigen::MatrixXd exact(hessian(lattice, X));
+      const Eigen::MatrixXd model(hessian(lattice, X, HessianModel::kGaussNewton));
+      const double scale = exact.cwiseAbs().maxCoeff();
+      if (stretch < 1.0) {  // (stretched, the exact Hessian is semidefinite too)
+        EXPECT_LT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(exact).eigenvalues().minCoeff(),
+                  -1e-6 * scale)
+            << toString(law) << " " << stretch;
+      }
+      EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(model).eigenvalues().minCoeff(),
+                -1e-10 * scale)
+          << toString(law) << " " << stretch;
+    }
 }
 
 // The patch test: with every boundary mass on an affine map x = F X + c, the minimum puts every
@@ -239,7 +292,7 @@ TEST(FemEnergy, StrainIsTheGreenLagrangePrincipalStrain) {
 
 // The fidelity cases (bench fidelity): the bar of the lattice's hull, 0.8 × 0.03 × 0.03 m, E = 1
 // MPa, ν = 0.3, on the 21×3×3 lattice, against CalculiX's C3D8I 80×4×4 energies. 3 % is the
-// issue's bound; the element is within 1.7 % on every case.
+// issue's bound; the element is within 0.2 % on every case (1.6 % with full integration).
 TEST(FemEnergy, MatchesCalculixWithinThreePercent) {
   const Lattice lattice = femLattice({21, 3, 3}, {0.8, 0.03, 0.03}, FemLaw::kStVenantKirchhoff);
   const double L = 0.8, pi = kPi;
