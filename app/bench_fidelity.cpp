@@ -28,8 +28,8 @@ constexpr double kLength = 0.8, kSide = 0.03, kYoung = 1e6, kPoisson = 0.3;
 struct FidelityCase {
   std::string name;
   PipeConstraint constraint;
-  double calculix;              ///< stated: CalculiX 2.20, C3D8I 80×4×4, NLGEOM, 40 increments [J]
-  std::optional<double> beam;   ///< beam theory [J], where it has a closed form
+  double calculix;             ///< stated: CalculiX 2.20, C3D8I 80×4×4, NLGEOM, 40 increments [J]
+  std::optional<double> beam;  ///< beam theory [J], where it has a closed form
 };
 
 std::vector<FidelityCase> fidelityCases() {
@@ -52,7 +52,8 @@ std::vector<FidelityCase> fidelityCases() {
   // Guided end offset δ with the ends held apart at L: the clamped-guided cubic, 6EIδ²/L³, plus
   // the stretch its extra arc length 0.6δ²/L costs, EA(0.6δ²/L)²/(2L).
   const double d = 0.05;
-  const double offset = 6.0 * EI * d * d / std::pow(L, 3) + 0.5 * EA * std::pow(0.6 * d * d / L, 2) / L;
+  const double offset =
+      6.0 * EI * d * d / std::pow(L, 3) + 0.5 * EA * std::pow(0.6 * d * d / L, 2) / L;
   return {
       {"stretch 2%", {1.02 * L, 0, 0, 0, 0}, 0.14735, 0.5 * EA * 0.02 * 0.02 * L},
       {"offset 0.05 m", {L, d, 0, 0, 0}, 0.0039007, offset},
@@ -129,8 +130,9 @@ int runFidelity(const FidelityOptions& o) {
     bar.elements = e.value();
     ccx = o.ccx.empty() ? findOnPath("ccx") : o.ccx;
     if (ccx.empty())
-      return badInput("--calculix: ccx (CalculiX) is not on PATH; install the Debian package "
-                      "calculix-ccx or name the program with --ccx");
+      return badInput(
+          "--calculix: ccx (CalculiX) is not on PATH; install the Debian package "
+          "calculix-ccx or name the program with --ccx");
   }
 
   const FemMesh& mesh = *fem.value().fem();
@@ -173,16 +175,16 @@ int runFidelity(const FidelityOptions& o) {
                c.name, s.energy, f.energy, cell(c.beam, "{:.5g}"), cell(ref, "{:.5g}"),
                cell(ratio(s.energy), "{:.3f}"), cell(fem_ratio, "{:.4f}"),
                cell(ratio(c.beam), "{:.3f}"), f.iterations, f.ms, flag);
-    nlohmann::json j = {{"case", c.name},
-                        {"constraint",
-                         {c.constraint.x, c.constraint.y, c.constraint.z,
-                          c.constraint.theta * kDegreesPerRadian,
-                          c.constraint.phi * kDegreesPerRadian}},
-                        {"springs", s.energy},
-                        {"fem", f.energy},
-                        {"springs_converged", s.converged},
-                        {"fem_converged", f.converged},
-                        {"fem_iterations", f.iterations}};
+    nlohmann::json j = {
+        {"case", c.name},
+        {"constraint",
+         {c.constraint.x, c.constraint.y, c.constraint.z, c.constraint.theta * kDegreesPerRadian,
+          c.constraint.phi * kDegreesPerRadian}},
+        {"springs", s.energy},
+        {"fem", f.energy},
+        {"springs_converged", s.converged},
+        {"fem_converged", f.converged},
+        {"fem_iterations", f.iterations}};
     j["beam"] = c.beam ? nlohmann::json(*c.beam) : nlohmann::json(nullptr);
     j["calculix"] = ref ? nlohmann::json(*ref) : nlohmann::json(nullptr);
     j["fem_ratio"] = fem_ratio ? nlohmann::json(*fem_ratio) : nlohmann::json(nullptr);

@@ -198,8 +198,8 @@ void printSolvers(const std::vector<Run>& runs, int cases, nlohmann::json& j) {
     fmt::print(
         "{:<14} {:>4}/{:<5} | {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} ms | {:>8.1f} {:>7.1f} {:>8.1f} "
         "{:>7.1f} iterations\n",
-        run.label, run.converged(), cases, t.mean, t.median, t.stddev, t.p95, it.mean,
-        it.median, it.stddev, it.p95);
+        run.label, run.converged(), cases, t.mean, t.median, t.stddev, t.p95, it.mean, it.median,
+        it.stddev, it.p95);
     nlohmann::json per_case = nlohmann::json::array();
     for (const auto& r : run.results)
       per_case.push_back({{"status", toString(r.status)},
@@ -207,12 +207,11 @@ void printSolvers(const std::vector<Run>& runs, int cases, nlohmann::json& j) {
                           {"iterations", r.iterations},
                           {"energy", r.energy},
                           {"saddle_escapes", r.saddle_escapes}});
-    j["solvers"][run.label] = {
-        {"converged", run.converged()},
-        {"converged_fraction", static_cast<double>(run.converged()) / cases},
-        {"time_ms", statsJson(t)},
-        {"iterations", statsJson(it)},
-        {"per_case", std::move(per_case)}};
+    j["solvers"][run.label] = {{"converged", run.converged()},
+                               {"converged_fraction", static_cast<double>(run.converged()) / cases},
+                               {"time_ms", statsJson(t)},
+                               {"iterations", statsJson(it)},
+                               {"per_case", std::move(per_case)}};
   }
 }
 

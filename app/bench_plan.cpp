@@ -84,8 +84,7 @@ Result<std::vector<BenchmarkVariant>> variantsFor(const BenchPlanOptions& o,
                    plannerAlgorithmNames()};
     PlannerSettings s = base;
     s.algorithm = *a;
-    variants.push_back(
-        {std::string("defvol_") + name, std::string("defvol ") + name, s, {}, ""});
+    variants.push_back({std::string("defvol_") + name, std::string("defvol ") + name, s, {}, ""});
   }
   if (o.compare_classic)
     variants.push_back({"ClassicPRM", "classic PRM", classicSettings(base), {}, "paper"});

@@ -34,8 +34,9 @@ Status overrideModel(const CheckOptions& o, LatticeSettings& object) {
   }
   if (!o.law.empty()) {
     if (object.energy_model != EnergyModel::kFem)
-      return Error{"--law: a material law needs the finite elements (--model fem, or model: fem "
-                   "in the scenario)"};
+      return Error{
+          "--law: a material law needs the finite elements (--model fem, or model: fem "
+          "in the scenario)"};
     const Result<FemLaw> law = femLawFromString(o.law);
     if (!law)
       return Error{"--law: " + law.error().message};
@@ -169,8 +170,7 @@ int runCheck(const CheckOptions& o) {
       "scenario '{}' ({}): {}, {}x{}x{} masses, {} obstacles{}{}\n", sc.name, sc.path,
       sc.kind == Scenario::Kind::kPlan ? "plan" : "shapes", d[0], d[1], d[2], sc.obstacles.size(),
       sc.kind == Scenario::Kind::kPlan ? (sc.anchored() ? ", anchored" : ", free-flying") : "",
-      lattice.fem() ? fmt::format(", finite elements ({})", toString(sc.problem.object.law))
-                    : "");
+      lattice.fem() ? fmt::format(", finite elements ({})", toString(sc.problem.object.law)) : "");
   const nlohmann::json meshes = printMeshFrames(sc);
   const std::vector<Checked> checked = checkAll(sc, lattice);
   bool all_valid = true;

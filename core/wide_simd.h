@@ -5,7 +5,8 @@
 // floating-point arithmetic and AVX2 here implies no fused multiply-add, so both versions round
 // every operation alike and give the same bits. Measured on the finite elements' Hessian kernel
 // and the envelope factorization (docs/model.md "Finite elements").
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(DEFVOL_NO_MULTIVERSION)
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(DEFVOL_NO_MULTIVERSION)
 #define DEFVOL_WIDE_SIMD __attribute__((target_clones("avx2", "default")))
 #else
 #define DEFVOL_WIDE_SIMD

@@ -100,7 +100,8 @@ Result<double> runCalculix(const std::string& ccx, const std::string& dir, const
       return Error{"cannot write " + inp.string()};
   }
   const std::string cmd = "cd " + shellQuote(dir) + " && " + shellQuote(ccx) + " " +
-                          shellQuote(name) + " > " + shellQuote(name + ".log") + " 2>&1 < /dev/null";
+                          shellQuote(name) + " > " + shellQuote(name + ".log") +
+                          " 2>&1 < /dev/null";
   const int status = std::system(cmd.c_str());
   if (status != 0)
     return Error{"ccx failed on " + inp.string() + " (exit status " +

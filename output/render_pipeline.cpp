@@ -71,9 +71,10 @@ render::Image drawPanels(render::SceneRenderer& renderer, const Scenario& sc,
                             ? 1.6
                             : std::max(0.1, screen.sizes().x() / std::max(1.0, screen.sizes().y()));
   const std::string title = strainTitle(sc.problem.object);
-  const int legend_w = spec.strain_range > 0.0
-                           ? render::strainLegendWidth(spec.strain_range, font, spec.width, title) + font
-                           : 0;
+  const int legend_w =
+      spec.strain_range > 0.0
+          ? render::strainLegendWidth(spec.strain_range, font, spec.width, title) + font
+          : 0;
   const int caption_h =
       spec.caption.empty() ? 0 : render::captionHeight(spec.caption, spec.width, font);
   const int area_w = std::max(16, spec.width - legend_w);
@@ -204,7 +205,8 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
       return Error{renderer.lastError()};
     if (spec.strain_range > 0.0)
       render::drawStrainLegend(image, spec.strain_range, image.width - font, font,
-                               std::max(60, spec.height / 4), font, strainTitle(lattice.settings()));
+                               std::max(60, spec.height / 4), font,
+                               strainTitle(lattice.settings()));
     char name[32];
     std::snprintf(name, sizeof name, "frame_%04zu.png", f);
     if (auto ok = render::writePng((dir / name).string(), image, png); !ok)

@@ -34,7 +34,9 @@ constexpr int kMaxNodes = 64;  // (3 + 1)³: cubic along every axis
 
 // Node loops run to the node count rounded up to a multiple of 4 (the padding zero): whole AVX2
 // vectors, no remainder loops (measured: a third off the kernels' time at 27 nodes).
-int padded(int n) { return (n + 3) & ~3; }
+int padded(int n) {
+  return (n + 3) & ~3;
+}
 
 // The gradients of one quadrature point, axis by axis: g[d][a] = ∂N_a/∂X_d, zero past the nodes.
 struct PointGradients {
@@ -153,16 +155,16 @@ void addNeoHookeanPoint(const Material& m, const Matrix3d& F, const PointGradien
   outer.alpha = w * m.lambda;
   outer.beta = 0.5 * w * (c_sym + c_skew);
   if (c_sym != c_skew)
-    addGradientPairTerms(p, n, (0.5 * w * (c_sym - c_skew)) * G * G.transpose(),
-                         Matrix3d::Zero(), K);
+    addGradientPairTerms(p, n, (0.5 * w * (c_sym - c_skew)) * G * G.transpose(), Matrix3d::Zero(),
+                         K);
 }
 
 // St. Venant–Kirchhoff: K_ab = w[(∇N_aᵀ S ∇N_b) I + μ (∇N_a·∇N_b) F Fᵀ + λ f_a f_bᵀ + μ f_b f_aᵀ],
 // f = F∇N, S the second Piola–Kirchhoff stress. All but the S term (the material part,
 // 2μ‖sym(FᵀdF)‖² + λ (tr FᵀdF)²) are semidefinite; the model (psd) clamps S's negative
 // principal stresses to zero.
-void addStVenantKirchhoffPoint(const Material& m, const Matrix3d& F, const PointGradients& p,
-                               int n, double w, bool psd, OuterTerms& outer, FemElementMatrix& K) {
+void addStVenantKirchhoffPoint(const Material& m, const Matrix3d& F, const PointGradients& p, int n,
+                               double w, bool psd, OuterTerms& outer, FemElementMatrix& K) {
   const Matrix3d E = 0.5 * (F.transpose() * F - Matrix3d::Identity());
   Matrix3d S = m.lambda * E.trace() * Matrix3d::Identity() + 2.0 * m.mu * E;
   if (psd) {
@@ -283,8 +285,8 @@ Eigen::VectorXd femMassStrain(const Lattice& lattice, const Positions& X) {
       Eigen::SelfAdjointEigenSolver<Matrix3d> eig;
       eig.computeDirect(E, Eigen::EigenvaluesOnly);  // closed form, ascending
       const Eigen::Vector3d principal = eig.eigenvalues();
-      const double s = std::abs(principal(0)) > std::abs(principal(2)) ? principal(0)
-                                                                        : principal(2);
+      const double s =
+          std::abs(principal(0)) > std::abs(principal(2)) ? principal(0) : principal(2);
       if (std::abs(s) > std::abs(m))
         m = s;
     }

@@ -131,9 +131,9 @@ FemElementType makeType(const std::array<int, 3>& order, const std::array<double
     const double* g = t.grad.data() + 3 * q * t.node_count;
     for (int b = 0; b < t.node_count; ++b)
       for (int a = 0; a < t.node_count; ++a)
-        t.gram[b * t.node_count + a] += t.weight[q] * (g[3 * a] * g[3 * b] +
-                                                        g[3 * a + 1] * g[3 * b + 1] +
-                                                        g[3 * a + 2] * g[3 * b + 2]);
+        t.gram[b * t.node_count + a] +=
+            t.weight[q] *
+            (g[3 * a] * g[3 * b] + g[3 * a + 1] * g[3 * b + 1] + g[3 * a + 2] * g[3 * b + 2]);
   }
   t.node_grad.resize(3 * t.node_count * t.node_count);
   int b = 0;

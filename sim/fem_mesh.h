@@ -17,11 +17,12 @@ namespace defvol {
 /// Rest-geometry tables shared by the elements of one shape.
 struct FemElementType {
   std::array<int, 3> order{};  ///< polynomial degree along x, y, z: cells of the block (1–3)
-  int node_count = 0;          ///< ∏(order + 1); local node (i, j, k) is (i·(oy+1) + j)·(oz+1) + k
+  int node_count = 0;  ///< ∏(order + 1); local node (i, j, k) is (i·(oy+1) + j)·(oz+1) + k
   /// Gauss–Legendre points: order + 1 per axis across the section, order along the pipe (x)
   /// where the order is 2 or 3 (reduced there, see makeType)
   int point_count = 0;
-  std::vector<double> weight;  ///< #Q: quadrature weight × rest volume [m³]; they sum to the block's
+  std::vector<double>
+      weight;  ///< #Q: quadrature weight × rest volume [m³]; they sum to the block's
   /// #Q × #nodes × 3, ∂N_a/∂X at point q, entry (q·nodes + a)·3 + d [1/m]
   std::vector<double> grad;
   /// #nodes × #nodes × 3, ∂N_a/∂X at node b, entry (b·nodes + a)·3 + d [1/m]

@@ -80,5 +80,4 @@ double energyDensity(FemLaw law, const Material& material, const Matrix3d& F, Ma
                                     : stVenantKirchhoff(material, F, P, A);
 }
 
-
 }  // namespace defvol

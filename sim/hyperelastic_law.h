@@ -35,5 +35,4 @@ Result<FemLaw> femLawFromString(const std::string& name);
 double energyDensity(FemLaw law, const Material& material, const Eigen::Matrix3d& F,
                      Eigen::Matrix3d* P = nullptr, Matrix9d* A = nullptr);
 
-
 }  // namespace defvol

@@ -4,10 +4,9 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
-
-#include <memory>
 
 #include "core/result.h"
 #include "sim/fem_mesh.h"

@@ -161,8 +161,8 @@ void ReducedHessian::assembleElements(const Lattice& lattice, const Positions& X
   }
 }
 
-void ReducedHessian::assembleSprings(const Lattice& lattice, const Positions& X,
-                                     HessianModel model, double* values) const {
+void ReducedHessian::assembleSprings(const Lattice& lattice, const Positions& X, HessianModel model,
+                                     double* values) const {
   Matrix3d h;
   const auto& straight = lattice.straightSprings();
   for (size_t i = 0; i < straight.size(); ++i) {

@@ -124,6 +124,77 @@ TEST(Cli, BenchMinimizeSmallRun) {
   EXPECT_TRUE(j["scaling"]["exponent"].contains("cg"));
 }
 
+// One model switch: minimize, check and bench minimize all take --model fem and --law.
+TEST(Cli, TheModelSwitchReachesMinimizeCheckAndBenchMinimize) {
+  const auto path = scratch("fem_shape.json");
+  CliRun r =
+      run("minimize --model fem --law stvk --constraint 0.9,0.3,0,40,0 --json " + path.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("model: finite elements (10 quadratic elements), law stvk"),
+            std::string::npos)
+      << r.out;
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["model"], "fem");
+  EXPECT_EQ(j["law"], "stvk");
+  EXPECT_EQ(j["status"], "converged");
+  EXPECT_EQ(j["inverted_cells"], 0);
+
+  r = run("check " + std::string(SCENARIO_DIR) + "/cable_frame.yaml --model fem");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("finite elements (neo-hookean)"), std::string::npos) << r.out;
+  r = run("check " + std::string(SCENARIO_DIR) + "/pipe_compress_fem.yaml");
+  ASSERT_EQ(r.code, 0) << r.out;
+
+  r = run("bench minimize --model fem --cases 3 --no-scaling");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("newton springs    3/3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("median time ratio newton fem / newton springs"), std::string::npos);
+
+  for (const std::string& bad :
+       {std::string("minimize --law rubber"), std::string("minimize --model finite"),
+        "check " + std::string(SCENARIO_DIR) + "/cable_frame.yaml --law stvk"}) {
+    r = run(bad);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+}
+
+// bench fidelity: the stated CalculiX column, the finite elements within 1 % of it on every
+// case at 21×3×3; with --calculix and a coarse reference mesh, ccx reruns it when installed.
+TEST(Cli, BenchFidelitySetsBothModelsBesideCalculix) {
+  const auto path = scratch("fidelity.json");
+  CliRun r = run("bench fidelity --json " + path.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["cases"].size(), 5u);
+  for (const auto& c : j["cases"]) {
+    EXPECT_NEAR(c["fem_ratio"].get<double>(), 1.0, 0.01) << c["case"];
+    EXPECT_GT(c["springs"].get<double>(), 2.0 * c["calculix"].get<double>()) << c["case"];
+  }
+  EXPECT_DOUBLE_EQ(j["cases"][0]["calculix"].get<double>(), 0.14735);
+
+  r = run("bench fidelity --calculix", "", "PATH=/nonexistent ");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("ccx (CalculiX) is not on PATH; install the Debian package calculix-ccx"),
+            std::string::npos)
+      << r.out;
+  if (std::system("command -v ccx > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "ccx is not installed: the rerun is not tested";
+  const auto dir = scratch("fidelity_ccx");
+  const auto rerun = scratch("fidelity_ccx.json");
+  r = run("bench fidelity --calculix --calculix-elements 16x4x4 --calculix-dir " + dir.string() +
+          " --json " + rerun.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream rin(rerun);
+  const nlohmann::json k = nlohmann::json::parse(rin);
+  ASSERT_TRUE(k["calculix_rerun"].get<bool>());
+  // A 16×4×4 reference (coarser ones fail to converge on the 90° bend) is still the same bar.
+  EXPECT_NEAR(k["cases"][0]["calculix"].get<double>() / 0.14735, 1.0, 0.05);
+  EXPECT_TRUE(std::filesystem::exists(dir / "case0.inp"));
+}
+
 TEST(Cli, CheckValidScenarioExits0AndWritesItsReport) {
   const auto path = scratch("check.json");
   const CliRun r =

@@ -107,10 +107,15 @@ TEST(FemMesh, EveryMassIsANodeAndTheWeightsSumToTheHull) {
 // free lattice's rest Hessian has exactly the six rigid motions as its null space, on lattices
 // of every block shape (single elements, cubic blocks, a linear cross-section).
 TEST(FemMesh, NoZeroEnergyModeButTheRigidMotions) {
-  for (const std::array<int, 3> dims : {std::array<int, 3>{3, 3, 3}, {4, 3, 3}, {6, 3, 3},
-                                        {8, 2, 2}, {10, 3, 2}, {7, 5, 3}, {32, 3, 3}}) {
-    const Lattice lattice = femLattice(dims, {0.04 * (dims[0] - 1), 0.03, 0.04},
-                                       FemLaw::kStVenantKirchhoff);
+  for (const std::array<int, 3> dims : {std::array<int, 3>{3, 3, 3},
+                                        {4, 3, 3},
+                                        {6, 3, 3},
+                                        {8, 2, 2},
+                                        {10, 3, 2},
+                                        {7, 5, 3},
+                                        {32, 3, 3}}) {
+    const Lattice lattice =
+        femLattice(dims, {0.04 * (dims[0] - 1), 0.03, 0.04}, FemLaw::kStVenantKirchhoff);
     const Eigen::MatrixXd H(hessian(lattice, lattice.rest()));
     const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues();
     const double scale = ev(ev.size() - 1);
@@ -137,7 +142,8 @@ TEST(HyperelasticLaw, StressAndTangentAreTheDerivatives) {
       Fp(p / 3, p % 3) += h;
       Fm(p / 3, p % 3) -= h;
       Eigen::Matrix3d Pp, Pm;
-      const double dpsi = (energyDensity(law, m, Fp, &Pp) - energyDensity(law, m, Fm, &Pm)) / (2 * h);
+      const double dpsi =
+          (energyDensity(law, m, Fp, &Pp) - energyDensity(law, m, Fm, &Pm)) / (2 * h);
       EXPECT_NEAR(dpsi, P(p / 3, p % 3), 1e-6 * P.cwiseAbs().maxCoeff()) << toString(law);
       for (int q = 0; q < 9; ++q)
         EXPECT_NEAR((Pp(q / 3, q % 3) - Pm(q / 3, q % 3)) / (2 * h), A(q, p),
@@ -318,9 +324,9 @@ TEST(FemEnergy, MatchesCalculixWithinThreePercent) {
 TEST(FemEnergy, NeoHookeanLeavesNoInvertedCellUnderCompression) {
   const Lattice lattice = femLattice({21, 3, 3}, {1.0, 0.1, 0.1}, FemLaw::kNeoHookean, 2e6);
   const double deg = kDegree;
-  for (const PipeConstraint& c : {PipeConstraint{0.7, 0.2, 0.05, 40 * deg, 10 * deg},
-                                  PipeConstraint{0.78, 0, 0, 0, 0},
-                                  PipeConstraint{0.5, 0.45, 0, 90 * deg, 0}}) {
+  for (const PipeConstraint& c :
+       {PipeConstraint{0.7, 0.2, 0.05, 40 * deg, 10 * deg}, PipeConstraint{0.78, 0, 0, 0, 0},
+        PipeConstraint{0.5, 0.45, 0, 90 * deg, 0}}) {
     const FixedMasses fixed = c.fixedMasses(lattice);
     const SolveResult r = minimize(lattice, fixed, hermiteGuess(lattice, c));
     ASSERT_TRUE(r.converged()) << c.x << ": " << toString(r.status);

@@ -25,6 +25,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   # a comma-decimal locale, for the test that output does not depend on the locale
   locales
+  # CalculiX, the finite-element reference that `bench fidelity --calculix` reruns (optional at
+  # run time; the tests rerun it on a coarse mesh when it is here)
+  calculix-ccx
 )
 
 missing=()
