@@ -35,6 +35,7 @@ struct BenchSuiteOptions {
   std::string log_dir = "out/bench_suite";
   bool classic = false;  ///< the classic PRM and the paper's model (classicSettings)
   int threads = 0;       ///< 0: every core (--classic: 1)
+  std::string model;     ///< empty: each scenario's own
 };
 
 /// The q-quantile of the run times, and whether it is only a lower bound: unsolved runs count at
@@ -171,9 +172,10 @@ int runBenchSuite(const BenchSuiteOptions& o) {
   if (!suite)
     return badInput(suite.error().message);
   const std::vector<Scenario>& scenarios = suite.value();
-  fmt::print("bench suite {}: {} scenarios, {} runs each from seed {}, time limit per run: {}\n",
+  fmt::print("bench suite {}: {} scenarios, {} runs each from seed {}, time limit per run: {}{}\n",
              dir, scenarios.size(), o.runs, o.first_seed,
-             o.time_limit > 0.0 ? fmt::format("{:g} s", o.time_limit) : "each scenario's");
+             o.time_limit > 0.0 ? fmt::format("{:g} s", o.time_limit) : "each scenario's",
+             o.model.empty() ? "" : ", model " + o.model);
   std::vector<Row> rows;
   std::vector<std::string> logs;
   const InterruptScope interrupt;
@@ -182,6 +184,8 @@ int runBenchSuite(const BenchSuiteOptions& o) {
     v.settings.threads = threadCount(o.threads);
     if (o.classic)
       v = {"ClassicPRM", "classic PRM", classicSettings(sc.planner), {}, "paper"};
+    if (!o.model.empty())
+      v.model = o.model;
     if (o.time_limit > 0.0)
       v.settings.time_limit = o.time_limit;
     const double limit = v.settings.time_limit;
@@ -232,6 +236,10 @@ Runner addBenchSuiteCommand(CLI::App& bench) {
       ->check(seedRange());
   cmd->add_option("--time-limit", opts->time_limit, "seconds per run (default: each scenario's)")
       ->check(timeLimitRange());
+  cmd->add_option("--model", opts->model,
+                  "plan every scenario with this object model instead of its own: springs, "
+                  "paper or fem (fem with each scenario's law)")
+      ->check(CLI::IsMember({"springs", "paper", "fem"}));
   cmd->add_flag("--classic", opts->classic,
                 "plan with the classic PRM and the paper's spring model instead (the planner "
                 "before the suite: bench plan --compare-classic)");

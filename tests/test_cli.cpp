@@ -417,7 +417,18 @@ TEST(Cli, BenchSuitePlansEveryScenarioOfAFolderAndWritesOneLogEach) {
   EXPECT_EQ(unsolved[3].rfind(">=", 0), 0u) << unsolved[3];
   EXPECT_EQ(unsolved[6], "-");
 
+  // Every scenario with the finite elements instead of its own model: planned, re-checked.
+  const CliRun fem = run("bench suite --dir " + dir.string() + " --runs 1 --seed 3 --model fem " +
+                         "--log-dir " + logs.string());
+  ASSERT_EQ(fem.code, 0) << fem.out;
+  EXPECT_NE(fem.out.find(", model fem"), std::string::npos) << fem.out;
+  const std::vector<std::string> fem_row = suiteRow(fem.out, "small_post");
+  ASSERT_EQ(fem_row.size(), 7u) << fem.out;
+  EXPECT_EQ(fem_row[1], "1/1") << fem.out;
+  EXPECT_EQ(fem_row[2], "1/1") << fem.out;
+
   EXPECT_EQ(run("bench suite --dir /nonexistent/suite").code, 2);
+  EXPECT_EQ(run("bench suite --model finite").code, 2);
 }
 
 TEST(Cli, CheckSaysWhichFrameEachMeshWasReadIn) {
