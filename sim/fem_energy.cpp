@@ -71,8 +71,8 @@ struct OuterTerms {
 // where it is known, so that a column's sum stays in registers. Two multiply-adds per entry and
 // point, a contiguous.
 template <int LD>
-DEFVOL_WIDE_SIMD void addOuterTermsFixed(const std::vector<OuterTerms>& points, int n, int ld,
-                                         FemElementMatrix& K) {
+DEFVOL_INLINE void outerTermsBody(const std::vector<OuterTerms>& points, int n, int ld,
+                                  FemElementMatrix& K) {
   const int width = LD > 0 ? LD : ld;
   double sum[kMaxNodes];
   for (int i = 0; i < 3; ++i)
@@ -91,14 +91,27 @@ DEFVOL_WIDE_SIMD void addOuterTermsFixed(const std::vector<OuterTerms>& points, 
       }
 }
 
+DEFVOL_WIDE_SIMD void addOuterTerms28(const std::vector<OuterTerms>& points, int n,
+                                      FemElementMatrix& K) {
+  outerTermsBody<28>(points, n, K.ld, K);
+}
+DEFVOL_WIDE_SIMD void addOuterTerms36(const std::vector<OuterTerms>& points, int n,
+                                      FemElementMatrix& K) {
+  outerTermsBody<36>(points, n, K.ld, K);
+}
+DEFVOL_WIDE_SIMD void addOuterTermsAny(const std::vector<OuterTerms>& points, int n,
+                                       FemElementMatrix& K) {
+  outerTermsBody<0>(points, n, K.ld, K);
+}
+
 void addOuterTerms(const std::vector<OuterTerms>& points, int n, FemElementMatrix& K) {
   switch (K.ld) {
     case 28:  // 27 nodes: quadratic blocks
-      return addOuterTermsFixed<28>(points, n, K.ld, K);
+      return addOuterTerms28(points, n, K);
     case 36:  // 36: cubic along the pipe
-      return addOuterTermsFixed<36>(points, n, K.ld, K);
+      return addOuterTerms36(points, n, K);
     default:
-      return addOuterTermsFixed<0>(points, n, K.ld, K);
+      return addOuterTermsAny(points, n, K);
   }
 }
 
