@@ -3,7 +3,8 @@
 # mode and settles in the buckled minimum (Fig. 4b). `defvol figures` draws both.
 #
 # 8 % compression keeps this lattice's minimum free of inverted cells; at 15 % and more the
-# paper's spring set lets a few cells near the middle fold flat (see README, "Known limits").
+# paper's spring set lets a few cells near the middle fold flat (README "Model");
+# pipe_compress_fem.yaml is the same pipe with the finite elements, smooth at 30 %.
 name: pipe_compress
 kind: shapes
 
