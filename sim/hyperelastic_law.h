@@ -1,10 +1,8 @@
 #pragma once
 // Hyperelastic energy densities Ψ(F) of the finite-element model (docs/model.md "Finite
-// elements"): the first Piola–Kirchhoff stress P = ∂Ψ/∂F and the tangent A = ∂²Ψ/∂F², pure
-// functions of the deformation gradient F at one quadrature point.
-//
-// Indexing: F_ij (i the spatial axis, j the rest axis) is entry 3i + j of the 9-vector vec F, so
-// A(3i + j, 3k + l) = ∂²Ψ/∂F_ij ∂F_kl.
+// elements") and their first Piola–Kirchhoff stress P = ∂Ψ/∂F, pure functions of the deformation
+// gradient F at one quadrature point (F_ij: i the spatial axis, j the rest axis). Each law's
+// second derivative is assembled in closed form by the element (fem_energy.cpp).
 
 #include <Eigen/Core>
 #include <string>
@@ -13,8 +11,6 @@
 #include "sim/material.h"
 
 namespace defvol {
-
-using Matrix9d = Eigen::Matrix<double, 9, 9>;
 
 enum class FemLaw {
   /// Ψ = μ/2 (tr FᵀF − 3) − μ ln J + λ/2 (ln J)², J = det F; +∞ for J ≤ 0. Its barrier at J → 0
@@ -30,9 +26,8 @@ const char* toString(FemLaw law);
 /// "neo-hookean" or "stvk".
 Result<FemLaw> femLawFromString(const std::string& name);
 
-/// Ψ(F) [J/m³]; P (3×3) and A (9×9) when asked. +∞ outside the law's domain (P, A then
-/// unspecified).
+/// Ψ(F) [J/m³]; P (3×3) when asked. +∞ outside the law's domain (P then unspecified).
 double energyDensity(FemLaw law, const Material& material, const Eigen::Matrix3d& F,
-                     Eigen::Matrix3d* P = nullptr, Matrix9d* A = nullptr);
+                     Eigen::Matrix3d* P = nullptr);
 
 }  // namespace defvol

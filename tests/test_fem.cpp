@@ -127,28 +127,22 @@ TEST(FemMesh, NoZeroEnergyModeButTheRigidMotions) {
   }
 }
 
-// The laws' stress and tangent are the derivatives of their densities (central differences).
-TEST(HyperelasticLaw, StressAndTangentAreTheDerivatives) {
+// The laws' stresses are the derivatives of their densities (central differences); their second
+// derivatives are checked through the element (GradientAndHessianMatchFiniteDifferences).
+TEST(HyperelasticLaw, StressIsTheDerivativeOfTheDensity) {
   const Material m = materialFromYoungPoisson(1e6, 0.3).value();
   Eigen::Matrix3d F;
   F << 1.1, 0.2, -0.1, 0.05, 0.9, 0.15, -0.2, 0.1, 1.05;
   for (FemLaw law : {FemLaw::kNeoHookean, FemLaw::kStVenantKirchhoff}) {
     Eigen::Matrix3d P;
-    Matrix9d A;
-    energyDensity(law, m, F, &P, &A);
+    energyDensity(law, m, F, &P);
     const double h = 1e-6;
     for (int p = 0; p < 9; ++p) {
       Eigen::Matrix3d Fp = F, Fm = F;
       Fp(p / 3, p % 3) += h;
       Fm(p / 3, p % 3) -= h;
-      Eigen::Matrix3d Pp, Pm;
-      const double dpsi =
-          (energyDensity(law, m, Fp, &Pp) - energyDensity(law, m, Fm, &Pm)) / (2 * h);
+      const double dpsi = (energyDensity(law, m, Fp) - energyDensity(law, m, Fm)) / (2 * h);
       EXPECT_NEAR(dpsi, P(p / 3, p % 3), 1e-6 * P.cwiseAbs().maxCoeff()) << toString(law);
-      for (int q = 0; q < 9; ++q)
-        EXPECT_NEAR((Pp(q / 3, q % 3) - Pm(q / 3, q % 3)) / (2 * h), A(q, p),
-                    1e-6 * A.cwiseAbs().maxCoeff())
-            << toString(law);
     }
   }
 }
