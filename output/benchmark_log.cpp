@@ -168,6 +168,7 @@ PlannerSettings classicSettings(PlannerSettings s) {
   s.corridors = 1;
   s.face_b_corridor = false;
   s.narrow_laying = false;
+  s.extend_query_ends = false;
   s.blend_probe = false;
   s.conservative_advancement = false;
   s.threads = 1;

@@ -19,6 +19,7 @@ nlohmann::json settingsJson(const PlannerSettings& settings) {
           {"connect_within_components", settings.connect_within_components},
           {"max_deforming_edge", settings.max_deforming_edge},
           {"enhancement_nodes", settings.enhancement_nodes},
+          {"extend_query_ends", settings.extend_query_ends},
           {"resolution", settings.resolution},
           {"bridge_fraction", settings.bridge_fraction},
           {"corridor_fraction", settings.corridor_fraction},

@@ -56,6 +56,11 @@ struct PlannerSettings {
   /// M: extra nodes in difficult regions (OMPL's expandRoadmap) after every round of 10
   /// sampled milestones.
   int enhancement_nodes = 10;
+  /// PRM: when the start's or the goal's component holds under a twentieth of a roadmap of at
+  /// least 100 milestones, also grow that component by M milestones a round, RRT-Connect style
+  /// (QuasiStaticPRM::extendComponent): an end boxed into a pocket is otherwise left behind
+  /// while the roadmap fills the rest of the space.
+  bool extend_query_ends = true;
   std::uint64_t seed = 1;
   double time_limit = 60.0;  ///< [s]
   /// Local-planner step bound: between consecutive states no mass moves more than

@@ -202,18 +202,48 @@ void QuasiStaticPRM::enhance(unsigned nodes, const std::function<bool()>& stop,
       }
     }
     runBounces(batch);
-    for (Bounce& b : batch) {
-      if (b.kept > 0 && !stop() && !enough()) {
-        for (unsigned i = 0; i < b.records.size(); ++i)
-          workers_->plannerValidator().addRecord(i == 0 ? stateProperty_[b.from] : b.states[i - 1],
-                                                 b.states[i], std::move(b.records[i]));
-        const Vertex last = insertMilestone(si_->cloneState(b.states[b.kept - 1]));
-        addBounceChain(b.from, last, b.states, b.kept - 1);
-        ++added;
-      }
-      si_->freeStates(b.states);
-    }
+    added += addBounces(batch, stop, enough);
   }
+}
+
+void QuasiStaticPRM::extendComponent(Vertex a, unsigned nodes, const std::function<bool()>& stop,
+                                     const std::function<bool()>& enough) {
+  if (!simpleSampler_)
+    simpleSampler_ = si_->allocStateSampler();
+  // The extensions of one batch start from the component as it was before the batch, so they
+  // can run on the workers; each batch is one milestone per try, added in order.
+  for (unsigned added = 0, tries = 0; added < nodes && tries < 4 * nodes && !stop() && !enough();) {
+    std::vector<Bounce> batch(nodes - added);
+    for (Bounce& b : batch) {
+      ++iterations_;
+      b.states.resize(1);
+      si_->allocStates(b.states);
+      simpleSampler_->sampleUniform(b.states[0]);
+      b.from = nearestInComponent(a, b.states[0]);
+      if (keep_shape_)
+        keep_shape_(stateProperty_[b.from], b.states[0]);
+    }
+    tries += static_cast<unsigned>(batch.size());
+    runBounces(batch);
+    added += addBounces(batch, stop, enough);
+  }
+}
+
+unsigned QuasiStaticPRM::addBounces(std::vector<Bounce>& batch, const std::function<bool()>& stop,
+                                    const std::function<bool()>& enough) {
+  unsigned added = 0;
+  for (Bounce& b : batch) {
+    if (b.kept > 0 && !stop() && !enough()) {
+      for (unsigned i = 0; i < b.records.size(); ++i)
+        workers_->plannerValidator().addRecord(i == 0 ? stateProperty_[b.from] : b.states[i - 1],
+                                               b.states[i], std::move(b.records[i]));
+      const Vertex last = insertMilestone(si_->cloneState(b.states[b.kept - 1]));
+      addBounceChain(b.from, last, b.states, b.kept - 1);
+      ++added;
+    }
+    si_->freeStates(b.states);
+  }
+  return added;
 }
 
 void QuasiStaticPRM::runBounces(std::vector<Bounce>& batch) {
@@ -274,6 +304,30 @@ unsigned long QuasiStaticPRM::components() {
   for (auto [it, end] = boost::vertices(g_); it != end; ++it)
     roots.insert(disjointSets_.find_set(*it));
   return roots.size();
+}
+
+unsigned long QuasiStaticPRM::componentSize(Vertex a) {
+  unsigned long n = 0;
+  const Vertex root = disjointSets_.find_set(a);
+  for (auto [it, end] = boost::vertices(g_); it != end; ++it)
+    n += disjointSets_.find_set(*it) == root;
+  return n;
+}
+
+QuasiStaticPRM::Vertex QuasiStaticPRM::nearestInComponent(Vertex a, const ob::State* state) {
+  Vertex best = a;
+  double best_d = std::numeric_limits<double>::infinity();
+  const Vertex root = disjointSets_.find_set(a);
+  for (auto [it, end] = boost::vertices(g_); it != end; ++it) {
+    if (disjointSets_.find_set(*it) != root)
+      continue;
+    const double d = si_->distance(stateProperty_[*it], state);
+    if (d < best_d) {
+      best_d = d;
+      best = *it;
+    }
+  }
+  return best;
 }
 
 double QuasiStaticPRM::closestInComponent(Vertex a, const ob::State* b) {

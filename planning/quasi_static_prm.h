@@ -56,7 +56,17 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   /// connected milestones, as PRM's expansion does, or fewer when stop() or enough() turns true.
   void enhance(unsigned nodes, const std::function<bool()>& stop,
                const std::function<bool()>& enough);
+  /// Grows a's component as RRT-Connect grows its trees, by up to `nodes` milestones: each
+  /// extends the component's milestone nearest to a uniform sample (of that milestone's shape
+  /// when bounces keep it) towards the sample as far as the motion is valid. PRM's enhancement
+  /// bounces from milestones in proportion to their failures, so a query end boxed into a pocket
+  /// with few milestones is rarely chosen; the nearest-to-a-sample choice draws it out through
+  /// the pocket's largest free region first (RRT's Voronoi bias).
+  void extendComponent(Vertex a, unsigned nodes, const std::function<bool()>& stop,
+                       const std::function<bool()>& enough);
   bool connected(Vertex a, Vertex b) { return sameComponent(a, b); }
+  /// How many milestones are in a's component.
+  unsigned long componentSize(Vertex a);
   /// The shortest roadmap path from a to b (they must be connected): copies of its states.
   std::vector<ompl::base::State*> path(Vertex a, Vertex b);
   unsigned long components();
@@ -89,6 +99,12 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   void addEdge(Vertex a, Vertex b);
   /// The batch's bounce motions, on the workers when there are some.
   void runBounces(std::vector<Bounce>& batch);
+  /// Adds the batch's milestones in order (the ones that moved), until stop() or enough().
+  /// Returns how many were added.
+  unsigned addBounces(std::vector<Bounce>& batch, const std::function<bool()>& stop,
+                      const std::function<bool()>& enough);
+  /// The milestone of a's component nearest to `state`.
+  Vertex nearestInComponent(Vertex a, const ompl::base::State* state);
   void addBounceChain(Vertex v, Vertex last, const std::vector<ompl::base::State*>& states,
                       unsigned count);
 

@@ -16,6 +16,21 @@ namespace defvol {
 
 namespace ob = ompl::base;
 
+namespace {
+
+/// A query end whose component holds under this share of the roadmap's milestones, once the
+/// roadmap has kMinMilestones, is grown on its own (PlannerSettings::extend_query_ends): by then
+/// sampling has had its chance around it, and most milestones are elsewhere.
+constexpr unsigned long kMinMilestones = 100;
+constexpr unsigned long kLeftBehindShare = 20;
+
+bool leftBehind(QuasiStaticPRM& prm, QuasiStaticPRM::Vertex end) {
+  const unsigned long n = prm.milestoneCount();
+  return n >= kMinMilestones && prm.componentSize(end) * kLeftBehindShare < n;
+}
+
+}  // namespace
+
 SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
                            const PlannerSettings& settings, std::uint32_t seed,
                            const ConfigurationSpace& space, PlanningWorkers* workers,
@@ -64,6 +79,15 @@ SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemD
       prm.enhance(static_cast<unsigned>(settings.enhancement_nodes), stop,
                   [&] { return prm.connected(startV, goalV); });
       solved = prm.connected(startV, goalV);
+    }
+    if (!solved && settings.extend_query_ends && settings.enhancement_nodes > 0) {
+      for (const auto end : {startV, goalV}) {
+        if (!solved && leftBehind(prm, end)) {
+          prm.extendComponent(end, static_cast<unsigned>(settings.enhancement_nodes), stop,
+                              [&] { return prm.connected(startV, goalV); });
+          solved = prm.connected(startV, goalV);
+        }
+      }
     }
     report(solved);
   }

@@ -406,11 +406,26 @@ void checkInBounds(const Field& config_field, const Configuration& cfg, const Sc
 // ---- planner and render -----------------------------------------------------------------------
 
 void readPlanner(const Field& field, PlannerSettings& p) {
-  const Fields f(field, {"algorithm", "range", "nodes_per_deformation", "neighbours",
-                         "rigid_neighbours", "connect_within_components", "max_deforming_edge",
-                         "enhancement_nodes", "seed", "time_limit", "resolution", "bridge_fraction",
-                         "corridor_fraction", "end_shape_fraction", "corridors", "face_b_corridor",
-                         "narrow_laying", "blend_probe", "conservative_advancement"});
+  const Fields f(field, {"algorithm",
+                         "range",
+                         "nodes_per_deformation",
+                         "neighbours",
+                         "rigid_neighbours",
+                         "connect_within_components",
+                         "max_deforming_edge",
+                         "enhancement_nodes",
+                         "extend_query_ends",
+                         "seed",
+                         "time_limit",
+                         "resolution",
+                         "bridge_fraction",
+                         "corridor_fraction",
+                         "end_shape_fraction",
+                         "corridors",
+                         "face_b_corridor",
+                         "narrow_laying",
+                         "blend_probe",
+                         "conservative_advancement"});
   if (f.has("algorithm")) {
     const Field a = f.get("algorithm");
     const std::optional<PlannerAlgorithm> algorithm = plannerAlgorithm(a.string());
@@ -432,6 +447,8 @@ void readPlanner(const Field& field, PlannerSettings& p) {
     p.connect_within_components = f.get("connect_within_components").boolean();
   if (f.has("enhancement_nodes"))
     p.enhancement_nodes = static_cast<int>(f.get("enhancement_nodes").integer(0, 10000000));
+  if (f.has("extend_query_ends"))
+    p.extend_query_ends = f.get("extend_query_ends").boolean();
   if (f.has("seed")) {
     // OMPL rejects seed 0.
     p.seed =

@@ -27,6 +27,7 @@ gtest_discover_tests(defvol_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 
 # The planner end to end on the small scenario (a few seconds per plan).
 add_executable(defvol_planning_tests test_planner.cpp test_corridor.cpp test_path_hash.cpp
+  test_quasi_static_prm.cpp
                                       test_dense_path.cpp
                                       test_ordered_speculation.cpp)
 target_link_libraries(defvol_planning_tests PRIVATE defvol_output defvol_planning defvol_options
