@@ -23,6 +23,7 @@ find_package(spectra REQUIRED CONFIG PATHS /usr/share/spectra/cmake)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)  # libtinygltf-dev: Debian builds it as a shared library
 
 # Every project target links this: warnings on, and the sanitizers when asked.
 add_library(defvol_options INTERFACE)

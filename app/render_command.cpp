@@ -12,6 +12,7 @@
 #include "app/render_options.h"
 #include "output/dense_path.h"
 #include "output/figures.h"
+#include "output/gltf_scene.h"
 #include "output/path_file.h"
 #include "output/render_pipeline.h"
 #include "render/png_io.h"
@@ -52,13 +53,36 @@ void frameProgress(int done, int total) {
   std::fflush(stderr);
 }
 
-/// Frames (unless turned off) and the snapshot figure of a path into out. Prints what it wrote.
+/// The frames as one .glb (--gltf). Returns the exit code.
+int writeGltf(const Scenario& sc, const Lattice& lattice, const std::vector<Positions>& frames,
+              const RenderOptions& ro, const std::string& file) {
+  const double strain = ro.strain_colours ? sc.problem.limits.strain : 0.0;
+  const GltfScene scene = pathGltfScene(sc, lattice, frames, strain, kFramesPerSecond);
+  if (auto ok = writeGlb(scene, file); !ok)
+    return badInput("--gltf: " + ok.error().message);
+  std::error_code ec;
+  const auto bytes = fs::file_size(file, ec);
+  fmt::print("wrote {} ({} frames at {} frames/s, {} obstacle meshes{}, {:.0f} kB)\n", file,
+             frames.size(), kFramesPerSecond, sc.obstacles.size(),
+             strain > 0.0 ? ", strain colours" : "", ec ? 0.0 : double(bytes) / 1e3);
+  return 0;
+}
+
+/// The .glb (when asked for), the frames (unless turned off) and the snapshot figure of a path
+/// into out. Prints what it wrote.
 int renderPathOutputs(render::SceneRenderer& renderer, const Scenario& sc, const Lattice& lattice,
                       const DensePath& path, const RenderOptions& ro, const RenderFlags& flags,
                       const std::string& out) {
+  // The glTF holds the same frames as the PNGs: resampled once for both.
+  ResampleStats stats;
+  std::vector<Positions> frames;
+  if (!flags.no_frames || !flags.gltf.empty())
+    frames = resamplePath(lattice, path, ro.frames, &stats);
+  if (!flags.gltf.empty()) {
+    if (const int code = writeGltf(sc, lattice, frames, ro, flags.gltf); code != 0)
+      return code;
+  }
   if (!flags.no_frames) {
-    ResampleStats stats;
-    const std::vector<Positions> frames = resamplePath(lattice, path, ro.frames, &stats);
     FramesSpec spec;
     spec.frames = ro.frames;
     spec.width = ro.width;
@@ -100,6 +124,8 @@ int renderPathOutputs(render::SceneRenderer& renderer, const Scenario& sc, const
 }
 
 int runRender(const RenderCommandOptions& o) {
+  if (auto ok = checkGltfTarget(o.flags.gltf); !ok)
+    return badInput(ok.error().message);
   Result<DensePath> path = readPathFile(o.path_json);
   if (!path)
     return badInput(path.error().message);
@@ -139,6 +165,8 @@ int runRender(const RenderCommandOptions& o) {
 }
 
 int runRun(const RunOptions& o, const CLI::App& cmd) {
+  if (auto ok = checkGltfTarget(o.flags.gltf); !ok)
+    return badInput(ok.error().message);
   std::string scenario_file = o.scenario;
   if (scenario_file.empty()) {
     const std::string dir = shippedScenarioDir();
@@ -154,6 +182,10 @@ int runRun(const RunOptions& o, const CLI::App& cmd) {
   if (!loaded)
     return badInput(loaded.error().message);
   const Scenario& sc = loaded.value();
+  if (sc.kind == Scenario::Kind::kShapes && !o.flags.gltf.empty()) {
+    return badInput("--gltf: " + sc.path +
+                    " is a shapes scenario: it has no path to animate; drop --gltf");
+  }
   const std::string out = o.out.empty() ? (fs::path("out") / sc.name).string() : o.out;
   Result<Lattice> lattice = Lattice::create(sc.problem.object);
   assert(lattice.ok());

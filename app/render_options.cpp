@@ -14,6 +14,9 @@ void addRenderFlags(CLI::App& cmd, RenderFlags& f, bool frames) {
         ->check(CLI::Range(1, 100000));
     cmd.add_flag("--no-frames", f.no_frames, "only the snapshot figure");
     cmd.add_flag("--no-video", f.no_video, "no MP4 even when ffmpeg is installed");
+    cmd.add_option("--gltf", f.gltf,
+                   "also write the path as one binary glTF 2.0 file (OUT.glb): the obstacles and "
+                   "the lattice animated at 30 frames/s, the same frames as the PNGs");
   }
   cmd.add_option("--snapshots", f.snapshots, "states in the snapshot figure")
       ->check(CLI::Range(1, 64));
@@ -32,6 +35,18 @@ render::RendererSettings rendererSettings(const RenderFlags& f) {
   s.samples = f.samples;
   s.shadows = !f.no_shadows;
   return s;
+}
+
+Status checkGltfTarget(const std::string& path) {
+  if (path.empty())
+    return Ok{};
+  if (fs::path(path).extension() != ".glb")
+    return Error{"--gltf: " + path +
+                 " must end in .glb (defvol writes binary glTF); e.g. --gltf out/path.glb"};
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    return Error{"--gltf: " + path + " is a directory, not a file; name a .glb file inside it"};
+  return Ok{};
 }
 
 RenderOptions applyRenderFlags(RenderOptions o, const RenderFlags& f) {

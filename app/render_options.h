@@ -14,6 +14,7 @@ struct RenderFlags {
   std::string style;                                     ///< "" or overlay or panels
   bool strain_colours = false;
   bool no_frames = false, no_video = false;
+  std::string gltf;  ///< "" or the .glb to write (render and run)
   int samples = 4;
   bool no_shadows = false;
 };
@@ -22,6 +23,9 @@ struct RenderFlags {
 render::RendererSettings rendererSettings(const RenderFlags& flags);
 
 void addRenderFlags(CLI::App& cmd, RenderFlags& flags, bool frames);
+
+/// --gltf's file, checked before any work: it must end in .glb and not be a folder. Ok for "".
+Status checkGltfTarget(const std::string& path);
 
 /// The scenario's render options with the flags that were given applied.
 RenderOptions applyRenderFlags(RenderOptions options, const RenderFlags& flags);

@@ -1,11 +1,13 @@
 # output/: what a run writes — path.json (its writer and reader), report.json, the dense path's
-# resampling, scenes, frames and figures drawn from a scenario, OMPL benchmark logs. A library so
-# that tests and tools call it without the command line.
+# resampling, scenes, frames and figures drawn from a scenario, the glTF export, OMPL benchmark
+# logs. A library so that tests and tools call it without the command line.
 add_library(defvol_output STATIC
   benchmark_log.cpp
   calculix_reference.cpp
   dense_path.cpp
   figures.cpp
+  gltf_export.cpp
+  gltf_scene.cpp
   json_file.cpp
   path_file.cpp
   report_file.cpp
@@ -15,4 +17,4 @@ add_library(defvol_output STATIC
 target_include_directories(defvol_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(defvol_output PUBLIC defvol_scenario defvol_planning defvol_render
                                            nlohmann_json::nlohmann_json
-                                    PRIVATE fmt::fmt defvol_options)
+                                    PRIVATE fmt::fmt defvol_options TinyGLTF::TinyGLTF)

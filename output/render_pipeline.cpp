@@ -229,7 +229,8 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
       const fs::path mp4 = fs::path(out) / "animation.mp4";
       const fs::path tmp = fs::path(out) / "animation.tmp.mp4";
       const std::string cmd =
-          shellQuote(ffmpeg) + " -y -loglevel error -framerate 30 -i " +
+          shellQuote(ffmpeg) + " -y -loglevel error -framerate " +
+          std::to_string(kFramesPerSecond) + " -i " +
           shellQuote((dir / "frame_%04d.png").string()) +
           " -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' -c:v libx264 -pix_fmt yuv420p -crf 18 " +
           shellQuote(tmp.string()) + " < /dev/null";

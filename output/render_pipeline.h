@@ -35,6 +35,9 @@ struct FigureSpec {
 render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& scenario,
                          const Lattice& lattice, const FigureSpec& spec);
 
+/// The frame rate of the MP4 and of the glTF time line: frame k is shown at k / 30 s.
+inline constexpr int kFramesPerSecond = 30;
+
 struct FramesSpec {
   int frames = 120;
   int width = 1280, height = 720;
