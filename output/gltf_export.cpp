@@ -236,7 +236,7 @@ void addObstacles(tinygltf::Model& m, const std::vector<GltfObstacle>& obstacles
 }
 
 std::string frameName(size_t k) {
-  char buf[32];
+  char buf[48];
   std::snprintf(buf, sizeof buf, "frame %04zu", k);
   return buf;
 }

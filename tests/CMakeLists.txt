@@ -9,6 +9,7 @@ add_executable(defvol_unit_tests
   test_energy.cpp
   test_fem.cpp
   test_fuzz_regressions.cpp
+  test_gltf_export.cpp
   test_layering.cpp
   test_mesh_frames.cpp
   test_parse_number.cpp
@@ -17,7 +18,7 @@ add_executable(defvol_unit_tests
   test_solvers.cpp
 )
 target_link_libraries(defvol_unit_tests PRIVATE defvol_output defvol_sim defvol_options
-                                                GTest::gtest_main)
+                                                TinyGLTF::TinyGLTF GTest::gtest_main)
 target_compile_definitions(defvol_unit_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"

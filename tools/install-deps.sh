@@ -19,8 +19,10 @@ packages=(
   # meshes and rendering (freetype and DejaVu only to regenerate render/glyph_data.inc,
   # tools/make_glyphs.cpp; the build does not use them)
   libassimp-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
-  # input, output, logging
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
+  # input, output, logging; tinygltf writes the .glb of `render --gltf`
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libtinygltf-dev
+  # node runs the Khronos glTF validator in the tests (tools/gltf, npm ci below)
+  nodejs
   # tests and benchmarks; clang for the libFuzzer targets (tools/fuzz.sh)
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   # a comma-decimal locale, for the test that output does not depend on the locale
@@ -49,3 +51,14 @@ if ! locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
   grep -q '^de_DE.UTF-8 UTF-8' /etc/locale.gen || echo 'de_DE.UTF-8 UTF-8' >> /etc/locale.gen
   locale-gen > /dev/null
 fi
+
+# npm: Debian packages it apart from nodejs (a nodejs from elsewhere may bundle its own).
+if ! command -v npm > /dev/null; then
+  echo "install-deps.sh: installing npm"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get install -y -q --no-install-recommends npm
+fi
+# The Khronos glTF validator at the version package-lock.json pins (the glTF test runs it).
+gltf_tools="$(cd "$(dirname "$0")" && pwd)/gltf"
+echo "install-deps.sh: npm ci in $gltf_tools (gltf-validator)"
+(cd "$gltf_tools" && npm ci --no-audit --no-fund --loglevel=error)
