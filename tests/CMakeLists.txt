@@ -41,8 +41,16 @@ gtest_discover_tests(defvol_planning_tests PROPERTIES LABELS planning DISCOVERY_
 add_executable(defvol_cli_tests test_cli.cpp)
 target_link_libraries(defvol_cli_tests PRIVATE defvol_options defvol_render GTest::gtest_main
                                                nlohmann_json::nlohmann_json)
+# node runs the Khronos glTF validator (tools/gltf, installed by tools/install-deps.sh).
+find_program(DEFVOL_NODE node)
+if(NOT DEFVOL_NODE)
+  message(WARNING "node not found: the glTF validator tests will fail (tools/install-deps.sh)")
+  set(DEFVOL_NODE "")
+endif()
 target_compile_definitions(defvol_cli_tests PRIVATE
   DEFVOL_BINARY="$<TARGET_FILE:defvol>"
+  NODE_BINARY="${DEFVOL_NODE}"
+  GLTF_VALIDATOR="${PROJECT_SOURCE_DIR}/tools/gltf/validate.mjs"
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 add_dependencies(defvol_cli_tests defvol)

@@ -764,13 +764,57 @@ TEST(Cli, CompareExitsByToleranceAndSaysWhy) {
             std::string::npos);
 }
 
+/// tools/gltf/validate.mjs's one-line JSON summary of a .glb (the Khronos glTF validator's
+/// counts and what the file animates), echoed for the log; null when it cannot run.
+nlohmann::json validateGlb(const std::filesystem::path& glb) {
+  const std::string node = NODE_BINARY;
+  if (node.empty()) {
+    ADD_FAILURE() << "node was not found when CMake configured: install it and the validator "
+                     "(tools/install-deps.sh runs npm ci in tools/gltf), then re-run cmake";
+    return nullptr;
+  }
+  const std::string cmd = node + " " + GLTF_VALIDATOR + " " + glb.string() + " 2>&1";
+  std::string text;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  size_t n;
+  while (pipe && (n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+    text.append(buf.data(), n);
+  const int status = pipe ? pclose(pipe) : -1;
+  std::printf("%s", text.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << text << "(exit status 2: not installed? tools/install-deps.sh runs npm ci in tools/gltf)";
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  EXPECT_FALSE(j.is_discarded()) << text;
+  return j.is_discarded() ? nlohmann::json() : j;
+}
+
+/// The validator finds no errors nor warnings, and one animation steps through `frames` frames
+/// at 30 frames/s, one scale channel per frame.
+void expectValidAnimation(const nlohmann::json& v, int frames, int obstacles) {
+  ASSERT_TRUE(v.is_object()) << v;
+  EXPECT_EQ(v["errors"], 0) << v["messages"];
+  EXPECT_EQ(v["warnings"], 0) << v["messages"];
+  EXPECT_EQ(v["meshes"], obstacles + frames) << "one mesh per obstacle and per frame";
+  ASSERT_EQ(v["animations"].size(), 1u);
+  const nlohmann::json& a = v["animations"][0];
+  EXPECT_EQ(a["channels"], frames);
+  EXPECT_EQ(a["paths"], nlohmann::json({{"scale", frames}}));
+  EXPECT_EQ(a["interpolations"], nlohmann::json({"STEP"}));
+  EXPECT_EQ(a["frames"], frames) << "a node turns visible at each frame's time";
+  EXPECT_EQ(a["keyTimes"], frames + 1) << "k / 30 s for each frame, and the last one's end";
+  EXPECT_NEAR(a["duration"].get<double>(), frames / 30.0, 1e-6) << "as long as the MP4";
+}
+
 // `defvol run` on the small scenario, then `defvol render` of the path it wrote.
 TEST(Cli, RunPlansAndRendersFramesAndSnapshotsAndRenderRedoesThem) {
   const auto out = scratch("run_small");
   const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
-  CliRun r = run("run " + scenario + " --out " + out.string() + " --frames 6 --no-video");
+  CliRun r = run("run " + scenario + " --out " + out.string() + " --frames 6 --no-video --gltf " +
+                 (out / "path.glb").string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("pictures: "), std::string::npos) << r.out;
+  expectValidAnimation(validateGlb(out / "path.glb"), 6, 1);
   for (const char* f : {"path.json", "report.json", "snapshots.png"})
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
   for (int i = 0; i < 6; ++i) {
@@ -848,6 +892,63 @@ TEST(Cli, RenderMakesAnMp4WhenFfmpegIsOnPathAndSaysSoWhenNot) {
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("ffmpeg failed (exit status 3)"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(out / "animation.mp4"));
+}
+
+// `render --gltf` of a stored path: one .glb that the Khronos validator passes, the same bytes
+// on a second export; without PNG frames (--no-frames) it still holds every frame.
+TEST(Cli, RenderGltfPassesTheKhronosValidator) {
+  const auto out = scratch("gltf_render");
+  const std::string path = std::string(TEST_DATA_DIR) +
+                           "/fuzz_seeds/path_json/small_post_3_states.json --scenario " +
+                           std::string(SCENARIO_DIR) + "/small_post.yaml";
+  const auto glb = out / "small_post.glb";
+  CliRun r = run("render " + path + " --out " + out.string() +
+                 " --frames 5 --no-frames --strain-colours --gltf " + glb.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("wrote " + glb.string() +
+                       " (5 frames at 30 frames/s, 1 obstacle meshes, "
+                       "strain colours"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out / "frames"));
+  expectValidAnimation(validateGlb(glb), 5, 1);
+  const auto again = out / "again.glb";
+  r = run("render " + path + " --out " + out.string() +
+          " --frames 5 --no-frames --strain-colours --gltf " + again.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(slurp(again), slurp(glb)) << "same input, same bytes";
+}
+
+TEST(Cli, GltfTargetsThatCannotBeWrittenExit2AndWriteNoFile) {
+  const std::string path = std::string(TEST_DATA_DIR) +
+                           "/fuzz_seeds/path_json/small_post_3_states.json --scenario " +
+                           std::string(SCENARIO_DIR) + "/small_post.yaml --frames 2 --no-video";
+  const auto dir_glb = scratch("a_folder.glb");
+  std::filesystem::create_directories(dir_glb);
+  const auto a_file = scratch("gltf_parent_is_a_file");
+  std::ofstream(a_file) << "x";
+  for (const auto& [target, says] : std::vector<std::pair<std::string, std::string>>{
+           {scratch("path.gltf").string(), "must end in .glb"},
+           {dir_glb.string(), "is a directory, not a file"},
+           {(a_file / "x.glb").string(),
+            "cannot create directory " + a_file.string() + ": Not a directory"}}) {
+    const auto out = scratch("gltf_never");
+    const CliRun r = run("render " + path + " --out " + out.string() + " --gltf " + target);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("--gltf: "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(says), std::string::npos) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out / "frames")) << "the .glb is written first";
+    std::filesystem::remove_all(out);
+  }
+  EXPECT_FALSE(std::filesystem::exists(scratch("path.gltf")));
+  EXPECT_TRUE(std::filesystem::is_directory(dir_glb));
+  const CliRun r = run("run " + std::string(SCENARIO_DIR) + "/plate_poke.yaml --out " +
+                       scratch("gltf_shapes").string() + " --gltf " + scratch("s.glb").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("is a shapes scenario: it has no path to animate"), std::string::npos)
+      << r.out;
+  EXPECT_FALSE(std::filesystem::exists(scratch("gltf_shapes")));
 }
 
 TEST(Cli, RenderWithBadInputExits2AndCreatesNothing) {
