@@ -62,9 +62,10 @@ int writeGltf(const Scenario& sc, const Lattice& lattice, const std::vector<Posi
     return badInput("--gltf: " + ok.error().message);
   std::error_code ec;
   const auto bytes = fs::file_size(file, ec);
-  fmt::print("wrote {} ({} frames at {} frames/s, {} obstacle meshes{}, {:.0f} kB)\n", file,
+  fmt::print("wrote {} ({} frames at {} frames/s, {} obstacle{}{}, {:.0f} kB)\n", file,
              frames.size(), kFramesPerSecond, sc.obstacles.size(),
-             strain > 0.0 ? ", strain colours" : "", ec ? 0.0 : double(bytes) / 1e3);
+             sc.obstacles.size() == 1 ? "" : "s", strain > 0.0 ? ", strain colours" : "",
+             ec ? 0.0 : double(bytes) / 1e3);
   return 0;
 }
 

@@ -17,7 +17,7 @@ namespace {
 
 using RowsX3f = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
-// A GLB states its length in 32 bits; keep well under it for the JSON chunk and headers.
+// A GLB states its length in 32 bits (4.29e9 bytes); what binaryBytes estimates stays under it.
 constexpr double kMaxBinaryBytes = 4.0e9;
 
 constexpr int kArrayBuffer = TINYGLTF_TARGET_ARRAY_BUFFER;
@@ -116,7 +116,8 @@ double binaryBytes(const GltfScene& s) {
   const double frames = double(s.surface.V.size());
   bytes += frames * 4.0 * 3 * double(s.surface.V[0].rows()) * (s.surface.C.empty() ? 2 : 3);
   bytes += 4.0 * 3 * double(s.surface.F.rows()) + frames * 4 * 3 * 4;  // indices, animation
-  return bytes;
+  // The JSON chunk: under 2 kB per frame or obstacle (its accessors, views, mesh, node, channel).
+  return bytes + 2000.0 * (frames + double(s.obstacles.size()));
 }
 
 // ---- the container ----

@@ -906,7 +906,7 @@ TEST(Cli, RenderGltfPassesTheKhronosValidator) {
                  " --frames 5 --no-frames --strain-colours --gltf " + glb.string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("wrote " + glb.string() +
-                       " (5 frames at 30 frames/s, 1 obstacle meshes, "
+                       " (5 frames at 30 frames/s, 1 obstacle, "
                        "strain colours"),
             std::string::npos)
       << r.out;
