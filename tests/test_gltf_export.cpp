@@ -16,6 +16,7 @@
 #include "output/gltf_scene.h"
 #include "render/colour_map.h"
 #include "render/lattice_surface.h"
+#include "sim/mesh_import.h"
 #include "sim/shape_checks.h"
 
 namespace {
@@ -227,6 +228,33 @@ TEST(GltfExport, ObstacleMaterialsCarryColourAndOpacity) {
     EXPECT_EQ(a.maxValues, (std::vector<double>{0.5, 1.5, 1.0}));
     EXPECT_EQ(a.minValues, (std::vector<double>{-0.5, -1.5, -1.0}));
   }
+}
+
+// A second reader, assimp (which defvol's mesh loader turns from glTF's +Y up to +Z up), finds
+// the scene where defvol put it, and outward: the signed volume of the two closed boxes is the
+// sum of theirs (a mirrored axis or a flipped winding would negate it).
+TEST(GltfExport, AssimpReadsTheFileBackInDefvolsFrame) {
+  GltfScene s = boxScene(1.0f);
+  const Eigen::Isometry3d at(Eigen::Translation3d(1.0, 2.0, 3.0));
+  s.obstacles[0].mesh = render::boxMesh(Eigen::Vector3d(1, 2, 3), at);
+  const fs::path file =
+      fs::temp_directory_path() / ("defvol_gltf_" + std::to_string(getpid()) + "_assimp.glb");
+  ASSERT_TRUE(writeGlb(s, file.string()).ok());
+  const Result<ImportedMesh> m = loadMesh(file.string());
+  fs::remove(file);
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  EXPECT_EQ(m.value().frame.format, "glTF");
+  const TriangleMesh& t = m.value().mesh;
+  ASSERT_EQ(t.F.rows(), 24) << "two boxes of 12 triangles (frame 0 and the obstacle)";
+  const Eigen::AlignedBox3d box(t.V.colwise().minCoeff().transpose(),
+                                t.V.colwise().maxCoeff().transpose());
+  // The union of the lattice's 0.1 m cube at the origin and the 1 x 2 x 3 box at (1, 2, 3).
+  EXPECT_TRUE(box.min().isApprox(Eigen::Vector3d(-0.05, -0.05, -0.05), 1e-6)) << box.min();
+  EXPECT_TRUE(box.max().isApprox(Eigen::Vector3d(1.5, 3.0, 4.5), 1e-6)) << box.max();
+  double volume = 0.0;
+  for (Eigen::Index f = 0; f < t.F.rows(); ++f)
+    volume += t.V.row(t.F(f, 0)).dot(t.V.row(t.F(f, 1)).cross(t.V.row(t.F(f, 2)))) / 6.0;
+  EXPECT_NEAR(volume, 6.0 + 0.001, 1e-5);
 }
 
 TEST(GltfExport, TheSameSceneGivesTheSameBytes) {
