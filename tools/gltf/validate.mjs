@@ -10,12 +10,16 @@
 import {readFileSync} from 'node:fs';
 import {createRequire} from 'node:module';
 
-const require = createRequire(import.meta.url);
-const validator = require('gltf-validator');
-
 function fail(message) {
   process.stderr.write(`validate.mjs: ${message}\n`);
   process.exit(2);
+}
+
+let validator;
+try {
+  validator = createRequire(import.meta.url)('gltf-validator');
+} catch (e) {
+  fail('gltf-validator is not installed: run `npm ci` in tools/gltf (tools/install-deps.sh does)');
 }
 
 // The GLB's JSON chunk and its binary chunk (glTF 2.0 §4.4).
