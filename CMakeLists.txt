@@ -53,6 +53,10 @@ if(DEFVOL_SANITIZE_THREAD)
   target_link_options(defvol_options INTERFACE -fsanitize=thread)
 endif()
 
+# The Python module (python/) is a shared object that links the static libraries: their code
+# must be position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(planning)

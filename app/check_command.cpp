@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "app/equilibrium_json.h"
+#include "output/equilibrium_json.h"
 #include "output/json_file.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"

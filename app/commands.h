@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "core/thread_count.h"
 #include "scenario/scenario_loader.h"
 
 namespace defvol::app {
@@ -33,9 +34,9 @@ int badInput(const std::string& message);
 Result<Scenario> loadScenarioShowingProgress(const std::string& path);
 
 /// `--threads N` for the planning commands: threads checking roadmap edges. `threads` starts
-/// at 0, which threadCount() turns into every core; the plan does not depend on it.
+/// at 0, which threadCount() (core/thread_count.h) turns into every core; the plan does not
+/// depend on it.
 void addThreadsOption(CLI::App& cmd, int& threads);
-int threadCount(int threads);
 
 /// `--seed`: a whole number from 1 to 2^62, in digits (CLI11 alone wraps -1 to 2^64 - 1 and
 /// saturates 2^64 and beyond), the range a scenario's planner.seed and bench's seed + run keep.

@@ -71,11 +71,10 @@ int guarded(const Runner& verb) {
 CLI::Validator seedRange() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        constexpr std::uint64_t kMax = std::uint64_t{1} << 62;
         std::uint64_t value = 0;
         const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
         if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value < 1 ||
-            value > kMax)
+            value > kMaxSeed)
           return "a seed is a whole number from 1 to 4611686018427387904 (2^62), got '" + text +
                  "'";
         return {};
@@ -89,16 +88,12 @@ CLI::Validator timeLimitRange() {
         double value = 0.0;
         const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
         if (text.empty() || ec != std::errc() || end != text.data() + text.size() ||
-            !std::isfinite(value) || value <= 0.0 || value > 1e7)
+            !std::isfinite(value) || value <= 0.0 || value > kMaxTimeLimit)
           return "a time limit is a number of seconds greater than 0 and at most 1e7, got '" +
                  text + "'";
         return {};
       },
       "SECONDS in (0, 1e7]");
-}
-
-int threadCount(int threads) {
-  return threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
 }  // namespace defvol::app

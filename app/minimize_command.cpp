@@ -3,16 +3,14 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
-#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "app/equilibrium_json.h"
 #include "app/pipe_options.h"
 #include "core/units.h"
 #include "output/json_file.h"
-#include "sim/equilibrium_check.h"
-#include "sim/initial_guess.h"
+#include "output/minimize_json.h"
+#include "sim/pipe_minimization.h"
 
 namespace defvol::app {
 
@@ -24,46 +22,6 @@ struct MinimizeOptions {
   std::string constraint = "0.65,0.6,0,90,0";
   std::string json;
 };
-
-nlohmann::json positionsJson(const Positions& X) {
-  nlohmann::json a = nlohmann::json::array();
-  for (int i = 0; i < X.rows(); ++i)
-    a.push_back({X(i, 0), X(i, 1), X(i, 2)});
-  return a;
-}
-
-/// The --json file's content: the lattice, material, constraint, the solve and every check.
-nlohmann::json minimizeJson(const Lattice& lattice, const PipeConstraint& c,
-                            const SolverSettings& settings, const FixedMasses& fixed,
-                            const SolveResult& r, const EquilibriumReport& check,
-                            const ShapeVerdict& verdict) {
-  const auto& s = lattice.settings();
-  const auto& sp = lattice.spacing();
-  nlohmann::json j;
-  j["lattice"] = {s.dims[0], s.dims[1], s.dims[2]};
-  j["spacing"] = {sp[0], sp[1], sp[2]};
-  j["material"] = {{"lambda", s.material.lambda}, {"mu", s.material.mu}, {"zeta", s.zeta}};
-  j["model"] = s.modelName();
-  if (s.energy_model == EnergyModel::kFem)
-    j["law"] = toString(s.law);
-  j["constraint"] = {{"x", c.x}, {"y", c.y}, {"z", c.z}, {"theta", c.theta}, {"phi", c.phi}};
-  j["solver"] = toString(settings.kind);
-  j["tolerance"] = settings.tolerance;
-  j["force_scale"] = lattice.forceScale();
-  j["status"] = toString(r.status);
-  j["iterations"] = r.iterations;
-  j["saddle_escapes"] = r.saddle_escapes;
-  j["seconds"] = r.seconds;
-  j["energy"] = r.energy;
-  j["grad_norm"] = r.grad_norm;
-  j["positions"] = positionsJson(r.positions);
-  j["fixed"] = fixed.indices;
-  j.update(equilibriumJson(check));
-  j["within_limits"] = check.within_limits;
-  j["valid"] = verdict.valid();
-  j["problems"] = verdict.reasons;
-  return j;
-}
 
 int runMinimize(const MinimizeOptions& o) {
   auto lattice_result = o.pipe.buildLattice();
@@ -83,10 +41,9 @@ int runMinimize(const MinimizeOptions& o) {
   if (auto ok = c.validate(lattice); !ok)
     return badInput("--constraint: " + ok.error().message);
 
-  const FixedMasses fixed = c.fixedMasses(lattice);
-  const SolveResult r = minimize(lattice, fixed, hermiteGuess(lattice, c), solver_settings.value());
-  const EquilibriumReport check =
-      checkEquilibrium(lattice, fixed, r.positions, limits.value(), true);
+  const PipeMinimization m = minimizePipe(lattice, c, solver_settings.value(), limits.value());
+  const SolveResult& r = m.solve;
+  const EquilibriumReport& check = m.check;
 
   const auto& s = lattice.settings();
   const auto& sp = lattice.spacing();
@@ -115,15 +72,13 @@ int runMinimize(const MinimizeOptions& o) {
       limits.value().curvature, check.shape.inverted_cells,
       check.shape.self_intersecting ? "yes" : "no", check.min_eigenvalue,
       check.stable ? "stable" : "unstable");
-  const ShapeVerdict verdict = judgeShape(r.status, &check.shape, limits.value(),
-                                          StabilityCheck{check.stable, check.min_eigenvalue});
+  const ShapeVerdict& verdict = m.verdict;
   fmt::print("valid: {}\n", verdict.valid()
                                 ? "yes"
                                 : "no: " + fmt::format("{}", fmt::join(verdict.reasons, "; ")));
 
   if (!o.json.empty()) {
-    const nlohmann::json j =
-        minimizeJson(lattice, c, solver_settings.value(), fixed, r, check, verdict);
+    const nlohmann::json j = minimizeJson(lattice, c, solver_settings.value(), m);
     if (auto ok = writeJsonFile(o.json, j); !ok)
       return badInput(ok.error().message);
     fmt::print("wrote {}\n", o.json);

@@ -162,14 +162,10 @@ Result<SolverSettings> PipeOptions::solverSettings() const {
   SolverSettings s;
   s.kind = kind.value();
   s.tolerance = tolerance;
-  if (psd_model == "gauss-newton") {
-    s.psd_model = HessianModel::kGaussNewton;
-  } else if (psd_model == "eigen-clamped") {
-    s.psd_model = HessianModel::kEigenClamped;
-  } else {
-    return Error{"--psd-model: expected 'gauss-newton' or 'eigen-clamped', got '" + psd_model +
-                 "'"};
-  }
+  const Result<HessianModel> psd = psdModelFromString(psd_model);
+  if (!psd)
+    return Error{"--psd-model: " + psd.error().message};
+  s.psd_model = psd.value();
   s.max_iterations = max_iterations;
   if (auto ok = s.validate(); !ok)
     return ok.error();

@@ -7,6 +7,7 @@ add_library(defvol_output STATIC
   dense_path.cpp
   figures.cpp
   json_file.cpp
+  minimize_json.cpp
   path_file.cpp
   report_file.cpp
   render_pipeline.cpp

@@ -4,8 +4,12 @@
 
 namespace defvol {
 
+std::string jsonText(const nlohmann::json& j) {
+  return j.dump(1) + '\n';
+}
+
 Status writeJsonFile(const std::string& path, const nlohmann::json& j) {
-  return writeTextFile(path, j.dump(1) + '\n');
+  return writeTextFile(path, jsonText(j));
 }
 
 Status writeTextFile(const std::string& path, const std::string& text) {

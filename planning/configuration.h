@@ -36,6 +36,11 @@ enum class PlannerAlgorithm { kPRM, kLazyPRM, kRRTConnect, kKPIECE, kBiEST, kBIT
 /// already means thousands of steps per edge; finer, an edge would never finish.
 constexpr double kMinResolution = 0.01;
 
+/// The seeds and time limits [s] the command line and Python's plan() accept (OMPL rejects
+/// seed 0).
+constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 62;
+constexpr double kMaxTimeLimit = 1e7;
+
 struct PlannerSettings {
   PlannerAlgorithm algorithm = PlannerAlgorithm::kPRM;
   /// Tree planners: the largest extension per step, as a fraction of the pipe's length (the

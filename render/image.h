@@ -5,6 +5,9 @@
 
 namespace defvol::render {
 
+/// The image sizes defvol renders (render.width and height, --width, --height) [pixels].
+constexpr int kMinImageSide = 16, kMaxImageSide = 8192;
+
 struct Rgba {
   std::uint8_t r = 0, g = 0, b = 0, a = 255;
   bool operator==(const Rgba& o) const { return r == o.r && g == o.g && b == o.b && a == o.a; }

@@ -23,6 +23,7 @@ add_library(defvol_sim
   minimize_cg.cpp
   minimize_newton.cpp
   pipe_constraint.cpp
+  pipe_minimization.cpp
   reduced_hessian.cpp
   shape_checks.cpp
   shape_verdict.cpp

@@ -26,6 +26,14 @@ Result<SolverKind> solverKindFromString(const std::string& name) {
   return Error{"unknown solver '" + name + "'; expected 'newton' or 'cg'"};
 }
 
+Result<HessianModel> psdModelFromString(const std::string& name) {
+  if (name == "gauss-newton")
+    return HessianModel::kGaussNewton;
+  if (name == "eigen-clamped")
+    return HessianModel::kEigenClamped;
+  return Error{"expected 'gauss-newton' or 'eigen-clamped', got '" + name + "'"};
+}
+
 const char* toString(SolveStatus status) {
   switch (status) {
     case SolveStatus::kConverged:

@@ -29,6 +29,8 @@ enum class SolverKind { kNewton, kConjugateGradient };
 const char* toString(SolverKind kind);
 /// "newton" or "cg".
 Result<SolverKind> solverKindFromString(const std::string& name);
+/// Newton's model where the exact Hessian is indefinite: "gauss-newton" or "eigen-clamped".
+Result<HessianModel> psdModelFromString(const std::string& name);
 
 enum class SolveStatus {
   kConverged,         ///< stopping rule met at a stable equilibrium

@@ -4,7 +4,7 @@
 
 #include "sim/equilibrium_check.h"
 
-namespace defvol::app {
+namespace defvol {
 
 /// strain_max, curvature_max, stable, min_eigenvalue, inverted_cells, self_intersecting.
 inline nlohmann::json equilibriumJson(const EquilibriumReport& eq) {
@@ -16,4 +16,4 @@ inline nlohmann::json equilibriumJson(const EquilibriumReport& eq) {
           {"self_intersecting", eq.shape.self_intersecting}};
 }
 
-}  // namespace defvol::app
+}  // namespace defvol
