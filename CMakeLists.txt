@@ -16,6 +16,30 @@ option(DEFVOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(DEFVOL_SANITIZE_THREAD "Build with ThreadSanitizer (the parallel edge checks)" OFF)
 option(DEFVOL_FUZZ "Build the libFuzzer targets (clang; implies ASan and UBSan)" OFF)
 
+# The Python module (python/): on by default when pybind11 and the Python headers are found.
+# Debian's interpreter, whose python3-numpy and python3-pytest the tests use, not one earlier on
+# PATH (a pyenv).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+endif()
+find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(Python_FOUND AND pybind11_FOUND)
+  set(_defvol_python_default ON)
+else()
+  set(_defvol_python_default OFF)
+  message(STATUS "defvol: no Python headers or pybind11 (apt-get install python3-dev "
+                 "pybind11-dev): the Python module is off")
+endif()
+option(DEFVOL_PYTHON "Build the Python module (python/, pybind11)" ${_defvol_python_default})
+if(DEFVOL_PYTHON AND NOT (Python_FOUND AND pybind11_FOUND))
+  message(FATAL_ERROR "DEFVOL_PYTHON needs the Python headers and pybind11: apt-get install "
+                      "python3-dev pybind11-dev, or -DDEFVOL_PYTHON=OFF")
+endif()
+
 # Third-party packages, all from Debian 12 (tools/install-deps.sh). Imported targets carry their
 # include directories as SYSTEM, so their warnings stay out of ours.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -71,4 +95,7 @@ if(DEFVOL_BUILD_TESTS)
 endif()
 if(DEFVOL_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+if(DEFVOL_PYTHON)
+  add_subdirectory(python)  # after enable_testing(): it registers the pytest suite
 endif()

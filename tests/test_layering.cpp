@@ -25,6 +25,7 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"output", {"output", "scenario", "planning", "render", "sim", "core"}},
       {"app", {"app", "output", "scenario", "planning", "render", "sim", "core"}},
       {"tests", {"tests", "output", "scenario", "planning", "render", "sim", "core"}},
+      {"python", {"python", "output", "scenario", "planning", "render", "sim", "core"}},
   };
   return m;
 }
@@ -138,6 +139,7 @@ TEST(Layering, TheCheckerRejectsUpwardAndSidewaysIncludes) {
   EXPECT_FALSE(violation("render", {"render/a.cpp", 1, "planning/planner.h", true}).empty());
   EXPECT_FALSE(violation("output", {"output/a.cpp", 1, "app/commands.h", true}).empty());
   EXPECT_FALSE(violation("tests", {"tests/a.cpp", 1, "app/commands.h", true}).empty());
+  EXPECT_FALSE(violation("python", {"python/src/a.cpp", 1, "app/commands.h", true}).empty());
   EXPECT_FALSE(violation("scenario", {"scenario/a.cpp", 1, "output/path_file.h", true}).empty());
   EXPECT_FALSE(violation("sim", {"sim/a.cpp", 1, "ompl/base/State.h", false}).empty());
   EXPECT_FALSE(violation("render", {"render/a.cpp", 1, "ompl/base/State.h", false}).empty());

@@ -23,6 +23,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   # tests and benchmarks; clang for the libFuzzer targets (tools/fuzz.sh)
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
+  # the Python module (python/, pybind11) and its tests, for Debian's /usr/bin/python3
+  python3-dev pybind11-dev python3-numpy python3-pytest
   # a comma-decimal locale, for the test that output does not depend on the locale
   locales
   # CalculiX, the finite-element reference that `bench fidelity --calculix` reruns (optional at
