@@ -9,6 +9,7 @@ add_library(defvol_output STATIC
   gltf_export.cpp
   gltf_scene.cpp
   json_file.cpp
+  minimize_json.cpp
   path_file.cpp
   report_file.cpp
   render_pipeline.cpp
