@@ -9,6 +9,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The static libraries are linked into the Python module, a shared object, too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(defvolInstallDirs)      # every install() destination, DEFVOL_INSTALL_*
+include(defvolExportLibrary)    # defvol_export_library(): defvol::MODULE, installed
 
 option(DEFVOL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DEFVOL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
@@ -60,6 +65,7 @@ add_subdirectory(render)
 add_subdirectory(scenario)
 add_subdirectory(output)
 add_subdirectory(app)
+include(defvolPackage)  # find_package(defvol)'s config, the scenarios and assets
 
 if(DEFVOL_BUILD_TESTS)
   enable_testing()

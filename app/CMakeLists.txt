@@ -22,3 +22,5 @@ target_link_libraries(defvol PRIVATE defvol_output defvol_scenario defvol_option
                                      fmt::fmt)
 # Where `run`, `figures` and `bench render` find the shipped scenarios when not installed.
 target_compile_definitions(defvol PRIVATE DEFVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Installed beside share/defvol, where shippedScenarioDir() looks first.
+install(TARGETS defvol RUNTIME DESTINATION ${DEFVOL_INSTALL_BINDIR})

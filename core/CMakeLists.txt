@@ -2,5 +2,5 @@
 # unit constants. Depends on the standard library alone.
 add_library(defvol_core STATIC atomic_file.cpp child_process.cpp external_program.cpp input_file.cpp parse_number.cpp
                                write_all.cpp)
-target_include_directories(defvol_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(defvol_core PRIVATE defvol_options)
+defvol_export_library(defvol_core core)
+target_link_libraries(defvol_core PRIVATE $<BUILD_INTERFACE:defvol_options>)

@@ -12,7 +12,7 @@ add_library(defvol_output STATIC
   render_pipeline.cpp
   render_scene.cpp
 )
-target_include_directories(defvol_output PUBLIC ${PROJECT_SOURCE_DIR})
+defvol_export_library(defvol_output output)
 target_link_libraries(defvol_output PUBLIC defvol_scenario defvol_planning defvol_render
                                            nlohmann_json::nlohmann_json
-                                    PRIVATE fmt::fmt defvol_options)
+                                    PRIVATE fmt::fmt $<BUILD_INTERFACE:defvol_options>)

@@ -27,9 +27,9 @@ add_library(defvol_planning
   search.cpp
   workspace_corridor.cpp
 )
-target_include_directories(defvol_planning PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(defvol_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_link_libraries(defvol_planning PUBLIC defvol_sim ${OMPL_LIBRARIES} Boost::serialization
+include(defvolThirdPartyTargets)  # defvol::ompl
+defvol_export_library(defvol_planning planning)
+target_link_libraries(defvol_planning PUBLIC defvol_sim defvol::ompl Boost::serialization
                                              Boost::filesystem Boost::system Threads::Threads
-                                      PRIVATE defvol_options)
+                                      PRIVATE $<BUILD_INTERFACE:defvol_options>)
 target_compile_options(defvol_planning PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -15,11 +15,12 @@ add_library(defvol_render
   scene_renderer.cpp
   text.cpp
 )
-target_include_directories(defvol_render PUBLIC ${PROJECT_SOURCE_DIR})
-# OSMesa alone: with libGL linked as well, GL calls go to the wrong dispatch and stop working.
-find_library(OSMESA_LIBRARY NAMES OSMesa REQUIRED)
-find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
-target_include_directories(defvol_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
+# The GL loader's header (OpenGL's core-profile declarations) stays out of the installed interface.
+defvol_export_library(defvol_render render PRIVATE_HEADERS gl_functions.h)
+include(defvolThirdPartyTargets)  # defvol::osmesa
+if(NOT TARGET defvol::osmesa)
+  message(FATAL_ERROR "render/ needs ${DEFVOL_THIRD_PARTY_MISSING}")
+endif()
 target_link_libraries(defvol_render PUBLIC defvol_core defvol_sim Eigen3::Eigen
-                                    PRIVATE ${OSMESA_LIBRARY} PNG::PNG defvol_options)
+                                    PRIVATE defvol::osmesa PNG::PNG $<BUILD_INTERFACE:defvol_options>)
 target_compile_options(defvol_render PRIVATE $<$<CONFIG:Release>:-O3>)

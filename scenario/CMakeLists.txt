@@ -8,7 +8,7 @@ add_library(defvol_scenario STATIC
   scenario_world.cpp
   yaml_fields.cpp
 )
-target_include_directories(defvol_scenario PUBLIC ${PROJECT_SOURCE_DIR})
+defvol_export_library(defvol_scenario scenario)
 # yaml-cpp is PUBLIC: yaml_fields.h, the field readers, is part of the module's face.
 target_link_libraries(defvol_scenario PUBLIC defvol_sim defvol_planning yaml-cpp
-                                      PRIVATE defvol_options)
+                                      PRIVATE $<BUILD_INTERFACE:defvol_options>)

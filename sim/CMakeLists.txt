@@ -29,11 +29,15 @@ add_library(defvol_sim
   skyline_ldlt.cpp
   stability.cpp
 )
-target_include_directories(defvol_sim PUBLIC ${PROJECT_SOURCE_DIR})
+# Bullet's collision algorithm header stays out of the installed interface.
+defvol_export_library(defvol_sim sim PRIVATE_HEADERS cylinder_collision_algorithm.h)
 # Bullet in double precision, matching the lattice's positions (never mix with the float build).
+# The DEFVOL_ prefix keeps its pkg-config variables apart from a consumer's own BULLET_*.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(DEFVOL_BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(assimp REQUIRED)
+# Spectra is header-only and used in sim/'s .cpp files alone: not part of the installed interface.
 target_link_libraries(defvol_sim PUBLIC defvol_core Eigen3::Eigen
-                                 PRIVATE Spectra::Spectra PkgConfig::BULLET assimp::assimp defvol_options)
+                                 PRIVATE $<BUILD_INTERFACE:Spectra::Spectra> PkgConfig::DEFVOL_BULLET
+                                         assimp::assimp $<BUILD_INTERFACE:defvol_options>)
 target_compile_options(defvol_sim PRIVATE $<$<CONFIG:Release>:-O3>)
