@@ -62,3 +62,21 @@ target_compile_definitions(defvol_render_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(defvol_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
+# The installed tree: `cmake --install` into a prefix in the build folder, the installed binary
+# run from it, and a project outside the tree (tests/consumer/) built against it with
+# find_package(defvol). The install needs every target built, so these come after a whole build
+# (tools/test.sh); install.tree sets the prefix up for the other two (a ctest fixture).
+set(install_prefix ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+add_test(NAME install.tree
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${install_prefix}
+                 -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_tree.cmake)
+add_test(NAME install.binary
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${install_prefix}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_binary.cmake)
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${install_prefix} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.cmake)
+set_tests_properties(install.tree PROPERTIES LABELS install FIXTURES_SETUP defvol_installed)
+set_tests_properties(install.binary install.consumer PROPERTIES LABELS install
+                     FIXTURES_REQUIRED defvol_installed)
