@@ -33,6 +33,9 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(defvol_options INTERFACE)
 target_compile_options(defvol_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                 -Wnon-virtual-dtor -Wcast-align)
+# Position-independent code (the libraries) may otherwise not inline a function into its callers
+# in the same file, in case another library interposes it; nothing does that to ours.
+target_compile_options(defvol_options INTERFACE -fno-semantic-interposition)
 if(DEFVOL_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "DEFVOL_FUZZ needs clang (libFuzzer): CXX=clang++ cmake ...")
