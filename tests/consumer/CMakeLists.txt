@@ -30,3 +30,13 @@ file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/all_headers.cpp CONTENT "${source}")
 add_executable(defvol_all_headers ${CMAKE_BINARY_DIR}/all_headers.cpp)
 target_link_libraries(defvol_all_headers PRIVATE defvol::output defvol::render defvol::scenario
                                                  defvol::planning)
+
+# The installed libraries are position-independent: a shared object takes them whole.
+# (By hand: CMake's WHOLE_ARCHIVE feature refuses a library that also comes in transitively.)
+set(archives "")
+foreach(module IN ITEMS core sim planning render scenario output)
+  list(APPEND archives $<TARGET_FILE:defvol::${module}>)
+endforeach()
+add_library(defvol_shared_module SHARED shared_module.cpp)
+target_link_libraries(defvol_shared_module PRIVATE -Wl,--whole-archive ${archives}
+                                                   -Wl,--no-whole-archive defvol::output)
