@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Builds defvol (Release) and runs the whole test suite through ctest.
-#   tools/test.sh             Release build in build/release, every test
+#   tools/test.sh             Release build in build/release, every test (the install tests,
+#                             ctest -L install, install the whole build into
+#                             build/release/tests/install_test, so the build comes first)
 #   tools/test.sh --sanitize  unit, planning and render tests built with AddressSanitizer + UBSan,
 #                             in build/asan (Mesa's own small leaks suppressed: lsan_suppressions.txt)
 #   tools/test.sh --tsan      the tests that plan on several threads, built with ThreadSanitizer
