@@ -9,6 +9,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The static libraries are linked into the Python module, a shared object, too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(defvolInstallDirs)      # every install() destination, DEFVOL_INSTALL_*
+include(defvolExportLibrary)    # defvol_export_library(): defvol::MODULE, installed
 
 option(DEFVOL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DEFVOL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
@@ -56,6 +61,9 @@ find_package(TinyGLTF REQUIRED)  # libtinygltf-dev: Debian builds it as a shared
 add_library(defvol_options INTERFACE)
 target_compile_options(defvol_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                 -Wnon-virtual-dtor -Wcast-align)
+# Position-independent code (the libraries) may otherwise not inline a function into its callers
+# in the same file, in case another library interposes it; nothing does that to ours.
+target_compile_options(defvol_options INTERFACE -fno-semantic-interposition)
 if(DEFVOL_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "DEFVOL_FUZZ needs clang (libFuzzer): CXX=clang++ cmake ...")
@@ -81,10 +89,6 @@ if(DEFVOL_SANITIZE_THREAD)
   target_link_options(defvol_options INTERFACE -fsanitize=thread)
 endif()
 
-# The Python module (python/) is a shared object that links the static libraries: their code
-# must be position-independent.
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(planning)
@@ -92,6 +96,7 @@ add_subdirectory(render)
 add_subdirectory(scenario)
 add_subdirectory(output)
 add_subdirectory(app)
+include(defvolPackage)  # find_package(defvol)'s config, the scenarios and assets
 
 if(DEFVOL_BUILD_TESTS)
   enable_testing()

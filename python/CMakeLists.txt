@@ -15,8 +15,7 @@ set(DEFVOL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 set_target_properties(_defvol PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DEFVOL_PYTHON_DIR}/defvol)
 configure_file(defvol/__init__.py ${DEFVOL_PYTHON_DIR}/defvol/__init__.py COPYONLY)
 
-set(DEFVOL_INSTALL_PYTHONDIR "lib/python3/dist-packages" CACHE STRING
-    "Where `cmake --install` puts the defvol Python package (relative to the prefix)")
+# DEFVOL_INSTALL_PYTHONDIR: cmake/defvolInstallDirs.cmake.
 install(TARGETS _defvol LIBRARY DESTINATION ${DEFVOL_INSTALL_PYTHONDIR}/defvol)
 install(FILES defvol/__init__.py DESTINATION ${DEFVOL_INSTALL_PYTHONDIR}/defvol)
 
