@@ -28,6 +28,8 @@ packages=(
   # CalculiX, the finite-element reference that `bench fidelity --calculix` reruns (optional at
   # run time; the tests rerun it on a coarse mesh when it is here)
   calculix-ccx
+  # ffmpeg turns the frames into animation.mp4 (H.264); its tests probe the result with ffprobe
+  ffmpeg
 )
 
 missing=()
