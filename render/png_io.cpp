@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <csetjmp>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -54,7 +55,18 @@ extern "C" void appendBytes(png_structp png, png_bytep data, png_size_t n) {
 
 extern "C" void flushNothing(png_structp) {}
 
-bool encode(std::string* out, const Image& image, int level, ErrorState& err) {
+/// Every alpha byte 255.
+bool isOpaque(const Image& image) {
+  const std::uint8_t* p = image.rgba.data();
+  const std::size_t n = image.rgba.size();
+  std::uint8_t all = 255;
+  for (std::size_t i = 3; i < n; i += 4)
+    all &= p[i];
+  return all == 255;
+}
+
+bool encode(std::string* out, const Image& image, const PngOptions& options, bool rgb,
+            ErrorState& err) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, onPngError, onPngWarning);
   if (!png) {
     std::snprintf(err.message, sizeof err.message, "out of memory");
@@ -66,11 +78,17 @@ bool encode(std::string* out, const Image& image, int level, ErrorState& err) {
     return false;
   }
   png_set_write_fn(png, out, appendBytes, flushNothing);
-  png_set_compression_level(png, level);
+  png_set_compression_level(png, std::clamp(options.compression, 0, 9));
+  png_set_filter(png, PNG_FILTER_TYPE_BASE,
+                 options.adaptive_filters ? PNG_ALL_FILTERS : PNG_FILTER_NONE);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               static_cast<png_uint_32>(image.height), 8,
+               rgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
+  // The rows stay RGBA in memory: libpng drops the fourth byte as it writes, with no copy here.
+  if (rgb)
+    png_set_filler(png, 0, PNG_FILLER_AFTER);
   for (int y = 0; y < image.height; ++y)
     png_write_row(png, image.pixel(0, y));
   png_write_end(png, nullptr);
@@ -170,7 +188,8 @@ Result<std::string> encodePng(const Image& image, const PngOptions& options) {
     return Error{"the image is empty"};
   std::string bytes;
   ErrorState err;
-  if (!encode(&bytes, image, std::clamp(options.compression, 0, 9), err))
+  const bool rgb = options.opaque_as_rgb && isOpaque(image);
+  if (!encode(&bytes, image, options, rgb, err))
     return Error{std::string("PNG encoding failed: ") + err.message};
   return bytes;
 }

@@ -445,4 +445,39 @@ TEST(Golden, SameAcrossThreadCountsAndRepeatedRenders) {
     EXPECT_EQ(images[i].rgba, images[0].rgba) << "render " << i;
 }
 
+// The frame encoding's two choices (render/png_io.h): an opaque render is stored as RGB (colour
+// type 2 in the header) and a translucent image as RGBA (6), both read back pixel for pixel; and
+// on a render, no filter is smaller than libpng's adaptive choice, the reason it is the default
+// (at 1280x720 it is also over three times faster, which `bench render` shows). The margin
+// asserted, 5 %, is well inside the 20-30 % measured on renders.
+TEST(Png, OpaqueRendersAreStoredAsRgbUnfilteredAndReadBackTheSame) {
+  auto r = renderer();
+  ASSERT_TRUE(r);
+  const Lattice lat = makeLattice({16, 3, 3}, {0.04, 0.03, 0.03});
+  const Image im = renderGolden(*r, lat, bentPipeScene(lat));
+  Image translucent = im;
+  translucent.set(5, 7, {10, 20, 30, 40});
+  const auto colourType = [](const std::string& png) { return int(png.at(25)); };
+  PngOptions adaptive;
+  adaptive.adaptive_filters = true;
+  for (const auto& [image, colour_type] :
+       std::vector<std::pair<const Image*, int>>{{&im, 2}, {&translucent, 6}}) {
+    const Image& source = *image;
+    const std::string path = scratch("opaque_or_not.png").string();
+    ASSERT_TRUE(writePng(path, source).ok());
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_EQ(colourType(bytes), colour_type);
+    Result<Image> back = readPng(path);
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_EQ(back.value().rgba, source.rgba);
+  }
+  PngOptions rgba;
+  rgba.opaque_as_rgb = false;
+  EXPECT_EQ(colourType(encodePng(im, rgba).value()), 6);
+  const std::size_t unfiltered = encodePng(im).value().size();
+  const std::size_t filtered = encodePng(im, adaptive).value().size();
+  EXPECT_LT(double(unfiltered), 0.95 * double(filtered)) << unfiltered << " vs " << filtered;
+}
+
 }  // namespace
