@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 #include "core/external_program.h"
 #include "core/stopwatch.h"
 #include "output/render_scene.h"
 #include "render/colour_map.h"
 #include "render/figure.h"
+#include "render/ordered_png_writer.h"
 #include "render/png_io.h"
 #include "render/text.h"
 
@@ -173,6 +175,99 @@ void removeFrames(const fs::path& dir) {
 
 }  // namespace
 
+namespace {
+
+int encoderThreads(int asked) {
+  if (asked >= 0)
+    return asked;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+/// frame f into `image` (a reused buffer): the scene, and the legend when strain is coloured.
+Status drawFrame(render::SceneRenderer& renderer, const render::View& view,
+                 std::vector<render::LatticeDrawing>& drawing, const Positions& X,
+                 const FramesSpec& spec, const Lattice& lattice, render::Image& image) {
+  drawing[0].X = X;
+  renderer.render(view, drawing, image);
+  if (image.empty())
+    return Error{renderer.lastError()};
+  if (spec.strain_range > 0.0) {
+    const int font = labelFont(spec.height);
+    render::drawStrainLegend(image, spec.strain_range, image.width - font, font,
+                             std::max(60, spec.height / 4), font, strainTitle(lattice.settings()));
+  }
+  return Ok{};
+}
+
+/// Draws every frame and queues it on the writer, which encodes and writes behind the drawing.
+/// On an error or `stop` what the writer holds is dropped; the caller removes what it wrote.
+Status drawAndQueueFrames(render::SceneRenderer& renderer, const Scenario& sc,
+                          const Lattice& lattice, const std::vector<Positions>& frames,
+                          const FramesSpec& spec, const fs::path& dir) {
+  const std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
+  renderer.setObstacles(obstacles);
+  renderer.setLattice(lattice);
+  render::View view = sceneView(sc, obstacles, frames, spec.width, spec.height);
+  view.strain_range = spec.strain_range;
+  render::OrderedPngWriter writer(encoderThreads(spec.encoder_threads), spec.png);
+  std::vector<render::LatticeDrawing> drawing(1);
+  for (size_t f = 0; f < frames.size(); ++f) {
+    if (spec.stop && spec.stop->load())
+      return Error{kFramesInterrupted};
+    render::Image image = writer.spare();
+    if (Status ok = drawFrame(renderer, view, drawing, frames[f], spec, lattice, image); !ok)
+      return ok;
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04zu.png", f);
+    if (Status ok = writer.push((dir / name).string(), std::move(image)); !ok)
+      return ok;
+    if (spec.progress)
+      spec.progress(int(f + 1), int(frames.size()));
+  }
+  if (Status ok = writer.finish(); !ok)
+    return ok;
+  if (spec.stop && spec.stop->load())
+    return Error{kFramesInterrupted};
+  return Ok{};
+}
+
+/// animation.mp4 from the frames through ffmpeg, written to a temporary name and renamed, so a
+/// failed or interrupted ffmpeg leaves no partial file. Sets summary.video or video_note.
+void encodeVideo(const fs::path& dir, const fs::path& out, int frames, FramesSummary& summary) {
+  const std::string ffmpeg = findOnPath("ffmpeg");
+  if (ffmpeg.empty()) {
+    summary.video_note = "ffmpeg is not installed (not on PATH): no MP4; the frames are PNGs";
+    return;
+  }
+  if (frames < 2) {
+    summary.video_note = "one frame only: no MP4";
+    return;
+  }
+  const fs::path mp4 = out / "animation.mp4";
+  const fs::path tmp = out / "animation.tmp.mp4";
+  // yuv420p, which every player opens, needs even sides: an odd one loses its last pixel.
+  const std::string cmd =
+      shellQuote(ffmpeg) + " -y -nostdin -loglevel error -framerate " +
+      std::to_string(kFramesPerSecond) + " -i " + shellQuote((dir / "frame_%04d.png").string()) +
+      " -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' -c:v libx264 -pix_fmt yuv420p -crf 18 " +
+      shellQuote(tmp.string()) + " < /dev/null";
+  const int status = std::system(cmd.c_str());
+  std::error_code ec;
+  if (status == 0 && fs::exists(tmp, ec)) {
+    fs::rename(tmp, mp4, ec);
+    if (!ec)
+      summary.video = mp4.string();
+  }
+  if (summary.video.empty()) {
+    fs::remove(tmp, ec);
+    summary.video_note = "ffmpeg failed (exit status " +
+                         std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                         "): no MP4; the frames are PNGs";
+  }
+}
+
+}  // namespace
+
 Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenario& sc,
                                   const Lattice& lattice, const std::vector<Positions>& frames,
                                   const FramesSpec& spec, const std::string& out) {
@@ -184,69 +279,13 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
   if (ec)
     return Error{"cannot create " + dir.string() + ": " + ec.message()};
   removeFrames(dir);
-  const std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
-  renderer.setObstacles(obstacles);
-  renderer.setLattice(lattice);
-  render::View view = sceneView(sc, obstacles, frames, spec.width, spec.height);
-  view.strain_range = spec.strain_range;
-  const int font = labelFont(spec.height);
-  render::PngOptions png;
-  png.compression = 2;  // frames are many: speed over the last 10 % of size
-  render::Image image;
-  std::vector<render::LatticeDrawing> drawing(1);
-  for (size_t f = 0; f < frames.size(); ++f) {
-    if (spec.stop && spec.stop->load()) {
-      removeFrames(dir);
-      return Error{kFramesInterrupted};
-    }
-    drawing[0].X = frames[f];
-    renderer.render(view, drawing, image);
-    if (image.empty())
-      return Error{renderer.lastError()};
-    if (spec.strain_range > 0.0)
-      render::drawStrainLegend(image, spec.strain_range, image.width - font, font,
-                               std::max(60, spec.height / 4), font,
-                               strainTitle(lattice.settings()));
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04zu.png", f);
-    if (auto ok = render::writePng((dir / name).string(), image, png); !ok)
-      return ok.error();
-    ++summary.written;
-    if (spec.progress)
-      spec.progress(int(f + 1), int(frames.size()));
+  if (Status ok = drawAndQueueFrames(renderer, sc, lattice, frames, spec, dir); !ok) {
+    removeFrames(dir);  // all the frames or none
+    return ok.error();
   }
-  if (spec.stop && spec.stop->load()) {
-    removeFrames(dir);
-    return Error{kFramesInterrupted};
-  }
-  if (spec.video) {
-    const std::string ffmpeg = findOnPath("ffmpeg");
-    if (ffmpeg.empty()) {
-      summary.video_note = "ffmpeg is not installed (not on PATH): no MP4; the frames are PNGs";
-    } else if (frames.size() < 2) {
-      summary.video_note = "one frame only: no MP4";
-    } else {
-      const fs::path mp4 = fs::path(out) / "animation.mp4";
-      const fs::path tmp = fs::path(out) / "animation.tmp.mp4";
-      const std::string cmd =
-          shellQuote(ffmpeg) + " -y -loglevel error -framerate 30 -i " +
-          shellQuote((dir / "frame_%04d.png").string()) +
-          " -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' -c:v libx264 -pix_fmt yuv420p -crf 18 " +
-          shellQuote(tmp.string()) + " < /dev/null";
-      const int status = std::system(cmd.c_str());
-      if (status == 0 && fs::exists(tmp, ec)) {
-        fs::rename(tmp, mp4, ec);
-        if (!ec)
-          summary.video = mp4.string();
-      }
-      if (summary.video.empty()) {
-        fs::remove(tmp, ec);
-        summary.video_note = "ffmpeg failed (exit status " +
-                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                             "): no MP4; the frames are PNGs";
-      }
-    }
-  }
+  summary.written = static_cast<int>(frames.size());
+  if (spec.video)
+    encodeVideo(dir, out, summary.written, summary);
   summary.seconds = watch.seconds();
   return summary;
 }

@@ -8,6 +8,7 @@
 
 #include "output/dense_path.h"
 #include "render/image.h"
+#include "render/png_io.h"
 #include "render/scene_renderer.h"
 #include "scenario/scenario.h"
 
@@ -35,11 +36,26 @@ struct FigureSpec {
 render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& scenario,
                          const Lattice& lattice, const FigureSpec& spec);
 
+/// The animation's rate: frame k is shown at k / kFramesPerSecond seconds.
+inline constexpr int kFramesPerSecond = 30;
+
+/// How frames are stored: zlib level 2 (frames are many: speed over the last 10 % of size), no
+/// filter, RGB (render/png_io.h says why).
+inline render::PngOptions framePngOptions() {
+  render::PngOptions png;
+  png.compression = 2;
+  return png;
+}
+
 struct FramesSpec {
   int frames = 120;
   int width = 1280, height = 720;
   double strain_range = 0.0;
   bool video = true;  ///< an MP4 through ffmpeg when it is on PATH
+  render::PngOptions png = framePngOptions();
+  /// PNG encoders beside the drawing (render/ordered_png_writer.h): -1 one per core, 0 none
+  /// (each frame encoded and written before the next is drawn). The bytes are the same for any.
+  int encoder_threads = -1;
   std::function<void(int done, int total)> progress;
   /// Polled between frames: when it turns true the frames written so far are removed and the
   /// call fails with kFramesInterrupted (optional).
@@ -59,7 +75,8 @@ struct FramesSummary {
 };
 
 /// frames/frame_0000.png onwards in out (stale frame files from an earlier run are removed
-/// first), and animation.mp4 beside them when ffmpeg is installed.
+/// first), and animation.mp4 beside them when ffmpeg is installed. All the frames or none: on an
+/// error or `stop` the frames written are removed.
 ///   frames  the resampled states (resamplePath), each #N by 3 world positions
 Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenario& scenario,
                                   const Lattice& lattice, const std::vector<Positions>& frames,

@@ -54,7 +54,8 @@ if(DEFVOL_BUILD_BENCHMARKS)
 endif()
 
 # The renderer (OSMesa, headless): PNG files, comparison, projection, golden images.
-add_executable(defvol_render_tests test_render.cpp test_render_pipeline.cpp)
+add_executable(defvol_render_tests test_render.cpp test_render_pipeline.cpp
+                                  test_ordered_png_writer.cpp)
 find_package(ZLIB REQUIRED)  # to forge PNG headers (their CRC)
 target_link_libraries(defvol_render_tests PRIVATE defvol_render defvol_output defvol_options
                                                   ZLIB::ZLIB GTest::gtest_main)

@@ -1,10 +1,17 @@
 // The pipelines around the renderer (app/): a path's resampling for frames, the scene built from
-// a scenario (floor slab, clamps and arrows), the figure's panel layout.
+// a scenario (floor slab, clamps and arrows), the figure's panel layout, the frames on disk.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "output/dense_path.h"
+#include "output/render_pipeline.h"
 #include "output/render_scene.h"
 #include "render/figure.h"
+#include "render/png_io.h"
 #include "scenario/scenario_loader.h"
 #include "sim/initial_guess.h"
 #include "sim/shape_solver.h"
@@ -127,6 +134,119 @@ TEST(FigureLayout, PanelsFollowTheContentsShape) {
   EXPECT_EQ(square.columns, 3);
   const render::PanelLayout tall = render::panelLayout(2, 1280, 720, 0.5);
   EXPECT_EQ(tall.columns, 2);
+}
+
+// ---- frames on disk ---------------------------------------------------------------------------
+
+namespace fs = std::filesystem;
+
+fs::path scratchDir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("defvol_pipeline_" + std::to_string(getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+/// small_post's start shape (the Hermite guess, posed) moved a little further each frame: what
+/// is drawn matters here, not the physics.
+///   returns #count states, each #N by 3 world positions
+std::vector<Positions> slidingFrames(const Scenario& sc, const Lattice& lat, int count) {
+  const Positions X = hermiteGuess(lat, sc.problem.start.constraint);
+  std::vector<Positions> frames;
+  for (int f = 0; f < count; ++f) {
+    Positions W(X.rows(), 3);
+    for (Eigen::Index m = 0; m < X.rows(); ++m)
+      W.row(m) = (sc.problem.start.pose * X.row(m).transpose()).transpose() +
+                 Eigen::RowVector3d(0.01 * f, 0.005 * f, 0.0);
+    frames.push_back(std::move(W));
+  }
+  return frames;
+}
+
+struct FramesFixture {
+  Scenario sc;
+  Lattice lat;
+  std::vector<Positions> frames;
+  std::unique_ptr<render::SceneRenderer> renderer;
+};
+
+FramesFixture framesFixture(int count) {
+  Result<Scenario> sc = loadScenario(std::string(SCENARIO_DIR) + "/small_post.yaml");
+  EXPECT_TRUE(sc.ok());
+  Lattice lat = Lattice::create(sc.value().problem.object).value();
+  std::vector<Positions> frames = slidingFrames(sc.value(), lat, count);
+  auto made = render::SceneRenderer::create(render::RendererSettings{});
+  EXPECT_TRUE(made.ok()) << (made.ok() ? "" : made.error().message);
+  return {std::move(sc).value(), std::move(lat), std::move(frames),
+          made.ok() ? std::move(made).value() : nullptr};
+}
+
+FramesSpec smallFrames(int count) {
+  FramesSpec spec;
+  spec.frames = count;
+  spec.width = 96;
+  spec.height = 72;
+  spec.strain_range = 0.05;  // the legend is drawn on each frame too
+  spec.video = false;
+  return spec;
+}
+
+// The encoders run beside the drawing, yet every frame's bytes are those of the serial path:
+// encoding is a function of the image alone.
+TEST(WriteFrames, TheBytesDoNotDependOnTheNumberOfEncoderThreads) {
+  constexpr int kFrames = 7;
+  FramesFixture fx = framesFixture(kFrames);
+  ASSERT_TRUE(fx.renderer);
+  std::vector<std::vector<std::string>> runs;
+  for (const int threads : {0, 1, 2}) {
+    FramesSpec spec = smallFrames(kFrames);
+    spec.encoder_threads = threads;
+    const fs::path out = scratchDir("threads_" + std::to_string(threads));
+    Result<FramesSummary> w = writeFrames(*fx.renderer, fx.sc, fx.lat, fx.frames, spec, out);
+    ASSERT_TRUE(w.ok()) << w.error().message;
+    EXPECT_EQ(w.value().written, kFrames);
+    std::vector<std::string> bytes;
+    for (int f = 0; f < kFrames; ++f) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%04d.png", f);
+      bytes.push_back(slurp(out / "frames" / name));
+      ASSERT_FALSE(bytes.back().empty()) << name;
+    }
+    EXPECT_FALSE(fs::exists(out / "frames" / "frame_0007.png"));
+    runs.push_back(std::move(bytes));
+  }
+  EXPECT_NE(runs[0][0], runs[0][kFrames - 1]) << "the frames should differ";
+  for (size_t r = 1; r < runs.size(); ++r) {
+    for (int f = 0; f < kFrames; ++f)
+      EXPECT_EQ(runs[r][size_t(f)], runs[0][size_t(f)]) << "run " << r << ", frame " << f;
+  }
+}
+
+// A frame that cannot be written (a folder with a file inside holds its name): the error names
+// it and no frame is left, neither before it nor after it.
+TEST(WriteFrames, AFrameThatCannotBeWrittenLeavesNoFrameAndSaysWhich) {
+  FramesFixture fx = framesFixture(6);
+  ASSERT_TRUE(fx.renderer);
+  for (const int threads : {0, 2}) {
+    const fs::path out = scratchDir("blocked_" + std::to_string(threads));
+    fs::create_directories(out / "frames" / "frame_0003.png");
+    std::ofstream(out / "frames" / "frame_0003.png" / "keep") << "x";
+    FramesSpec spec = smallFrames(6);
+    spec.encoder_threads = threads;
+    Result<FramesSummary> w = writeFrames(*fx.renderer, fx.sc, fx.lat, fx.frames, spec, out);
+    ASSERT_FALSE(w.ok());
+    EXPECT_NE(w.error().message.find("frame_0003.png"), std::string::npos) << w.error().message;
+    for (const auto& e : fs::directory_iterator(out / "frames")) {
+      if (e.path().filename() != "frame_0003.png")
+        ADD_FAILURE() << threads << " threads: left behind " << e.path();
+    }
+  }
 }
 
 }  // namespace
