@@ -1,13 +1,18 @@
-// `defvol bench render [SCENARIO]`: frames per second of the renderer on a scenario's scene.
+// `defvol bench render [SCENARIO]`: frames per second of the renderer on a scenario's scene, and of
+// putting frames on disk, the old path against the new in one run.
 
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <thread>
+#include <utility>
 
 #include "app/commands.h"
 #include "app/render_options.h"
 #include "core/stopwatch.h"
+#include "output/render_pipeline.h"
 #include "output/render_scene.h"
 #include "planning/configuration.h"
 #include "render/png_io.h"
@@ -28,7 +33,8 @@ struct BenchRenderOptions {
   int width = 1280, height = 720;
   int samples = 4;
   bool no_shadows = false;
-  int png_frames = 10;
+  int png_frames = 10;       ///< kept to time the encoding alone
+  int encoder_threads = -1;  ///< the new path's; -1 one per core
 };
 
 /// Shapes to animate: continuation from the start's constraint to the goal's (the straight line
@@ -53,23 +59,70 @@ std::vector<Positions> animatedShapes(const Scenario& sc, const Lattice& lattice
   return states;
 }
 
-/// Writes the kept frames as PNGs into a temporary folder (removed after) and prints the cost
-/// per frame and the frames-to-disk rate with the render time per frame.
-Status timePngWriting(const std::vector<render::Image>& kept, double render_per_frame) {
+/// Encodes the kept frames on this thread with `png`: ms per frame and KB per frame.
+std::pair<double, double> encodeCost(const std::vector<render::Image>& kept,
+                                     const render::PngOptions& png) {
+  double bytes = 0.0;
+  const Stopwatch watch;
+  for (const render::Image& image : kept)
+    bytes += double(render::encodePng(image, png).value().size());
+  return {1e3 * watch.seconds() / double(kept.size()), bytes / 1e3 / double(kept.size())};
+}
+
+/// The frames-to-disk rate through writeFrames (the real pipeline, no MP4) into a temporary
+/// folder, removed after.
+Result<double> framesToDisk(render::SceneRenderer& renderer, const Scenario& sc,
+                            const Lattice& lattice, const std::vector<Positions>& frames,
+                            const BenchRenderOptions& o, const FramesSpec& base) {
   const fs::path dir =
       fs::temp_directory_path() / ("defvol_bench_render_" + std::to_string(::getpid()));
-  render::PngOptions png;
-  png.compression = 2;
-  const Stopwatch png_watch;
-  for (size_t i = 0; i < kept.size(); ++i) {
-    if (auto ok = render::writePng((dir / fmt::format("f{}.png", i)).string(), kept[i], png); !ok)
-      return ok;
-  }
-  const double per_png = png_watch.seconds() / double(kept.size());
+  FramesSpec spec = base;
+  spec.frames = int(frames.size());
+  spec.width = o.width;
+  spec.height = o.height;
+  spec.video = false;
+  const Stopwatch watch;
+  Result<FramesSummary> written = writeFrames(renderer, sc, lattice, frames, spec, dir.string());
+  const double seconds = watch.seconds();
   std::error_code ec;
   fs::remove_all(dir, ec);
-  fmt::print("  PNG writing (zlib level 2): {:.1f} ms per frame; frames to disk: {:.1f} frames/s\n",
-             1e3 * per_png, 1.0 / (render_per_frame + per_png));
+  if (!written)
+    return written.error();
+  return double(frames.size()) / seconds;
+}
+
+/// The old path (each frame encoded at zlib level 2 with libpng's adaptive filters, as RGBA,
+/// and written before the next is drawn) against the new (no filter, RGB, encoders on threads
+/// beside the drawing), in the same run so the ratio means something on a shared machine.
+Status timeFramesToDisk(render::SceneRenderer& renderer, const Scenario& sc, const Lattice& lattice,
+                        const std::vector<Positions>& frames,
+                        const std::vector<render::Image>& kept, const BenchRenderOptions& o) {
+  FramesSpec old_path;
+  old_path.png.adaptive_filters = true;
+  old_path.png.opaque_as_rgb = false;
+  old_path.encoder_threads = 0;
+  FramesSpec new_path;
+  new_path.encoder_threads = o.encoder_threads;
+  const auto [old_ms, old_kb] = encodeCost(kept, old_path.png);
+  const auto [new_ms, new_kb] = encodeCost(kept, new_path.png);
+  Result<double> old_rate = framesToDisk(renderer, sc, lattice, frames, o, old_path);
+  if (!old_rate)
+    return old_rate.error();
+  Result<double> new_rate = framesToDisk(renderer, sc, lattice, frames, o, new_path);
+  if (!new_rate)
+    return new_rate.error();
+  const int threads = o.encoder_threads >= 0
+                          ? o.encoder_threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  fmt::print(
+      "  frames to disk, old path (zlib level 2, adaptive filters, RGBA, serial; PNG {:.1f} ms, "
+      "{:.0f} kB per frame): {:.1f} frames/s\n",
+      old_ms, old_kb, old_rate.value());
+  fmt::print(
+      "  frames to disk, new path (zlib level 2, no filter, RGB, {} encoder thread{}; PNG {:.1f} "
+      "ms, {:.0f} kB per frame): {:.1f} frames/s, {:.2f}x the old path\n",
+      threads, threads == 1 ? "" : "s", new_ms, new_kb, new_rate.value(),
+      new_rate.value() / old_rate.value());
   return Ok{};
 }
 
@@ -135,10 +188,11 @@ int runBenchRender(const BenchRenderOptions& o) {
       "resolve and read back {:.1f} ms, upload and other {:.1f} ms)\n",
       o.frames / total, 1e3 * total / o.frames, 1e3 * draw / o.frames, 1e3 * readback / o.frames,
       1e3 * std::max(0.0, total - draw - readback) / o.frames);
-  if (!kept.empty()) {
-    if (Status ok = timePngWriting(kept, total / o.frames); !ok)
-      return badInput(ok.error().message);
-  }
+  std::vector<Positions> frames;
+  for (int f = 0; f < o.frames; ++f)
+    frames.push_back(states[size_t(f) % states.size()]);
+  if (Status ok = timeFramesToDisk(renderer, sc, lattice, frames, kept, o); !ok)
+    return badInput(ok.error().message);
   return 0;
 }
 
@@ -150,7 +204,7 @@ Runner addBenchRenderCommand(CLI::App& bench) {
       "render",
       "Frames per second of the renderer: the scenario's scene (default cable_frame) at "
       "1280x720 with anti-aliasing, the lattice changing shape every frame; then the cost of "
-      "writing each frame as a PNG.");
+      "putting frames on disk as PNGs, the old path against the new, in one run.");
   cmd->add_option("scenario", opts->scenario, "a plan scenario (default: cable_frame)");
   cmd->add_option("--frames", opts->frames, "frames to time (default 120)")
       ->check(CLI::Range(1, 100000));
@@ -159,6 +213,9 @@ Runner addBenchRenderCommand(CLI::App& bench) {
   cmd->add_option("--samples", opts->samples, "MSAA samples (default 4)")
       ->check(CLI::IsMember({1, 2, 4, 8}));
   cmd->add_flag("--no-shadows", opts->no_shadows, "without the shadow pass");
+  cmd->add_option("--encoder-threads", opts->encoder_threads,
+                  "PNG encoder threads of the new frames-to-disk path (default: one per core)")
+      ->check(CLI::Range(0, 64));
   return [opts]() -> int { return runBenchRender(*opts); };
 }
 
