@@ -800,54 +800,83 @@ TEST(Cli, RunPlansAndRendersFramesAndSnapshotsAndRenderRedoesThem) {
   EXPECT_FALSE(std::filesystem::exists(out / "frames" / "frame_0002.png"));
 }
 
-// ffmpeg is not installed here (nor in CI): a stand-in on PATH that writes its last argument
-// checks how it is called, that the MP4 appears whole under its final name, and that a failing
-// ffmpeg is reported without failing the render.
-TEST(Cli, RenderMakesAnMp4WhenFfmpegIsOnPathAndSaysSoWhenNot) {
+/// What ffprobe says of an MP4's first video stream and its container, as JSON; "" when
+/// ffprobe cannot be run.
+std::string probeVideo(const std::filesystem::path& mp4) {
+  std::string json;
+  const std::string cmd =
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=codec_name,pix_fmt,nb_read_frames,width,height -show_entries format=duration "
+      "-of json " +
+      mp4.string() + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe)
+    return "";
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+    json.append(buf.data(), n);
+  return pclose(pipe) == 0 ? json : "";
+}
+
+/// Whether ffmpeg and ffprobe are on PATH.
+bool haveFfmpeg() {
+  return std::system("command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null") == 0;
+}
+
+// Without ffmpeg on PATH the render says so and succeeds; a failing ffmpeg (a stand-in that
+// writes half a file and exits 3) is reported, and neither its partial output nor an MP4 is
+// left. Then the real ffmpeg on an odd size: an H.264 MP4 in yuv420p (what every player opens),
+// its sides made even, one video frame per PNG, at 30 frames/s.
+TEST(Cli, RenderMakesAnH264Mp4WithFfmpegAndSaysSoWithout) {
   const auto out = scratch("mp4_run");
   const std::string scenario = std::string(SCENARIO_DIR) + "/small_post.yaml";
   ASSERT_EQ(run("plan " + scenario + " --out " + out.string()).code, 0);
-  const auto bin = scratch("fake_ffmpeg");
+  const std::string args = "render " + (out / "path.json").string() + " --out " + out.string() +
+                           " --frames 7 --width 65 --height 49";
+  const auto bin = scratch("stand_in_bin");
   std::filesystem::create_directories(bin);
-  const auto write_tool = [&](const std::string& body) {
-    std::ofstream(bin / "ffmpeg") << "#!/bin/sh\n" << body;
-    std::filesystem::permissions(bin / "ffmpeg", std::filesystem::perms::owner_all);
+  const auto with_path = [&](const std::string& path) {
+    return run(args, "", "PATH=" + path + " ");
   };
-  write_tool("for a in \"$@\"; do last=\"$a\"; done\necho \"$@\" > \"$last\"\n");
-  const std::string path_env = "PATH=" + bin.string() + ":$PATH ";
-  CliRun r = run("render " + (out / "path.json").string() + " --out " + out.string() +
-                 " --frames 3 --width 64 --height 48");
+  CliRun r = with_path(bin.string());  // a PATH with no ffmpeg on it
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("ffmpeg is not installed"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(out / "animation.mp4"));
-  const std::string bare = std::string(DEFVOL_BINARY);
-  const auto with_fake = [&](const std::string& args) {
-    CliRun c;
-    const std::string cmd = path_env + bare + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::array<char, 4096> buf{};
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-      c.out.append(buf.data(), n);
-    const int status = pclose(pipe);
-    c.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return c;
-  };
-  const std::string args = "render " + (out / "path.json").string() + " --out " + out.string() +
-                           " --frames 3 --width 64 --height 48";
-  r = with_fake(args);
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("animation.mp4"), std::string::npos) << r.out;
-  const std::string call = slurp(out / "animation.mp4");
-  EXPECT_NE(call.find("frame_%04d.png"), std::string::npos) << call;
-  EXPECT_NE(call.find("-framerate 30"), std::string::npos) << call;
-  EXPECT_FALSE(std::filesystem::exists(out / "animation.tmp.mp4"));
-  write_tool("exit 3\n");
-  std::filesystem::remove(out / "animation.mp4");
-  r = with_fake(args);
+
+  std::ofstream(bin / "ffmpeg") << "#!/bin/sh\nfor a in \"$@\"; do last=\"$a\"; done\n"
+                                   "echo half an mp4 > \"$last\"\nexit 3\n";
+  std::filesystem::permissions(bin / "ffmpeg", std::filesystem::perms::owner_all);
+  r = with_path(bin.string() + ":$PATH");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("ffmpeg failed (exit status 3)"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(out / "animation.mp4"));
+  EXPECT_FALSE(std::filesystem::exists(out / "animation.tmp.mp4"));
+  EXPECT_TRUE(std::filesystem::exists(out / "frames" / "frame_0006.png"));
+  // ffmpeg is a declared dependency (tools/install-deps.sh): without it this fails, unless
+  // DEFVOL_NO_FFMPEG=1 says the machine lacks it on purpose.
+  if (!haveFfmpeg()) {
+    if (const char* no = std::getenv("DEFVOL_NO_FFMPEG"); no && std::string(no) == "1")
+      GTEST_SKIP() << "DEFVOL_NO_FFMPEG=1: no ffmpeg here, the MP4 itself is not checked";
+    FAIL() << "ffmpeg and ffprobe are not on PATH: run tools/install-deps.sh (or set "
+              "DEFVOL_NO_FFMPEG=1 to skip the MP4 check on a machine without them)";
+  }
+  r = run(args);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("animation.mp4"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out / "animation.tmp.mp4"));
+  const std::string probed = probeVideo(out / "animation.mp4");
+  ASSERT_FALSE(probed.empty()) << "ffprobe could not read " << (out / "animation.mp4");
+  const nlohmann::json probe = nlohmann::json::parse(probed);
+  const nlohmann::json& stream = probe["streams"].at(0);
+  EXPECT_EQ(stream["codec_name"], "h264") << probed;
+  EXPECT_EQ(stream["pix_fmt"], "yuv420p") << probed;
+  EXPECT_EQ(stream["width"], 64) << probed;
+  EXPECT_EQ(stream["height"], 48) << probed;
+  EXPECT_EQ(std::stoi(stream["nb_read_frames"].get<std::string>()), 7) << probed;
+  // 7 frames at 30 frames/s; the container may round the last frame's length, so within one.
+  const double duration = std::stod(probe["format"]["duration"].get<std::string>());
+  EXPECT_NEAR(duration, 7.0 / 30.0, 1.0 / 30.0) << probed;
 }
 
 TEST(Cli, RenderWithBadInputExits2AndCreatesNothing) {
@@ -1002,6 +1031,11 @@ TEST(Cli, BenchRenderReportsFramesPerSecond) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("frames/s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("4x MSAA"), std::string::npos) << r.out;
+  // Render-only, then both frames-to-disk paths and their ratio, measured in the one run.
+  EXPECT_NE(r.out.find("render + read back: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("frames to disk, old path ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("frames to disk, new path ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("x the old path"), std::string::npos) << r.out;
 }
 
 }  // namespace
