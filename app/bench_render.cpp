@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <ctime>
 #include <filesystem>
 #include <thread>
 #include <utility>
@@ -59,6 +60,18 @@ std::vector<Positions> animatedShapes(const Scenario& sc, const Lattice& lattice
   return states;
 }
 
+/// The process's CPU seconds so far, every thread's (llvmpipe's and the encoders' included):
+/// per frame, a figure that does not depend on what else shares the cores, unlike frames/s.
+double processCpuSeconds() {
+  return double(std::clock()) / CLOCKS_PER_SEC;
+}
+
+/// A frames-to-disk measurement: wall rate and CPU per frame.
+struct DiskRate {
+  double frames_per_second = 0.0;
+  double cpu_ms_per_frame = 0.0;
+};
+
 /// Encodes the kept frames on this thread with `png`: ms per frame and KB per frame.
 std::pair<double, double> encodeCost(const std::vector<render::Image>& kept,
                                      const render::PngOptions& png) {
@@ -71,9 +84,9 @@ std::pair<double, double> encodeCost(const std::vector<render::Image>& kept,
 
 /// The frames-to-disk rate through writeFrames (the real pipeline, no MP4) into a temporary
 /// folder, removed after.
-Result<double> framesToDisk(render::SceneRenderer& renderer, const Scenario& sc,
-                            const Lattice& lattice, const std::vector<Positions>& frames,
-                            const BenchRenderOptions& o, const FramesSpec& base) {
+Result<DiskRate> framesToDisk(render::SceneRenderer& renderer, const Scenario& sc,
+                              const Lattice& lattice, const std::vector<Positions>& frames,
+                              const BenchRenderOptions& o, const FramesSpec& base) {
   const fs::path dir =
       fs::temp_directory_path() / ("defvol_bench_render_" + std::to_string(::getpid()));
   FramesSpec spec = base;
@@ -81,14 +94,17 @@ Result<double> framesToDisk(render::SceneRenderer& renderer, const Scenario& sc,
   spec.width = o.width;
   spec.height = o.height;
   spec.video = false;
+  const double cpu = processCpuSeconds();
   const Stopwatch watch;
   Result<FramesSummary> written = writeFrames(renderer, sc, lattice, frames, spec, dir.string());
   const double seconds = watch.seconds();
+  const double cpu_seconds = processCpuSeconds() - cpu;
   std::error_code ec;
   fs::remove_all(dir, ec);
   if (!written)
     return written.error();
-  return double(frames.size()) / seconds;
+  const double n = double(frames.size());
+  return DiskRate{n / seconds, 1e3 * cpu_seconds / n};
 }
 
 /// The old path (each frame encoded at zlib level 2 with libpng's adaptive filters, as RGBA,
@@ -105,24 +121,27 @@ Status timeFramesToDisk(render::SceneRenderer& renderer, const Scenario& sc, con
   new_path.encoder_threads = o.encoder_threads;
   const auto [old_ms, old_kb] = encodeCost(kept, old_path.png);
   const auto [new_ms, new_kb] = encodeCost(kept, new_path.png);
-  Result<double> old_rate = framesToDisk(renderer, sc, lattice, frames, o, old_path);
+  Result<DiskRate> old_rate = framesToDisk(renderer, sc, lattice, frames, o, old_path);
   if (!old_rate)
     return old_rate.error();
-  Result<double> new_rate = framesToDisk(renderer, sc, lattice, frames, o, new_path);
+  Result<DiskRate> new_rate = framesToDisk(renderer, sc, lattice, frames, o, new_path);
   if (!new_rate)
     return new_rate.error();
   const int threads = o.encoder_threads >= 0
                           ? o.encoder_threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const DiskRate& before = old_rate.value();
+  const DiskRate& after = new_rate.value();
   fmt::print(
       "  frames to disk, old path (zlib level 2, adaptive filters, RGBA, serial; PNG {:.1f} ms, "
-      "{:.0f} kB per frame): {:.1f} frames/s\n",
-      old_ms, old_kb, old_rate.value());
+      "{:.0f} kB per frame): {:.1f} frames/s, CPU {:.1f} ms per frame\n",
+      old_ms, old_kb, before.frames_per_second, before.cpu_ms_per_frame);
   fmt::print(
       "  frames to disk, new path (zlib level 2, no filter, RGB, {} encoder thread{}; PNG {:.1f} "
-      "ms, {:.0f} kB per frame): {:.1f} frames/s, {:.2f}x the old path\n",
-      threads, threads == 1 ? "" : "s", new_ms, new_kb, new_rate.value(),
-      new_rate.value() / old_rate.value());
+      "ms, {:.0f} kB per frame): {:.1f} frames/s, CPU {:.1f} ms per frame; {:.2f}x the old "
+      "path\n",
+      threads, threads == 1 ? "" : "s", new_ms, new_kb, after.frames_per_second,
+      after.cpu_ms_per_frame, after.frames_per_second / before.frames_per_second);
   return Ok{};
 }
 
@@ -172,6 +191,7 @@ int runBenchRender(const BenchRenderOptions& o) {
   std::vector<render::Image> kept;
   render::Image image;
   std::vector<render::LatticeDrawing> drawing(1);
+  const double cpu = processCpuSeconds();
   const Stopwatch watch;
   for (int f = 0; f < o.frames; ++f) {
     drawing[0].X = states[size_t(f) % states.size()];
@@ -182,12 +202,14 @@ int runBenchRender(const BenchRenderOptions& o) {
       kept.push_back(image);
   }
   const double total = watch.seconds();
+  const double cpu_ms = 1e3 * (processCpuSeconds() - cpu) / o.frames;
   fmt::print("  warm-up (shader compilation, first 3 frames) {:.2f} s\n", warmup);
   fmt::print(
       "  render + read back: {:.1f} frames/s ({:.1f} ms per frame: draw {:.1f} ms, "
-      "resolve and read back {:.1f} ms, upload and other {:.1f} ms)\n",
+      "resolve and read back {:.1f} ms, upload and other {:.1f} ms), CPU {:.1f} ms per frame\n",
       o.frames / total, 1e3 * total / o.frames, 1e3 * draw / o.frames, 1e3 * readback / o.frames,
-      1e3 * std::max(0.0, total - draw - readback) / o.frames);
+      1e3 * std::max(0.0, total - draw - readback) / o.frames, cpu_ms);
+  std::fflush(stdout);
   std::vector<Positions> frames;
   for (int f = 0; f < o.frames; ++f)
     frames.push_back(states[size_t(f) % states.size()]);
