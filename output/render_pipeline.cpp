@@ -279,6 +279,8 @@ Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenari
   if (ec)
     return Error{"cannot create " + dir.string() + ": " + ec.message()};
   removeFrames(dir);
+  // An earlier run's MP4 would not show these frames, whether or not this run makes one.
+  fs::remove(fs::path(out) / "animation.mp4", ec);
   if (Status ok = drawAndQueueFrames(renderer, sc, lattice, frames, spec, dir); !ok) {
     removeFrames(dir);  // all the frames or none
     return ok.error();

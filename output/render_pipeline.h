@@ -74,9 +74,9 @@ struct FramesSummary {
   double seconds = 0.0;
 };
 
-/// frames/frame_0000.png onwards in out (stale frame files from an earlier run are removed
-/// first), and animation.mp4 beside them when ffmpeg is installed. All the frames or none: on an
-/// error or `stop` the frames written are removed.
+/// frames/frame_0000.png onwards in out (stale frame files and animation.mp4 from an earlier run
+/// are removed first), and animation.mp4 beside them when ffmpeg is installed. All the frames or
+/// none: on an error or `stop` the frames written are removed.
 ///   frames  the resampled states (resamplePath), each #N by 3 world positions
 Result<FramesSummary> writeFrames(render::SceneRenderer& renderer, const Scenario& scenario,
                                   const Lattice& lattice, const std::vector<Positions>& frames,

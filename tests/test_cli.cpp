@@ -877,6 +877,11 @@ TEST(Cli, RenderMakesAnH264Mp4WithFfmpegAndSaysSoWithout) {
   // 7 frames at 30 frames/s; the container may round the last frame's length, so within one.
   const double duration = std::stod(probe["format"]["duration"].get<std::string>());
   EXPECT_NEAR(duration, 7.0 / 30.0, 1.0 / 30.0) << probed;
+
+  // A later run whose ffmpeg fails leaves no stale MP4 beside frames it does not show.
+  r = with_path(bin.string() + ":$PATH");
+  EXPECT_NE(r.out.find("ffmpeg failed (exit status 3)"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out / "animation.mp4"));
 }
 
 TEST(Cli, RenderWithBadInputExits2AndCreatesNothing) {
