@@ -33,6 +33,8 @@ Status writeOrError(const std::string& path, const Result<std::string>& bytes) {
 
 OrderedPngWriter::OrderedPngWriter(int threads, PngOptions options) : options_(options) {
   assert(threads >= 0);
+  // Room for every spare up front: recycling on a worker must not allocate (nor throw there).
+  spares_.reserve(std::size_t(threads) + 2);
   for (int i = 0; i < threads; ++i)
     workers_.emplace_back([this] { work(); });
 }
@@ -57,7 +59,7 @@ Status OrderedPngWriter::push(std::string path, Image image) {
     Status ok = writeOrError(path, encodeOrError(image, options_));
     if (!ok)
       error_ = ok.error();
-    else if (spares_.empty())
+    else if (spares_.size() < spares_.capacity())
       spares_.push_back(std::move(image));
     return ok;
   }
@@ -135,7 +137,7 @@ void OrderedPngWriter::writeInTurn(Job& job, Result<std::string> bytes) {
     if (!ok && !error_)
       error_ = ok.error();
   }
-  if (spares_.size() < workers_.size() + 2)
+  if (spares_.size() < spares_.capacity())
     spares_.push_back(std::move(job.image));
   ++written_;
   turn_changed_.notify_all();
