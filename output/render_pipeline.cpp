@@ -183,7 +183,7 @@ int encoderThreads(int asked) {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-/// frame f into `image` (a reused buffer): the scene, and the legend when strain is coloured.
+/// One frame, X, drawn into `image` (a reused buffer), with the legend when strain is coloured.
 Status drawFrame(render::SceneRenderer& renderer, const render::View& view,
                  std::vector<render::LatticeDrawing>& drawing, const Positions& X,
                  const FramesSpec& spec, const Lattice& lattice, render::Image& image) {
