@@ -1,6 +1,7 @@
 # render/: headless OpenGL (OSMesa) rendering of scenes, PNG files, image comparison, figures.
 # Depends on sim/ types only (the lattice, triangle meshes); knows nothing of OMPL or scenarios.
 find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)  # the PNG encoders (ordered_png_writer.h)
 add_library(defvol_render
   camera.cpp
   colour_map.cpp
@@ -9,6 +10,7 @@ add_library(defvol_render
   image.cpp
   image_compare.cpp
   lattice_surface.cpp
+  ordered_png_writer.cpp
   osmesa_context.cpp
   png_io.cpp
   scene.cpp
@@ -22,5 +24,6 @@ if(NOT TARGET defvol::osmesa)
   message(FATAL_ERROR "render/ needs ${DEFVOL_THIRD_PARTY_MISSING}")
 endif()
 target_link_libraries(defvol_render PUBLIC defvol_core defvol_sim Eigen3::Eigen
+                                           Threads::Threads
                                     PRIVATE defvol::osmesa PNG::PNG $<BUILD_INTERFACE:defvol_options>)
 target_compile_options(defvol_render PRIVATE $<$<CONFIG:Release>:-O3>)
