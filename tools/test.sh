@@ -5,7 +5,7 @@
 #                             build/release/tests/install_test, so the build comes first)
 #   tools/test.sh --sanitize  unit, planning and render tests built with AddressSanitizer + UBSan,
 #                             in build/asan (Mesa's own small leaks suppressed: lsan_suppressions.txt)
-#   tools/test.sh --tsan      the tests that plan on several threads, built with ThreadSanitizer
+#   tools/test.sh --tsan      the tests that plan or encode PNGs on several threads, built with ThreadSanitizer
 #                             in build/tsan
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,9 +23,10 @@ if [ "${1:-}" = "--sanitize" ]; then
 elif [ "${1:-}" = "--tsan" ]; then
   cmake -S . -B build/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEFVOL_SANITIZE_THREAD=ON \
     -DDEFVOL_BUILD_BENCHMARKS=OFF
-  cmake --build build/tsan -j"$jobs" --target defvol_planning_tests
+  cmake --build build/tsan -j"$jobs" --target defvol_planning_tests defvol_render_tests
   export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
-  ctest --test-dir build/tsan --output-on-failure -j1 -L planning -R "PlannerThreads|OrderedSpeculationThreads"
+  ctest --test-dir build/tsan --output-on-failure -j1 -L "planning|render" \
+    -R "PlannerThreads|OrderedSpeculationThreads|OrderedPngWriter"
 else
   cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release
   cmake --build build/release -j"$jobs"
