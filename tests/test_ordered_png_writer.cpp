@@ -13,6 +13,7 @@
 
 #include "render/ordered_png_writer.h"
 #include "render/png_io.h"
+#include "tests/scratch_files.h"
 
 namespace {
 
@@ -21,17 +22,9 @@ using namespace defvol::render;
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("defvol_png_writer_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test::scratchDir("png_writer", name);
 }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using test::slurp;
 
 /// Image k of a sequence: a pattern that changes with k, translucent when k is odd, so both
 /// the RGB and the RGBA encodings are covered.

@@ -15,6 +15,7 @@
 #include "scenario/scenario_loader.h"
 #include "sim/initial_guess.h"
 #include "sim/shape_solver.h"
+#include "tests/scratch_files.h"
 
 namespace {
 
@@ -141,17 +142,9 @@ TEST(FigureLayout, PanelsFollowTheContentsShape) {
 namespace fs = std::filesystem;
 
 fs::path scratchDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("defvol_pipeline_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test::scratchDir("pipeline", name);
 }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using test::slurp;
 
 /// small_post's start shape (the Hermite guess, posed) moved a little further each frame: what
 /// is drawn matters here, not the physics.
