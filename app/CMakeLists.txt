@@ -6,6 +6,7 @@ add_executable(defvol
   bench_plan.cpp
   bench_render.cpp
   bench_suite.cpp
+  batch_scripts.cpp
   check_command.cpp
   compare_command.cpp
   figures_command.cpp
@@ -17,6 +18,11 @@ add_executable(defvol
   plan_pipeline.cpp
   render_command.cpp
   render_options.cpp
+  sweep_command.cpp
+  sweep_run_command.cpp
+  sweep_submit_command.cpp
+  sweep_support.cpp
+  sweep_task.cpp
 )
 target_link_libraries(defvol PRIVATE defvol_output defvol_scenario defvol_options CLI11::CLI11
                                      fmt::fmt)

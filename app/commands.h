@@ -26,6 +26,12 @@ Runner addRunCommand(CLI::App& parent);
 Runner addFiguresCommand(CLI::App& parent);
 Runner addCompareCommand(CLI::App& parent);
 Runner addBenchRenderCommand(CLI::App& bench);
+Runner addSweepListCommand(CLI::App& sweep);
+Runner addSweepTaskCommand(CLI::App& sweep);
+Runner addSweepMergeCommand(CLI::App& sweep);
+Runner addSweepRunCommand(CLI::App& sweep);
+Runner addSweepSlurmCommand(CLI::App& sweep);
+Runner addSweepK8sCommand(CLI::App& sweep);
 
 /// One line on stderr, "defvol: error: ...", and the exit code for bad input.
 int badInput(const std::string& message);

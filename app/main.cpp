@@ -14,6 +14,8 @@
 #include <exception>
 #include <new>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "app/commands.h"
 #include "core/atomic_file.h"
@@ -119,6 +121,14 @@ int main(int argc, char** argv) {
   const Runner bench_suite = addBenchSuiteCommand(*bench);
   const Runner bench_render = addBenchRenderCommand(*bench);
   const Runner bench_fidelity = addBenchFidelityCommand(*bench);
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Many plans — scenarios x settings x seeds — here, on Slurm or on Kubernetes, merged "
+               "into OMPL benchmark logs (docs/sweeps.md)");
+  sweep->require_subcommand(1);
+  const std::vector<std::pair<std::string, Runner>> sweep_verbs = {
+      {"list", addSweepListCommand(*sweep)},   {"task", addSweepTaskCommand(*sweep)},
+      {"merge", addSweepMergeCommand(*sweep)}, {"run", addSweepRunCommand(*sweep)},
+      {"slurm", addSweepSlurmCommand(*sweep)}, {"k8s", addSweepK8sCommand(*sweep)}};
 
   try {
     app.parse(argc, argv);
@@ -156,5 +166,9 @@ int main(int argc, char** argv) {
     return guarded(bench_render);
   if (bench->got_subcommand("fidelity"))
     return guarded(bench_fidelity);
+  for (const auto& [name, verb] : sweep_verbs) {
+    if (sweep->got_subcommand(name))
+      return guarded(verb);
+  }
   return badInput("no command given (run with --help)");
 }

@@ -3,6 +3,7 @@
 # logs. A library so that tests and tools call it without the command line.
 add_library(defvol_output STATIC
   benchmark_log.cpp
+  ompl_log.cpp
   calculix_reference.cpp
   dense_path.cpp
   figures.cpp
@@ -14,6 +15,8 @@ add_library(defvol_output STATIC
   report_file.cpp
   render_pipeline.cpp
   render_scene.cpp
+  sweep_folder.cpp
+  sweep_merge.cpp
 )
 defvol_export_library(defvol_output output)
 target_link_libraries(defvol_output PUBLIC defvol_scenario defvol_planning defvol_render

@@ -9,9 +9,9 @@
 #include <cassert>
 #include <cmath>
 #include <ctime>
-#include <map>
 #include <sstream>
 
+#include "output/ompl_log.h"
 #include "scenario/scenario_world.h"
 
 namespace defvol {
@@ -35,6 +35,13 @@ int statusEnum(PlanStatus s) {
       return PlannerStatus::CRASH;
   }
   return PlannerStatus::UNKNOWN;
+}
+
+/// x as a C++ stream prints it (6 significant digits), as OMPL writes its measurements.
+std::string streamed(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
 }
 
 std::string hostName() {
@@ -93,86 +100,65 @@ std::string utcTimestamp() {
   return started;
 }
 
-std::string benchmarkLog(const Scenario& sc, const std::vector<BenchmarkVariant>& variants,
-                         double limit, double total_seconds, const std::string& started) {
-  std::ostringstream out;
-  // Debian's config.h leaves OMPL_VERSION empty; the numbers are set.
-  out << "OMPL version " << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "."
-      << OMPL_PATCH_VERSION << "\n";
-  out << "Experiment defvol_" << sc.name << "\n";
-  out << "0 experiment properties\n";
-  out << "Running on " << hostName() << "\n";
-  out << "Starting at " << started << "\n";
-  out << "<<<|\nscenario " << sc.path << "\nlattice " << sc.problem.object.dims[0] << "x"
-      << sc.problem.object.dims[1] << "x" << sc.problem.object.dims[2] << "\n|>>>\n";
-  out << "<<<|\n|>>>\n";
-  out << variants.front().runs.front().seed << " is the random seed\n";
-  out << limit << " seconds per run\n";
-  out << "0 MB per run\n";
-  out << variants.front().runs.size() << " runs per planner\n";
-  out << total_seconds << " seconds spent to collect the data\n";
-  out << "1 enum type\nstatus";
-  for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i) {
-    out << '|'
-        << ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i))
-               .asString();
+namespace {
+
+/// One variant's planner block: its settings as common properties, one row per run.
+OmplLogPlanner logPlanner(const BenchmarkVariant& v, double limit) {
+  OmplLogPlanner p;
+  p.name = "geometric_" + v.name;
+  const PlannerSettings& s = v.settings;
+  // Sorted by key, as OMPL writes them (a std::map there).
+  p.common = {{"cache", s.cache ? "1" : "0"},
+              {"enhancement_nodes", std::to_string(s.enhancement_nodes)},
+              {"neighbours", std::to_string(s.neighbours)},
+              {"nodes_per_deformation", std::to_string(s.nodes_per_deformation)},
+              {"resolution", fmt::format("{}", s.resolution)},
+              {"solver", toString(s.solver)},
+              {"warm_start", s.warm_start ? "1" : "0"}};
+  // Sorted by name, as OMPL sorts them.
+  p.properties = {"collision_time REAL",  "edges_tried INTEGER", "graph_motions INTEGER",
+                  "graph_states INTEGER", "max_energy REAL",     "minimization_time REAL",
+                  "path_length REAL",     "seed INTEGER",        "simplification_time REAL",
+                  "solved BOOLEAN",       "status ENUM",         "time REAL"};
+  for (const BenchmarkRun& run : v.runs) {
+    const PlanReport& r = run.report;
+    const bool solved = r.status == PlanStatus::kSolved;
+    p.runs.push_back({streamed(r.stats.collision_seconds), std::to_string(r.stats.edges_tried),
+                      std::to_string(r.edges), std::to_string(r.nodes),
+                      solved ? fmt::format("{}", r.max_energy) : "",
+                      streamed(r.stats.minimization_seconds),
+                      solved ? fmt::format("{}", r.length) : "", std::to_string(run.seed),
+                      streamed(r.smoothing_seconds), solved ? "1" : "0",
+                      std::to_string(statusEnum(r.status)), streamed(runTime(run, limit))});
   }
-  out << "\n" << variants.size() << " planners\n";
-  for (const BenchmarkVariant& v : variants) {
-    out << "geometric_" << v.name << "\n";
-    const PlannerSettings& s = v.settings;
-    const std::map<std::string, std::string> common = {
-        {"cache", s.cache ? "1" : "0"},
-        {"enhancement_nodes", std::to_string(s.enhancement_nodes)},
-        {"neighbours", std::to_string(s.neighbours)},
-        {"nodes_per_deformation", std::to_string(s.nodes_per_deformation)},
-        {"resolution", fmt::format("{}", s.resolution)},
-        {"solver", toString(s.solver)},
-        {"warm_start", s.warm_start ? "1" : "0"}};
-    out << common.size() << " common properties\n";
-    for (const auto& [k, value] : common)
-      out << k << " = " << value << "\n";
-    // Sorted by name, as OMPL sorts them.
-    const std::vector<std::string> properties = {
-        "collision_time REAL",  "edges_tried INTEGER", "graph_motions INTEGER",
-        "graph_states INTEGER", "max_energy REAL",     "minimization_time REAL",
-        "path_length REAL",     "seed INTEGER",        "simplification_time REAL",
-        "solved BOOLEAN",       "status ENUM",         "time REAL"};
-    out << properties.size() << " properties for each run\n";
-    for (const auto& p : properties)
-      out << p << "\n";
-    out << v.runs.size() << " runs\n";
-    for (const BenchmarkRun& run : v.runs) {
-      const PlanReport& r = run.report;
-      const bool solved = r.status == PlanStatus::kSolved;
-      out << r.stats.collision_seconds << "; " << r.stats.edges_tried << "; " << r.edges << "; "
-          << r.nodes << "; " << (solved ? fmt::format("{}", r.max_energy) : "") << "; "
-          << r.stats.minimization_seconds << "; " << (solved ? fmt::format("{}", r.length) : "")
-          << "; " << run.seed << "; " << r.smoothing_seconds << "; " << (solved ? 1 : 0) << "; "
-          << statusEnum(r.status) << "; " << runTime(run, limit) << "; \n";
-    }
-    out << ".\n";
-  }
-  return out.str();
+  return p;
 }
 
-/// The planner as it was before the suite (defvol 13c3fc9), run with the paper's spring model:
-/// the paper's PRM with K nearest neighbours and edges within components, the bridge test and
-/// one workspace corridor for free objects; no rigid edges, no end shapes re-placed, no corridor
-/// for face B, laying noise fixed.
-PlannerSettings classicSettings(PlannerSettings s) {
-  s.algorithm = PlannerAlgorithm::kPRM;
-  s.rigid_neighbours = 0;
-  s.connect_within_components = true;
-  s.end_shape_fraction = 0.0;
-  s.corridors = 1;
-  s.face_b_corridor = false;
-  s.narrow_laying = false;
-  s.extend_query_ends = false;
-  s.blend_probe = false;
-  s.conservative_advancement = false;
-  s.threads = 1;
-  return s;
+}  // namespace
+
+std::string benchmarkLog(const Scenario& sc, const std::vector<BenchmarkVariant>& variants,
+                         double limit, double total_seconds, const std::string& started) {
+  OmplLog log;
+  // Debian's config.h leaves OMPL_VERSION empty; the numbers are set.
+  log.version = fmt::format("{}.{}.{}", OMPL_MAJOR_VERSION, OMPL_MINOR_VERSION, OMPL_PATCH_VERSION);
+  log.experiment = "defvol_" + sc.name;
+  log.host = hostName();
+  log.started = started;
+  log.setup = fmt::format("scenario {}\nlattice {}x{}x{}\n", sc.path, sc.problem.object.dims[0],
+                          sc.problem.object.dims[1], sc.problem.object.dims[2]);
+  log.seed = variants.front().runs.front().seed;
+  log.time_limit = limit;
+  log.runs_per_planner = static_cast<long long>(variants.front().runs.size());
+  log.total_seconds = total_seconds;
+  std::vector<std::string> status = {"status"};
+  for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
+    status.push_back(
+        ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i))
+            .asString());
+  log.enums.push_back(status);
+  for (const BenchmarkVariant& v : variants)
+    log.planners.push_back(logPlanner(v, limit));
+  return omplLogText(log);
 }
 
 }  // namespace defvol

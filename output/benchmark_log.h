@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "planning/classic_settings.h"  // the baseline the commands compare against
 #include "planning/planner.h"
 #include "scenario/scenario.h"
 
@@ -59,10 +60,5 @@ std::string utcTimestamp();
 ///   started        utcTimestamp() taken before the first run
 std::string benchmarkLog(const Scenario& scenario, const std::vector<BenchmarkVariant>& variants,
                          double limit, double total_seconds, const std::string& started);
-
-/// The planner as it was before the scene suite (defvol 13c3fc9), to be run with the paper's
-/// spring model: K nearest only, edges within components, one corridor for free objects, no
-/// rigid edges, no end shapes, no face-B corridor, laying noise fixed, one thread.
-PlannerSettings classicSettings(PlannerSettings s);
 
 }  // namespace defvol

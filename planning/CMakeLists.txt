@@ -6,6 +6,7 @@ find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 find_package(Threads REQUIRED)  # parallel edge checks (planning_workers.h)
 
 add_library(defvol_planning
+  classic_settings.cpp
   configuration.cpp
   configuration_space.cpp
   configuration_validity_checker.cpp

@@ -12,10 +12,12 @@ add_executable(defvol_unit_tests
   test_gltf_export.cpp
   test_layering.cpp
   test_mesh_frames.cpp
+  test_ompl_log.cpp
   test_parse_number.cpp
   test_scenario.cpp
   test_shape_checks.cpp
   test_solvers.cpp
+  test_sweep_manifest.cpp
 )
 target_link_libraries(defvol_unit_tests PRIVATE defvol_output defvol_sim defvol_options
                                                 TinyGLTF::TinyGLTF GTest::gtest_main)

@@ -34,6 +34,9 @@ packages=(
   calculix-ccx
   # ffmpeg turns the frames into animation.mp4 (H.264); its tests probe the result with ffprobe
   ffmpeg
+  # Slurm and its authentication daemon: `defvol sweep slurm` submits to them, and the Slurm test
+  # (ctest label slurm, tests/slurm/one_node_sweep.sh) starts a one-node cluster of its own
+  slurm-wlm munge
 )
 
 missing=()

@@ -1,0 +1,157 @@
+#include "output/sweep_folder.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "core/input_file.h"
+#include "output/json_file.h"
+
+namespace defvol {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string hostName() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
+}
+
+/// host.pid: unique among the runners sharing the folder at one time.
+std::string processTag() {
+  return hostName() + "." + std::to_string(getpid());
+}
+
+std::string plannerYaml(const SweepSetting& s) {
+  if (!s.planner.IsMap())
+    return "";
+  YAML::Emitter out;
+  out << YAML::Flow << s.planner;
+  return out.c_str();
+}
+
+/// The first top-level key in which a and b differ, for the message.
+std::string firstDifference(const nlohmann::json& a, const nlohmann::json& b) {
+  for (const auto& [key, value] : a.items()) {
+    if (!b.contains(key) || b[key] != value)
+      return key;
+  }
+  for (const auto& [key, value] : b.items()) {
+    if (!a.contains(key))
+      return key;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string sweepTaskFolder(const std::string& dir, long long index) {
+  return (fs::path(dir) / "tasks" / std::to_string(index)).string();
+}
+
+std::string sweepFailureFile(const std::string& dir, long long index) {
+  return (fs::path(dir) / "failed" / (std::to_string(index) + ".txt")).string();
+}
+
+bool sweepTaskComplete(const std::string& dir, long long index) {
+  std::error_code ec;
+  return fs::is_regular_file(fs::path(sweepTaskFolder(dir, index)) / "task.json", ec);
+}
+
+nlohmann::json sweepPlanJson(const SweepManifest& m) {
+  nlohmann::json settings = nlohmann::json::array();
+  for (const SweepSetting& s : m.settings)
+    settings.push_back(
+        {{"name", s.name}, {"classic", s.classic}, {"model", s.model}, {"planner", plannerYaml(s)}});
+  return {{"format", "defvol sweep 1"},
+          {"name", m.name},
+          {"manifest", fs::absolute(m.path).lexically_normal().string()},
+          {"scenarios", m.scenarios},
+          {"settings", settings},
+          {"seeds", m.seeds},
+          {"time_limit", m.time_limit},
+          {"threads", m.threads},
+          {"tasks", m.taskCount()}};
+}
+
+Status claimSweepFolder(const std::string& dir, const SweepManifest& m) {
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "tasks", ec);
+  if (ec)
+    return Error{"--out: cannot create the folder " + dir + ": " + ec.message()};
+  const nlohmann::json plan = sweepPlanJson(m);
+  const fs::path target = fs::path(dir) / "sweep.json";
+  const fs::path mine = fs::path(dir) / (".sweep.json." + processTag());
+  if (auto ok = writeFileAtomically(mine.string(), jsonText(plan)); !ok)
+    return ok.error();
+  // link() fails when the target exists, atomically, also on NFS: exactly one runner's plan
+  // becomes sweep.json, and every other one compares against it.
+  const bool won = link(mine.c_str(), target.c_str()) == 0;
+  const int link_errno = errno;
+  fs::remove(mine, ec);
+  if (won)
+    return Ok{};
+  if (link_errno != EEXIST)
+    return Error{"cannot write " + target.string() + ": " + std::strerror(link_errno)};
+  Result<nlohmann::json> there = readSweepPlan(dir);
+  if (!there)
+    return there.error();
+  if (there.value() != plan)
+    return Error{dir + " holds the results of another sweep (its sweep.json differs in '" +
+                 firstDifference(there.value(), plan) + "', from " +
+                 there.value().value("manifest", std::string("?")) +
+                 "); give this manifest its own --out folder, or remove " + dir};
+  return Ok{};
+}
+
+Result<nlohmann::json> readSweepPlan(const std::string& dir) {
+  const std::string path = (fs::path(dir) / "sweep.json").string();
+  Result<std::string> text = readInputFile(path, "sweep.json", 64u << 20);
+  if (!text)
+    return Error{text.error().message + " (is " + dir +
+                 " a sweep's --out folder? `defvol sweep run` or `sweep task` makes one)"};
+  nlohmann::json plan = nlohmann::json::parse(text.value(), nullptr, false);
+  if (plan.is_discarded() || !plan.is_object() || plan.value("format", "") != "defvol sweep 1" ||
+      !plan.contains("tasks") || !plan["tasks"].is_number_integer() ||
+      !plan["scenarios"].is_array() || !plan["settings"].is_array() || !plan["seeds"].is_array())
+    return Error{path + ": not a sweep.json defvol wrote (format 'defvol sweep 1' with scenarios, "
+                        "settings, seeds and tasks); remove the folder and run the sweep again"};
+  return plan;
+}
+
+Result<std::string> newTaskScratch(const std::string& dir, long long index) {
+  const fs::path scratch =
+      fs::path(dir) / "tasks" / ("." + std::to_string(index) + "." + processTag());
+  std::error_code ec;
+  fs::remove_all(scratch, ec);  // a pid reused after a crash on this host
+  fs::create_directories(scratch, ec);
+  if (ec)
+    return Error{"cannot create " + scratch.string() + ": " + ec.message()};
+  return scratch.string();
+}
+
+Status commitTask(const std::string& dir, long long index, const std::string& scratch) {
+  const std::string target = sweepTaskFolder(dir, index);
+  std::error_code ec;
+  fs::rename(scratch, target, ec);
+  if (ec) {
+    const std::string why = ec.message();
+    const bool beaten = sweepTaskComplete(dir, index);
+    fs::remove_all(scratch, ec);
+    if (!beaten)
+      return Error{"cannot rename " + scratch + " to " + target + ": " + why};
+  }
+  fs::remove(sweepFailureFile(dir, index), ec);
+  return Ok{};
+}
+
+void recordTaskFailure(const std::string& dir, long long index, const std::string& reason) {
+  // Best effort: the task's exit code already says it failed; this only tells merge why.
+  (void)writeFileAtomically(sweepFailureFile(dir, index), reason + "\n");
+}
+
+}  // namespace defvol

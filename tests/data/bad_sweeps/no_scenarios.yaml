@@ -1,0 +1,2 @@
+# expect: 2:1: scenarios
+seeds: {count: 3}

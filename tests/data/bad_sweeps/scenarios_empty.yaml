@@ -1,0 +1,3 @@
+# expect: 2:12: the list is empty
+scenarios: []
+seeds: {count: 3}

@@ -1,0 +1,3 @@
+# expect: 2:12: scenarios: not a list
+scenarios: ../../../scenarios/small_post.yaml
+seeds: {count: 3}

@@ -1,0 +1,3 @@
+# expect: 3:16: seeds.count
+scenarios: [../../../scenarios/small_post.yaml]
+seeds: {count: 0}

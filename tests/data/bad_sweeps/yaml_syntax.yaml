@@ -1,0 +1,3 @@
+# expect: 3:6: YAML syntax error
+scenarios: [../../../scenarios/small_post.yaml
+seeds: {count: 3}
