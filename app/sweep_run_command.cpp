@@ -57,7 +57,8 @@ std::vector<std::string> taskCommand(const std::string& exe, const SweepRunOptio
 /// The tasks still to run, started `jobs` at a time; one line as each ends. Ctrl-C (which the
 /// tasks get too) or SIGTERM (passed on to them) stops it: running tasks keep nothing partial.
 /// Returns how many tasks could not run, or -1 when it could not start one.
-int runTasks(const SweepManifest& m, const SweepRunOptions& o, int jobs) {
+int runTasks(const CheckedSweep& sweep, const SweepRunOptions& o, int jobs) {
+  const SweepManifest& m = sweep.manifest;
   std::vector<long long> pending;
   for (long long i = 0; i < m.taskCount(); ++i) {
     if (!sweepTaskComplete(o.out, i))
@@ -107,8 +108,11 @@ int runTasks(const SweepManifest& m, const SweepRunOptions& o, int jobs) {
     ++finished;
     const int code = exitCode(status);
     failed += code != 0;
-    fmt::print("[{:>{}}/{}] task {}: {}\n", finished, std::to_string(pending.size()).size(),
-               pending.size(), index,
+    const SweepTask t = sweepTask(m, index);
+    fmt::print("[{:>{}}/{}] task {} ({} {} seed {}): {}\n", finished,
+               std::to_string(pending.size()).size(), pending.size(), index,
+               sweep.names[static_cast<size_t>(t.scenario)],
+               m.settings[static_cast<size_t>(t.setting)].name, t.seed,
                code == 0 ? taskOutcome(o.out, index)
                          : fmt::format("no result (exit {}); see {}/logs/task-{}.out", code,
                                        o.out, index));
@@ -126,7 +130,7 @@ int runSweepRun(const SweepRunOptions& o) {
     return badInput(ok.error().message);
   const int jobs = o.jobs > 0 ? o.jobs : threadCount(0);
   const Stopwatch watch;
-  const int failed = runTasks(m, o, jobs);
+  const int failed = runTasks(checked.value(), o, jobs);
   if (failed < 0)
     return 2;
   fmt::print("ran in {:.1f} s\n", watch.seconds());

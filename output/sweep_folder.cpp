@@ -34,6 +34,13 @@ std::string plannerYaml(const SweepSetting& s) {
   return out.c_str();
 }
 
+/// The sweep a folder holds is its content — scenarios, settings, seeds, limits — not where its
+/// manifest lies: a manifest copied or moved keeps its results.
+nlohmann::json identity(nlohmann::json plan) {
+  plan.erase("manifest");
+  return plan;
+}
+
 /// The first top-level key in which a and b differ, for the message.
 std::string firstDifference(const nlohmann::json& a, const nlohmann::json& b) {
   for (const auto& [key, value] : a.items()) {
@@ -100,9 +107,9 @@ Status claimSweepFolder(const std::string& dir, const SweepManifest& m) {
   Result<nlohmann::json> there = readSweepPlan(dir);
   if (!there)
     return there.error();
-  if (there.value() != plan)
+  if (identity(there.value()) != identity(plan))
     return Error{dir + " holds the results of another sweep (its sweep.json differs in '" +
-                 firstDifference(there.value(), plan) + "', from " +
+                 firstDifference(identity(there.value()), identity(plan)) + "', from " +
                  there.value().value("manifest", std::string("?")) +
                  "); give this manifest its own --out folder, or remove " + dir};
   return Ok{};

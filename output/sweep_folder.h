@@ -34,7 +34,8 @@ nlohmann::json sweepPlanJson(const SweepManifest& manifest);
 
 /// Makes DIR a folder of this manifest's sweep: writes DIR/sweep.json when there is none (two
 /// tasks starting at once: one wins, the other finds it equal), or checks that the one there is
-/// this manifest's — so results of different manifests never mix in one folder.
+/// this manifest's (its content; the file may have moved) — so results of different sweeps
+/// never mix in one folder.
 Status claimSweepFolder(const std::string& dir, const SweepManifest& manifest);
 
 /// DIR/sweep.json, read and checked (for `sweep merge`, which has no manifest).

@@ -41,9 +41,9 @@ target_compile_definitions(defvol_planning_tests PRIVATE
 gtest_discover_tests(defvol_planning_tests PROPERTIES LABELS planning DISCOVERY_TIMEOUT 60)
 
 # The binary end to end (exit codes, JSON, errors).
-add_executable(defvol_cli_tests test_cli.cpp)
-target_link_libraries(defvol_cli_tests PRIVATE defvol_options defvol_render GTest::gtest_main
-                                               nlohmann_json::nlohmann_json)
+add_executable(defvol_cli_tests test_cli.cpp test_cli_sweep.cpp)
+target_link_libraries(defvol_cli_tests PRIVATE defvol_options defvol_render defvol_output
+                                               GTest::gtest_main nlohmann_json::nlohmann_json)
 # node runs the Khronos glTF validator (tools/gltf, installed by tools/install-deps.sh).
 find_program(DEFVOL_NODE node)
 if(NOT DEFVOL_NODE)

@@ -20,33 +20,14 @@
 #include <string>
 #include <vector>
 
+#include "cli_run.h"
 #include "render/png_io.h"
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-/// Runs defvol with args, its stderr (and its stdout, unless `stdout_to` names a file for it)
-/// captured; `prefix` goes before the command (environment variables, a cd).
-CliRun run(const std::string& args, const std::string& stdout_to = "",
-           const std::string& prefix = "") {
-  CliRun r;
-  const std::string cmd = prefix + std::string(DEFVOL_BINARY) + " " + args + " 2>&1" +
-                          (stdout_to.empty() ? "" : " >" + stdout_to);
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe)
-    return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-    r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using defvol::test::CliRun;
+using defvol::test::run;
+using defvol::test::spawn;
 
 std::filesystem::path scratch(const std::string& name) {
   const auto dir =
@@ -478,24 +459,6 @@ TEST(Cli, ALargeMeshShowsItsLoadOnStderr) {
   EXPECT_NE(r.out.find("reading mesh big.obj (9 MB) ..."), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("read mesh big.obj: 1 triangles in"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 triangles"), std::string::npos);
-}
-
-/// Starts defvol with args in the background, its output to `output` (stdout and stderr); its
-/// pid (or -1).
-pid_t spawn(const std::vector<std::string>& args, const std::string& output = "/dev/null") {
-  std::vector<char*> argv = {const_cast<char*>(DEFVOL_BINARY)};
-  for (const std::string& a : args)
-    argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int devnull = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execv(DEFVOL_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
 }
 
 // Ctrl-C or a scheduler's SIGTERM: the planner stops at its next check, and the report is still

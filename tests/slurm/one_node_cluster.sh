@@ -23,7 +23,12 @@
 #   be reaped with `wait`, and a test runner that kills the whole process tree
 #   on timeout (ctest does) gets them too. A self-daemonising munged would be
 #   reparented to init and escape that.
-# - A small watchdog kills the daemons if the calling shell dies without running
+# - Each daemon gets its own session (setsid) so that a terminal's Ctrl-C
+#   reaches only the test script, whose trap then stops things in order.
+# - Stopping cancels all jobs first (slurmd deliberately leaves running jobs
+#   alive when it exits), then stops slurmd, slurmctld, munged, and finally
+#   KILLs any slurmstepd/job process of this cluster that is somehow left.
+# - A small watchdog does the same if the calling shell dies without running
 #   its EXIT trap (SIGKILL).
 # - Works under `set -euo pipefail` in the caller: every command that may
 #   legitimately fail is guarded.
@@ -44,7 +49,7 @@ slurm_require_or_skip() {
     echo "SKIP: the private Slurm cluster needs root (slurmd launches jobs as their owner)" >&2
     exit 77
   fi
-  for cmd in slurmctld slurmd munged munge unmunge sbatch squeue scontrol scancel sinfo setpriv ss; do
+  for cmd in slurmctld slurmd munged munge unmunge sbatch squeue scontrol scancel sinfo setpriv setsid ss; do
     if ! command -v "${cmd}" >/dev/null 2>&1 && [[ ! -x /usr/sbin/${cmd} ]]; then
       echo "SKIP: '${cmd}' is not installed (tools/install-deps.sh installs slurm-wlm and munge)" >&2
       exit 77
@@ -79,7 +84,7 @@ _slurm_test_free_ports() {
 
 _slurm_test_dump_logs() {
   local f
-  for f in "${_SLURM_TEST_DIR}"/munge/munged.log "${_SLURM_TEST_DIR}"/*.log "${_SLURM_TEST_DIR}"/*.out; do
+  for f in "${_SLURM_TEST_DIR}"/*.out "${_SLURM_TEST_DIR}"/*.log; do
     [[ -s ${f} ]] || continue
     echo "----- ${f} (last 40 lines) -----" >&2
     tail -n 40 "${f}" >&2 || true
@@ -120,11 +125,15 @@ slurm_cluster_start() {
   # setpriv, not runuser/su: it execs in place (runuser forks and waits), so $!
   # is munged itself, which we can signal and reap. Likewise this must not go
   # through a shell function, whose backgrounded subshell would own the pid.
-  setpriv --reuid=munge --regid=munge --clear-groups -- \
+  # setsid (which also execs in place here: a background job of a shell
+  # without job control is no group leader) keeps a terminal's Ctrl-C, sent to
+  # the whole foreground process group, away from the daemons: they handle
+  # SIGINT as "shut down now", which would race our orderly stop.
+  # In the foreground munged logs to stderr (munged.out), not to --log-file.
+  setsid setpriv --reuid=munge --regid=munge --clear-groups -- \
     "$(_slurm_test_bin munged)" --foreground \
     --socket="${dir}/munge/munge.socket" --key-file="${key}" \
-    --pid-file="${dir}/munge/munged.pid" --log-file="${dir}/munge/munged.log" \
-    --seed-file="${dir}/munge/munged.seed" \
+    --pid-file="${dir}/munge/munged.pid" --seed-file="${dir}/munge/munged.seed" \
     </dev/null >"${dir}/munged.out" 2>&1 &
   _SLURM_TEST_MUNGED_PID=$!
   deadline=$((SECONDS + 10))
@@ -197,9 +206,9 @@ PartitionName=debug Nodes=${node} Default=YES MaxTime=INFINITE State=UP
 EOF
 
   export SLURM_CONF=${dir}/slurm.conf
-  "$(_slurm_test_bin slurmctld)" -D -f "${SLURM_CONF}" </dev/null >"${dir}/slurmctld.out" 2>&1 &
+  setsid "$(_slurm_test_bin slurmctld)" -D -f "${SLURM_CONF}" </dev/null >"${dir}/slurmctld.out" 2>&1 &
   _SLURM_TEST_SLURMCTLD_PID=$!
-  "$(_slurm_test_bin slurmd)" -D -f "${SLURM_CONF}" </dev/null >"${dir}/slurmd.out" 2>&1 &
+  setsid "$(_slurm_test_bin slurmd)" -D -f "${SLURM_CONF}" </dev/null >"${dir}/slurmd.out" 2>&1 &
   _SLURM_TEST_SLURMD_PID=$!
   _slurm_test_start_watchdog
 

@@ -21,8 +21,13 @@ trap cleanup EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM HUP
 
-t0=${EPOCHREALTIME}
-stamp() { printf '[%6.2fs] %s\n' "$(bc <<<"${EPOCHREALTIME} - ${t0}")" "$*"; }
+# Microseconds since the epoch (the separator in EPOCHREALTIME follows the locale).
+now_us() { echo "${EPOCHREALTIME//[.,]/}"; }
+t0=$(now_us)
+stamp() {
+  local us=$(($(now_us) - t0))
+  printf '[%3d.%02ds] %s\n' $((us / 1000000)) $((us % 1000000 / 10000)) "$*"
+}
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 slurm_cluster_start "${dir}"
@@ -65,7 +70,9 @@ done
 scancel "${sleeper}_1"
 stamp "cancelled ${sleeper}_1"
 slurm_wait_jobs 20 "${sleeper}_1"
-stamp "${sleeper}_1 gone from the queue"
+# Slurm 22.05 only fails an afterok on an array once every task has ended, so
+# the dependent stays pending until the other sleeps finish (~30 s).
+stamp "${sleeper}_1 gone from the queue; dependent is $(squeue -h -j "${doomed}" -o '%T (%r)' 2>/dev/null)"
 slurm_wait_jobs 90 "${doomed}"
 stamp "dependent ${doomed} gone from the queue"
 
