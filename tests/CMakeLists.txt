@@ -65,6 +65,15 @@ if(DEFVOL_BUILD_BENCHMARKS)
   target_link_libraries(defvol_microbench PRIVATE defvol_sim defvol_options benchmark::benchmark)
 endif()
 
+# A sweep through a real Slurm: a private one-node cluster started and stopped by the script (as
+# root, with Debian's slurm-wlm and munge; exit 77, a skip, without them). Not in the default run,
+# which should not start daemons: `tools/test.sh --slurm` (and CI) runs it, alone.
+add_test(NAME slurm.one_node_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/one_node_sweep.sh $<TARGET_FILE:defvol>
+                 ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(slurm.one_node_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77
+                     TIMEOUT 900 RUN_SERIAL TRUE)
+
 # The renderer (OSMesa, headless): PNG files, comparison, projection, golden images.
 add_executable(defvol_render_tests test_render.cpp test_render_pipeline.cpp
                                   test_ordered_png_writer.cpp)

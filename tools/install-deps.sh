@@ -36,7 +36,7 @@ packages=(
   ffmpeg
   # Slurm and its authentication daemon: `defvol sweep slurm` submits to them, and the Slurm test
   # (ctest label slurm, tests/slurm/one_node_sweep.sh) starts a one-node cluster of its own
-  slurm-wlm munge
+  slurm-wlm munge iproute2
 )
 
 missing=()

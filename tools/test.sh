@@ -7,6 +7,9 @@
 #                             in build/asan (Mesa's own small leaks suppressed: lsan_suppressions.txt)
 #   tools/test.sh --tsan      the tests that plan or encode PNGs on several threads, built with ThreadSanitizer
 #                             in build/tsan
+#   tools/test.sh --slurm     the sweep through a real one-node Slurm (ctest -L slurm, as root: it
+#                             starts munged, slurmctld and slurmd of its own and stops them), on the
+#                             Release build; the default run leaves it out
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -27,8 +30,12 @@ elif [ "${1:-}" = "--tsan" ]; then
   export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
   ctest --test-dir build/tsan --output-on-failure -j1 -L "planning|render" \
     -R "PlannerThreads|OrderedSpeculationThreads|OrderedPngWriter"
+elif [ "${1:-}" = "--slurm" ]; then
+  cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release
+  cmake --build build/release -j"$jobs"
+  ctest --test-dir build/release --output-on-failure -L slurm
 else
   cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release
   cmake --build build/release -j"$jobs"
-  ctest --test-dir build/release --output-on-failure -j"$jobs"
+  ctest --test-dir build/release --output-on-failure -j"$jobs" -LE slurm
 fi

@@ -6,7 +6,7 @@
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-# shellcheck source=one_node_cluster.sh
+# shellcheck source-path=SCRIPTDIR source=one_node_cluster.sh
 source "${here}/one_node_cluster.sh"
 
 slurm_require_or_skip
@@ -83,7 +83,6 @@ grep -q 'Reason=DependencyNeverSatisfied' <<<"${doomed_info}" ||
   fail "dependent ${doomed} was cancelled for the wrong reason: ${doomed_info}"
 task1_state=$(scontrol show job "${sleeper}_1" | grep -o 'JobState=[A-Z]*')
 [[ ${task1_state} == JobState=CANCELLED ]] || fail "${sleeper}_1 ended as ${task1_state}"
-# The other tasks may still be sleeping; slurm_cluster_stop cancels them.
 stamp "dependent cancelled (DependencyNeverSatisfied); ${sleeper}_1 ${task1_state}"
 
 slurm_cluster_stop
