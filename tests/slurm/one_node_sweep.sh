@@ -12,6 +12,7 @@ defvol=$1
 scenarios=$2
 test_data=$3
 here=$(cd "$(dirname "$0")" && pwd)
+# shellcheck source-path=SCRIPTDIR
 # shellcheck source=one_node_cluster.sh
 source "$here/one_node_cluster.sh"
 
@@ -51,7 +52,7 @@ scenarios: [$scenarios/small_post.yaml, $scenarios/cable_frame.yaml]
 seeds: {count: 3}
 time_limit: 60
 EOF
-"$defvol" sweep slurm "$work/pair.yaml" --out "$work/slurm" --max-parallel 2 | tee "$work/submit.txt"
+"$defvol" sweep slurm "$work/pair.yaml" --out "$work/via_slurm" --max-parallel 2 | tee "$work/submit.txt"
 array=$(array_job "$work/submit.txt")
 merge=$(merge_job "$work/submit.txt")
 if [ -z "$array" ] || [ -z "$merge" ]; then fail "no job ids in the submission's output"; fi
@@ -59,14 +60,14 @@ t0=$SECONDS
 slurm_wait_jobs 300 "$array" "$merge"
 echo "one_node_sweep: array $array and merge $merge done in $((SECONDS - t0)) s"
 
-merge_out="$work/slurm/logs/merge-$merge.out"
+merge_out="$work/via_slurm/logs/merge-$merge.out"
 [ -f "$merge_out" ] || fail "the merge job wrote no $merge_out (did it run?)"
 grep -q "all 6 tasks complete" "$merge_out" || { cat "$merge_out"; fail "merge: not all complete"; }
 cat "$merge_out"
 
 # The merged logs' structure: OMPL's header, one planner of the setting, its three runs.
 for name in small_post cable_frame; do
-  log="$work/slurm/merged/$name.log"
+  log="$work/via_slurm/merged/$name.log"
   [ -f "$log" ] || fail "no $log"
   head -n 2 "$log" | grep -q "^Experiment defvol_$name$" || fail "$log: experiment"
   grep -q "^1 planners$" "$log" || fail "$log: planner count"
@@ -79,7 +80,7 @@ done
 
 "$defvol" sweep run "$work/pair.yaml" --out "$work/local" --jobs 2 > "$work/local.txt"
 for i in 0 1 2 3 4 5; do
-  a="$work/slurm/tasks/$i/path.json"
+  a="$work/via_slurm/tasks/$i/path.json"
   b="$work/local/tasks/$i/path.json"
   if [ ! -f "$a" ] || [ ! -f "$b" ]; then fail "task $i: a path.json is missing"; fi
   cmp -s "$a" "$b" || fail "task $i: Slurm's path.json differs from sweep run's"
