@@ -45,7 +45,8 @@ std::string slurmTaskScript(const BatchJob& job) {
 }
 
 std::string slurmMergeScript(const BatchJob& job) {
-  std::string s = commonHeader(job, "defvol-" + job.name + "-merge", job.out + "/logs/merge-%j.out");
+  std::string s =
+      commonHeader(job, "defvol-" + job.name + "-merge", job.out + "/logs/merge-%j.out");
   s += "#SBATCH --time=30\n";
   s += fmt::format(
       "# Written by `defvol sweep slurm` for the sweep {name}: runs once every array task has\n"
@@ -64,8 +65,8 @@ std::string arrayRanges(const std::vector<long long>& v) {
     size_t e = k;
     while (e + 1 < v.size() && v[e + 1] == v[e] + 1)
       ++e;
-    out += (out.empty() ? "" : ",") + std::to_string(v[k]) +
-           (e > k ? "-" + std::to_string(v[e]) : "");
+    out +=
+        (out.empty() ? "" : ",") + std::to_string(v[k]) + (e > k ? "-" + std::to_string(v[e]) : "");
     k = e + 1;
   }
   return out;
@@ -77,15 +78,15 @@ int taskMinutes(double longest_time_limit) {
 
 std::string kubernetesIndexedJob(const KubernetesJob& k) {
   const BatchJob& b = k.batch;
-  std::vector<std::string> command = {b.defvol,   "sweep", "task",
-                                      b.manifest, "--out", b.out,
-                                      "--threads", std::to_string(b.threads)};
+  std::vector<std::string> command = {b.defvol, "sweep", "task",      b.manifest,
+                                      "--out",  b.out,   "--threads", std::to_string(b.threads)};
   YAML::Emitter y;
   y << YAML::Comment(
       "Written by `defvol sweep k8s` for the sweep " + b.name +
       ": one pod per task, its index from JOB_COMPLETION_INDEX. The claim must hold the "
       "manifest, its scenarios and meshes and the sweep folder at the paths below. Apply with "
-      "kubectl apply -f; merge with `defvol sweep merge " + b.out + "` when it completes.");
+      "kubectl apply -f; merge with `defvol sweep merge " +
+      b.out + "` when it completes.");
   y << YAML::Newline << YAML::BeginMap;
   y << YAML::Key << "apiVersion" << YAML::Value << "batch/v1";
   y << YAML::Key << "kind" << YAML::Value << "Job";

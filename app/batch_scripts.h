@@ -8,12 +8,12 @@
 namespace defvol::app {
 
 struct BatchJob {
-  std::string name;      ///< the sweep's name (job names defvol-NAME, defvol-NAME-merge)
-  std::string defvol;    ///< the defvol executable, absolute
-  std::string manifest;  ///< absolute
-  std::string out;       ///< the sweep folder, absolute
-  int threads = 1;       ///< per task
-  int minutes = 0;       ///< per task (Slurm --time); 0: the partition's default
+  std::string name;       ///< the sweep's name (job names defvol-NAME, defvol-NAME-merge)
+  std::string defvol;     ///< the defvol executable, absolute
+  std::string manifest;   ///< absolute
+  std::string out;        ///< the sweep folder, absolute
+  int threads = 1;        ///< per task
+  int minutes = 0;        ///< per task (Slurm --time); 0: the partition's default
   std::string partition;  ///< "" for the cluster's default
 };
 

@@ -122,8 +122,9 @@ int main(int argc, char** argv) {
   const Runner bench_render = addBenchRenderCommand(*bench);
   const Runner bench_fidelity = addBenchFidelityCommand(*bench);
   CLI::App* sweep = app.add_subcommand(
-      "sweep", "Many plans — scenarios x settings x seeds — here, on Slurm or on Kubernetes, merged "
-               "into OMPL benchmark logs (docs/sweeps.md)");
+      "sweep",
+      "Many plans — scenarios x settings x seeds — here, on Slurm or on Kubernetes, merged "
+      "into OMPL benchmark logs (docs/sweeps.md)");
   sweep->require_subcommand(1);
   const std::vector<std::pair<std::string, Runner>> sweep_verbs = {
       {"list", addSweepListCommand(*sweep)},   {"task", addSweepTaskCommand(*sweep)},

@@ -40,8 +40,8 @@ int runSweepList(const SweepListOptions& o) {
     return badInput(checked.error().message);
   const SweepManifest& m = checked.value().manifest;
   const std::vector<std::string>& names = checked.value().names;
-  fmt::print("sweep {} ({}): {} scenario(s) x {} setting(s) x {} seed(s); time limit {}\n",
-             m.name, m.path, m.scenarios.size(), m.settings.size(), m.seeds.size(),
+  fmt::print("sweep {} ({}): {} scenario(s) x {} setting(s) x {} seed(s); time limit {}\n", m.name,
+             m.path, m.scenarios.size(), m.settings.size(), m.seeds.size(),
              m.time_limit > 0.0 ? fmt::format("{:g} s", m.time_limit) : "each scenario's");
   size_t width = 8, setting_width = 7;
   for (const std::string& n : names)
@@ -52,8 +52,8 @@ int runSweepList(const SweepListOptions& o) {
              setting_width, "seed", o.out.empty() ? "" : "  result");
   for (long long i = 0; i < m.taskCount(); ++i) {
     const SweepTask t = sweepTask(m, i);
-    fmt::print("{:>7}  {:<{}}  {:<{}}  {:>6}{}\n", i, names[static_cast<size_t>(t.scenario)],
-               width, m.settings[static_cast<size_t>(t.setting)].name, setting_width, t.seed,
+    fmt::print("{:>7}  {:<{}}  {:<{}}  {:>6}{}\n", i, names[static_cast<size_t>(t.scenario)], width,
+               m.settings[static_cast<size_t>(t.setting)].name, setting_width, t.seed,
                o.out.empty() ? "" : "  " + taskState(o.out, i));
   }
   fmt::print("{} tasks\n", m.taskCount());

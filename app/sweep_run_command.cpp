@@ -45,8 +45,8 @@ std::string taskOutcome(const std::string& dir, long long index) {
 
 std::vector<std::string> taskCommand(const std::string& exe, const SweepRunOptions& o,
                                      long long index) {
-  std::vector<std::string> argv = {exe,   "sweep", "task",    o.manifest, "--index",
-                                   std::to_string(index), "--out", o.out};
+  std::vector<std::string> argv = {
+      exe, "sweep", "task", o.manifest, "--index", std::to_string(index), "--out", o.out};
   if (o.threads > 0) {
     argv.push_back("--threads");
     argv.push_back(std::to_string(o.threads));
@@ -114,8 +114,8 @@ int runTasks(const CheckedSweep& sweep, const SweepRunOptions& o, int jobs) {
                sweep.names[static_cast<size_t>(t.scenario)],
                m.settings[static_cast<size_t>(t.setting)].name, t.seed,
                code == 0 ? taskOutcome(o.out, index)
-                         : fmt::format("no result (exit {}); see {}/logs/task-{}.out", code,
-                                       o.out, index));
+                         : fmt::format("no result (exit {}); see {}/logs/task-{}.out", code, o.out,
+                                       index));
     std::fflush(stdout);
   }
   return failed;

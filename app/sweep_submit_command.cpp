@@ -89,8 +89,8 @@ std::vector<std::vector<std::string>> arrayCommands(const SweepSlurmOptions& o,
     std::string array = arrayRanges(ids);
     if (o.max_parallel > 0)
       array += "%" + std::to_string(o.max_parallel);
-    commands.push_back({"sbatch", "--parsable", "--array=" + array, script,
-                        std::to_string(offset)});
+    commands.push_back(
+        {"sbatch", "--parsable", "--array=" + array, script, std::to_string(offset)});
   }
   return commands;
 }
@@ -192,7 +192,11 @@ int runSweepK8s(const SweepK8sOptions& o) {
   const std::string mount = absolute(o.mount_path);
   KubernetesJob job{BatchJob{dnsLabel(m.name), "defvol", absolute(o.manifest), absolute(o.out),
                              o.threads > 0 ? o.threads : m.threads, 0, ""},
-                    m.taskCount(), o.parallelism, o.image, o.claim, mount};
+                    m.taskCount(),
+                    o.parallelism,
+                    o.image,
+                    o.claim,
+                    mount};
   std::vector<std::string> paths = {job.batch.manifest, job.batch.out};
   paths.insert(paths.end(), m.scenarios.begin(), m.scenarios.end());
   for (const std::string& p : paths) {
@@ -205,9 +209,10 @@ int runSweepK8s(const SweepK8sOptions& o) {
       o.file.empty() ? (fs::path(job.batch.out) / "k8s" / "job.yaml").string() : o.file;
   if (auto ok = writeTextFile(file, kubernetesIndexedJob(job)); !ok)
     return badInput(ok.error().message);
-  fmt::print("wrote {}: an Indexed Job of {} pods, {} at a time\n"
-             "  kubectl apply -f {}   then, when it completes:   defvol sweep merge {}\n",
-             file, m.taskCount(), o.parallelism, file, job.batch.out);
+  fmt::print(
+      "wrote {}: an Indexed Job of {} pods, {} at a time\n"
+      "  kubectl apply -f {}   then, when it completes:   defvol sweep merge {}\n",
+      file, m.taskCount(), o.parallelism, file, job.batch.out);
   return 0;
 }
 
@@ -243,8 +248,7 @@ Runner addSweepK8sCommand(CLI::App& sweep) {
       "and DIR at the same paths; apply it with kubectl. Not run by defvol.");
   cmd->add_option("manifest", opts->manifest, "the sweep manifest (YAML)")->required();
   cmd->add_option("--out", opts->out, "the sweep folder, on the claim")->required();
-  cmd->add_option("--image", opts->image, "a container image with defvol on its PATH")
-      ->required();
+  cmd->add_option("--image", opts->image, "a container image with defvol on its PATH")->required();
   cmd->add_option("--claim", opts->claim, "the PersistentVolumeClaim's name")->required();
   cmd->add_option("--mount-path", opts->mount_path,
                   "where the pods mount the claim; the manifest, scenarios and --out lie under it")

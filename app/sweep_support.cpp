@@ -19,13 +19,14 @@ Result<CheckedSweep> loadSweepChecked(const std::string& path) {
   CheckedSweep checked;
   for (size_t k = 0; k < m.value().scenarios.size(); ++k) {
     Result<Scenario> sc = loadScenarioShowingProgress(m.value().scenarios[k]);
-    const std::string where = m.value().scenario_where[k].str() + ": scenarios[" +
-                              std::to_string(k) + "]: ";
+    const std::string where =
+        m.value().scenario_where[k].str() + ": scenarios[" + std::to_string(k) + "]: ";
     if (!sc)
       return Error{where + "the scenario does not load: " + sc.error().message};
     if (sc.value().kind != Scenario::Kind::kPlan)
-      return Error{where + "a 'kind: shapes' scenario has nothing to plan; expected plan "
-                           "scenarios"};
+      return Error{where +
+                   "a 'kind: shapes' scenario has nothing to plan; expected plan "
+                   "scenarios"};
     // The planner keys of every setting against this scenario's (fractions that add up).
     for (size_t s = 0; s < m.value().settings.size(); ++s) {
       SweepTask task;
@@ -78,8 +79,9 @@ Result<long long> sweepTaskIndex(std::optional<long long> given, long long offse
     }
   }
   if (!given)
-    return Error{"no task index: give --index I, or run it as a Slurm array task "
-                 "(SLURM_ARRAY_TASK_ID) or a Kubernetes Indexed Job pod (JOB_COMPLETION_INDEX)"};
+    return Error{
+        "no task index: give --index I, or run it as a Slurm array task "
+        "(SLURM_ARRAY_TASK_ID) or a Kubernetes Indexed Job pod (JOB_COMPLETION_INDEX)"};
   if (*given < 0 || *given >= count)
     return Error{source + " is " + std::to_string(*given) + ", but the sweep has tasks 0 to " +
                  std::to_string(count - 1) + " (defvol sweep list shows them)"};
@@ -94,9 +96,10 @@ int mergeAndPrint(const std::string& dir) {
     return badInput(ok.error().message);
   fmt::print("{}", sweepSummaryTable(merge.value()));
   const std::string merged = (std::filesystem::path(dir) / "merged").string();
-  fmt::print("wrote {} OMPL benchmark log(s), summary.txt and summary.json in {}\n"
-             "  Planner Arena database: ompl_benchmark_statistics.py {}/*.log -d {}/sweep.db\n",
-             merge.value().logs.size(), merged, merged, merged);
+  fmt::print(
+      "wrote {} OMPL benchmark log(s), summary.txt and summary.json in {}\n"
+      "  Planner Arena database: ompl_benchmark_statistics.py {}/*.log -d {}/sweep.db\n",
+      merge.value().logs.size(), merged, merged, merged);
   return merge.value().missing.empty() ? 0 : 1;
 }
 

@@ -13,7 +13,7 @@ namespace defvol::app {
 /// A manifest whose scenarios have all been read.
 struct CheckedSweep {
   SweepManifest manifest;
-  std::vector<std::string> names;  ///< each scenario's name
+  std::vector<std::string> names;   ///< each scenario's name
   double longest_time_limit = 0.0;  ///< of any task [s]
 };
 

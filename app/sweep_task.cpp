@@ -41,15 +41,12 @@ nlohmann::json taskJson(const SweepManifest& m, const SweepTask& task, const Sce
                         const PlanReport& r, const std::string& started) {
   char host[256] = {};
   gethostname(host, sizeof host - 1);
-  return {{"index", task.index},
-          {"scenario", sc.name},
-          {"scenario_file", sc.path},
-          {"setting", m.settings[static_cast<size_t>(task.setting)].name},
-          {"seed", task.seed},
-          {"status", toString(r.status)},
-          {"seconds", r.seconds},
-          {"host", host},
-          {"started", started}};
+  return {
+      {"index", task.index},      {"scenario", sc.name},
+      {"scenario_file", sc.path}, {"setting", m.settings[static_cast<size_t>(task.setting)].name},
+      {"seed", task.seed},        {"status", toString(r.status)},
+      {"seconds", r.seconds},     {"host", host},
+      {"started", started}};
 }
 
 /// Plans into the scratch folder and writes the run's files there; `interrupted` says a
@@ -68,9 +65,9 @@ Status planTask(const SweepManifest& m, const SweepTask& task, const Scenario& s
   BenchmarkVariant variant{"QuasiStaticPRM_" + setting.name, setting.name, settings, {}, ""};
   variant.runs.push_back({task.seed, run.result.report});
   const fs::path folder(scratch);
-  if (auto ok = writeTextFile((folder / "run.log").string(),
-                              benchmarkLog(sc, {variant}, settings.time_limit, watch.seconds(),
-                                           started));
+  if (auto ok =
+          writeTextFile((folder / "run.log").string(),
+                        benchmarkLog(sc, {variant}, settings.time_limit, watch.seconds(), started));
       !ok)
     return ok;
   // Last: a folder with task.json has everything (commitTask then makes it visible whole).

@@ -96,8 +96,8 @@ class LineReader {
     long long n = -1;
     const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), n);
     if (ec != std::errc() || end != word.data() + word.size() || n < 0 || n > hi)
-      fail("got '" + line + "'", "a whole number from 0 to " + std::to_string(hi) + ", then '" +
-                                     suffix + "'");
+      fail("got '" + line + "'",
+           "a whole number from 0 to " + std::to_string(hi) + ", then '" + suffix + "'");
     return n;
   }
 

@@ -18,7 +18,7 @@ namespace defvol {
 struct OmplLogPlanner {
   std::string name;                                         ///< "geometric_QuasiStaticPRM"
   std::vector<std::pair<std::string, std::string>> common;  ///< "key = value" lines, in order
-  std::vector<std::string> properties;  ///< "time REAL", "status ENUM", in column order
+  std::vector<std::string> properties;         ///< "time REAL", "status ENUM", in column order
   std::vector<std::vector<std::string>> runs;  ///< per run, one value per property
 
   /// The column of "NAME TYPE", or -1.
@@ -30,12 +30,12 @@ struct OmplLog {
   std::string experiment;
   std::vector<std::string> experiment_properties;  ///< "name TYPE = value" lines
   std::string host;
-  std::string started;         ///< "2026-01-31T12:00:00"
-  std::string setup;           ///< the first <<<| |>>> block, lines with their '\n'
-  std::string cpu;             ///< the second block
-  std::uint64_t seed = 0;      ///< "S is the random seed"
-  double time_limit = 0.0;     ///< seconds per run
-  double memory_limit = 0.0;   ///< MB per run
+  std::string started;        ///< "2026-01-31T12:00:00"
+  std::string setup;          ///< the first <<<| |>>> block, lines with their '\n'
+  std::string cpu;            ///< the second block
+  std::uint64_t seed = 0;     ///< "S is the random seed"
+  double time_limit = 0.0;    ///< seconds per run
+  double memory_limit = 0.0;  ///< MB per run
   long long runs_per_planner = 0;
   double total_seconds = 0.0;  ///< spent to collect the data
   /// "status|Unknown status|..." lines: the enum's name, then its values' names.

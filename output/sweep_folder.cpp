@@ -72,8 +72,10 @@ bool sweepTaskComplete(const std::string& dir, long long index) {
 nlohmann::json sweepPlanJson(const SweepManifest& m) {
   nlohmann::json settings = nlohmann::json::array();
   for (const SweepSetting& s : m.settings)
-    settings.push_back(
-        {{"name", s.name}, {"classic", s.classic}, {"model", s.model}, {"planner", plannerYaml(s)}});
+    settings.push_back({{"name", s.name},
+                        {"classic", s.classic},
+                        {"model", s.model},
+                        {"planner", plannerYaml(s)}});
   return {{"format", "defvol sweep 1"},
           {"name", m.name},
           {"manifest", fs::absolute(m.path).lexically_normal().string()},
@@ -125,8 +127,9 @@ Result<nlohmann::json> readSweepPlan(const std::string& dir) {
   if (plan.is_discarded() || !plan.is_object() || plan.value("format", "") != "defvol sweep 1" ||
       !plan.contains("tasks") || !plan["tasks"].is_number_integer() ||
       !plan["scenarios"].is_array() || !plan["settings"].is_array() || !plan["seeds"].is_array())
-    return Error{path + ": not a sweep.json defvol wrote (format 'defvol sweep 1' with scenarios, "
-                        "settings, seeds and tasks); remove the folder and run the sweep again"};
+    return Error{path +
+                 ": not a sweep.json defvol wrote (format 'defvol sweep 1' with scenarios, "
+                 "settings, seeds and tasks); remove the folder and run the sweep again"};
   return plan;
 }
 

@@ -40,11 +40,12 @@ Result<Plan> planOf(const json& j, const std::string& dir) {
   } catch (const json::exception&) {
     p.tasks = -1;
   }
-  const auto expected = static_cast<long long>(p.scenarios.size() * p.settings.size() *
-                                               p.seeds.size());
+  const auto expected =
+      static_cast<long long>(p.scenarios.size() * p.settings.size() * p.seeds.size());
   if (p.tasks < 1 || p.tasks != expected)
-    return Error{dir + "/sweep.json: its scenarios, settings and seeds do not make its task count; "
-                       "remove the folder and run the sweep again"};
+    return Error{dir +
+                 "/sweep.json: its scenarios, settings and seeds do not make its task count; "
+                 "remove the folder and run the sweep again"};
   return p;
 }
 
@@ -190,8 +191,8 @@ std::string indexList(const std::vector<long long>& v) {
     size_t e = k;
     while (e + 1 < v.size() && v[e + 1] == v[e] + 1)
       ++e;
-    out += (out.empty() ? "" : ",") + std::to_string(v[k]) +
-           (e > k ? "-" + std::to_string(v[e]) : "");
+    out +=
+        (out.empty() ? "" : ",") + std::to_string(v[k]) + (e > k ? "-" + std::to_string(v[e]) : "");
     k = e + 1;
   }
   return out;
@@ -201,9 +202,12 @@ json summaryJson(const SweepMerge& m) {
   json cells = json::array();
   for (const SweepCell& c : m.cells) {
     const CellStats s = statsOf(c);
-    json cell = {{"scenario", c.scenario},   {"scenario_file", c.scenario_file},
-                 {"setting", c.setting},     {"expected", c.expected},
-                 {"runs", c.runs},           {"solved", c.solved},
+    json cell = {{"scenario", c.scenario},
+                 {"scenario_file", c.scenario_file},
+                 {"setting", c.setting},
+                 {"expected", c.expected},
+                 {"runs", c.runs},
+                 {"solved", c.solved},
                  {"time_limit", c.time_limit}};
     if (c.runs > 0) {
       cell["success_rate"] = s.rate;
@@ -211,9 +215,8 @@ json summaryJson(const SweepMerge& m) {
       cell["time_median"] = s.median;
       cell["time_mean"] = s.mean;
       cell["time_p95"] = s.p95;
-      cell["time_lower_bounds"] = {{"median", s.median_bound},
-                                   {"mean", s.mean_bound},
-                                   {"p95", s.p95_bound}};
+      cell["time_lower_bounds"] = {
+          {"median", s.median_bound}, {"mean", s.mean_bound}, {"p95", s.p95_bound}};
     }
     if (c.solved > 0)
       cell["path_length_median"] = s.length;
@@ -222,9 +225,11 @@ json summaryJson(const SweepMerge& m) {
   json reasons = json::object();
   for (const auto& [index, why] : m.reasons)
     reasons[std::to_string(index)] = why;
-  return {{"name", m.name},          {"tasks", m.tasks},
+  return {{"name", m.name},
+          {"tasks", m.tasks},
           {"complete", m.tasks - static_cast<long long>(m.missing.size())},
-          {"missing", m.missing},    {"reasons", reasons},
+          {"missing", m.missing},
+          {"reasons", reasons},
           {"cells", cells}};
 }
 
@@ -317,12 +322,12 @@ std::string sweepSummaryTable(const SweepMerge& m) {
       continue;
     }
     const CellStats s = statsOf(c);
-    out += fmt::format(
-        "{:<{}} {:<{}} {:>9} {:>6} {:>7.1f}% {:>15} {:>9} {:>9} {:>9} {:>8}\n", c.scenario, sw,
-        c.setting, tw, runs, c.solved, 100.0 * s.rate,
-        fmt::format("[{:.1f}, {:.1f}]%", 100.0 * s.lo, 100.0 * s.hi),
-        timeText(s.median, s.median_bound), timeText(s.mean, s.mean_bound),
-        timeText(s.p95, s.p95_bound), c.solved ? fmt::format("{:.4g}", s.length) : "-");
+    out +=
+        fmt::format("{:<{}} {:<{}} {:>9} {:>6} {:>7.1f}% {:>15} {:>9} {:>9} {:>9} {:>8}\n",
+                    c.scenario, sw, c.setting, tw, runs, c.solved, 100.0 * s.rate,
+                    fmt::format("[{:.1f}, {:.1f}]%", 100.0 * s.lo, 100.0 * s.hi),
+                    timeText(s.median, s.median_bound), timeText(s.mean, s.mean_bound),
+                    timeText(s.p95, s.p95_bound), c.solved ? fmt::format("{:.4g}", s.length) : "-");
   }
   out +=
       "success: solved of the runs complete, with the 95% Wilson score interval; unsolved runs\n"

@@ -29,7 +29,7 @@ struct SweepCell {
 struct SweepMerge {
   std::string name;  ///< the manifest's
   long long tasks = 0;
-  std::vector<long long> missing;           ///< indices without a complete result, ascending
+  std::vector<long long> missing;            ///< indices without a complete result, ascending
   std::map<long long, std::string> reasons;  ///< for those of them that said why
   std::vector<SweepCell> cells;              ///< scenario by scenario, settings in order
   /// The joined logs: file name under DIR/merged ("NAME.log"), log.

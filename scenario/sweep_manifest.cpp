@@ -134,8 +134,8 @@ std::vector<SweepSetting> readSettings(const Field& list) {
 SweepManifest readManifest(const Field& root, const std::string& path) {
   if (!root.node().IsDefined() || root.node().IsNull())
     root.fail("the file is empty", "a sweep manifest mapping (see docs/sweeps.md)");
-  const Fields f(root, {"name", "description", "scenarios", "seeds", "settings", "time_limit",
-                        "threads"});
+  const Fields f(
+      root, {"name", "description", "scenarios", "seeds", "settings", "time_limit", "threads"});
   SweepManifest m;
   m.path = path;
   m.name = fs::path(path).stem().string();

@@ -27,16 +27,16 @@ constexpr long long kMaxSweepTasks = 10'000'000;
 /// One named way of planning every scenario: the planner as the scenario has it, optionally the
 /// classic PRM (bench suite --classic), another object model, and planner keys overridden.
 struct SweepSetting {
-  std::string name;    ///< names the planner in the OMPL log (geometric_QuasiStaticPRM_<name>)
+  std::string name;  ///< names the planner in the OMPL log (geometric_QuasiStaticPRM_<name>)
   bool classic = false;
-  std::string model;   ///< "springs", "paper", "fem", or "" for the scenario's own
-  YAML::Node planner;  ///< a `planner:` mapping applied last, or a null node
+  std::string model;        ///< "springs", "paper", "fem", or "" for the scenario's own
+  YAML::Node planner;       ///< a `planner:` mapping applied last, or a null node
   std::string planner_key;  ///< its dotted path in the manifest ("settings[1].planner")
 };
 
 struct SweepManifest {
-  std::string path;  ///< the file, as given
-  std::string name;  ///< `name:`, or the file's stem
+  std::string path;                            ///< the file, as given
+  std::string name;                            ///< `name:`, or the file's stem
   std::vector<std::string> scenarios;          ///< absolute paths, in the manifest's order
   std::vector<SourceLocation> scenario_where;  ///< where each was named
   std::vector<SweepSetting> settings;          ///< at least one ("default" when none is given)

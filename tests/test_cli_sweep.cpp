@@ -131,12 +131,11 @@ TEST_F(SweepRun, AMissingTaskIsListedAndAResumeRunsOnlyIt) {
   const auto before = fs::last_write_time(dir / "tasks/1/task.json");
   const CliRun resumed = run("sweep run " + manifest_->string() + " --out " + dir.string());
   ASSERT_EQ(resumed.code, 0) << resumed.out;
-  EXPECT_NE(resumed.out.find("3 complete already; running 1"), std::string::npos)
-      << resumed.out;
+  EXPECT_NE(resumed.out.find("3 complete already; running 1"), std::string::npos) << resumed.out;
   EXPECT_EQ(fs::last_write_time(dir / "tasks/1/task.json"), before);
   EXPECT_EQ(slurp(dir / "tasks/2/path.json"), slurp(*root_ / "one/tasks/2/path.json"));
-  const CliRun again = run("sweep task " + manifest_->string() + " --index 2 --out " +
-                           dir.string());
+  const CliRun again =
+      run("sweep task " + manifest_->string() + " --index 2 --out " + dir.string());
   EXPECT_EQ(again.code, 0);
   EXPECT_NE(again.out.find("already complete"), std::string::npos) << again.out;
 }
@@ -153,8 +152,8 @@ TEST_F(SweepRun, ListShowsEachTasksResult) {
 
 // Slurm gives SLURM_ARRAY_TASK_ID (plus the array's offset), Kubernetes JOB_COMPLETION_INDEX.
 TEST_F(SweepRun, TheIndexComesFromTheSchedulerWhenNotGiven) {
-  const std::string task = "sweep task " + manifest_->string() + " --out " +
-                           (*root_ / "one").string();
+  const std::string task =
+      "sweep task " + manifest_->string() + " --out " + (*root_ / "one").string();
   const CliRun slurm = run(task + " --index-offset 2", "", "SLURM_ARRAY_TASK_ID=1 ");
   EXPECT_EQ(slurm.code, 0) << slurm.out;
   EXPECT_NE(slurm.out.find("task 3 of 4: already complete"), std::string::npos) << slurm.out;
@@ -212,9 +211,9 @@ TEST_F(SweepRun, SlurmDryRunWritesTheScriptsAndArraysOnlyThePendingTasks) {
 fs::path fakeSbatch(const fs::path& dir) {
   const fs::path bin = dir / "bin";
   fs::create_directories(bin);
-  std::ofstream(bin / "sbatch")
-      << "#!/bin/sh\necho \"$@\" >> " << (dir / "calls.txt").string()
-      << "\nn=$(wc -l < " << (dir / "calls.txt").string() << ")\necho $((99 + n))\n";
+  std::ofstream(bin / "sbatch") << "#!/bin/sh\necho \"$@\" >> " << (dir / "calls.txt").string()
+                                << "\nn=$(wc -l < " << (dir / "calls.txt").string()
+                                << ")\necho $((99 + n))\n";
   fs::permissions(bin / "sbatch", fs::perms::owner_all);
   return bin;
 }
@@ -229,9 +228,9 @@ TEST_F(SweepRun, SlurmSubmitsTheArrayThenAMergeAfterIt) {
   EXPECT_NE(r.out.find("submitted array job 100"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("submitted merge job 101"), std::string::npos) << r.out;
   const std::string calls = slurp(dir / "calls.txt");
-  EXPECT_NE(calls.find("--parsable --array=0-3%2 " + (dir / "out/slurm/task.sbatch").string() +
-                       " 0\n"),
-            std::string::npos)
+  EXPECT_NE(
+      calls.find("--parsable --array=0-3%2 " + (dir / "out/slurm/task.sbatch").string() + " 0\n"),
+      std::string::npos)
       << calls;
   EXPECT_NE(calls.find("--parsable --kill-on-invalid-dep=yes --dependency=afterok:100 " +
                        (dir / "out/slurm/merge.sbatch").string() + "\n"),
@@ -271,8 +270,8 @@ TEST_F(SweepRun, K8sWritesAnIndexedJobOnTheClaim) {
   const YAML::Node container = pod["containers"][0];
   EXPECT_EQ(container["image"].as<std::string>(), "registry.example/defvol:1");
   const auto command = container["command"].as<std::vector<std::string>>();
-  const std::vector<std::string> head = {"defvol", "sweep", "task", manifest_->string(), "--out",
-                                         (dir / "out").string()};
+  const std::vector<std::string> head = {
+      "defvol", "sweep", "task", manifest_->string(), "--out", (dir / "out").string()};
   ASSERT_GE(command.size(), head.size());
   EXPECT_TRUE(std::equal(head.begin(), head.end(), command.begin()));
   EXPECT_EQ(pod["volumes"][0]["persistentVolumeClaim"]["claimName"].as<std::string>(), "sweeps");
@@ -299,8 +298,8 @@ TEST(CliSweep, ATaskThatCannotRunSaysWhyAndMergeListsIt) {
       << listed.out;
   EXPECT_NE(listed.out.find("algorithm_unknown.yaml:29:14"), std::string::npos) << listed.out;
 
-  const CliRun task = run("sweep task " + manifest.string() + " --index 0 --out " +
-                          (dir / "out").string());
+  const CliRun task =
+      run("sweep task " + manifest.string() + " --index 0 --out " + (dir / "out").string());
   EXPECT_EQ(task.code, 1) << task.out;
   EXPECT_FALSE(fs::exists(dir / "out/tasks/0"));
   EXPECT_NE(slurp(dir / "out/failed/0.txt").find("unknown planner algorithm"), std::string::npos);
@@ -331,9 +330,9 @@ TEST(CliSweep, ATaskStoppedBySigtermKeepsNothing) {
   std::ofstream(manifest) << "scenarios: [" << TEST_DATA_DIR
                           << "/scenarios/sealed_goal.yaml]\nseeds: {count: 1}\ntime_limit: 600\n";
   const fs::path out = dir / "out";
-  const pid_t pid = test::spawn({"sweep", "task", manifest.string(), "--index", "0", "--out",
-                                 out.string()},
-                                (dir / "task.out").string());
+  const pid_t pid =
+      test::spawn({"sweep", "task", manifest.string(), "--index", "0", "--out", out.string()},
+                  (dir / "task.out").string());
   ASSERT_GT(pid, 0);
   bool started = false;
   for (int i = 0; i < 500 && !started; ++i) {

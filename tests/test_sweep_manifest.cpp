@@ -73,8 +73,7 @@ TEST(SweepManifest, TasksAreNumberedScenarioMajorThenSettingThenSeed) {
   for (long long i = 0; i < m.taskCount(); ++i) {
     const SweepTask t = sweepTask(m, i);
     EXPECT_EQ(t.index, i);
-    const long long position =
-        std::find(m.seeds.begin(), m.seeds.end(), t.seed) - m.seeds.begin();
+    const long long position = std::find(m.seeds.begin(), m.seeds.end(), t.seed) - m.seeds.begin();
     EXPECT_EQ((t.scenario * 3 + t.setting) * 4 + position, i);
     seen.insert({t.scenario, t.setting, t.seed});
   }
@@ -123,8 +122,8 @@ TEST(SweepManifest, AnOverrideThatClashesWithTheScenarioNamesTheManifestLine) {
   ASSERT_TRUE(m.ok()) << m.error().message;
   PlannerSettings scenario;
   scenario.corridor_fraction = 0.8;
-  const Result<PlannerSettings> s = sweepPlannerSettings(m.value(), sweepTask(m.value(), 0),
-                                                         scenario);
+  const Result<PlannerSettings> s =
+      sweepPlannerSettings(m.value(), sweepTask(m.value(), 0), scenario);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().message.rfind(path + ":5:", 0), 0u) << s.error().message;
   EXPECT_NE(s.error().message.find("above 1"), std::string::npos) << s.error().message;
@@ -152,8 +151,8 @@ TEST(BrokenSweepManifests, EachGivesItsMessageAtItsLocation) {
     const Result<SweepManifest> r = loadSweepManifest(file.string());
     ASSERT_FALSE(r.ok()) << file;
     const std::string& msg = r.error().message;
-    EXPECT_EQ(msg.rfind(location, 0), 0u) << file << "\n  got: " << msg << "\n  want at "
-                                          << location;
+    EXPECT_EQ(msg.rfind(location, 0), 0u)
+        << file << "\n  got: " << msg << "\n  want at " << location;
     EXPECT_NE(msg.find(text), std::string::npos) << file << "\n  got: " << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
   }
@@ -162,8 +161,7 @@ TEST(BrokenSweepManifests, EachGivesItsMessageAtItsLocation) {
 TEST(BrokenSweepManifests, AFolderOrAMissingFileIsRefusedByName) {
   const Result<SweepManifest> folder = loadSweepManifest(TEST_DATA_DIR);
   ASSERT_FALSE(folder.ok());
-  EXPECT_NE(folder.error().message.find("directory"), std::string::npos)
-      << folder.error().message;
+  EXPECT_NE(folder.error().message.find("directory"), std::string::npos) << folder.error().message;
   const Result<SweepManifest> missing = loadSweepManifest("/no/such/sweep.yaml");
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("/no/such/sweep.yaml"), std::string::npos);
