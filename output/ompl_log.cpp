@@ -10,10 +10,11 @@
 
 namespace defvol {
 
-int OmplLogPlanner::column(const std::string& name) const {
+int OmplLogPlanner::column(const std::string& property) const {
   for (size_t k = 0; k < properties.size(); ++k) {
     const std::string& p = properties[k];
-    if (p.size() > name.size() && p.compare(0, name.size(), name) == 0 && p[name.size()] == ' ')
+    if (p.size() > property.size() && p.compare(0, property.size(), property) == 0 &&
+        p[property.size()] == ' ')
       return static_cast<int>(k);
   }
   return -1;

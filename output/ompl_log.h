@@ -21,8 +21,8 @@ struct OmplLogPlanner {
   std::vector<std::string> properties;         ///< "time REAL", "status ENUM", in column order
   std::vector<std::vector<std::string>> runs;  ///< per run, one value per property
 
-  /// The column of "NAME TYPE", or -1.
-  int column(const std::string& name) const;
+  /// The column of the property "PROPERTY TYPE", or -1.
+  int column(const std::string& property) const;
 };
 
 struct OmplLog {

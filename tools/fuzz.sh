@@ -10,21 +10,22 @@
 # under tests/data/fuzz_regressions/TARGET/ (replayed by the test suite) and fix it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-target=${1:?usage: tools/fuzz.sh TARGET SECONDS (TARGET: scenario, mesh, path_json, png, all, ci)}
+target=${1:?usage: tools/fuzz.sh TARGET SECONDS (TARGET: scenario, mesh, path_json, png, sweep_manifest, ompl_log, all, ci)}
 if [ "$target" = ci ]; then
   rm -rf build/fuzz/ci_corpus
   # About a minute each here (mesh runs are slow: assimp sets up every importer per file).
-  for run in scenario:60000 mesh:2000 path_json:100000 png:50000; do
+  for run in scenario:60000 mesh:2000 path_json:100000 png:50000 sweep_manifest:30000 \
+    ompl_log:100000; do
     FUZZ_SEED=1 FUZZ_RUNS=${run#*:} FUZZ_CORPUS=build/fuzz/ci_corpus "$0" "${run%%:*}" 0
   done
   exit 0
 fi
 seconds=${2:?usage: tools/fuzz.sh TARGET SECONDS}
 if [ "$target" = all ]; then
-  for t in scenario mesh path_json png; do "$0" "$t" "$seconds"; done
+  for t in scenario mesh path_json png sweep_manifest ompl_log; do "$0" "$t" "$seconds"; done
   exit 0
 fi
-case "$target" in scenario|mesh|path_json|png) ;; *) echo "unknown target $target" >&2; exit 2;; esac
+case "$target" in scenario|mesh|path_json|png|sweep_manifest|ompl_log) ;; *) echo "unknown target $target" >&2; exit 2;; esac
 
 jobs=$(nproc 2>/dev/null || echo 2)
 CXX=clang++ CC=clang cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEFVOL_FUZZ=ON \
@@ -48,6 +49,8 @@ if [ -z "$(ls -A "$corpus")" ]; then
       done ;;
     path_json) seed tests/data/fuzz_seeds/path_json -name '*.json' ;;
     png) seed tests/data -name '*.png' ;;
+    sweep_manifest) seed scenarios/sweeps tests/data/bad_sweeps -name '*.yaml' ;;
+    ompl_log) seed tests/data/fuzz_seeds/ompl_log -name '*.log' ;;
   esac
 fi
 regressions=tests/data/fuzz_regressions/$target

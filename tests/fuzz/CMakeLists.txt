@@ -1,7 +1,7 @@
 # libFuzzer targets (clang only; -DDEFVOL_FUZZ=ON, see tools/fuzz.sh): every project library is
 # built with coverage instrumentation and ASan/UBSan (the top CMakeLists.txt), and each target
 # links libFuzzer's main.
-foreach(target scenario mesh path_json png)
+foreach(target scenario mesh path_json png sweep_manifest ompl_log)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_${target} PRIVATE defvol_options)
@@ -12,3 +12,7 @@ target_compile_definitions(fuzz_scenario PRIVATE
 target_link_libraries(fuzz_mesh PRIVATE defvol_sim)
 target_link_libraries(fuzz_path_json PRIVATE defvol_output)
 target_link_libraries(fuzz_png PRIVATE defvol_render)
+target_link_libraries(fuzz_sweep_manifest PRIVATE defvol_scenario)
+target_compile_definitions(fuzz_sweep_manifest PRIVATE
+  DEFVOL_FUZZ_SWEEP_DIR="${PROJECT_SOURCE_DIR}/scenarios/sweeps")
+target_link_libraries(fuzz_ompl_log PRIVATE defvol_output)
