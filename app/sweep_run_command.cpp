@@ -134,6 +134,7 @@ int runSweepRun(const SweepRunOptions& o) {
   if (failed < 0)
     return 2;
   fmt::print("ran in {:.1f} s\n", watch.seconds());
+  std::fflush(stdout);
   if (InterruptScope::raised()) {
     fmt::print(stderr,
                "defvol: interrupted: the tasks complete so far are kept; run the same command "
