@@ -59,19 +59,6 @@ std::string slurmMergeScript(const BatchJob& job) {
   return s;
 }
 
-std::string arrayRanges(const std::vector<long long>& v) {
-  std::string out;
-  for (size_t k = 0; k < v.size();) {
-    size_t e = k;
-    while (e + 1 < v.size() && v[e + 1] == v[e] + 1)
-      ++e;
-    out +=
-        (out.empty() ? "" : ",") + std::to_string(v[k]) + (e > k ? "-" + std::to_string(v[e]) : "");
-    k = e + 1;
-  }
-  return out;
-}
-
 int taskMinutes(double longest_time_limit) {
   return static_cast<int>(std::ceil(1.5 * longest_time_limit / 60.0)) + 5;
 }

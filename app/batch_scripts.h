@@ -25,9 +25,6 @@ std::string slurmTaskScript(const BatchJob& job);
 /// The merge job's script: `defvol sweep merge OUT`.
 std::string slurmMergeScript(const BatchJob& job);
 
-/// Indices as Slurm's --array wants them, ascending runs joined ("0-9,12,15-19").
-std::string arrayRanges(const std::vector<long long>& indices);
-
 /// Minutes for one task's Slurm --time: the longest time limit of its plans, half again for a
 /// loaded node, and 5 minutes to read meshes and write results.
 int taskMinutes(double longest_time_limit);

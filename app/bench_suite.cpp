@@ -42,8 +42,7 @@ struct BenchSuiteOptions {
 /// the time limit and sort last, so the quantile is exact only when the order statistics it
 /// interpolates between are all solved runs.
 std::string timeCell(const std::vector<double>& times, int solved, double q) {
-  const double at = q * static_cast<double>(times.size() - 1);
-  const bool bound = static_cast<int>(std::ceil(at)) >= solved;
+  const bool bound = quantileIsLowerBound(static_cast<long long>(times.size()), solved, q);
   return fmt::format("{}{:.2f}", bound ? ">=" : "", quantile(times, q));
 }
 

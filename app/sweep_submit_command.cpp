@@ -16,6 +16,7 @@
 #include "core/subprocess.h"
 #include "output/json_file.h"
 #include "output/sweep_folder.h"
+#include "output/sweep_merge.h"
 
 namespace defvol::app {
 
@@ -86,7 +87,7 @@ std::vector<std::vector<std::string>> arrayCommands(const SweepSlurmOptions& o,
     std::vector<long long> ids;
     for (; k < pending.size() && pending[k] < offset + block; ++k)
       ids.push_back(pending[k] - offset);
-    std::string array = arrayRanges(ids);
+    std::string array = indexRanges(ids);
     if (o.max_parallel > 0)
       array += "%" + std::to_string(o.max_parallel);
     commands.push_back(

@@ -93,6 +93,11 @@ double quantile(std::vector<double> v, double q) {
   return v[below] + (at - static_cast<double>(below)) * (v[above] - v[below]);
 }
 
+bool quantileIsLowerBound(long long runs, long long solved, double q) {
+  const double at = q * static_cast<double>(runs - 1);
+  return static_cast<long long>(std::ceil(at)) >= solved;
+}
+
 std::string utcTimestamp() {
   const std::time_t now = std::time(nullptr);
   char started[32];

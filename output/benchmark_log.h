@@ -50,6 +50,11 @@ double median(std::vector<double> v);
 /// empty v).
 double quantile(std::vector<double> v, double q);
 
+/// Whether the q-quantile of `runs` run times (runTime: unsolved runs at the time limit, sorting
+/// after the solved ones) is only a lower bound: when the order statistics it interpolates between
+/// include an unsolved run.
+bool quantileIsLowerBound(long long runs, long long solved, double q);
+
 /// The current UTC time as the log's "Starting at" wants it: 2026-01-31T12:00:00.
 std::string utcTimestamp();
 

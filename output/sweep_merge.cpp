@@ -160,13 +160,6 @@ struct CellStats {
   bool median_bound = false, mean_bound = false, p95_bound = false;
 };
 
-/// Unsolved runs count at the time limit and sort last, so a quantile is exact only when the
-/// order statistics it interpolates between are all solved runs.
-bool quantileIsBound(const SweepCell& c, double q) {
-  const double at = q * static_cast<double>(c.times.size() - 1);
-  return static_cast<long long>(std::ceil(at)) >= c.solved;
-}
-
 CellStats statsOf(const SweepCell& c) {
   CellStats s;
   if (c.runs == 0)
@@ -178,24 +171,11 @@ CellStats statsOf(const SweepCell& c) {
   s.median = quantile(c.times, 0.5);
   s.p95 = quantile(c.times, 0.95);
   s.mean = std::accumulate(c.times.begin(), c.times.end(), 0.0) / static_cast<double>(c.runs);
-  s.median_bound = quantileIsBound(c, 0.5);
-  s.p95_bound = quantileIsBound(c, 0.95);
+  s.median_bound = quantileIsLowerBound(c.runs, c.solved, 0.5);
+  s.p95_bound = quantileIsLowerBound(c.runs, c.solved, 0.95);
   s.mean_bound = c.solved < c.runs;
   s.length = median(c.lengths);
   return s;
-}
-
-std::string indexList(const std::vector<long long>& v) {
-  std::string out;
-  for (size_t k = 0; k < v.size();) {
-    size_t e = k;
-    while (e + 1 < v.size() && v[e + 1] == v[e] + 1)
-      ++e;
-    out +=
-        (out.empty() ? "" : ",") + std::to_string(v[k]) + (e > k ? "-" + std::to_string(v[e]) : "");
-    k = e + 1;
-  }
-  return out;
 }
 
 json summaryJson(const SweepMerge& m) {
@@ -305,6 +285,19 @@ Status writeSweepMerge(const std::string& dir, const SweepMerge& m) {
   return writeJsonFile((merged / "summary.json").string(), summaryJson(m));
 }
 
+std::string indexRanges(const std::vector<long long>& v) {
+  std::string out;
+  for (size_t k = 0; k < v.size();) {
+    size_t e = k;
+    while (e + 1 < v.size() && v[e + 1] == v[e] + 1)
+      ++e;
+    out +=
+        (out.empty() ? "" : ",") + std::to_string(v[k]) + (e > k ? "-" + std::to_string(v[e]) : "");
+    k = e + 1;
+  }
+  return out;
+}
+
 std::string sweepSummaryTable(const SweepMerge& m) {
   size_t sw = 8, tw = 7;
   for (const SweepCell& c : m.cells) {
@@ -337,7 +330,7 @@ std::string sweepSummaryTable(const SweepMerge& m) {
     out += fmt::format("all {} tasks complete\n", m.tasks);
   } else {
     out += fmt::format("{} of {} tasks have no result: {}\n", m.missing.size(), m.tasks,
-                       indexList(m.missing));
+                       indexRanges(m.missing));
     for (const auto& [index, why] : m.reasons)
       out += fmt::format("  task {} could not run: {}\n", index, why);
   }

@@ -44,6 +44,9 @@ Result<SweepMerge> mergeSweep(const std::string& dir);
 /// summary.json; earlier merged files are replaced (logs of scenarios without results removed).
 Status writeSweepMerge(const std::string& dir, const SweepMerge& merge);
 
+/// Ascending indices as runs, "0-9,12,15-19": the missing tasks in the table, and Slurm's --array.
+std::string indexRanges(const std::vector<long long>& indices);
+
 /// The table: one row per scenario × setting, then the missing tasks.
 std::string sweepSummaryTable(const SweepMerge& merge);
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "broken_file_corpus.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
 #include "sim/configuration_check.h"
@@ -40,28 +41,12 @@ std::vector<fs::path> yamlFiles(const fs::path& dir) {
 // Each file's first line is "# expect: LINE:COL: text": the error must be located there and
 // contain the text.
 TEST(BrokenScenarios, EachGivesItsMessageAtItsLocation) {
-  const auto files = yamlFiles(fs::path(TEST_DATA_DIR) / "bad_scenarios");
-  ASSERT_GE(files.size(), 25u);
-  for (const fs::path& file : files) {
-    std::ifstream in(file);
-    std::string header;
-    std::getline(in, header);
-    const std::string tag = "# expect: ";
-    ASSERT_EQ(header.rfind(tag, 0), 0u) << file;
-    const std::string expect = header.substr(tag.size());
-    const size_t split = expect.find(": ");
-    ASSERT_NE(split, std::string::npos) << file;
-    const std::string location = file.string() + ":" + expect.substr(0, split) + ": ";
-    const std::string text = expect.substr(split + 2);
-
-    const Result<Scenario> r = loadScenario(file.string());
-    ASSERT_FALSE(r.ok()) << file;
-    const std::string& msg = r.error().message;
-    EXPECT_EQ(msg.rfind(location, 0), 0u)
-        << file << "\n  got: " << msg << "\n  want at " << location;
-    EXPECT_NE(msg.find(text), std::string::npos) << file << "\n  got: " << msg;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
-  }
+  const size_t files = test::expectCorpusMessages(fs::path(TEST_DATA_DIR) / "bad_scenarios",
+                                                  [](const std::string& path) {
+                                                    const Result<Scenario> r = loadScenario(path);
+                                                    return r ? std::string() : r.error().message;
+                                                  });
+  EXPECT_GE(files, 25u);
 }
 
 // A mesh names other files (an OBJ's mtllib); one that is a FIFO would block the read forever.

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 
+#include "broken_file_corpus.h"
 #include "planning/classic_settings.h"
 #include "scenario/sweep_manifest.h"
 
@@ -129,33 +130,14 @@ TEST(SweepManifest, AnOverrideThatClashesWithTheScenarioNamesTheManifestLine) {
   EXPECT_NE(s.error().message.find("above 1"), std::string::npos) << s.error().message;
 }
 
-// Each file's first line is "# expect: LINE:COL: text": the error must be located there and
-// contain the text.
+// tests/data/bad_sweeps: each file's first line is "# expect: LINE:COL: text".
 TEST(BrokenSweepManifests, EachGivesItsMessageAtItsLocation) {
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(fs::path(TEST_DATA_DIR) / "bad_sweeps"))
-    files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  ASSERT_GE(files.size(), 20u);
-  for (const fs::path& file : files) {
-    std::ifstream in(file);
-    std::string header;
-    std::getline(in, header);
-    const std::string tag = "# expect: ";
-    ASSERT_EQ(header.rfind(tag, 0), 0u) << file;
-    const std::string expect = header.substr(tag.size());
-    const size_t split = expect.find(": ");
-    ASSERT_NE(split, std::string::npos) << file;
-    const std::string location = file.string() + ":" + expect.substr(0, split) + ": ";
-    const std::string text = expect.substr(split + 2);
-    const Result<SweepManifest> r = loadSweepManifest(file.string());
-    ASSERT_FALSE(r.ok()) << file;
-    const std::string& msg = r.error().message;
-    EXPECT_EQ(msg.rfind(location, 0), 0u)
-        << file << "\n  got: " << msg << "\n  want at " << location;
-    EXPECT_NE(msg.find(text), std::string::npos) << file << "\n  got: " << msg;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
-  }
+  const size_t files = test::expectCorpusMessages(
+      fs::path(TEST_DATA_DIR) / "bad_sweeps", [](const std::string& path) {
+        const Result<SweepManifest> r = loadSweepManifest(path);
+        return r ? std::string() : r.error().message;
+      });
+  EXPECT_GE(files, 20u);
 }
 
 TEST(BrokenSweepManifests, AFolderOrAMissingFileIsRefusedByName) {
