@@ -71,8 +71,7 @@ Result<TaskResult> readTask(const std::string& dir, long long index, const Plan&
       r.task.value("setting", "") != setting || r.task.value("seed", 0ULL) != seed ||
       !r.task.contains("scenario") || !r.task["scenario"].is_string())
     return Error{task_path + ": not the result of task " + std::to_string(index) + " (setting '" +
-                 setting + "', seed " + std::to_string(seed) +
-                 ") of this sweep; remove the folder " + folder.string() + " and run it again"};
+                 setting + "', seed " + std::to_string(seed) + ") of this sweep"};
   Result<OmplLog> log = readOmplLog((folder / "run.log").string());
   if (!log)
     return log.error();
@@ -243,12 +242,16 @@ Result<SweepMerge> mergeSweep(const std::string& dir) {
     if (!sweepTaskComplete(dir, i)) {
       m.missing.push_back(i);
       if (std::string why = failureReason(dir, i); !why.empty())
-        m.reasons[i] = why;
+        m.reasons[i] = "could not run: " + why;
       continue;
     }
     Result<TaskResult> r = readTask(dir, i, p);
-    if (!r)
-      return r.error();
+    if (!r) {  // damaged by hand or by a disk: listed like a missing task, with what to do
+      m.missing.push_back(i);
+      m.reasons[i] = r.error().message + "; remove " + sweepTaskFolder(dir, i) +
+                     " and run the sweep again to redo it";
+      continue;
+    }
     const size_t cell = static_cast<size_t>(i) / seeds;
     addToCell(m.cells[cell], r.value());
     addToLog(logs[cell / settings], r.value().log, hosts[cell / settings]);
@@ -332,7 +335,7 @@ std::string sweepSummaryTable(const SweepMerge& m) {
     out += fmt::format("{} of {} tasks have no result: {}\n", m.missing.size(), m.tasks,
                        indexRanges(m.missing));
     for (const auto& [index, why] : m.reasons)
-      out += fmt::format("  task {} could not run: {}\n", index, why);
+      out += fmt::format("  task {}: {}\n", index, why);
   }
   return out;
 }

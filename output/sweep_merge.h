@@ -36,8 +36,8 @@ struct SweepMerge {
   std::vector<std::pair<std::string, OmplLog>> logs;
 };
 
-/// Reads DIR/sweep.json and every DIR/tasks/I. An Error for a folder that is not a sweep's or a
-/// task result that is malformed or does not match its index (the message names the file).
+/// Reads DIR/sweep.json and every DIR/tasks/I. An Error for a folder that is not a sweep's; a
+/// task result that is damaged or not its index's is listed as missing, with the reason.
 Result<SweepMerge> mergeSweep(const std::string& dir);
 
 /// DIR/merged/NAME.log for each scenario with a complete task, summary.txt (the table) and

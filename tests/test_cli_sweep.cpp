@@ -140,6 +140,25 @@ TEST_F(SweepRun, AMissingTaskIsListedAndAResumeRunsOnlyIt) {
   EXPECT_NE(again.out.find("already complete"), std::string::npos) << again.out;
 }
 
+// A result damaged after the fact (a truncated log, a task.json of another task) is listed with
+// what to do, and the rest still merges.
+TEST_F(SweepRun, ADamagedResultIsListedWithWhatToDo) {
+  const fs::path dir = copyOfOne("damaged");
+  const std::string log = slurp(dir / "tasks/1/run.log");
+  std::ofstream(dir / "tasks/1/run.log") << log.substr(0, log.size() / 2);
+  fs::copy_file(dir / "tasks/0/task.json", dir / "tasks/3/task.json",
+                fs::copy_options::overwrite_existing);
+  const CliRun r = run("sweep merge " + dir.string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("2 of 4 tasks have no result: 1,3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("task 1: " + (dir / "tasks/1/run.log").string() + ":"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("not the result of task 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("remove " + (dir / "tasks/3").string()), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("small_post  default       1/2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cable_frame default       1/2"), std::string::npos) << r.out;
+}
+
 TEST_F(SweepRun, ListShowsEachTasksResult) {
   const fs::path dir = copyOfOne("listed");
   fs::remove_all(dir / "tasks/0");
@@ -306,7 +325,10 @@ TEST(CliSweep, ATaskThatCannotRunSaysWhyAndMergeListsIt) {
   const CliRun merged = run("sweep merge " + (dir / "out").string());
   EXPECT_EQ(merged.code, 1);
   EXPECT_NE(merged.out.find("1 of 1 tasks have no result: 0"), std::string::npos) << merged.out;
-  EXPECT_NE(merged.out.find("task 0 could not run: "), std::string::npos) << merged.out;
+  EXPECT_NE(merged.out.find("task 0: could not run: " + std::string(TEST_DATA_DIR) +
+                            "/bad_scenarios/algorithm_unknown.yaml:29:14"),
+            std::string::npos)
+      << merged.out;
 }
 
 TEST(CliSweep, BadManifestsAndFoldersAreRefusedWithTheirLocation) {
