@@ -29,19 +29,35 @@ std::string slurmTaskScript(const BatchJob& job) {
   s += fmt::format("#SBATCH --cpus-per-task={}\n", job.threads);
   if (job.minutes > 0)
     s += fmt::format("#SBATCH --time={}\n", job.minutes);
-  s += fmt::format(
-      "# Written by `defvol sweep slurm` for the sweep {name}: one array task per sweep task, the\n"
-      "# task's index SLURM_ARRAY_TASK_ID plus this script's argument (the array's offset; a\n"
-      "# sweep larger than the cluster's MaxArraySize is submitted as several arrays).\n"
+  const std::string defvol = shellQuote(job.defvol), manifest = shellQuote(job.manifest),
+                    out = shellQuote(job.out);
+  const auto fill = [&](const char* text) {
+    return fmt::format(fmt::runtime(text), fmt::arg("name", job.name), fmt::arg("defvol", defvol),
+                       fmt::arg("manifest", manifest), fmt::arg("out", out),
+                       fmt::arg("threads", job.threads), fmt::arg("k", job.tasks_per_job),
+                       fmt::arg("n", job.task_count));
+  };
+  s += fill(
+      "# Written by `defvol sweep slurm` for the sweep {name}. This script's argument is the\n"
+      "# array's offset (a sweep larger than the cluster's MaxArraySize is several arrays).\n"
       "# A task already complete in the sweep folder is skipped, so resubmitting resumes; scancel\n"
       "# (SIGTERM) stops a task cleanly and keeps nothing of it.\n"
-      "set -euo pipefail\n"
-      "exec {defvol} sweep task {manifest} --out {out} --threads {threads} \\\n"
-      "  --index-offset \"${{1:-0}}\"\n",
-      fmt::arg("name", job.name), fmt::arg("defvol", shellQuote(job.defvol)),
-      fmt::arg("manifest", shellQuote(job.manifest)), fmt::arg("out", shellQuote(job.out)),
-      fmt::arg("threads", job.threads));
-  return s;
+      "set -euo pipefail\n");
+  if (job.tasks_per_job <= 1)
+    return s + fill(
+                   "# One sweep task per array task: index SLURM_ARRAY_TASK_ID + the offset.\n"
+                   "exec {defvol} sweep task {manifest} --out {out} --threads {threads} \\\n"
+                   "  --index-offset \"${{1:-0}}\"\n");
+  return s + fill(
+                 "# {k} sweep tasks per array task, one after the other; the array task fails if "
+                 "one did.\n"
+                 "first=$(( ${{1:-0}} + SLURM_ARRAY_TASK_ID * {k} ))\n"
+                 "status=0\n"
+                 "for (( i = first; i < first + {k} && i < {n}; i++ )); do\n"
+                 "  {defvol} sweep task {manifest} --out {out} --threads {threads} --index \"$i\" "
+                 "|| status=1\n"
+                 "done\n"
+                 "exit \"$status\"\n");
 }
 
 std::string slurmMergeScript(const BatchJob& job) {

@@ -13,13 +13,18 @@ struct BatchJob {
   std::string manifest;   ///< absolute
   std::string out;        ///< the sweep folder, absolute
   int threads = 1;        ///< per task
-  int minutes = 0;        ///< per task (Slurm --time); 0: the partition's default
+  int minutes = 0;        ///< per array task (Slurm --time); 0: the partition's default
   std::string partition;  ///< "" for the cluster's default
+  /// Sweep tasks per array task, run one after the other (Slurm spends about a second on each
+  /// job it starts: tasks of a second are better run a few per job).
+  long long tasks_per_job = 1;
+  long long task_count = 0;  ///< the sweep's, where the last array task stops
 };
 
-/// The array job's script: each array task runs `defvol sweep task` for index
-/// SLURM_ARRAY_TASK_ID + its first argument (the array's offset), output in
-/// OUT/logs/slurm-%A_%a.out.
+/// The array job's script: array task J runs `defvol sweep task` for the indices
+/// OFFSET + J·K … OFFSET + J·K + K - 1 (OFFSET its first argument, K tasks_per_job; the last stops
+/// at the task count), output in OUT/logs/slurm-%A_%a.out. With K = 1 the task replaces the
+/// shell (exec), so scancel's SIGTERM reaches it alone.
 std::string slurmTaskScript(const BatchJob& job);
 
 /// The merge job's script: `defvol sweep merge OUT`.

@@ -29,7 +29,8 @@ struct SweepSlurmOptions {
   std::string out;
   std::string partition;
   int max_parallel = 0;  ///< 0: no limit beyond the cluster's
-  int threads = 0;       ///< 0: the manifest's
+  long long tasks_per_job = 1;
+  int threads = 0;  ///< 0: the manifest's
   bool dry_run = false;
 };
 
@@ -75,18 +76,23 @@ std::string commandLine(const std::vector<std::string>& argv) {
   return line;
 }
 
-/// The sbatch command lines: one array per MaxArraySize block of pending indices, each with its
-/// offset as the script's argument.
+/// The sbatch command lines for the pending tasks: array task J of an array with offset F runs
+/// tasks F + J·K … F + J·K + K - 1, and is submitted when any of them is pending; one array per
+/// MaxArraySize array tasks, each with its offset as the script's argument.
 std::vector<std::vector<std::string>> arrayCommands(const SweepSlurmOptions& o,
                                                     const std::vector<long long>& pending,
                                                     const std::string& script) {
-  const long long block = maxArraySize();
+  const long long k = o.tasks_per_job;
+  const long long block = maxArraySize() * k;  // tasks per array
   std::vector<std::vector<std::string>> commands;
-  for (size_t k = 0; k < pending.size();) {
-    const long long offset = pending[k] / block * block;
+  for (size_t p = 0; p < pending.size();) {
+    const long long offset = pending[p] / block * block;
     std::vector<long long> ids;
-    for (; k < pending.size() && pending[k] < offset + block; ++k)
-      ids.push_back(pending[k] - offset);
+    for (; p < pending.size() && pending[p] < offset + block; ++p) {
+      const long long id = (pending[p] - offset) / k;
+      if (ids.empty() || ids.back() != id)
+        ids.push_back(id);
+    }
     std::string array = indexRanges(ids);
     if (o.max_parallel > 0)
       array += "%" + std::to_string(o.max_parallel);
@@ -109,8 +115,10 @@ int runSweepSlurm(const SweepSlurmOptions& o) {
                absolute(o.manifest),
                out,
                o.threads > 0 ? o.threads : m.threads,
-               taskMinutes(checked.value().longest_time_limit),
-               o.partition};
+               static_cast<int>(o.tasks_per_job * taskMinutes(checked.value().longest_time_limit)),
+               o.partition,
+               o.tasks_per_job,
+               m.taskCount()};
   const fs::path folder = fs::path(out) / "slurm";
   const std::string task_script = (folder / "task.sbatch").string();
   const std::string merge_script = (folder / "merge.sbatch").string();
@@ -236,6 +244,11 @@ Runner addSweepSlurmCommand(CLI::App& sweep) {
   cmd->add_option("--threads", opts->threads,
                   "threads (and CPUs asked) per task (default: the manifest's, 1 unless set)")
       ->check(CLI::Range(1, 256));
+  cmd->add_option("--tasks-per-job", opts->tasks_per_job,
+                  "sweep tasks each array task runs in turn (Slurm spends about a second per job "
+                  "it starts: worth it for tasks of seconds)")
+      ->capture_default_str()
+      ->check(CLI::Range(1LL, 100000LL));
   cmd->add_flag("--dry-run", opts->dry_run, "write the scripts, submit nothing");
   return [opts]() -> int { return runSweepSlurm(*opts); };
 }

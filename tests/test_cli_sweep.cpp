@@ -224,6 +224,39 @@ TEST_F(SweepRun, SlurmDryRunWritesTheScriptsAndArraysOnlyThePendingTasks) {
       << script;
   EXPECT_EQ(std::system(("bash -n " + (dir / "slurm/task.sbatch").string()).c_str()), 0);
   EXPECT_EQ(std::system(("bash -n " + (dir / "slurm/merge.sbatch").string()).c_str()), 0);
+
+  // Three tasks per array task: tasks 1 and 2 are both in array task 0 (tasks 0-2).
+  const CliRun chunked = run("sweep slurm " + manifest_->string() + " --out " + dir.string() +
+                                 " --tasks-per-job 3 --dry-run",
+                             "", "PATH=/usr/bin:/bin ");
+  ASSERT_EQ(chunked.code, 0) << chunked.out;
+  EXPECT_NE(chunked.out.find("'--array=0' '" + (dir / "slurm/task.sbatch").string() + "' '0'"),
+            std::string::npos)
+      << chunked.out;
+  const std::string loop = slurp(dir / "slurm/task.sbatch");
+  EXPECT_NE(loop.find("first=$(( ${1:-0} + SLURM_ARRAY_TASK_ID * 3 ))"), std::string::npos) << loop;
+  EXPECT_NE(loop.find("i < first + 3 && i < 4"), std::string::npos) << loop;
+  EXPECT_NE(loop.find("#SBATCH --time=21\n"), std::string::npos) << loop;
+  EXPECT_EQ(std::system(("bash -n " + (dir / "slurm/task.sbatch").string()).c_str()), 0);
+}
+
+// The chunked script run by hand as Slurm would: array task 1 of 3 per job is tasks 3 (and 4, 5,
+// which the sweep does not have).
+TEST_F(SweepRun, AnArrayTaskOfSeveralSweepTasksRunsItsOwn) {
+  const fs::path dir = copyOfOne("chunk");
+  fs::remove_all(dir / "tasks/2");
+  fs::remove_all(dir / "tasks/3");
+  ASSERT_EQ(run("sweep slurm " + manifest_->string() + " --out " + dir.string() +
+                " --tasks-per-job 3 --dry-run")
+                .code,
+            0);
+  const int status =
+      std::system(("SLURM_ARRAY_TASK_ID=1 bash " + (dir / "slurm/task.sbatch").string() + " 0 > " +
+                   (dir / "chunk.out").string() + " 2>&1")
+                      .c_str());
+  EXPECT_EQ(status, 0) << slurp(dir / "chunk.out");
+  EXPECT_TRUE(fs::exists(dir / "tasks/3/path.json"));
+  EXPECT_FALSE(fs::exists(dir / "tasks/2"));  // array task 0's
 }
 
 /// A stand-in sbatch on PATH: it appends its arguments to calls.txt and prints job ids 100, 101.

@@ -2,11 +2,13 @@
 # Times one sweep two ways on this machine, one after the other: through a private one-node Slurm
 # (tests/slurm/one_node_cluster.sh; as root) and through `defvol sweep run --jobs N`, then prints
 # both merged tables, both wall times and whether every path.json is the same bytes.
-#   tools/bench_slurm_sweep.sh [MANIFEST] [JOBS]   (default scenarios/sweeps/posts.yaml, 2)
+#   tools/bench_slurm_sweep.sh [MANIFEST] [JOBS] [TASKS_PER_JOB]
+#   (default scenarios/sweeps/posts.yaml, 2 at a time, 1 sweep task per array task)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 manifest=$(realpath "${1:-$root/scenarios/sweeps/posts.yaml}")
 jobs=${2:-2}
+per_job=${3:-1}
 defvol="$root/build/release/bin/defvol"
 [ -x "$defvol" ] || { echo "bench_slurm_sweep: build first (tools/test.sh)" >&2; exit 2; }
 # shellcheck source-path=SCRIPTDIR/../tests/slurm
@@ -21,7 +23,8 @@ mkdir -p "$work/cluster"
 slurm_cluster_start "$work/cluster"
 
 start=$(date +%s.%N)
-"$defvol" sweep slurm "$manifest" --out "$work/slurm" --max-parallel "$jobs" > "$work/submit.txt"
+"$defvol" sweep slurm "$manifest" --out "$work/slurm" --max-parallel "$jobs" \
+  --tasks-per-job "$per_job" > "$work/submit.txt"
 array=$(sed -n 's/^submitted array job \([0-9]*\).*/\1/p' "$work/submit.txt")
 merge=$(sed -n 's/^submitted merge job \([0-9]*\).*/\1/p' "$work/submit.txt")
 slurm_wait_jobs 3600 "$array" "$merge"
@@ -31,7 +34,7 @@ start=$(date +%s.%N)
 "$defvol" sweep run "$manifest" --out "$work/local" --jobs "$jobs" > "$work/local.txt"
 local_seconds=$(echo "$(date +%s.%N) - $start" | bc)
 
-echo "== through Slurm (one node, $(nproc) CPUs, array %$jobs): submit to merged, $(printf %.1f "$slurm_seconds") s"
+echo "== through Slurm (one node, $(nproc) CPUs, array %$jobs, $per_job task(s) per array task): submit to merged, $(printf %.1f "$slurm_seconds") s"
 sed -n '/^scenario /,/tasks complete\|have no result/p' "$work/slurm/logs/merge-$merge.out"
 echo "== sweep run --jobs $jobs: $(printf %.1f "$local_seconds") s"
 sed -n '/^scenario /,/tasks complete\|have no result/p' "$work/local.txt"

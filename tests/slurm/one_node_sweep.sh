@@ -52,7 +52,10 @@ scenarios: [$scenarios/small_post.yaml, $scenarios/cable_frame.yaml]
 seeds: {count: 3}
 time_limit: 60
 EOF
-"$defvol" sweep slurm "$work/pair.yaml" --out "$work/via_slurm" --max-parallel 2 | tee "$work/submit.txt"
+# Two sweep tasks per array task: the chunked script, on a real Slurm.
+"$defvol" sweep slurm "$work/pair.yaml" --out "$work/via_slurm" --max-parallel 2 --tasks-per-job 2 \
+  | tee "$work/submit.txt"
+grep -q "(--array=0-2%2)" "$work/submit.txt" || fail "6 tasks, 2 per array task: not 3 array tasks"
 array=$(array_job "$work/submit.txt")
 merge=$(merge_job "$work/submit.txt")
 if [ -z "$array" ] || [ -z "$merge" ]; then fail "no job ids in the submission's output"; fi
