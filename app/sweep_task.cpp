@@ -1,12 +1,13 @@
 #include "app/sweep_task.h"
 
 #include <fmt/core.h>
-#include <unistd.h>
 
+#include <cassert>
 #include <filesystem>
 
 #include "app/commands.h"
 #include "app/plan_pipeline.h"
+#include "core/host_name.h"
 #include "core/stopwatch.h"
 #include "output/benchmark_log.h"
 #include "output/json_file.h"
@@ -39,13 +40,11 @@ Result<Scenario> taskScenario(const SweepManifest& m, const SweepTask& task) {
 
 nlohmann::json taskJson(const SweepManifest& m, const SweepTask& task, const Scenario& sc,
                         const PlanReport& r, const std::string& started) {
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
   return {
       {"index", task.index},      {"scenario", sc.name},
       {"scenario_file", sc.path}, {"setting", m.settings[static_cast<size_t>(task.setting)].name},
       {"seed", task.seed},        {"status", toString(r.status)},
-      {"seconds", r.seconds},     {"host", host},
+      {"seconds", r.seconds},     {"host", hostName()},
       {"started", started}};
 }
 

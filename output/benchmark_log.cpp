@@ -3,7 +3,6 @@
 #include <fmt/core.h>
 #include <ompl/base/PlannerStatus.h>
 #include <ompl/config.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cassert>
@@ -11,6 +10,7 @@
 #include <ctime>
 #include <sstream>
 
+#include "core/host_name.h"
 #include "output/ompl_log.h"
 #include "scenario/scenario_world.h"
 
@@ -42,11 +42,6 @@ std::string streamed(double x) {
   std::ostringstream out;
   out << x;
   return out.str();
-}
-
-std::string hostName() {
-  char name[256] = {};
-  return gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
 }
 
 }  // namespace

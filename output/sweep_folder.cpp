@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "core/atomic_file.h"
+#include "core/host_name.h"
 #include "core/input_file.h"
 #include "output/json_file.h"
 
@@ -15,11 +16,6 @@ namespace defvol {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string hostName() {
-  char name[256] = {};
-  return gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
-}
 
 /// host.pid: unique among the runners sharing the folder at one time.
 std::string processTag() {

@@ -27,8 +27,8 @@ constexpr long long kMaxSweepTasks = 10'000'000;
 /// One named way of planning every scenario: the planner as the scenario has it, optionally the
 /// classic PRM (bench suite --classic), another object model, and planner keys overridden.
 struct SweepSetting {
-  std::string name;  ///< names the planner in the OMPL log (geometric_QuasiStaticPRM_<name>)
-  bool classic = false;
+  std::string name;         ///< names the planner in the OMPL log (geometric_QuasiStaticPRM_<name>)
+  bool classic = false;     ///< the classic PRM, with the paper's springs unless `model` says
   std::string model;        ///< "springs", "paper", "fem", or "" for the scenario's own
   YAML::Node planner;       ///< a `planner:` mapping applied last, or a null node
   std::string planner_key;  ///< its dotted path in the manifest ("settings[1].planner")
