@@ -102,57 +102,28 @@ std::vector<std::vector<std::string>> arrayCommands(const SweepSlurmOptions& o,
   return commands;
 }
 
-int runSweepSlurm(const SweepSlurmOptions& o) {
-  Result<CheckedSweep> checked = loadSweepChecked(o.manifest);
-  if (!checked)
-    return badInput(checked.error().message);
-  const SweepManifest& m = checked.value().manifest;
-  const std::string out = absolute(o.out);
-  if (auto ok = claimSweepFolder(out, m); !ok)
-    return badInput(ok.error().message);
-  BatchJob job{m.name,
-               selfExecutable(),
-               absolute(o.manifest),
-               out,
-               o.threads > 0 ? o.threads : m.threads,
-               static_cast<int>(o.tasks_per_job * taskMinutes(checked.value().longest_time_limit)),
-               o.partition,
-               o.tasks_per_job,
-               m.taskCount()};
-  const fs::path folder = fs::path(out) / "slurm";
-  const std::string task_script = (folder / "task.sbatch").string();
-  const std::string merge_script = (folder / "merge.sbatch").string();
-  for (const auto& [file, text] : {std::pair{task_script, slurmTaskScript(job)},
-                                   std::pair{merge_script, slurmMergeScript(job)}}) {
-    if (auto ok = writeTextFile(file, text); !ok)
-      return badInput(ok.error().message);
-  }
-  std::error_code ec;
-  fs::create_directories(fs::path(out) / "logs", ec);
-  std::vector<long long> pending;
-  for (long long i = 0; i < m.taskCount(); ++i) {
-    if (!sweepTaskComplete(out, i))
-      pending.push_back(i);
-  }
-  fmt::print("sweep {}: {} tasks, {} to run; wrote {} and {}\n", m.name, m.taskCount(),
-             pending.size(), task_script, merge_script);
-  const auto arrays = arrayCommands(o, pending, task_script);
-  std::vector<std::string> merge = {"sbatch", "--parsable", "--kill-on-invalid-dep=yes"};
-  if (o.dry_run) {
-    for (const auto& argv : arrays)
-      fmt::print("would run: {}\n", commandLine(argv));
-    merge.push_back(arrays.empty() ? merge_script : "--dependency=afterok:JOBS");
-    if (!arrays.empty())
-      merge.push_back(merge_script);
-    fmt::print("would run: {}\n", commandLine(merge));
-    return 0;
-  }
+/// Prints what would be submitted.
+void printDryRun(const std::vector<std::vector<std::string>>& arrays,
+                 std::vector<std::string> merge, const std::string& merge_script) {
+  for (const auto& argv : arrays)
+    fmt::print("would run: {}\n", commandLine(argv));
+  if (!arrays.empty())
+    merge.push_back("--dependency=afterok:JOBS");
+  merge.push_back(merge_script);
+  fmt::print("would run: {}\n", commandLine(merge));
+}
+
+/// Submits the arrays, then the merge after them all; exit code 0, or 2 when sbatch refused
+/// (after saying which arrays it had already accepted).
+int submitAll(const std::vector<std::vector<std::string>>& arrays, std::vector<std::string> merge,
+              const std::string& merge_script, const std::string& out) {
   std::string dependency;
   for (const auto& argv : arrays) {
     Result<std::string> id = submit(argv);
     if (!id)
       return badInput(id.error().message);
     fmt::print("submitted array job {} ({})\n", id.value(), argv[2]);
+    std::fflush(stdout);
     dependency += (dependency.empty() ? "--dependency=afterok:" : ":") + id.value();
   }
   if (!dependency.empty())
@@ -165,6 +136,60 @@ int runSweepSlurm(const SweepSlurmOptions& o) {
              merge_id.value(), arrays.empty() ? ": none was needed" : " ends well", out,
              merge_id.value());
   return 0;
+}
+
+/// The sweep's Slurm scripts in OUT/slurm; the tasks' log folder.
+Status writeSlurmScripts(const BatchJob& job, const std::string& task_script,
+                         const std::string& merge_script) {
+  if (auto ok = writeTextFile(task_script, slurmTaskScript(job)); !ok)
+    return ok;
+  if (auto ok = writeTextFile(merge_script, slurmMergeScript(job)); !ok)
+    return ok;
+  std::error_code ec;
+  fs::create_directories(fs::path(job.out) / "logs", ec);
+  if (ec)
+    return Error{"cannot create " + job.out + "/logs: " + ec.message()};
+  return Ok{};
+}
+
+int runSweepSlurm(const SweepSlurmOptions& o) {
+  Result<CheckedSweep> checked = loadSweepChecked(o.manifest);
+  if (!checked)
+    return badInput(checked.error().message);
+  const SweepManifest& m = checked.value().manifest;
+  const std::string out = absolute(o.out);
+  if (auto ok = claimSweepFolder(out, m); !ok)
+    return badInput(ok.error().message);
+  // Slurm takes minutes; a year is beyond any partition's limit already.
+  const long long minutes =
+      std::min(o.tasks_per_job * taskMinutes(checked.value().longest_time_limit), 525'600LL);
+  const BatchJob job{m.name,
+                     selfExecutable(),
+                     absolute(o.manifest),
+                     out,
+                     o.threads > 0 ? o.threads : m.threads,
+                     static_cast<int>(minutes),
+                     o.partition,
+                     o.tasks_per_job,
+                     m.taskCount()};
+  const std::string task_script = (fs::path(out) / "slurm" / "task.sbatch").string();
+  const std::string merge_script = (fs::path(out) / "slurm" / "merge.sbatch").string();
+  if (auto ok = writeSlurmScripts(job, task_script, merge_script); !ok)
+    return badInput(ok.error().message);
+  std::vector<long long> pending;
+  for (long long i = 0; i < m.taskCount(); ++i) {
+    if (!sweepTaskComplete(out, i))
+      pending.push_back(i);
+  }
+  fmt::print("sweep {}: {} tasks, {} to run; wrote {} and {}\n", m.name, m.taskCount(),
+             pending.size(), task_script, merge_script);
+  const auto arrays = arrayCommands(o, pending, task_script);
+  const std::vector<std::string> merge = {"sbatch", "--parsable", "--kill-on-invalid-dep=yes"};
+  if (o.dry_run) {
+    printDryRun(arrays, merge, merge_script);
+    return 0;
+  }
+  return submitAll(arrays, merge, merge_script, out);
 }
 
 struct SweepK8sOptions {
