@@ -9,7 +9,6 @@
 #include "app/commands.h"
 #include "app/sweep_support.h"
 #include "app/sweep_task.h"
-#include "core/input_file.h"
 #include "output/sweep_folder.h"
 
 namespace defvol::app {
@@ -24,10 +23,7 @@ struct SweepListOptions {
 /// A task's state in DIR: complete with its status, failed, or not yet run.
 std::string taskState(const std::string& dir, long long index) {
   if (sweepTaskComplete(dir, index)) {
-    const std::string task = sweepTaskFolder(dir, index) + "/task.json";
-    Result<std::string> text = readInputFile(task, "task.json", 1u << 20);
-    const nlohmann::json j =
-        text ? nlohmann::json::parse(text.value(), nullptr, false) : nlohmann::json();
+    const nlohmann::json j = readTaskRecord(dir, index);  // null when unreadable
     return j.is_object() ? j.value("status", "complete") : "complete";
   }
   std::error_code ec;

@@ -14,7 +14,6 @@
 #include "app/commands.h"
 #include "app/interrupt.h"
 #include "app/sweep_support.h"
-#include "core/input_file.h"
 #include "core/stopwatch.h"
 #include "core/subprocess.h"
 #include "output/sweep_folder.h"
@@ -34,11 +33,8 @@ struct SweepRunOptions {
 
 /// "solved in 0.41 s", from the task's task.json.
 std::string taskOutcome(const std::string& dir, long long index) {
-  Result<std::string> text =
-      readInputFile(sweepTaskFolder(dir, index) + "/task.json", "task.json", 1u << 20);
-  const nlohmann::json j =
-      text ? nlohmann::json::parse(text.value(), nullptr, false) : nlohmann::json();
-  if (!j.is_object())
+  const nlohmann::json j = readTaskRecord(dir, index);
+  if (j.is_null())
     return "complete";
   return fmt::format("{} in {:.2f} s", j.value("status", "?"), j.value("seconds", 0.0));
 }

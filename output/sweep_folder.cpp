@@ -65,6 +65,13 @@ bool sweepTaskComplete(const std::string& dir, long long index) {
   return fs::is_regular_file(fs::path(sweepTaskFolder(dir, index)) / "task.json", ec);
 }
 
+nlohmann::json readTaskRecord(const std::string& dir, long long index) {
+  Result<std::string> text = readInputFile(
+      (fs::path(sweepTaskFolder(dir, index)) / "task.json").string(), "task.json", 1u << 20);
+  const nlohmann::json j = text ? nlohmann::json::parse(text.value(), nullptr, false) : nullptr;
+  return j.is_object() ? j : nlohmann::json();
+}
+
 nlohmann::json sweepPlanJson(const SweepManifest& m) {
   nlohmann::json settings = nlohmann::json::array();
   for (const SweepSetting& s : m.settings)

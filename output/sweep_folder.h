@@ -28,6 +28,10 @@ std::string sweepFailureFile(const std::string& dir, long long index);
 /// Whether task I has its complete result.
 bool sweepTaskComplete(const std::string& dir, long long index);
 
+/// DIR/tasks/I/task.json as an object, or null when there is none or it is unreadable (for
+/// progress lines and listings; the merge checks it properly).
+nlohmann::json readTaskRecord(const std::string& dir, long long index);
+
 /// sweep.json's content: the manifest's name and file, scenarios, settings (with their planner
 /// keys as YAML), seeds, time limit, threads and the task count.
 nlohmann::json sweepPlanJson(const SweepManifest& manifest);
