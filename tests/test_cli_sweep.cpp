@@ -43,14 +43,12 @@ class SweepRun : public ::testing::Test {
   static void SetUpTestSuite() {
     root_ = new fs::path(scratch("shared"));
     manifest_ = new fs::path(writeManifest(*root_));
+    // ctest runs each test in its own process, so this runs once per test: one sweep only.
     one_ = new CliRun(run("sweep run " + manifest_->string() + " --out " +
                           (*root_ / "one").string() + " --jobs 1"));
-    two_ = new CliRun(run("sweep run " + manifest_->string() + " --out " +
-                          (*root_ / "two").string() + " --jobs 2"));
   }
   static void TearDownTestSuite() {
     delete one_;
-    delete two_;
     delete manifest_;
     delete root_;
   }
@@ -64,16 +62,13 @@ class SweepRun : public ::testing::Test {
   static fs::path* root_;
   static fs::path* manifest_;
   static CliRun* one_;
-  static CliRun* two_;
 };
 fs::path* SweepRun::root_ = nullptr;
 fs::path* SweepRun::manifest_ = nullptr;
 CliRun* SweepRun::one_ = nullptr;
-CliRun* SweepRun::two_ = nullptr;
 
 TEST_F(SweepRun, RunsEveryTaskAndMergesThem) {
   ASSERT_EQ(one_->code, 0) << one_->out;
-  ASSERT_EQ(two_->code, 0) << two_->out;
   EXPECT_NE(one_->out.find("all 4 tasks complete"), std::string::npos) << one_->out;
   for (int i = 0; i < 4; ++i) {
     const fs::path task = *root_ / "one" / "tasks" / std::to_string(i);
@@ -93,6 +88,9 @@ TEST_F(SweepRun, RunsEveryTaskAndMergesThem) {
 
 // The same tasks in one process or two at a time: the same paths, byte for byte.
 TEST_F(SweepRun, OneOrTwoAtATimeGiveTheSamePaths) {
+  const CliRun two = run("sweep run " + manifest_->string() + " --out " +
+                         (*root_ / "two").string() + " --jobs 2");
+  ASSERT_EQ(two.code, 0) << two.out;
   for (int i = 0; i < 4; ++i) {
     const std::string task = "tasks/" + std::to_string(i) + "/path.json";
     const std::string a = slurp(*root_ / "one" / task), b = slurp(*root_ / "two" / task);
