@@ -10,8 +10,8 @@
 //   DIR/merged/            `sweep merge`: one OMPL log per scenario, summary.txt, summary.json
 //
 // A task's folder appears whole by one rename, so "tasks/I exists" is "task I is complete":
-// a task killed at any moment leaves at most a dot-folder, which merge ignores and a re-run
-// replaces. Nothing else is shared between tasks, so no locks are needed.
+// a task killed at any moment leaves at most a dot-folder, which merge ignores (a rerun writes
+// its own). Nothing else is shared between tasks, so no locks are needed.
 #include <nlohmann/json.hpp>
 #include <string>
 
