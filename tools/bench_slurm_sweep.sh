@@ -22,21 +22,21 @@ trap 'slurm_cluster_stop || true; rm -rf "$work"' EXIT
 mkdir -p "$work/cluster"
 slurm_cluster_start "$work/cluster"
 
-start=$(date +%s.%N)
+start=$(date +%s%N)
 "$defvol" sweep slurm "$manifest" --out "$work/slurm" --max-parallel "$jobs" \
   --tasks-per-job "$per_job" > "$work/submit.txt"
 array=$(sed -n 's/^submitted array job \([0-9]*\).*/\1/p' "$work/submit.txt")
 merge=$(sed -n 's/^submitted merge job \([0-9]*\).*/\1/p' "$work/submit.txt")
 slurm_wait_jobs 3600 "$array" "$merge"
-slurm_seconds=$(echo "$(date +%s.%N) - $start" | bc)
+slurm_ms=$((($(date +%s%N) - start) / 1000000))
 
-start=$(date +%s.%N)
+start=$(date +%s%N)
 "$defvol" sweep run "$manifest" --out "$work/local" --jobs "$jobs" > "$work/local.txt"
-local_seconds=$(echo "$(date +%s.%N) - $start" | bc)
+local_ms=$((($(date +%s%N) - start) / 1000000))
 
-echo "== through Slurm (one node, $(nproc) CPUs, array %$jobs, $per_job task(s) per array task): submit to merged, $(printf %.1f "$slurm_seconds") s"
+echo "== through Slurm (one node, $(nproc) CPUs, array %$jobs, $per_job task(s) per array task): submit to merged, $((slurm_ms / 1000)).$((slurm_ms % 1000 / 100)) s"
 sed -n '/^scenario /,/tasks complete\|have no result/p' "$work/slurm/logs/merge-$merge.out"
-echo "== sweep run --jobs $jobs: $(printf %.1f "$local_seconds") s"
+echo "== sweep run --jobs $jobs: $((local_ms / 1000)).$((local_ms % 1000 / 100)) s"
 sed -n '/^scenario /,/tasks complete\|have no result/p' "$work/local.txt"
 same=0 differ=0
 for task in "$work"/local/tasks/*/; do
