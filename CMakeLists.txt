@@ -15,6 +15,14 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(defvolInstallDirs)      # every install() destination, DEFVOL_INSTALL_*
 include(defvolExportLibrary)    # defvol_export_library(): defvol::MODULE, installed
 
+# ccache, when installed, for every build tree: a rebuild of unchanged sources (another tree of
+# the same flags, a fresh clone on the same machine) compiles nothing.
+find_program(DEFVOL_CCACHE_PROGRAM ccache)
+option(DEFVOL_CCACHE "Compile through ccache when it is installed" ON)
+if(DEFVOL_CCACHE AND DEFVOL_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${DEFVOL_CCACHE_PROGRAM})
+endif()
+
 option(DEFVOL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DEFVOL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(DEFVOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -68,8 +76,7 @@ if(DEFVOL_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "DEFVOL_FUZZ needs clang (libFuzzer): CXX=clang++ cmake ...")
   endif()
-  set(DEFVOL_SANITIZE ON)
-  target_compile_options(defvol_options INTERFACE -fsanitize=fuzzer-no-link)
+  set(DEFVOL_SANITIZE ON)  # coverage instrumentation for the readers: after the modules, below
 endif()
 if(DEFVOL_SANITIZE)
   target_compile_options(defvol_options INTERFACE -fsanitize=address,undefined
@@ -97,6 +104,9 @@ add_subdirectory(scenario)
 add_subdirectory(output)
 add_subdirectory(app)
 include(defvolPackage)  # find_package(defvol)'s config, the scenarios and assets
+if(DEFVOL_FUZZ)
+  include(defvolFuzzCoverage)
+endif()
 
 if(DEFVOL_BUILD_TESTS)
   enable_testing()

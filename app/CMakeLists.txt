@@ -13,6 +13,7 @@ add_executable(defvol
   interrupt.cpp
   main.cpp
   minimize_command.cpp
+  option_checks.cpp
   pipe_options.cpp
   plan_command.cpp
   plan_pipeline.cpp

@@ -373,7 +373,8 @@ Runner addBenchMinimizeCommand(CLI::App& bench) {
   cmd->add_option("--cases", opts->cases, "random constraints on the main lattice")
       ->capture_default_str();
   cmd->add_option("--seed", opts->seed, "seed of the constraint distribution")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(seedRange());
   cmd->add_option("--sizes", opts->sizes, "masses along the pipe for the scaling series")
       ->capture_default_str();
   cmd->add_option("--scaling-cases", opts->scaling_cases, "constraints per scaling size")

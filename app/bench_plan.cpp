@@ -147,6 +147,8 @@ void printRatios(const std::vector<BenchmarkVariant>& variants, double limit) {
 }
 
 int runBenchPlan(const BenchPlanOptions& o) {
+  if (const Status seeds = benchSeedsFit(o.first_seed, o.runs); !seeds)
+    return badInput(seeds.error().message);
   Result<Scenario> loaded = loadScenarioShowingProgress(o.scenario);
   if (!loaded)
     return badInput(loaded.error().message);

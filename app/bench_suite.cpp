@@ -166,6 +166,8 @@ void printTable(const std::vector<Row>& rows) {
 }
 
 int runBenchSuite(const BenchSuiteOptions& o) {
+  if (const Status seeds = benchSeedsFit(o.first_seed, o.runs); !seeds)
+    return badInput(seeds.error().message);
   std::string dir = o.dir;
   Result<std::vector<Scenario>> suite = loadSuite(dir);
   if (!suite)

@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "app/option_checks.h"
 #include "core/thread_count.h"
 #include "scenario/scenario_loader.h"
 
@@ -43,12 +44,5 @@ Result<Scenario> loadScenarioShowingProgress(const std::string& path);
 /// at 0, which threadCount() (core/thread_count.h) turns into every core; the plan does not
 /// depend on it.
 void addThreadsOption(CLI::App& cmd, int& threads);
-
-/// `--seed`: a whole number from 1 to 2^62, in digits (CLI11 alone wraps -1 to 2^64 - 1 and
-/// saturates 2^64 and beyond), the range a scenario's planner.seed and bench's seed + run keep.
-CLI::Validator seedRange();
-/// `--time-limit`: finite seconds in (0, 1e7], as a scenario's planner.time_limit (CLI11's
-/// PositiveNumber lets NaN through, and the plan would never stop).
-CLI::Validator timeLimitRange();
 
 }  // namespace defvol::app

@@ -72,10 +72,10 @@ Runner addCompareCommand(CLI::App& parent) {
   cmd->add_option("--tolerance", opts->tolerance.max_fraction,
                   "largest fraction of pixels over the threshold that still passes (default "
                   "0.001, i.e. 0.1 %)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finiteRange(0.0, 1.0));
   cmd->add_option("--min-psnr", opts->tolerance.min_psnr,
                   "also require a PSNR of at least this many dB (default: not checked)")
-      ->check(CLI::Range(0.0, 1000.0));
+      ->check(finiteRange(0.0, 1000.0));
   cmd->add_option("--diff", opts->diff,
                   "write a difference image: A dimmed in grey, differing pixels in red, those "
                   "over the threshold in bright red");

@@ -6,12 +6,10 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
-#include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <iostream>
 #include <new>
 #include <thread>
 #include <utility>
@@ -54,6 +52,13 @@ bool stdoutWritten() {
   return false;
 }
 
+/// Help and the version, printed by CLI11 on std::cout, are output like any other: a user who
+/// asked for them and got nothing must hear why.
+int helpWritten(int code) {
+  std::cout.flush();  // through stdout's buffer (synchronised with stdio), checked below
+  return stdoutWritten() ? code : 2;
+}
+
 /// Every verb runs inside this boundary. Bad input is refused with its own message before any
 /// work; an exception that still escapes a verb is a defect, and it ends in one line on stderr and
 /// exit 2, never in an abort. Nothing half-written is left: every file is written atomically.
@@ -68,34 +73,6 @@ int guarded(const Runner& verb) {
     return badInput(std::string("internal error: ") + e.what() +
                     " (a defect of defvol: please report it with the command line and its input)");
   }
-}
-
-CLI::Validator seedRange() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        std::uint64_t value = 0;
-        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (text.empty() || ec != std::errc() || end != text.data() + text.size() || value < 1 ||
-            value > kMaxSeed)
-          return "a seed is a whole number from 1 to 4611686018427387904 (2^62), got '" + text +
-                 "'";
-        return {};
-      },
-      "SEED in [1, 2^62]");
-}
-
-CLI::Validator timeLimitRange() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double value = 0.0;
-        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (text.empty() || ec != std::errc() || end != text.data() + text.size() ||
-            !std::isfinite(value) || value <= 0.0 || value > kMaxTimeLimit)
-          return "a time limit is a number of seconds greater than 0 and at most 1e7, got '" +
-                 text + "'";
-        return {};
-      },
-      "SECONDS in (0, 1e7]");
 }
 
 }  // namespace defvol::app
@@ -134,11 +111,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return helpWritten(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return helpWritten(app.exit(e));
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return helpWritten(app.exit(e));
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
     return badInput(msg + " (run with --help for usage)");

@@ -1,7 +1,9 @@
 #include "output/sweep_folder.h"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -48,6 +50,30 @@ std::string firstDifference(const nlohmann::json& a, const nlohmann::json& b) {
       return key;
   }
   return "";
+}
+
+/// The pid of a scratch folder name ".I.HOST.PID" written on this host, or 0 for any other name
+/// (a host name may itself hold dots: the pid is after the last one).
+pid_t scratchPidOnThisHost(const std::string& name, const std::string& host) {
+  const size_t second_dot = name.find('.', 1);
+  const size_t last_dot = name.rfind('.');
+  if (name.size() < 2 || name[0] != '.' || second_dot == std::string::npos ||
+      last_dot <= second_dot || name.compare(second_dot + 1, last_dot - second_dot - 1, host) != 0)
+    return 0;
+  const std::string index = name.substr(1, second_dot - 1);
+  const std::string pid = name.substr(last_dot + 1);
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 18 &&
+           std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  if (!digits(index) || !digits(pid) || pid.size() > 9)
+    return 0;
+  return static_cast<pid_t>(std::stol(pid));
+}
+
+/// Whether a process with this pid exists here (kill's EPERM: it does, another user's).
+bool processExists(pid_t pid) {
+  return kill(pid, 0) == 0 || errno != ESRCH;
 }
 
 }  // namespace
@@ -136,7 +162,24 @@ Result<nlohmann::json> readSweepPlan(const std::string& dir) {
   return plan;
 }
 
+int removeStaleScratch(const std::string& dir) {
+  const std::string host = hostName();
+  std::error_code ec;
+  int removed = 0;
+  for (fs::directory_iterator it(fs::path(dir) / "tasks", ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const pid_t pid = scratchPidOnThisHost(it->path().filename().string(), host);
+    if (pid <= 0 || pid == getpid() || processExists(pid))
+      continue;
+    std::error_code removal;
+    if (fs::remove_all(it->path(), removal) > 0 && !removal)
+      ++removed;
+  }
+  return removed;
+}
+
 Result<std::string> newTaskScratch(const std::string& dir, long long index) {
+  removeStaleScratch(dir);
   const fs::path scratch =
       fs::path(dir) / "tasks" / ("." + std::to_string(index) + "." + processTag());
   std::error_code ec;

@@ -10,8 +10,9 @@
 //   DIR/merged/            `sweep merge`: one OMPL log per scenario, summary.txt, summary.json
 //
 // A task's folder appears whole by one rename, so "tasks/I exists" is "task I is complete":
-// a task killed at any moment leaves at most a dot-folder, which merge ignores (a rerun writes
-// its own). Nothing else is shared between tasks, so no locks are needed.
+// a task killed at any moment leaves at most a dot-folder, which merge ignores and the next task
+// started on the same host removes once its process is gone. Nothing else is shared between tasks,
+// so no locks are needed.
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -45,8 +46,14 @@ Status claimSweepFolder(const std::string& dir, const SweepManifest& manifest);
 /// DIR/sweep.json, read and checked (for `sweep merge`, which has no manifest).
 Result<nlohmann::json> readSweepPlan(const std::string& dir);
 
+/// Removes the scratch folders under DIR/tasks that a process of this host left when it was
+/// killed outright (SIGKILL, the OOM killer, a lost node's reboot): those named for this host
+/// whose process no longer exists. Another host's are left alone, since its pids are not ours
+/// to ask about. Returns how many were removed.
+int removeStaleScratch(const std::string& dir);
+
 /// A fresh, empty temporary folder for task I under DIR/tasks (a dot-folder named for this host
-/// and process).
+/// and process), after removing this host's stale ones.
 Result<std::string> newTaskScratch(const std::string& dir, long long index);
 
 /// Renames the scratch folder to DIR/tasks/I. If another run of the same task completed first,

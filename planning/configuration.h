@@ -36,9 +36,17 @@ enum class PlannerAlgorithm { kPRM, kLazyPRM, kRRTConnect, kKPIECE, kBiEST, kBIT
 /// already means thousands of steps per edge; finer, an edge would never finish.
 constexpr double kMinResolution = 0.01;
 
-/// The seeds and time limits [s] the command line and Python's plan() accept (OMPL rejects
-/// seed 0).
+/// The one rule for seeds, wherever they come from: the command line, a scenario's or a sweep
+/// manifest's YAML, Python's plan(), and every seed a benchmark derives (first + run). OMPL
+/// rejects seed 0; 2^62 keeps a seed plus a run count inside a signed 64-bit integer and exact
+/// in every JSON reader that reads integers as such.
 constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 62;
+/// The rule in words, for every message that refuses a seed.
+constexpr const char* kSeedRule = "a whole number from 1 to 4611686018427387904 (2^62)";
+constexpr bool validSeed(std::uint64_t seed) {
+  return seed >= 1 && seed <= kMaxSeed;
+}
+/// The time limits [s] the command line and Python's plan() accept.
 constexpr double kMaxTimeLimit = 1e7;
 
 struct PlannerSettings {

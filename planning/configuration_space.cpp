@@ -32,9 +32,12 @@ class ConfigurationSampler : public ob::StateSampler {
     const int first = anchored_ ? 0 : 1;
     if (!anchored_) {
       auto* pose = c->as<SE3>(0);
-      pose->setXYZ(rng_.uniformReal(bounds_.position_min.x(), bounds_.position_max.x()),
-                   rng_.uniformReal(bounds_.position_min.y(), bounds_.position_max.y()),
-                   rng_.uniformReal(bounds_.position_min.z(), bounds_.position_max.z()));
+      // One draw at a time, z first: arguments are evaluated in an order C++ leaves to the
+      // compiler, and GCC's (right to left) planned the stored paths.
+      const double z = rng_.uniformReal(bounds_.position_min.z(), bounds_.position_max.z());
+      const double y = rng_.uniformReal(bounds_.position_min.y(), bounds_.position_max.y());
+      const double x = rng_.uniformReal(bounds_.position_min.x(), bounds_.position_max.x());
+      pose->setXYZ(x, y, z);
       double q[4];
       rng_.quaternion(q);  // x, y, z, w
       auto& rot = pose->rotation();

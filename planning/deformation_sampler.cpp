@@ -44,8 +44,25 @@ const CorridorGuide::Route& DeformationSampler::randomRoute() {
 
 double DeformationSampler::randomArc(const Corridor& corridor) {
   if (ctx_.settings().narrow_laying && rng_.uniform01() < 0.5)
-    return corridor.narrowArc(rng_.uniform01(), rng_.uniform01());
+    return narrowArc(corridor);
   return rng_.uniformReal(0.0, corridor.length());
+}
+
+// Two or three draws in one call's arguments would be drawn in the compiler's order of
+// evaluation, which C++ leaves unspecified (GCC goes right to left, clang left to right): the
+// same seed gave another path under clang. These draw one by one, last argument first, the
+// order GCC used when the stored paths (tests/test_path_hash.cpp) were planned.
+double DeformationSampler::narrowArc(const Corridor& corridor) {
+  const double v = rng_.uniform01();
+  const double u = rng_.uniform01();
+  return corridor.narrowArc(u, v);
+}
+
+Eigen::Vector3d DeformationSampler::gaussianVector() {
+  const double z = rng_.gaussian01();
+  const double y = rng_.gaussian01();
+  const double x = rng_.gaussian01();
+  return {x, y, z};
 }
 
 std::pair<double, double> DeformationSampler::noiseFor(double room) const {
@@ -62,7 +79,7 @@ std::pair<double, double> DeformationSampler::noiseFor(double room) const {
 }
 
 Eigen::Vector3d DeformationSampler::turned(const Eigen::Vector3d& v, double sigma_angle) {
-  Eigen::Vector3d axis(rng_.gaussian01(), rng_.gaussian01(), rng_.gaussian01());
+  const Eigen::Vector3d axis = gaussianVector();
   if (axis.norm() < 1e-12)
     return v;
   return Eigen::AngleAxisd(rng_.gaussian(0.0, sigma_angle), axis.normalized()) * v;
@@ -204,7 +221,7 @@ std::optional<Configuration> DeformationSampler::alongFaceBCorridor() {
 }
 
 Eigen::Vector3d DeformationSampler::slanted(const Eigen::Vector3d& dir, double angle) {
-  Eigen::Vector3d v(rng_.gaussian01(), rng_.gaussian01(), rng_.gaussian01());
+  const Eigen::Vector3d v = gaussianVector();
   Eigen::Vector3d axis = v - v.dot(dir) * dir;
   if (axis.norm() < 1e-9)
     axis = dir.unitOrthogonal();
@@ -214,7 +231,7 @@ Eigen::Vector3d DeformationSampler::slanted(const Eigen::Vector3d& dir, double a
 std::optional<Eigen::Isometry3d> DeformationSampler::straddlingNarrowPoint() {
   const CorridorGuide::Route& route = randomRoute();
   const Corridor& corridor = route.corridor;
-  const double s = corridor.narrowArc(rng_.uniform01(), rng_.uniform01());
+  const double s = narrowArc(corridor);
   // The shape's chord (face A's centre to face B's) along the route's local direction at the
   // narrow point, its midpoint on the route, either way round, rolled at random.
   const Eigen::Vector3d a_local = Eigen::Vector3d::Zero(), b_local = current_.centre();
@@ -279,7 +296,7 @@ Eigen::Isometry3d DeformationSampler::poseNear(const Eigen::Isometry3d& pose, do
   Eigen::Isometry3d out = pose;
   for (int a = 0; a < 3; ++a)
     out.translation()[a] += rng_.gaussian(0.0, sigma);
-  Eigen::Vector3d axis(rng_.gaussian01(), rng_.gaussian01(), rng_.gaussian01());
+  Eigen::Vector3d axis = gaussianVector();
   if (axis.norm() < 1e-12)
     axis = Eigen::Vector3d::UnitZ();
   out.linear() =

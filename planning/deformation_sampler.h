@@ -74,6 +74,10 @@ class DeformationSampler : public ompl::base::ValidStateSampler {
   const CorridorGuide::Route& randomRoute();
   /// Arc length on the route: where it squeezes half the time, uniform otherwise.
   double randomArc(const Corridor& corridor);
+  /// A point of the corridor's narrow stretch, and a vector of three standard normal draws,
+  /// drawn in a fixed order (see the .cpp).
+  double narrowArc(const Corridor& corridor);
+  Eigen::Vector3d gaussianVector();
 
   const ConfigurationSpace& space_;
   PlanningContext& ctx_;

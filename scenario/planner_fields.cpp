@@ -50,11 +50,8 @@ void readPlanner(const Field& field, PlannerSettings& p) {
     p.enhancement_nodes = static_cast<int>(f.get("enhancement_nodes").integer(0, 10000000));
   if (f.has("extend_query_ends"))
     p.extend_query_ends = f.get("extend_query_ends").boolean();
-  if (f.has("seed")) {
-    // OMPL rejects seed 0.
-    p.seed =
-        static_cast<std::uint64_t>(f.get("seed").integer(1, std::numeric_limits<long long>::max()));
-  }
+  if (f.has("seed"))
+    p.seed = f.get("seed").seed();
   if (f.has("time_limit"))
     p.time_limit = f.get("time_limit").number(0.0, 1e7, true);
   if (f.has("resolution"))

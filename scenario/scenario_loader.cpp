@@ -347,8 +347,18 @@ Configuration readConfiguration(const Field& field, const Lattice& lattice, bool
 void readBounds(const Field& field, Scenario& sc) {
   const Fields f(field, {"constraint", "position"});
   const Fields c(f.get("constraint"), {"x", "y", "z", "theta", "phi"});
+  // Each range lies where its value may (a position within the world, θ within a turn, φ within
+  // a quarter): wider ends sample nothing valid, and [-1e308, 1e308] has an infinite width.
+  const double reach[5] = {kWorldExtent, kWorldExtent, kWorldExtent, 360.0, 90.0};
+  const char* const units[5] = {" m", " m", " m", " degrees", " degrees"};
   for (int d = 0; d < 5; ++d) {
-    const auto [lo, hi] = c.get(kConstraintKeys[d]).range();
+    const Field range = c.get(kConstraintKeys[d]);
+    const auto [lo, hi] = range.range();
+    if (lo < -reach[d] || hi > reach[d])
+      range.fail(
+          "[" + formatNumber(lo) + ", " + formatNumber(hi) + "] reaches beyond ±" +
+              formatNumber(reach[d]) + units[d],
+          "a range within [" + formatNumber(-reach[d]) + ", " + formatNumber(reach[d]) + "]");
     const double unit = d >= 3 ? kDegree : 1.0;
     sc.problem.bounds.constraint_min[d] = lo * unit;
     sc.problem.bounds.constraint_max[d] = hi * unit;
@@ -358,6 +368,11 @@ void readBounds(const Field& field, Scenario& sc) {
     return;
   }
   const Fields p(f.get("position"), {"min", "max"});
+  for (const char* end : {"min", "max"}) {
+    if (p.get(end).vec3().lpNorm<Eigen::Infinity>() > kWorldExtent)
+      p.get(end).fail("a coordinate is beyond 1e4 m",
+                      "bounds within 10 km (1e4 m) of the origin, as every position");
+  }
   sc.problem.bounds.position_min = p.get("min").vec3();
   sc.problem.bounds.position_max = p.get("max").vec3();
   for (int a = 0; a < 3; ++a) {
@@ -433,7 +448,16 @@ void readRender(const Field& field, RenderOptions& r) {
       cam.up = c.get("up").vec3();
     if (c.has("fov"))
       cam.fov = c.get("fov").number(1.0, 170.0) * kDegree;
+    if (cam.target.lpNorm<Eigen::Infinity>() > kWorldExtent)
+      c.get("target").fail("a coordinate is beyond 1e4 m",
+                           "a target within 10 km (1e4 m) of the origin, as every position");
     const Eigen::Vector3d view = cam.target - cam.eye;
+    // Beyond this the scene is a speck, and the view direction's square overflows (1e300 m).
+    constexpr double kMaxEyeDistance = 10.0 * kWorldExtent;
+    if (!(view.lpNorm<Eigen::Infinity>() <= kMaxEyeDistance) || view.norm() > kMaxEyeDistance)
+      c.get("eye").fail(
+          "the eye is " + formatNumber(view.stableNorm()) + " m from the target, beyond 1e5 m",
+          "an eye within 100 km (1e5 m) of the target");
     if (view.norm() < 1e-9)
       c.get("target").fail("the camera's target is its eye", "a target away from the eye");
     if (cam.up.norm() < 1e-9 || view.normalized().cross(cam.up.normalized()).norm() < 1e-6)

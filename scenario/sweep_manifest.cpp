@@ -23,7 +23,6 @@ using yaml::YamlError;
 
 /// The most seeds one manifest lists or ranges over (a million tasks per scenario and setting).
 constexpr long long kMaxSeeds = 1'000'000;
-constexpr long long kMaxSeed = std::numeric_limits<long long>::max();
 
 std::vector<std::string> readScenarios(const Field& list, const fs::path& folder,
                                        std::vector<SourceLocation>& where) {
@@ -54,21 +53,22 @@ std::vector<std::uint64_t> readSeeds(const Field& field) {
   std::vector<std::uint64_t> seeds;
   if (field.isMap()) {
     const Fields f(field, {"first", "count"});
-    const long long first = f.has("first") ? f.get("first").integer(1, kMaxSeed) : 1;
+    const std::uint64_t first = f.has("first") ? f.get("first").seed() : 1;
     const Field count_field = f.get("count");
-    const long long count = count_field.integer(1, kMaxSeeds);
-    if (first > kMaxSeed - (count - 1))
-      count_field.fail("the seeds would pass 2^63 - 1", "a smaller first seed or count");
-    for (long long k = 0; k < count; ++k)
-      seeds.push_back(static_cast<std::uint64_t>(first + k));
+    const auto count = static_cast<std::uint64_t>(count_field.integer(1, kMaxSeeds));
+    if (!validSeed(first + (count - 1)))
+      count_field.fail(
+          "the seeds would pass 2^62 (the last is " + std::to_string(first + count - 1) + ")",
+          "a smaller first seed or count");
+    for (std::uint64_t k = 0; k < count; ++k)
+      seeds.push_back(first + k);
     return seeds;
   }
   if (!field.isSequence())
     field.fail("neither a range nor a list", "{first: 1, count: 20} or a list such as [1, 2, 5]");
   std::set<std::uint64_t> seen;
   for (const Field& item : field.items()) {
-    // OMPL rejects seed 0.
-    const auto seed = static_cast<std::uint64_t>(item.integer(1, kMaxSeed));
+    const std::uint64_t seed = item.seed();
     if (!seen.insert(seed).second)
       item.fail("seed " + std::to_string(seed) + " is listed twice", "distinct seeds");
     seeds.push_back(seed);

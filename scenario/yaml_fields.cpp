@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/result.h"
+#include "planning/configuration.h"
 
 namespace defvol::yaml {
 
@@ -121,6 +122,16 @@ long long Field::integer(long long lo, long long hi) const {
          "a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   return v;
+}
+
+std::uint64_t Field::seed() const {
+  long long v = 0;
+  const std::string expected = std::string("a seed: ") + kSeedRule;
+  if (!node_.IsScalar() || !YAML::convert<long long>::decode(node_, v))
+    fail("got " + describe(node_), expected);
+  if (v < 1 || !validSeed(static_cast<std::uint64_t>(v)))
+    fail(std::to_string(v) + " is out of range", expected);
+  return static_cast<std::uint64_t>(v);
 }
 
 bool Field::boolean() const {

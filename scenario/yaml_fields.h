@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
@@ -43,6 +44,8 @@ class Field {
   /// A number in [lo, hi]; open ends exclude the bound.
   double number(double lo, double hi, bool lo_open = false, bool hi_open = false) const;
   long long integer(long long lo, long long hi) const;
+  /// A seed, by the one rule (planning/configuration.h: kSeedRule).
+  std::uint64_t seed() const;
   bool boolean() const;
   std::string string() const;  ///< a non-empty scalar
   /// One of the given words.

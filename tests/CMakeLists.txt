@@ -41,7 +41,7 @@ target_compile_definitions(defvol_planning_tests PRIVATE
 gtest_discover_tests(defvol_planning_tests PROPERTIES LABELS planning DISCOVERY_TIMEOUT 60)
 
 # The binary end to end (exit codes, JSON, errors).
-add_executable(defvol_cli_tests test_cli.cpp test_cli_sweep.cpp)
+add_executable(defvol_cli_tests test_cli.cpp test_cli_refusals.cpp test_cli_sweep.cpp)
 target_link_libraries(defvol_cli_tests PRIVATE defvol_options defvol_render defvol_output
                                                GTest::gtest_main nlohmann_json::nlohmann_json)
 # node runs the Khronos glTF validator (tools/gltf, installed by tools/install-deps.sh).
@@ -52,6 +52,7 @@ if(NOT DEFVOL_NODE)
 endif()
 target_compile_definitions(defvol_cli_tests PRIVATE
   DEFVOL_BINARY="$<TARGET_FILE:defvol>"
+  TEST_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_cache"
   NODE_BINARY="${DEFVOL_NODE}"
   GLTF_VALIDATOR="${PROJECT_SOURCE_DIR}/tools/gltf/validate.mjs"
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
 #include <csignal>
@@ -13,8 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_run.h"
+#include "core/host_name.h"
 #include "output/ompl_log.h"
 #include "scratch_files.h"
+#include "shared_test_data.h"
 
 namespace defvol {
 namespace {
@@ -29,23 +32,34 @@ fs::path scratch(const std::string& name) {
 }
 
 /// 2 scenarios x 2 seeds: small_post and cable_frame, each plan a second or two on one thread.
+std::string manifestText(const std::string& extra = "") {
+  return "name: pair\nscenarios:\n  - " + std::string(SCENARIO_DIR) + "/small_post.yaml\n  - " +
+         SCENARIO_DIR + "/cable_frame.yaml\nseeds: [3, 4]\ntime_limit: 60\n" + extra;
+}
+
 fs::path writeManifest(const fs::path& dir, const std::string& extra = "") {
   const fs::path m = dir / "sweep.yaml";
-  std::ofstream(m) << "name: pair\nscenarios:\n  - " << SCENARIO_DIR << "/small_post.yaml\n  - "
-                   << SCENARIO_DIR << "/cable_frame.yaml\nseeds: [3, 4]\ntime_limit: 60\n"
-                   << extra;
+  std::ofstream(m) << manifestText(extra);
   return m;
 }
 
-/// One sweep run once for the tests that read its results (each copies it before changing it).
+/// One sweep, run once per build tree for the tests that read its results (tests/
+/// shared_test_data.h): each test copies it before changing it, and writes only its own scratch.
 class SweepRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = new fs::path(scratch("shared"));
-    manifest_ = new fs::path(writeManifest(*root_));
-    // ctest runs each test in its own process, so this runs once per test: one sweep only.
-    one_ = new CliRun(run("sweep run " + manifest_->string() + " --out " +
-                          (*root_ / "one").string() + " --jobs 1"));
+    const std::string key = test::programKey(DEFVOL_BINARY) + "\n" + manifestText();
+    root_ = new fs::path(test::sharedTestData("cli_sweep_pair", key, [](const fs::path& dir) {
+      const fs::path manifest = writeManifest(dir);
+      const CliRun r =
+          run("sweep run " + manifest.string() + " --out " + (dir / "one").string() + " --jobs 1");
+      std::ofstream(dir / "run_code.txt") << r.code;
+      std::ofstream(dir / "run_output.txt", std::ios::binary) << r.out;
+    }));
+    manifest_ = new fs::path(*root_ / "sweep.yaml");
+    one_ = new CliRun();
+    one_->code = std::stoi("0" + slurp(*root_ / "run_code.txt"));
+    one_->out = slurp(*root_ / "run_output.txt");
   }
   static void TearDownTestSuite() {
     delete one_;
@@ -88,12 +102,13 @@ TEST_F(SweepRun, RunsEveryTaskAndMergesThem) {
 
 // The same tasks in one process or two at a time: the same paths, byte for byte.
 TEST_F(SweepRun, OneOrTwoAtATimeGiveTheSamePaths) {
-  const CliRun two = run("sweep run " + manifest_->string() + " --out " +
-                         (*root_ / "two").string() + " --jobs 2");
+  const fs::path two_dir = scratch("two");
+  const CliRun two =
+      run("sweep run " + manifest_->string() + " --out " + two_dir.string() + " --jobs 2");
   ASSERT_EQ(two.code, 0) << two.out;
   for (int i = 0; i < 4; ++i) {
     const std::string task = "tasks/" + std::to_string(i) + "/path.json";
-    const std::string a = slurp(*root_ / "one" / task), b = slurp(*root_ / "two" / task);
+    const std::string a = slurp(*root_ / "one" / task), b = slurp(two_dir / task);
     EXPECT_FALSE(a.empty()) << task;
     EXPECT_EQ(a, b) << task;
   }
@@ -407,6 +422,40 @@ TEST(CliSweep, ATaskStoppedBySigtermKeepsNothing) {
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(out / "tasks"))
     ++left;
   EXPECT_EQ(left, 0u) << "scratch folders left behind";
+}
+
+// SIGKILL (the OOM killer, a node's reboot) gives a task no chance to clean up: its scratch folder
+// stays. The next task started on the same host removes it once its process is gone, and leaves
+// a live process's scratch and another host's alone.
+TEST(CliSweep, AScratchFolderLeftBySigkillIsRemovedByTheNextTaskOnThisHost) {
+  const fs::path dir = scratch("sigkill");
+  const fs::path manifest = dir / "sweep.yaml";
+  std::ofstream(manifest) << "scenarios: [" << TEST_DATA_DIR << "/scenarios/sealed_goal.yaml, "
+                          << SCENARIO_DIR << "/small_post.yaml]\nseeds: {count: 1}\n"
+                          << "time_limit: 600\n";
+  const fs::path out = dir / "out";
+  const pid_t pid =
+      test::spawn({"sweep", "task", manifest.string(), "--index", "0", "--out", out.string()},
+                  (dir / "task.out").string());
+  ASSERT_GT(pid, 0);
+  const fs::path killed = out / "tasks" / (".0." + hostName() + "." + std::to_string(pid));
+  for (int i = 0; i < 1000 && !fs::exists(killed); ++i)
+    usleep(10000);
+  ASSERT_TRUE(fs::exists(killed)) << slurp(dir / "task.out");
+  kill(pid, SIGKILL);
+  ASSERT_EQ(waitpid(pid, nullptr, 0), pid);
+  ASSERT_TRUE(fs::exists(killed));
+  const fs::path live = out / "tasks" / (".0." + hostName() + "." + std::to_string(getpid()));
+  const fs::path elsewhere = out / "tasks" / (".0.another-host." + std::to_string(pid));
+  fs::create_directories(live);
+  fs::create_directories(elsewhere);
+
+  const CliRun next = run("sweep task " + manifest.string() + " --index 1 --out " + out.string());
+  ASSERT_EQ(next.code, 0) << next.out;
+  EXPECT_FALSE(fs::exists(killed)) << "the killed task's scratch folder stayed";
+  EXPECT_TRUE(fs::exists(live)) << "a running process's scratch folder was removed";
+  EXPECT_TRUE(fs::exists(elsewhere)) << "another host's scratch folder was removed";
+  EXPECT_TRUE(fs::exists(out / "tasks/1/task.json"));
 }
 
 }  // namespace

@@ -141,7 +141,9 @@ TEST(DensePath, MeasuresEqualThoseOfMeasuringEveryState) {
     std::vector<PathState> path = {state(f.lattice, at(0, 0, 0))};
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (int k = 0; k < 300; ++k) {
-      const Eigen::Vector3d d(move(rng), move(rng), move(rng));
+      // One draw at a time (arguments' order is the compiler's), z first as GCC drew them.
+      const double dz = move(rng), dy = move(rng), dx = move(rng);
+      const Eigen::Vector3d d(dx, dy, dz);
       p += 0.9 * bound * d.normalized();
       p.z() = std::clamp(p.z(), -0.4, 0.3);
       path.push_back(state(f.lattice, at(p.x(), p.y(), p.z())));

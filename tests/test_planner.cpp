@@ -107,8 +107,12 @@ TEST(Planner, RecheckFindsAShapeOffEquilibriumAJumpAndAMissingGoal) {
 // pass bent (scenarios/l_hole.yaml). About half a minute in a Release build; the sanitizers
 // make it ten times that, so their build leaves it out.
 TEST(Planner, ThreadsTheLHole) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__)  // GCC's
   GTEST_SKIP() << "too slow under AddressSanitizer";
+#elif defined(__has_feature)  // clang's
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "too slow under AddressSanitizer";
+#endif
 #endif
   const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
   PlannerSettings settings = sc.planner;

@@ -1,16 +1,34 @@
 #!/usr/bin/env bash
 # Fuzzes one reader with libFuzzer (clang, ASan + UBSan), from a seed corpus of the shipped files.
-#   tools/fuzz.sh TARGET SECONDS     TARGET: scenario, mesh, path_json or png
+#   tools/fuzz.sh TARGET SECONDS     TARGET: scenario, mesh, path_json, png, sweep_manifest, ompl_log
 #   tools/fuzz.sh all SECONDS        each target in turn, SECONDS each
 #   tools/fuzz.sh ci                 CI's budget: each target a fixed number of runs from seed 1
 #                                    in a fresh corpus, so the same commit gives the same verdict
 #   FUZZ_SEED=1 tools/fuzz.sh ...    libFuzzer's random seed (default: random)
-# Builds in build/fuzz. The corpus grows in build/fuzz/corpus/TARGET (seeded on first use); a
-# crash is written to build/fuzz/crashes/TARGET/ and the script exits non-zero: make it a file
-# under tests/data/fuzz_regressions/TARGET/ (replayed by the test suite) and fix it.
+# Builds in build/asan, the sanitizer tree tools/test.sh --sanitize shares (tools/build_trees.sh):
+# the libraries are compiled once for both. The corpus grows in build/fuzz/corpus/TARGET (seeded
+# on first use); a crash is written to build/fuzz/crashes/TARGET/ and the script exits non-zero:
+# make it a file under tests/data/fuzz_regressions/TARGET/ (replayed by the test suite) and fix it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source tools/build_trees.sh
+targets=(scenario mesh path_json png sweep_manifest ompl_log)
 target=${1:?usage: tools/fuzz.sh TARGET SECONDS (TARGET: scenario, mesh, path_json, png, sweep_manifest, ompl_log, all, ci)}
+case "$target" in
+  ci) ;;
+  all|scenario|mesh|path_json|png|sweep_manifest|ompl_log) seconds=${2:?usage: tools/fuzz.sh TARGET SECONDS} ;;
+  *) echo "unknown target $target" >&2; exit 2 ;;
+esac
+# One build of every target (they share the libraries) before the runs, which then build nothing.
+if [ -z "${DEFVOL_FUZZ_BUILT:-}" ]; then
+  configure_tree asan
+  if [ "$target" = ci ] || [ "$target" = all ]; then
+    cmake --build build/asan -j"$build_jobs" --target "${targets[@]/#/fuzz_}"
+  else
+    cmake --build build/asan -j"$build_jobs" --target "fuzz_$target"
+  fi
+  export DEFVOL_FUZZ_BUILT=1
+fi
 if [ "$target" = ci ]; then
   rm -rf build/fuzz/ci_corpus
   # About a minute each here (mesh runs are slow: assimp sets up every importer per file).
@@ -20,17 +38,10 @@ if [ "$target" = ci ]; then
   done
   exit 0
 fi
-seconds=${2:?usage: tools/fuzz.sh TARGET SECONDS}
 if [ "$target" = all ]; then
-  for t in scenario mesh path_json png sweep_manifest ompl_log; do "$0" "$t" "$seconds"; done
+  for t in "${targets[@]}"; do "$0" "$t" "$seconds"; done
   exit 0
 fi
-case "$target" in scenario|mesh|path_json|png|sweep_manifest|ompl_log) ;; *) echo "unknown target $target" >&2; exit 2;; esac
-
-jobs=$(nproc 2>/dev/null || echo 2)
-CXX=clang++ CC=clang cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEFVOL_FUZZ=ON \
-  -DDEFVOL_BUILD_TESTS=OFF -DDEFVOL_BUILD_BENCHMARKS=OFF > /dev/null
-cmake --build build/fuzz -j"$jobs" --target "fuzz_$target"
 
 corpus=${FUZZ_CORPUS:-build/fuzz/corpus}/$target
 crashes=build/fuzz/crashes/$target
@@ -62,6 +73,6 @@ export LSAN_OPTIONS="suppressions=$PWD/tools/lsan_suppressions.txt"
 budget=(-max_total_time="$seconds")
 [ -n "${FUZZ_RUNS:-}" ] && budget=(-runs="$FUZZ_RUNS")
 echo "fuzzing $target: ${budget[*]} (corpus $corpus, $(ls "$corpus" | wc -l) files)"
-build/fuzz/bin/fuzz_"$target" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
+build/asan/bin/fuzz_"$target" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
   -max_len=65536 -print_final_stats=1 -seed="${FUZZ_SEED:-0}" -artifact_prefix="$crashes/" \
   "$corpus"

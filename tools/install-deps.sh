@@ -9,8 +9,8 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 
 packages=(
-  # toolchain
-  build-essential cmake pkg-config clang-format
+  # toolchain; Ninja and ccache for every build tree (tools/build_trees.sh)
+  build-essential cmake pkg-config clang-format ninja-build ccache
   # numerics and collision
   libeigen3-dev libspectra-dev libbullet-dev
   # planning: OMPL 1.5.2 and the boost dev packages its CMake config requires

@@ -29,8 +29,8 @@ PlannerSettings planSettings(const Scenario& sc, std::optional<std::uint64_t> se
                              const std::optional<std::string>& algorithm) {
   PlannerSettings s = sc.planner;
   if (seed) {
-    if (*seed < 1 || *seed > kMaxSeed)
-      throw py::value_error("seed: a whole number from 1 to 2^62, got " + std::to_string(*seed));
+    if (!validSeed(*seed))
+      throw py::value_error(std::string("seed: ") + kSeedRule + ", got " + std::to_string(*seed));
     s.seed = *seed;
   }
   if (time_limit) {

@@ -53,8 +53,14 @@ def test_read_path_gives_the_same_arrays(cli_plan, py_plan):
 
 
 def test_bad_arguments_raise(small_post):
-    with pytest.raises(ValueError, match="seed"):
+    # One rule for seeds, as on the command line and in YAML: 1 to 2^62.
+    rule = r"seed: a whole number from 1 to 4611686018427387904 \(2\^62\)"
+    with pytest.raises(ValueError, match=rule):
         defvol.plan(small_post, seed=0)
+    with pytest.raises(ValueError, match=rule + ", got 4611686018427387905"):
+        defvol.plan(small_post, seed=2**62 + 1)
+    with pytest.raises(TypeError):
+        defvol.plan(small_post, seed=-1)
     with pytest.raises(ValueError, match="time_limit"):
         defvol.plan(small_post, time_limit=-1)
     with pytest.raises(ValueError, match="algorithm: unknown planner 'astar'"):
