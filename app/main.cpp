@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
-#include <iostream>
 #include <new>
 #include <thread>
 #include <utility>
@@ -42,10 +41,13 @@ void addThreadsOption(CLI::App& cmd, int& threads) {
 /// Whether everything printed reached standard output; a full disk or a closed pipe is an error
 /// to say (a result the caller never got is not a success).
 bool stdoutWritten() {
+  // A flush that already failed (std::endl flushes: CLI11's --version) left its reason in errno.
+  const bool failed_before = std::ferror(stdout) != 0;
+  const int reason_before = errno;
   errno = 0;
   if (std::fflush(stdout) == 0 && !std::ferror(stdout))
     return true;
-  const int why = errno;
+  const int why = errno != 0 ? errno : failed_before ? reason_before : 0;
   badInput(std::string("cannot write to standard output: ") +
            (why != 0 ? std::strerror(why) : "write error") +
            "; send it to a file or a device with room");
@@ -55,7 +57,8 @@ bool stdoutWritten() {
 /// Help and the version, printed by CLI11 on std::cout, are output like any other: a user who
 /// asked for them and got nothing must hear why.
 int helpWritten(int code) {
-  std::cout.flush();  // through stdout's buffer (synchronised with stdio), checked below
+  // std::cout is synchronised with stdio: its text is in stdout's buffer, flushed here, so the
+  // write error and its errno are seen once, by stdoutWritten.
   return stdoutWritten() ? code : 2;
 }
 

@@ -20,6 +20,17 @@ std::string formatBound(double v) {
 
 }  // namespace
 
+CLI::Validator finiteNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::optional<double> v = parseNumber(text);
+        if (v && std::isfinite(*v))
+          return {};
+        return "expected a finite number, got '" + text + "'";
+      },
+      "NUMBER");
+}
+
 CLI::Validator finiteRange(double lo, double hi) {
   return CLI::Validator(
       [lo, hi](std::string& text) -> std::string {

@@ -9,6 +9,9 @@
 
 namespace defvol::app {
 
+/// Any finite number ("nan", "inf" and "1e999" refused; the option's own checks do the rest).
+CLI::Validator finiteNumber();
+
 /// A finite number in [lo, hi] ("nan", "inf" and "1e999" refused).
 CLI::Validator finiteRange(double lo, double hi);
 

@@ -4,6 +4,7 @@
 #include <optional>
 #include <sstream>
 
+#include "app/option_checks.h"
 #include "core/parse_number.h"
 #include "core/units.h"
 
@@ -23,14 +24,14 @@ void PipeOptions::add(CLI::App& cmd) {
       cmd.add_option("--spacing", spacing, "rest spring lengths lx,ly,lz [m] (instead of --size)");
   auto* e = cmd.add_option("-E,--youngs-modulus", youngs_modulus, "Young's modulus E [Pa]")
                 ->capture_default_str()
-                ->check(CLI::Number);
+                ->check(finiteNumber());
   auto* nu = cmd.add_option("--nu,--poisson-ratio", poisson_ratio, "Poisson's ratio, -1 < nu < 0.5")
                  ->capture_default_str()
-                 ->check(CLI::Number);
+                 ->check(finiteNumber());
   auto* l =
       cmd.add_option("--lambda", lambda, "first Lame constant [Pa] (with --mu, replaces E, nu)")
-          ->check(CLI::Number);
-  auto* m = cmd.add_option("--mu", mu, "shear modulus [Pa] (with --lambda)")->check(CLI::Number);
+          ->check(finiteNumber());
+  auto* m = cmd.add_option("--mu", mu, "shear modulus [Pa] (with --lambda)")->check(finiteNumber());
   l->needs(m);
   m->needs(l);
   l->excludes(e)->excludes(nu);
@@ -38,7 +39,8 @@ void PipeOptions::add(CLI::App& cmd) {
   size_option->excludes(spacing_option);
   cmd.add_option("--zeta", zeta,
                  "cos^2 threshold of the extra bending energy (Eq. 11), 0 <= zeta < 1")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteNumber());
   cmd.add_option("--model", model,
                  "springs; paper: the paper's angular springs and Eq. 11 as printed; or fem: "
                  "finite elements over the lattice's hull (README \"Model\")")
@@ -52,13 +54,16 @@ void PipeOptions::add(CLI::App& cmd) {
       ->capture_default_str();
   cmd.add_option("--tolerance", tolerance,
                  "stop when the largest force on a free mass is below tolerance x force scale")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteNumber());
   cmd.add_option("--max-iterations", max_iterations, "iteration cap (0: newton 200, cg 50000)")
       ->capture_default_str();
   cmd.add_option("--strain-limit", strain_limit, "elastic limit on |l - l0| / l0")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteNumber());
   cmd.add_option("--curvature-limit", curvature_limit, "limit on |cos angle| / (la + lb) [1/m]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteNumber());
   cmd.callback([this, l] { lame_given = l->count() > 0; });
 }
 

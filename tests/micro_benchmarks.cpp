@@ -8,9 +8,9 @@
 
 #include "sim/energy.h"
 #include "sim/initial_guess.h"
-#include "sim/shape_solver.h"
 #include "sim/reduced_hessian.h"
 #include "sim/shape_checks.h"
+#include "sim/shape_solver.h"
 #include "sim/skyline_ldlt.h"
 
 namespace defvol {

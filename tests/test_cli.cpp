@@ -1010,7 +1010,7 @@ TEST(Cli, HostileInputsEndInOneLineAndExit2NeverAnAbortOrAHang) {
             "a seed is a whole number from 1"},
            {"minimize -E 1e200", "divide Young's modulus"},
            {"minimize -E 1e-310", "too soft for double precision"},
-           {"minimize --nu ''", "--nu: Failed parsing"},
+           {"minimize --nu ''", "--nu: expected a finite number, got ''"},
            {"minimize --size 1,0.1,0.1 --spacing 0.1,0.1,0.1", "--size excludes --spacing"},
            {"minimize --constraint 1e300,0,0,0,0", "over a thousand times the object's length"},
            {"minimize --constraint 0.8,0,0,1e12,0", "theta is 1e+12 degrees"},

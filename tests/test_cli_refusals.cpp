@@ -42,16 +42,16 @@ TEST(CliRefusals, CompareRefusesNumbersThatAreNotFinite) {
   EXPECT_EQ(fine.code, 0) << fine.out;
 }
 
-// The material, solver and limit options of minimize and bench minimize: no NaN reaches the model.
-TEST(CliRefusals, PipeOptionsRefuseNan) {
+// The material, solver and limit options of minimize and bench minimize: no NaN reaches the model
+// (bench minimize checks no limits, and took `--strain-limit nan` without a word).
+TEST(CliRefusals, PipeOptionsRefuseNumbersThatAreNotFinite) {
   for (const std::string verb : {"minimize", "bench minimize --no-scaling --cases 1"}) {
     for (const char* option :
          {"-E", "--nu", "--zeta", "--tolerance", "--strain-limit", "--curvature-limit"}) {
-      const CliRun r = run(verb + " " + option + " nan");
-      EXPECT_EQ(r.code, 2) << verb << " " << option << "\n" << r.out;
-      EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << verb << " " << option << "\n"
-                                                                 << r.out;
+      for (const char* value : {"nan", "inf"})
+        expectRefused(verb + " " + option + " " + value, "expected a finite number, got '");
     }
+    expectRefused(verb + " --lambda nan --mu 1e6", "--lambda: expected a finite number");
   }
 }
 

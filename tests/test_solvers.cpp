@@ -9,8 +9,8 @@
 #include "sim/energy.h"
 #include "sim/equilibrium_check.h"
 #include "sim/initial_guess.h"
-#include "sim/shape_solver.h"
 #include "sim/pipe_constraint.h"
+#include "sim/shape_solver.h"
 #include "sim/spring_terms.h"
 
 namespace defvol {
