@@ -1,14 +1,15 @@
 # libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link) where the fuzz targets read
-# input: core/, scenario/ and output/ whole, and the files of sim/ and render/ that parse or
-# check what a file says (meshes, materials, lattices, constraints; PNGs). The fuzzer is guided by
+# input: core/ and scenario/ whole, and the files of sim/, render/ and output/ that parse or check
+# what a file says (meshes, materials, lattices, constraints; PNGs; path.json and OMPL logs). The fuzzer is guided by
 # the branches of that code; a fault anywhere else it reaches is still caught, since ASan and
 # UBSan instrument everything.
 #
 # Not the physics and the planner: the instrumentation calls a hook at every comparison, and
 # the same tree builds the sanitizer tests (tools/build_trees.sh), whose planning tests ran 3.2x
-# longer with it (PlannerThreads.SameBytesForOneTwoAndFourThreads: 167 s against 52 s).
+# longer with it (PlannerThreads.SameBytesForOneTwoAndFourThreads: 167 s against 52 s; 70 s
+# with all of output/ instrumented, whose dense path the planning tests measure).
 set(_defvol_fuzz_coverage -fsanitize=fuzzer-no-link)
-foreach(target defvol_core defvol_scenario defvol_output)
+foreach(target defvol_core defvol_scenario)
   target_compile_options(${target} PRIVATE ${_defvol_fuzz_coverage})
 endforeach()
 set(_sim_readers lattice.cpp material.cpp mesh_frame.cpp mesh_import.cpp pipe_constraint.cpp)
@@ -17,4 +18,8 @@ set_source_files_properties(${_sim_readers} DIRECTORY ${PROJECT_SOURCE_DIR}/sim
                             PROPERTIES COMPILE_OPTIONS ${_defvol_fuzz_coverage})
 set_source_files_properties(${PROJECT_SOURCE_DIR}/render/png_io.cpp
                             DIRECTORY ${PROJECT_SOURCE_DIR}/render
+                            PROPERTIES COMPILE_OPTIONS ${_defvol_fuzz_coverage})
+set(_output_readers json_file.cpp ompl_log.cpp path_file.cpp)
+list(TRANSFORM _output_readers PREPEND ${PROJECT_SOURCE_DIR}/output/)
+set_source_files_properties(${_output_readers} DIRECTORY ${PROJECT_SOURCE_DIR}/output
                             PROPERTIES COMPILE_OPTIONS ${_defvol_fuzz_coverage})

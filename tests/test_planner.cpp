@@ -143,32 +143,49 @@ TEST(Planner, SameSeedSameBytesDifferentSeedRuns) {
 }
 
 // Edge checks on worker threads change the time, never the plan: the same path.json bytes for
-// one, two and four threads, on a free pipe (small_post) and an anchored cable (cable_frame).
-// The name matches tools/test.sh --tsan, which runs these under ThreadSanitizer.
-TEST(PlannerThreads, SameBytesForOneTwoAndFourThreads) {
-  for (const char* name : {"small_post.yaml", "cable_frame.yaml"}) {
-    SCOPED_TRACE(name);
-    const Scenario sc = load(std::string(SCENARIO_DIR) + "/" + name);
-    PlannerSettings settings = generous(sc.planner);
-    const PlanResult one = planScenario(sc, settings);
-    ASSERT_EQ(one.report.status, PlanStatus::kSolved) << one.report.message;
-    const std::string bytes = pathJson(sc, settings, one).dump();
-    for (int threads : {2, 4}) {
-      settings.threads = threads;
-      const PlanResult r = planScenario(sc, settings);
-      EXPECT_EQ(r.report.stats.threads, threads);
-      EXPECT_EQ(r.report.nodes, one.report.nodes);
-      EXPECT_EQ(r.report.edges, one.report.edges);
-      // Edges checked ahead and dropped are counted apart, so the verdicts are one thread's.
-      EXPECT_EQ(r.report.stats.edges_tried, one.report.stats.edges_tried);
-      EXPECT_EQ(r.report.stats.edges_valid, one.report.stats.edges_valid);
-      EXPECT_EQ(r.report.stats.edges_rejected, one.report.stats.edges_rejected);
-      EXPECT_EQ(pathJson(sc, settings, r).dump(), bytes) << threads << " threads";
-    }
-    if (std::string(name) == "small_post.yaml")
-      expectPathHoldsUp(sc, planScenario(sc, settings));
+// one, two and four threads, on a free pipe (small_post) and an anchored cable (cable_frame), one
+// test each so that ctest -j runs them side by side. cable_frame plans with seed 3, which solves
+// in 0.7 s (Release): its own seed 1 took 4.2 s, and this test ran 5 minutes under ASan. It is
+// about thread counts, not a hard plan. The name matches tools/test.sh --tsan, which runs these
+// under ThreadSanitizer.
+struct ThreadsCase {
+  const char* scenario;
+  std::uint64_t seed;  ///< 0: the scenario's
+};
+
+class PlannerThreads : public ::testing::TestWithParam<ThreadsCase> {};
+
+TEST_P(PlannerThreads, SameBytesForOneTwoAndFourThreads) {
+  const std::string name = GetParam().scenario;
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/" + name + ".yaml");
+  PlannerSettings settings = generous(sc.planner);
+  if (GetParam().seed != 0)
+    settings.seed = GetParam().seed;
+  const PlanResult one = planScenario(sc, settings);
+  ASSERT_EQ(one.report.status, PlanStatus::kSolved) << one.report.message;
+  const std::string bytes = pathJson(sc, settings, one).dump();
+  for (int threads : {2, 4}) {
+    settings.threads = threads;
+    const PlanResult r = planScenario(sc, settings);
+    EXPECT_EQ(r.report.stats.threads, threads);
+    EXPECT_EQ(r.report.nodes, one.report.nodes);
+    EXPECT_EQ(r.report.edges, one.report.edges);
+    // Edges checked ahead and dropped are counted apart, so the verdicts are one thread's.
+    EXPECT_EQ(r.report.stats.edges_tried, one.report.stats.edges_tried);
+    EXPECT_EQ(r.report.stats.edges_valid, one.report.stats.edges_valid);
+    EXPECT_EQ(r.report.stats.edges_rejected, one.report.stats.edges_rejected);
+    EXPECT_EQ(pathJson(sc, settings, r).dump(), bytes) << threads << " threads";
+    if (threads == 4)
+      expectPathHoldsUp(sc, r);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, PlannerThreads,
+                         ::testing::Values(ThreadsCase{"small_post", 0},
+                                           ThreadsCase{"cable_frame", 3}),
+                         [](const ::testing::TestParamInfo<ThreadsCase>& info) {
+                           return std::string(info.param.scenario);
+                         });
 
 // Every OMPL planner plans through the same space, sampler, validity checker and continuation
 // validator: each one's path holds up from scratch, and its seed alone decides the path (two runs

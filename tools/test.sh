@@ -44,7 +44,7 @@ case "${1:-}" in
     configure_tree tsan
     cmake --build build/tsan -j"$build_jobs" --target defvol_planning_tests defvol_render_tests
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
-    run_ctest tsan -j1 -L "planning|render" \
+    run_ctest tsan -j"$build_jobs" -L "planning|render" \
       -R "PlannerThreads|OrderedSpeculationThreads|OrderedPngWriter"
     ;;
   --slurm)
