@@ -45,5 +45,7 @@ slowest_tests() {
   echo "ten slowest tests ($1):"
   grep -E 'Test +#[0-9]+: ' "$1" |
     sed -E 's/.*Test +#[0-9]+: ([^ ]+) .* ([0-9]+\.[0-9]+) sec.*/\2 \1/' |
-    sort -rn | head -10 | awk '{printf "  %8.2f s  %s\n", $1, $2}'
+    sort -rn | awk 'NR <= 10 { printf "  %8.2f s  %s\n", $1, $2 }'
+  # (awk reads to the end: `head` would close the pipe early, and under pipefail sort's SIGPIPE
+  # failed the run)
 }
