@@ -11,12 +11,12 @@
 
 #include "app/commands.h"
 #include "app/pipe_options.h"
+#include "body/initial_guess.h"
 #include "core/external_program.h"
 #include "core/units.h"
 #include "output/calculix_reference.h"
 #include "output/json_file.h"
-#include "sim/initial_guess.h"
-#include "sim/shape_solver.h"
+#include "solve/shape_solver.h"
 
 namespace defvol::app {
 

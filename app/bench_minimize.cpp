@@ -12,9 +12,9 @@
 
 #include "app/commands.h"
 #include "app/pipe_options.h"
+#include "body/initial_guess.h"
 #include "core/units.h"
 #include "output/json_file.h"
-#include "sim/initial_guess.h"
 
 namespace defvol::app {
 

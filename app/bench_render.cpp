@@ -12,6 +12,7 @@
 
 #include "app/commands.h"
 #include "app/render_options.h"
+#include "body/initial_guess.h"
 #include "core/stopwatch.h"
 #include "output/render_pipeline.h"
 #include "output/render_scene.h"
@@ -19,8 +20,7 @@
 #include "render/png_io.h"
 #include "render/scene_renderer.h"
 #include "scenario/scenario_loader.h"
-#include "sim/initial_guess.h"
-#include "sim/shape_solver.h"
+#include "solve/shape_solver.h"
 
 namespace defvol::app {
 
@@ -172,7 +172,7 @@ int runBenchRender(const BenchRenderOptions& o) {
   render::SceneRenderer& renderer = *made.value();
   const std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
   renderer.setObstacles(obstacles);
-  renderer.setLattice(lattice);
+  renderer.setBody(bodyGrid(lattice));
   const render::View view = sceneView(sc, obstacles, states, o.width, o.height);
 
   fmt::print("bench render {}: {}x{}, {}x MSAA, shadows {}, {} frames\n", sc.name, o.width,
@@ -183,7 +183,7 @@ int runBenchRender(const BenchRenderOptions& o) {
   const Stopwatch warmup_watch;
   for (int i = 0; i < 3; ++i) {
     render::LatticeDrawing d;
-    d.X = states[size_t(i) % states.size()];
+    setDrawnShape(lattice, states[size_t(i) % states.size()], view.strain_range, d);
     (void)renderer.render(view, {d});
   }
   const double warmup = warmup_watch.seconds();
@@ -194,7 +194,7 @@ int runBenchRender(const BenchRenderOptions& o) {
   const double cpu = processCpuSeconds();
   const Stopwatch watch;
   for (int f = 0; f < o.frames; ++f) {
-    drawing[0].X = states[size_t(f) % states.size()];
+    setDrawnShape(lattice, states[size_t(f) % states.size()], view.strain_range, drawing[0]);
     renderer.render(view, drawing, image);
     draw += renderer.lastTimings().draw;
     readback += renderer.lastTimings().readback;

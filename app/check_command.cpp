@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "body/initial_guess.h"
 #include "output/equilibrium_json.h"
 #include "output/json_file.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
-#include "sim/configuration_check.h"
-#include "sim/initial_guess.h"
+#include "solve/configuration_check.h"
 
 namespace defvol::app {
 
@@ -132,7 +132,7 @@ nlohmann::json printMeshFrames(const Scenario& sc) {
 std::vector<Checked> checkAll(const Scenario& sc, const Lattice& lattice) {
   CollisionWorld world;
   addObstacles(sc, world);
-  world.setLattice(lattice);
+  world.setBody(lattice.cells(), lattice.rest());
   ShapeSolver solver(lattice, SolverSettings{});
   std::vector<Checked> checked;
   if (sc.kind == Scenario::Kind::kPlan) {

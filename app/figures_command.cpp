@@ -8,13 +8,13 @@
 #include "app/commands.h"
 #include "app/interrupt.h"
 #include "app/render_options.h"
+#include "body/initial_guess.h"
 #include "core/stopwatch.h"
 #include "output/figures.h"
 #include "output/path_file.h"
 #include "render/png_io.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
-#include "sim/initial_guess.h"
 
 namespace defvol::app {
 

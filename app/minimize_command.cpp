@@ -10,7 +10,7 @@
 #include "core/units.h"
 #include "output/json_file.h"
 #include "output/minimize_json.h"
-#include "sim/pipe_minimization.h"
+#include "solve/pipe_minimization.h"
 
 namespace defvol::app {
 

@@ -5,10 +5,10 @@
 #include <array>
 #include <string>
 
-#include "sim/lattice.h"
-#include "sim/pipe_constraint.h"
-#include "sim/shape_checks.h"
-#include "sim/shape_solver.h"
+#include "body/lattice.h"
+#include "body/pipe_constraint.h"
+#include "solve/shape_checks.h"
+#include "solve/shape_solver.h"
 
 namespace defvol::app {
 

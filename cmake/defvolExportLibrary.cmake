@@ -2,7 +2,7 @@
 #
 # Makes a module's library installable: the alias and export name defvol::MODULE (the same name
 # in-tree and for find_package(defvol) consumers), the include root (the source tree when
-# building, include/defvol when installed, so #include "sim/lattice.h" reads the same in both),
+# building, include/defvol when installed, so #include "body/lattice.h" reads the same in both),
 # the library in the export set defvolTargets, and the module's headers under
 # include/defvol/MODULE/. PRIVATE_HEADERS are left out: they include third-party headers that are
 # not on the library's interface (Bullet's, OpenGL's), and only the module's own .cpp files use them.

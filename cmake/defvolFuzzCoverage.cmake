@@ -1,5 +1,5 @@
 # libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link) where the fuzz targets read
-# input: core/ and scenario/ whole, and the files of sim/, render/ and output/ that parse or check
+# input: core/ and scenario/ whole, and the files of body/, geometry/, render/ and output/ that parse or check
 # what a file says (meshes, materials, lattices, constraints; PNGs; path.json and OMPL logs). The fuzzer is guided by
 # the branches of that code; a fault anywhere else it reaches is still caught, since ASan and
 # UBSan instrument everything.
@@ -12,9 +12,13 @@ set(_defvol_fuzz_coverage -fsanitize=fuzzer-no-link)
 foreach(target defvol_core defvol_scenario)
   target_compile_options(${target} PRIVATE ${_defvol_fuzz_coverage})
 endforeach()
-set(_sim_readers lattice.cpp material.cpp mesh_frame.cpp mesh_import.cpp pipe_constraint.cpp)
-list(TRANSFORM _sim_readers PREPEND ${PROJECT_SOURCE_DIR}/sim/)
-set_source_files_properties(${_sim_readers} DIRECTORY ${PROJECT_SOURCE_DIR}/sim
+set(_body_readers lattice.cpp material.cpp pipe_constraint.cpp)
+list(TRANSFORM _body_readers PREPEND ${PROJECT_SOURCE_DIR}/body/)
+set_source_files_properties(${_body_readers} DIRECTORY ${PROJECT_SOURCE_DIR}/body
+                            PROPERTIES COMPILE_OPTIONS ${_defvol_fuzz_coverage})
+set(_geometry_readers mesh_frame.cpp mesh_import.cpp)
+list(TRANSFORM _geometry_readers PREPEND ${PROJECT_SOURCE_DIR}/geometry/)
+set_source_files_properties(${_geometry_readers} DIRECTORY ${PROJECT_SOURCE_DIR}/geometry
                             PROPERTIES COMPILE_OPTIONS ${_defvol_fuzz_coverage})
 set_source_files_properties(${PROJECT_SOURCE_DIR}/render/png_io.cpp
                             DIRECTORY ${PROJECT_SOURCE_DIR}/render

@@ -7,8 +7,8 @@ include(GNUInstallDirs)
 set(DEFVOL_INSTALL_BINDIR "bin")
 set(DEFVOL_INSTALL_DATADIR "share/defvol")
 
-# The module folders (core/, sim/, ...) go under include/defvol/, and include/defvol is on the
-# exported targets' include path: a consumer writes #include "sim/lattice.h" as the code does,
+# The module folders (core/, body/, ...) go under include/defvol/, and include/defvol is on the
+# exported targets' include path: a consumer writes #include "body/lattice.h" as the code does,
 # and our generic folder names (core/, output/) do not land in include/ beside other projects'.
 set(DEFVOL_INSTALL_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}/defvol")
 set(DEFVOL_INSTALL_LIBDIR "${CMAKE_INSTALL_LIBDIR}")

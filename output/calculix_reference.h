@@ -8,9 +8,9 @@
 #include <array>
 #include <string>
 
+#include "body/material.h"
+#include "body/pipe_constraint.h"
 #include "core/result.h"
-#include "sim/material.h"
-#include "sim/pipe_constraint.h"
 
 namespace defvol {
 

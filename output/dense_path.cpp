@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "planning/configuration.h"
-#include "sim/shape_solver.h"
+#include "solve/shape_solver.h"
 
 namespace defvol {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "body/lattice.h"
 #include "core/result.h"
 #include "planning/local_planner.h"
-#include "sim/lattice.h"
 
 namespace defvol {
 

@@ -2,7 +2,7 @@
 // A shape's checks as `check --json` and `minimize --json` both write them, under one set of keys.
 #include <nlohmann/json.hpp>
 
-#include "sim/equilibrium_check.h"
+#include "solve/equilibrium_check.h"
 
 namespace defvol {
 

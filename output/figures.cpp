@@ -8,8 +8,8 @@
 #include "output/render_scene.h"
 #include "render/lattice_surface.h"
 #include "scenario/scenario_world.h"
-#include "sim/shape_checks.h"
-#include "sim/shape_solver.h"
+#include "solve/shape_checks.h"
+#include "solve/shape_solver.h"
 
 namespace defvol {
 

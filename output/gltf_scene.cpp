@@ -3,7 +3,7 @@
 #include "output/render_scene.h"
 #include "render/colour_map.h"
 #include "render/lattice_surface.h"
-#include "sim/shape_checks.h"
+#include "solve/shape_checks.h"
 
 namespace defvol {
 
@@ -31,7 +31,7 @@ GltfScene pathGltfScene(const Scenario& sc, const Lattice& lattice,
   for (size_t i = 0; i < drawn.size(); ++i)
     scene.obstacles.push_back(
         {sc.obstacles[i].name, drawn[i].mesh, drawn[i].colour, drawn[i].opacity});
-  const render::LatticeSurface surface = render::latticeSurface(lattice);
+  const render::LatticeSurface surface = render::latticeSurface(bodyGrid(lattice));
   GltfSurfaceFrames& f = scene.surface;
   f.F = surface.F;
   f.colour = render::LatticeDrawing{}.colour;

@@ -3,7 +3,7 @@
 // solve and every check of one pipe shape. The Python module's minimize() reports the same keys.
 #include <nlohmann/json.hpp>
 
-#include "sim/pipe_minimization.h"
+#include "solve/pipe_minimization.h"
 
 namespace defvol {
 

@@ -59,7 +59,8 @@ namespace {
 /// The panels style: one panel per state, all with one camera framed on every state, laid out
 /// in what the legend (a column on the right) and the caption (a band along the bottom) leave.
 render::Image drawPanels(render::SceneRenderer& renderer, const Scenario& sc,
-                         const FigureSpec& spec, render::View view, int font) {
+                         const Lattice& lattice, const FigureSpec& spec, render::View view,
+                         int font) {
   const Eigen::AlignedBox3d bounds = view.bounds;
   // The content's on-screen aspect, from a camera framed on it at the figure's aspect.
   const render::Projection proj(view.camera, spec.width, spec.height, bounds);
@@ -90,7 +91,7 @@ render::Image drawPanels(render::SceneRenderer& renderer, const Scenario& sc,
   std::vector<std::string> labels;
   for (const FigureState& s : spec.states) {
     render::LatticeDrawing d;
-    d.X = s.X;
+    setDrawnShape(lattice, s.X, view.strain_range, d);
     panels.push_back(renderer.render(view, {d}));
     if (panels.back().empty())
       return {};
@@ -110,7 +111,7 @@ render::Image drawOverlay(render::SceneRenderer& renderer, const Lattice& lattic
   std::vector<render::LatticeDrawing> drawings;
   for (int i = 0; i < n; ++i) {
     render::LatticeDrawing d;
-    d.X = spec.states[size_t(i)].X;
+    setDrawnShape(lattice, spec.states[size_t(i)].X, view.strain_range, d);
     // Earlier states fainter: opacity from 0.22 up to 1 for the last.
     const double t = n > 1 ? double(i) / (n - 1) : 1.0;
     d.opacity = static_cast<float>(i == n - 1 ? 1.0 : 0.22 + 0.5 * t);
@@ -138,7 +139,7 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
   std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
   obstacles.insert(obstacles.end(), spec.marks.begin(), spec.marks.end());
   renderer.setObstacles(obstacles);
-  renderer.setLattice(lattice);
+  renderer.setBody(bodyGrid(lattice));
   std::vector<Positions> all;
   for (const FigureState& s : spec.states)
     all.push_back(s.X);
@@ -147,7 +148,7 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
   view.strain_range = spec.strain_range;
   render::Image figure =
       spec.style == RenderOptions::SnapshotStyle::kPanels && spec.states.size() > 1
-          ? drawPanels(renderer, sc, spec, view, font)
+          ? drawPanels(renderer, sc, lattice, spec, view, font)
           : drawOverlay(renderer, lattice, spec, view, font);
   if (figure.empty())
     return {};
@@ -187,7 +188,7 @@ int encoderThreads(int asked) {
 Status drawFrame(render::SceneRenderer& renderer, const render::View& view,
                  std::vector<render::LatticeDrawing>& drawing, const Positions& X,
                  const FramesSpec& spec, const Lattice& lattice, render::Image& image) {
-  drawing[0].X = X;
+  setDrawnShape(lattice, X, view.strain_range, drawing[0]);
   renderer.render(view, drawing, image);
   if (image.empty())
     return Error{renderer.lastError()};
@@ -206,7 +207,7 @@ Status drawAndQueueFrames(render::SceneRenderer& renderer, const Scenario& sc,
                           const FramesSpec& spec, const fs::path& dir) {
   const std::vector<render::SceneObstacle> obstacles = sceneObstacles(sc);
   renderer.setObstacles(obstacles);
-  renderer.setLattice(lattice);
+  renderer.setBody(bodyGrid(lattice));
   render::View view = sceneView(sc, obstacles, frames, spec.width, spec.height);
   view.strain_range = spec.strain_range;
   render::OrderedPngWriter writer(encoderThreads(spec.encoder_threads), spec.png);

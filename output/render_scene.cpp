@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/units.h"
+#include "solve/shape_checks.h"
 
 namespace defvol {
 
@@ -109,6 +110,19 @@ render::CameraView sceneCamera(const Scenario& sc, const Eigen::AlignedBox3d& bo
     return c;
   }
   return render::frameBox(bounds, aspect, -62.0 * kDegree, 28.0 * kDegree, 35.0 * kDegree, 0.86);
+}
+
+render::BodyGrid bodyGrid(const Lattice& lattice) {
+  return {{lattice.nx(), lattice.ny(), lattice.nz()}, lattice.rest()};
+}
+
+void setDrawnShape(const Lattice& lattice, const Positions& X, double strain_range,
+                   render::LatticeDrawing& drawing) {
+  drawing.X = X;
+  if (strain_range > 0.0)
+    drawing.values = massStrain(lattice, X);
+  else
+    drawing.values.resize(0);
 }
 
 std::vector<render::SceneObstacle> constraintMarks(const Lattice& lattice, const ShapeCase& shape) {

@@ -41,6 +41,14 @@ render::View sceneView(const Scenario& scenario, const std::vector<render::Scene
 ///   X  #N by 3 positions of the shape (the held masses' targets)
 std::vector<render::SceneObstacle> constraintMarks(const Lattice& lattice, const ShapeCase& shape);
 
+/// The lattice as the renderer sees it: its grid and rest positions.
+render::BodyGrid bodyGrid(const Lattice& lattice);
+
+/// Sets what one drawn state shows: X (#N by 3, world) and, when the view colours strain
+/// (strain_range > 0), the signed strain at each mass (solve/shape_checks.h massStrain).
+void setDrawnShape(const Lattice& lattice, const Positions& X, double strain_range,
+                   render::LatticeDrawing& drawing);
+
 /// Label pixel size for an image of this height.
 int labelFont(int height);
 

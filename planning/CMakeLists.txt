@@ -1,5 +1,5 @@
 # planning/: the quasi-static PRM on OMPL — state space, sampler, validity checker, continuation
-# local planner, deterministic roadmap driver, dense paths and smoothing. Depends on sim/ and
+# local planner, deterministic roadmap driver, dense paths and smoothing. Depends on solve/ (and so body/, geometry/) and
 # OMPL; knows nothing of OpenGL.
 find_package(ompl REQUIRED)  # OMPL 1.5.2 on Debian: variables, not targets; its ompl.pc is broken
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
@@ -30,7 +30,7 @@ add_library(defvol_planning
 )
 include(defvolThirdPartyTargets)  # defvol::ompl
 defvol_export_library(defvol_planning planning)
-target_link_libraries(defvol_planning PUBLIC defvol_sim defvol::ompl Boost::serialization
+target_link_libraries(defvol_planning PUBLIC defvol_solve defvol::ompl Boost::serialization
                                              Boost::filesystem Boost::system Threads::Threads
                                       PRIVATE $<BUILD_INTERFACE:defvol_options>)
 target_compile_options(defvol_planning PRIVATE $<$<CONFIG:Release>:-O3>)

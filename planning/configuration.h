@@ -6,8 +6,8 @@
 #include <array>
 #include <cstdint>
 
-#include "sim/pipe_constraint.h"
-#include "sim/shape_solver.h"
+#include "body/pipe_constraint.h"
+#include "solve/shape_solver.h"
 
 namespace defvol {
 

@@ -15,8 +15,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "body/lattice.h"
 #include "planning/configuration.h"
-#include "sim/lattice.h"
 
 namespace defvol {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/initial_guess.h"
+#include "body/initial_guess.h"
 
 namespace defvol {
 

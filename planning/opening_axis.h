@@ -8,7 +8,7 @@
 // way it runs, so that the sampler can roll the section to match.
 #include <Eigen/Geometry>
 
-#include "sim/collision_world.h"
+#include "geometry/collision_world.h"
 
 namespace defvol {
 

@@ -5,8 +5,8 @@
 
 #include "planning/planning_workers.h"
 #include "planning/words.h"
-#include "sim/configuration_check.h"
-#include "sim/shape_checks.h"
+#include "solve/configuration_check.h"
+#include "solve/shape_checks.h"
 
 namespace defvol {
 

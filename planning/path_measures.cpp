@@ -118,7 +118,7 @@ class SparseClearances {
     std::vector<std::vector<double>> raw(which.size());
     forEach(workers_, ctx_, which.size(), [&](PlanningContext& c, size_t i) {
       const PathState& s = path_[which[i]];
-      c.world().updateLattice(s.shape, s.configuration.pose);
+      c.world().placeBody(s.shape, s.configuration.pose);
       raw[i] = c.world().clearances(up_to);
     });
     for (size_t i = 0; i < which.size(); ++i) {
@@ -221,11 +221,11 @@ std::vector<bool> anchorBase(const PlanningProblem& problem, const Lattice& latt
   face.spacing[0] = 1e-3 * lattice.spacing()[0];
   const Result<Lattice> slab = Lattice::create(face);
   assert(slab.ok() && "a valid lattice's face is a valid lattice");
-  world.setLattice(slab.value());
-  world.updateLattice(slab.value().rest(), *problem.anchor);
+  world.setBody(slab.value().cells(), slab.value().rest());
+  world.placeBody(slab.value().rest(), *problem.anchor);
   const double reach = lattice.spacing()[0] + problem.clearance;
   const std::vector<double> c = world.clearances(2.0 * reach);
-  world.setLattice(lattice);  // the slab goes out of scope
+  world.setBody(lattice.cells(), lattice.rest());  // the slab goes out of scope
   for (size_t o = 0; o < base.size(); ++o)
     base[o] = c[o] <= reach;
   return base;

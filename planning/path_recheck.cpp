@@ -4,7 +4,7 @@
 #include <random>
 
 #include "planning/words.h"
-#include "sim/equilibrium_check.h"
+#include "solve/equilibrium_check.h"
 
 namespace defvol {
 
@@ -70,7 +70,7 @@ PathRecheck recheckPath(const PlanningProblem& problem, CollisionWorld& world, d
     return out;
   }
   const Lattice& lattice = made.value();
-  world.setLattice(lattice);
+  world.setBody(lattice.cells(), lattice.rest());
   ShapeSolver solver(lattice, SolverSettings{});
   std::mt19937 rng(7);  // the same disturbances every time
   for (size_t k = 0; k < path.size(); ++k) {
@@ -82,7 +82,7 @@ PathRecheck recheckPath(const PlanningProblem& problem, CollisionWorld& world, d
     else if (const std::string m = marginality(lattice, solver, problem, s, step_bound, rng);
              !m.empty())
       out.marginal.push_back(state + m);
-    world.updateLattice(s.shape, s.configuration.pose);
+    world.placeBody(s.shape, s.configuration.pose);
     if (world.inCollision(problem.clearance))
       problems.push_back(state +
                          words("nearer an obstacle than the margin ", problem.clearance, " m"));

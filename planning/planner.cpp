@@ -11,6 +11,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "body/initial_guess.h"
 #include "core/stopwatch.h"
 #include "planning/configuration_space.h"
 #include "planning/configuration_validity_checker.h"
@@ -24,8 +25,7 @@
 #include "planning/planning_workers.h"
 #include "planning/search.h"
 #include "planning/workspace_corridor.h"
-#include "sim/configuration_check.h"
-#include "sim/initial_guess.h"
+#include "solve/configuration_check.h"
 
 namespace defvol {
 

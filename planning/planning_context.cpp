@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
+#include "body/initial_guess.h"
 #include "core/stopwatch.h"
-#include "sim/initial_guess.h"
 
 namespace defvol {
 
@@ -84,7 +84,7 @@ PlanningContext::PlanningContext(const Lattice& lattice, const PlanningProblem& 
       solver_(lattice, solverSettings(settings)),
       shapes_(std::make_shared<Shapes>()) {
   step_bound_ = defvol::stepBound(lattice.spacing(), settings.resolution);
-  world_.setLattice(lattice_);
+  world_.setBody(lattice_.cells(), lattice_.rest());
 }
 
 PlanningContext::PlanningContext(const PlanningContext& parent, CollisionWorld& world)
@@ -95,7 +95,7 @@ PlanningContext::PlanningContext(const PlanningContext& parent, CollisionWorld& 
       solver_(parent.lattice_, solverSettings(parent.settings_)),
       step_bound_(parent.step_bound_),
       shapes_(parent.shapes_) {
-  world_.setLattice(lattice_);
+  world_.setBody(lattice_.cells(), lattice_.rest());
 }
 
 Rejection PlanningContext::judge(const SolveResult& r) const {
@@ -164,13 +164,13 @@ bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d&
                                     double margin) {
   ScopedTimer timer(stats.collision_seconds);
   ++stats.collision_checks;
-  world_.updateLattice(X, pose);
+  world_.placeBody(X, pose);
   return !world_.inCollision(margin);
 }
 
 double PlanningContext::clearance(const Positions& X, const Eigen::Isometry3d& pose, double cap) {
   ScopedTimer timer(stats.collision_seconds);
-  world_.updateLattice(X, pose);
+  world_.placeBody(X, pose);
   return world_.obstacleCount() > 0 ? world_.clearance(cap) : cap;
 }
 

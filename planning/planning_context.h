@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
+#include "geometry/collision_world.h"
 #include "planning/configuration.h"
 #include "planning/planning_problem.h"
-#include "sim/collision_world.h"
-#include "sim/shape_checks.h"
-#include "sim/shape_solver.h"
-#include "sim/shape_verdict.h"
+#include "solve/shape_checks.h"
+#include "solve/shape_solver.h"
+#include "solve/shape_verdict.h"
 
 namespace defvol {
 

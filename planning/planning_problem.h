@@ -6,9 +6,9 @@
 #include <optional>
 #include <vector>
 
+#include "body/lattice.h"
 #include "planning/configuration.h"
-#include "sim/lattice.h"
-#include "sim/shape_checks.h"
+#include "solve/shape_checks.h"
 
 namespace defvol {
 

@@ -17,8 +17,8 @@
 #include <optional>
 #include <vector>
 
+#include "geometry/collision_world.h"
 #include "planning/configuration.h"
-#include "sim/collision_world.h"
 
 namespace defvol {
 

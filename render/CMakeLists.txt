@@ -1,5 +1,6 @@
 # render/: headless OpenGL (OSMesa) rendering of scenes, PNG files, image comparison, figures.
-# Depends on sim/ types only (the lattice, triangle meshes); knows nothing of OMPL or scenarios.
+# Depends on geometry/ types only (points, triangle meshes): it draws a plain grid of points with
+# values per point, not the body; knows nothing of OMPL, solvers or scenarios.
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)  # the PNG encoders (ordered_png_writer.h)
 add_library(defvol_render
@@ -23,7 +24,7 @@ include(defvolThirdPartyTargets)  # defvol::osmesa
 if(NOT TARGET defvol::osmesa)
   message(FATAL_ERROR "render/ needs ${DEFVOL_THIRD_PARTY_MISSING}")
 endif()
-target_link_libraries(defvol_render PUBLIC defvol_core defvol_sim Eigen3::Eigen
+target_link_libraries(defvol_render PUBLIC defvol_core defvol_geometry Eigen3::Eigen
                                            Threads::Threads
                                     PRIVATE defvol::osmesa PNG::PNG $<BUILD_INTERFACE:defvol_options>)
 target_compile_options(defvol_render PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -1,16 +1,18 @@
 #include "render/lattice_surface.h"
 
 #include <Eigen/Geometry>
+#include <cassert>
 #include <cmath>
 
 namespace defvol::render {
 
-LatticeSurface latticeSurface(const Lattice& lattice) {
+LatticeSurface latticeSurface(const BodyGrid& body) {
   LatticeSurface s;
-  const int n[3] = {lattice.nx(), lattice.ny(), lattice.nz()};
+  const int* n = body.dims.data();
+  assert(n[0] >= 2 && n[1] >= 2 && n[2] >= 2 && body.rest.rows() == n[0] * n[1] * n[2]);
   std::vector<Eigen::Vector2f> grid;
   std::vector<Eigen::Vector3i> faces;
-  const Positions& rest = lattice.rest();
+  const Points& rest = body.rest;
   for (int axis = 0; axis < 3; ++axis) {
     // The side's two in-plane axes a < b.
     const int a = axis == 0 ? 1 : 0, b = axis == 2 ? 1 : 2;
@@ -22,7 +24,7 @@ LatticeSurface latticeSurface(const Lattice& lattice) {
           ijk[axis] = end ? n[axis] - 1 : 0;
           ijk[a] = u;
           ijk[b] = v;
-          s.mass.push_back(lattice.index(ijk[0], ijk[1], ijk[2]));
+          s.mass.push_back((ijk[0] * n[1] + ijk[1]) * n[2] + ijk[2]);
           grid.emplace_back(static_cast<float>(u), static_cast<float>(v));
         }
       }
@@ -51,7 +53,7 @@ LatticeSurface latticeSurface(const Lattice& lattice) {
   return s;
 }
 
-void surfaceGeometry(const LatticeSurface& s, const Positions& X, Eigen::MatrixX3f& V,
+void surfaceGeometry(const LatticeSurface& s, const Points& X, Eigen::MatrixX3f& V,
                      Eigen::MatrixX3f& N) {
   const Eigen::Index nv = static_cast<Eigen::Index>(s.mass.size());
   V.resize(nv, 3);

@@ -165,13 +165,13 @@ SceneMesh arrowMesh(const Eigen::Vector3d& tail, const Eigen::Vector3d& tip, dou
 }
 
 Eigen::AlignedBox3d sceneBounds(const std::vector<SceneObstacle>& obstacles,
-                                const std::vector<const Positions*>& states) {
+                                const std::vector<const Points*>& states) {
   Eigen::AlignedBox3d box;
   for (const SceneObstacle& o : obstacles) {
     for (Eigen::Index i = 0; i < o.mesh.V.rows(); ++i)
       box.extend(o.mesh.V.row(i).transpose().cast<double>());
   }
-  for (const Positions* X : states) {
+  for (const Points* X : states) {
     for (Eigen::Index i = 0; i < X->rows(); ++i)
       box.extend(X->row(i).transpose());
   }

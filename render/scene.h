@@ -4,8 +4,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "sim/lattice.h"
-#include "sim/triangle_mesh.h"
+#include "geometry/points.h"
+#include "geometry/triangle_mesh.h"
 
 namespace defvol::render {
 
@@ -40,13 +40,16 @@ struct SceneObstacle {
 
 /// One state of the lattice to draw.
 struct LatticeDrawing {
-  Positions X;                                  ///< #N by 3 mass positions, world
+  Points X;  ///< #N by 3 positions of the body's points (BodyGrid), world
+  /// #N values, one per point, coloured when the view has a strain_range (the strain); empty
+  /// when it has none.
+  Eigen::VectorXd values;
   Eigen::Vector3f colour{0.85f, 0.42f, 0.13f};  ///< sRGB 0–1, unless strain colours are on
   float opacity = 1.0f;
 };
 
 /// The bounding box of the obstacles and the given lattice states.
 Eigen::AlignedBox3d sceneBounds(const std::vector<SceneObstacle>& obstacles,
-                                const std::vector<const Positions*>& states);
+                                const std::vector<const Points*>& states);
 
 }  // namespace defvol::render

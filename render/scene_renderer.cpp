@@ -1,6 +1,7 @@
 #include "render/scene_renderer.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <tuple>
@@ -10,7 +11,6 @@
 #include "render/gl_functions.h"
 #include "render/lattice_surface.h"
 #include "render/scene_shaders.h"
-#include "sim/shape_checks.h"
 
 namespace defvol::render {
 
@@ -103,7 +103,7 @@ struct SceneRenderer::Impl {
   };
   std::vector<Obstacle> obstacles;
   GpuMesh ground;
-  const Lattice* lattice = nullptr;
+  bool has_body = false;
   LatticeSurface surface;
   std::vector<GpuMesh> lattice_meshes;  // one per state slot
   std::vector<float> scratch;
@@ -388,9 +388,9 @@ void SceneRenderer::setObstacles(const std::vector<SceneObstacle>& obstacles) {
   }
 }
 
-void SceneRenderer::setLattice(const Lattice& lattice) {
-  impl_->lattice = &lattice;
-  impl_->surface = latticeSurface(lattice);
+void SceneRenderer::setBody(const BodyGrid& body) {
+  impl_->has_body = true;
+  impl_->surface = latticeSurface(body);
   for (GpuMesh& m : impl_->lattice_meshes)
     m.indices = 0;  // another topology: every slot uploads its triangles again
 }
@@ -399,16 +399,17 @@ void SceneRenderer::setLattice(const Lattice& lattice) {
 
 std::vector<Eigen::AlignedBox3d> SceneRenderer::Impl::uploadStates(
     const std::vector<LatticeDrawing>& states, double strain_range) {
-  const bool strain = strain_range > 0.0 && lattice;
+  const bool strain = strain_range > 0.0 && has_body;
   while (lattice_meshes.size() < states.size())
     lattice_meshes.push_back(makeMesh());
   std::vector<Eigen::AlignedBox3d> state_boxes(states.size());
-  if (lattice) {
+  if (has_body) {
     Eigen::MatrixX3f V, N, C;
     for (size_t s = 0; s < states.size(); ++s) {
       surfaceGeometry(surface, states[s].X, V, N);
       if (strain) {
-        const Eigen::VectorXd e = massStrain(*lattice, states[s].X);
+        const Eigen::VectorXd& e = states[s].values;
+        assert(e.size() == states[s].X.rows());
         C.resize(V.rows(), 3);
         for (Eigen::Index i = 0; i < V.rows(); ++i)
           C.row(i) =
@@ -456,7 +457,7 @@ void SceneRenderer::Impl::shadowPass(const FrameSetup& f,
       draw(o.mesh);
   }
   for (size_t s = 0; s < states.size(); ++s) {
-    if (states[s].opacity >= 0.999f && lattice)
+    if (states[s].opacity >= 0.999f && has_body)
       draw(lattice_meshes[s]);
   }
   gl.Disable(GL_POLYGON_OFFSET_FILL);
@@ -516,7 +517,7 @@ void SceneRenderer::Impl::opaquePass(const std::vector<LatticeDrawing>& states) 
   }
   gl.Uniform1i(mode, 1);
   for (size_t s = 0; s < states.size(); ++s) {
-    if (states[s].opacity >= 0.999f && lattice)
+    if (states[s].opacity >= 0.999f && has_body)
       draw(lattice_meshes[s]);
   }
 }
@@ -560,7 +561,7 @@ void SceneRenderer::Impl::transparentPass(const View& view,
           {(obstacles[i].box.center() - view.camera.eye).dot(forward), static_cast<int>(i), 0});
   }
   for (size_t s = 0; s < states.size(); ++s) {
-    if (states[s].opacity < 0.999f && lattice)
+    if (states[s].opacity < 0.999f && has_body)
       items.push_back({(state_boxes[s].center() - view.camera.eye).dot(forward), -1, s});
   }
   std::stable_sort(items.begin(), items.end(),

@@ -14,6 +14,7 @@
 #include "render/camera.h"
 #include "render/gl_context.h"
 #include "render/image.h"
+#include "render/lattice_surface.h"
 #include "render/scene.h"
 
 namespace defvol::render {
@@ -35,7 +36,8 @@ struct View {
   /// (a floor slab's top) get the grid too.
   std::optional<double> ground_height;
   double grid_spacing = 0.0;  ///< [m]; 0: a round number near a fifteenth of the scene's size
-  /// > 0: lattices coloured by signed strain, saturating at ±strain_range (colour_map.h).
+  /// > 0: lattices coloured by their states' values (signed strain), saturating at
+  /// ±strain_range (colour_map.h).
   double strain_range = 0.0;
   bool lattice_lines = true;  ///< the lattice's springs drawn as thin lines on its surface
 };
@@ -56,10 +58,10 @@ class SceneRenderer {
 
   /// Uploads the obstacles once; they stay until replaced.
   void setObstacles(const std::vector<SceneObstacle>& obstacles);
-  /// The lattice whose states render() draws (its surface topology is built here).
-  void setLattice(const Lattice& lattice);
+  /// The body whose states render() draws (its surface topology is built here).
+  void setBody(const BodyGrid& body);
 
-  /// Draws the obstacles and the given states of the lattice (setLattice first when any). An
+  /// Draws the obstacles and the given states of the body (setBody first when any). An
   /// empty image when the driver cannot make a framebuffer of that size (see lastError()).
   ///   states  each #N by 3 world positions with its colour and opacity
   Image render(const View& view, const std::vector<LatticeDrawing>& states);

@@ -1,5 +1,5 @@
 # scenario/: scenario files (YAML) → validated data in SI units, the collision world they describe,
-# and the planning problem. Depends on sim/ and planning/ (a scenario holds a PlanningProblem);
+# and the planning problem. Depends on solve/ and planning/ (a scenario holds a PlanningProblem);
 # knows nothing of rendering or of the files a run writes.
 find_package(yaml-cpp REQUIRED)
 
@@ -12,5 +12,5 @@ add_library(defvol_scenario STATIC
 )
 defvol_export_library(defvol_scenario scenario)
 # yaml-cpp is PUBLIC: yaml_fields.h, the field readers, is part of the module's face.
-target_link_libraries(defvol_scenario PUBLIC defvol_sim defvol_planning yaml-cpp
+target_link_libraries(defvol_scenario PUBLIC defvol_solve defvol_planning yaml-cpp
                                       PRIVATE $<BUILD_INTERFACE:defvol_options>)

@@ -11,16 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "body/fixed_masses.h"
+#include "body/lattice.h"
+#include "body/pipe_constraint.h"
 #include "core/units.h"
+#include "geometry/mesh_frame.h"
+#include "geometry/mesh_import.h"
+#include "geometry/triangle_mesh.h"
 #include "planning/configuration.h"
 #include "planning/planning_problem.h"
-#include "sim/fixed_masses.h"
-#include "sim/lattice.h"
-#include "sim/mesh_frame.h"
-#include "sim/mesh_import.h"
-#include "sim/pipe_constraint.h"
-#include "sim/shape_checks.h"
-#include "sim/triangle_mesh.h"
+#include "solve/shape_checks.h"
 
 namespace defvol {
 

@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <limits>
 
+#include "body/material.h"
 #include "core/input_file.h"
 #include "core/stopwatch.h"
 #include "core/units.h"
+#include "geometry/mesh_import.h"
 #include "scenario/planner_fields.h"
 #include "scenario/yaml_fields.h"
-#include "sim/material.h"
-#include "sim/mesh_import.h"
 
 namespace defvol {
 

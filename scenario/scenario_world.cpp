@@ -1,6 +1,6 @@
 #include "scenario/scenario_world.h"
 
-#include "sim/initial_guess.h"
+#include "body/initial_guess.h"
 
 namespace defvol {
 

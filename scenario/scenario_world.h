@@ -1,7 +1,7 @@
 #pragma once
 // From a loaded scenario to the objects the libraries work on.
+#include "geometry/collision_world.h"
 #include "scenario/scenario.h"
-#include "sim/collision_world.h"
 
 namespace defvol {
 

@@ -19,7 +19,7 @@ add_executable(defvol_unit_tests
   test_solvers.cpp
   test_sweep_manifest.cpp
 )
-target_link_libraries(defvol_unit_tests PRIVATE defvol_output defvol_sim defvol_options
+target_link_libraries(defvol_unit_tests PRIVATE defvol_output defvol_solve defvol_options
                                                 TinyGLTF::TinyGLTF GTest::gtest_main)
 target_compile_definitions(defvol_unit_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -63,7 +63,7 @@ gtest_discover_tests(defvol_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60
 if(DEFVOL_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(defvol_microbench micro_benchmarks.cpp)
-  target_link_libraries(defvol_microbench PRIVATE defvol_sim defvol_options benchmark::benchmark)
+  target_link_libraries(defvol_microbench PRIVATE defvol_solve defvol_options benchmark::benchmark)
 endif()
 
 # A sweep through a real Slurm: a private one-node cluster started and stopped by the script (as

@@ -6,12 +6,12 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
 
-#include "sim/energy.h"
-#include "sim/initial_guess.h"
-#include "sim/reduced_hessian.h"
-#include "sim/shape_checks.h"
-#include "sim/shape_solver.h"
-#include "sim/skyline_ldlt.h"
+#include "body/energy.h"
+#include "body/initial_guess.h"
+#include "solve/reduced_hessian.h"
+#include "solve/shape_checks.h"
+#include "solve/shape_solver.h"
+#include "solve/skyline_ldlt.h"
 
 namespace defvol {
 namespace {

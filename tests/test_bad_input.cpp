@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/fixed_masses.h"
-#include "sim/lattice.h"
-#include "sim/material.h"
-#include "sim/pipe_constraint.h"
+#include "body/fixed_masses.h"
+#include "body/lattice.h"
+#include "body/material.h"
+#include "body/pipe_constraint.h"
 
 namespace defvol {
 namespace {

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/collision_world.h"
-#include "sim/mesh_import.h"
+#include "geometry/collision_world.h"
+#include "geometry/mesh_import.h"
 #include "tests/unit_cell_lattice.h"
 
 namespace defvol {
@@ -50,27 +50,27 @@ TEST_P(Obstacles, DistanceTouchingOverlapAndPose) {
     world.addMesh(boxMesh(0.5), at(2, 0, 0));
   else
     world.addBox({0.5, 0.5, 0.5}, at(2, 0, 0));  // spans x ∈ [1.5, 2.5]
-  world.setLattice(lattice);
+  world.setBody(lattice.cells(), lattice.rest());
 
-  world.updateLattice(lattice.rest(), at(1.2, 0, 0));  // cell x ∈ [1.2, 1.3]: 0.2 m away
+  world.placeBody(lattice.rest(), at(1.2, 0, 0));  // cell x ∈ [1.2, 1.3]: 0.2 m away
   EXPECT_NEAR(world.clearance(1.0), 0.2, kTol);
   EXPECT_FALSE(world.inCollision(0.0));
   EXPECT_FALSE(world.inCollision(0.19));
   EXPECT_TRUE(world.inCollision(0.21));
   EXPECT_NEAR(world.clearance(0.1), 0.1, kTol);  // capped at max_distance
 
-  world.updateLattice(lattice.rest(), at(1.4, 0, 0));  // touching the face
+  world.placeBody(lattice.rest(), at(1.4, 0, 0));  // touching the face
   EXPECT_NEAR(world.clearance(1.0), 0.0, kTol);
   EXPECT_TRUE(world.inCollision(0.0));
 
-  world.updateLattice(lattice.rest(), at(1.45, 0, 0));  // 5 cm into the box
+  world.placeBody(lattice.rest(), at(1.45, 0, 0));  // 5 cm into the box
   EXPECT_NEAR(world.clearance(1.0), -0.05, kTol);
   EXPECT_TRUE(world.inCollision(0.0));
 
   // Turned 90° about z, beside the box along −y: the cell spans y ∈ [−0.9, −0.8], box y ≥ −0.5.
   Eigen::Isometry3d turned = at(2, -0.9, 0);
   turned.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  world.updateLattice(lattice.rest(), turned);
+  world.placeBody(lattice.rest(), turned);
   EXPECT_NEAR(world.clearance(1.0), 0.3, kTol);
 
   // A shape change: one corner pulled 0.25 m towards the box (+y) moves the nearest point.
@@ -79,7 +79,7 @@ TEST_P(Obstacles, DistanceTouchingOverlapAndPose) {
   for (int m : {lattice.index(1, 0, 0), lattice.index(1, 1, 0), lattice.index(1, 0, 1),
                 lattice.index(1, 1, 1)})
     X(m, 0) += 0.25;
-  world.updateLattice(X, turned);
+  world.placeBody(X, turned);
   EXPECT_NEAR(world.clearance(1.0), 0.05, kTol);
 }
 
@@ -93,14 +93,14 @@ TEST(CollisionWorld, SphereAndCylinder) {
   {
     CollisionWorld world;
     world.addSphere(0.3, at(1, 0, 0));
-    world.setLattice(lattice);
+    world.setBody(lattice.cells(), lattice.rest());
     // The cell's face x = 0.1 is 0.9 from the centre, straight on: clearance 0.6.
     EXPECT_NEAR(world.clearance(2.0), 0.6, kTol);
   }
   {
     CollisionWorld world;
     world.addCylinder(0.2, 1.0, at(0, 1, 0));  // axis z through (0, 1): side at y = 0.8
-    world.setLattice(lattice);
+    world.setBody(lattice.cells(), lattice.rest());
     EXPECT_NEAR(world.clearance(2.0), 0.75, kTol);
   }
 }
@@ -109,10 +109,10 @@ TEST(CollisionWorld, InsideAClosedMeshCollides) {
   const Lattice lattice = cube();
   CollisionWorld world;
   world.addMesh(boxMesh(2.0), at(0, 0, 0));
-  world.setLattice(lattice);
+  world.setBody(lattice.cells(), lattice.rest());
   EXPECT_TRUE(world.inCollision(0.0));  // no triangle near, but enclosed
   EXPECT_LT(world.clearance(0.5), 0.0);
-  world.updateLattice(lattice.rest(), at(5, 0, 0));
+  world.placeBody(lattice.rest(), at(5, 0, 0));
   EXPECT_FALSE(world.inCollision(0.0));
   EXPECT_NEAR(world.clearance(10.0), 3.0, kTol);
 }
@@ -124,15 +124,15 @@ TEST(CollisionWorld, ClearanceAgreesWithInCollisionNearTheInsideOfAClosedMesh) {
   const Lattice lattice = cube();
   CollisionWorld world;
   world.addMesh(boxMesh(2.0), at(0, 0, 0));
-  world.setLattice(lattice);
+  world.setBody(lattice.cells(), lattice.rest());
   const Eigen::Vector3d extent = lattice.rest().colwise().maxCoeff().transpose();
   for (const double cap : {0.06, 0.5, 10.0}) {
     SCOPED_TRACE("cap " + std::to_string(cap));
-    world.updateLattice(lattice.rest(), at(2.0 - extent.x() - 0.05, 0, 0));  // 5 cm from +x inside
+    world.placeBody(lattice.rest(), at(2.0 - extent.x() - 0.05, 0, 0));  // 5 cm from +x inside
     EXPECT_TRUE(world.inCollision(0.01));
     EXPECT_NEAR(world.clearance(cap), -0.05, kTol);
     EXPECT_NEAR(world.clearances(cap)[0], -0.05, kTol);
-    world.updateLattice(lattice.rest(), at(2.05, 0, 0));  // 5 cm from +x outside
+    world.placeBody(lattice.rest(), at(2.05, 0, 0));  // 5 cm from +x outside
     EXPECT_FALSE(world.inCollision(0.01));
     EXPECT_NEAR(world.clearance(cap), 0.05, kTol);
   }
@@ -173,7 +173,7 @@ TEST(CollisionWorld, OpenMeshHasNoInside) {
   const Lattice lattice = cube();
   CollisionWorld world;
   world.addMesh(m, at(0, 0, 0));
-  world.setLattice(lattice);
+  world.setBody(lattice.cells(), lattice.rest());
   EXPECT_FALSE(world.inCollision(0.0));
 }
 

@@ -10,8 +10,8 @@
 #include <functional>
 #include <random>
 
-#include "sim/collision_world.h"
-#include "sim/cylinder_distance.h"
+#include "geometry/collision_world.h"
+#include "geometry/cylinder_distance.h"
 #include "tests/unit_cell_lattice.h"
 
 namespace defvol {
@@ -100,7 +100,7 @@ TEST(CylinderDistance, TheCollisionWorldReportsItExactly) {
   axis.translation() << 0.3, -0.2, 0.1;  // the cylinder posed off the origin, tilted
   axis.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
   world.addCylinder(kRadius, kHalfHeight, axis);
-  world.setLattice(lattice);
+  world.setBody(lattice.cells(), lattice.rest());
   std::mt19937 rng(5);
   int checked = 0;
   for (int k = 0; k < 50; ++k) {
@@ -119,7 +119,7 @@ TEST(CylinderDistance, TheCollisionWorldReportsItExactly) {
     if (truth < 0.005)
       continue;  // overlaps are Bullet's own depth; margins below want room
     ++checked;
-    world.updateLattice(lattice.rest(), axis * T);
+    world.placeBody(lattice.rest(), axis * T);
     EXPECT_NEAR(world.clearance(1.0), truth, 1e-10) << k;
     EXPECT_FALSE(world.inCollision(truth - 1e-9)) << k;
     EXPECT_TRUE(world.inCollision(truth + 1e-9)) << k;

@@ -153,7 +153,7 @@ TEST(DensePath, MeasuresEqualThoseOfMeasuringEveryState) {
     every.clearance_by_obstacle.assign(3, cap);
     double previous = cap;
     for (size_t k = 0; k < path.size(); ++k) {
-      ctx.world().updateLattice(path[k].shape, path[k].configuration.pose);
+      ctx.world().placeBody(path[k].shape, path[k].configuration.pose);
       const std::vector<double> c = ctx.world().clearances(cap);
       double here = cap;
       for (size_t o = 0; o < c.size(); ++o) {

@@ -17,10 +17,11 @@
 #include <random>
 #include <vector>
 
-#include "sim/energy.h"
-#include "sim/lattice.h"
-#include "sim/material.h"
-#include "sim/spring_terms.h"
+#include "body/energy.h"
+#include "body/lattice.h"
+#include "body/material.h"
+#include "body/spring_terms.h"
+#include "solve/reduced_hessian.h"
 
 namespace defvol {
 namespace {

@@ -11,17 +11,18 @@
 #include <numeric>
 #include <random>
 
+#include "body/energy.h"
+#include "body/fem_energy.h"
+#include "body/fem_mesh.h"
+#include "body/hyperelastic_law.h"
+#include "body/initial_guess.h"
+#include "body/lattice.h"
+#include "body/pipe_constraint.h"
 #include "core/units.h"
-#include "sim/energy.h"
-#include "sim/equilibrium_check.h"
-#include "sim/fem_energy.h"
-#include "sim/fem_mesh.h"
-#include "sim/hyperelastic_law.h"
-#include "sim/initial_guess.h"
-#include "sim/lattice.h"
-#include "sim/pipe_constraint.h"
-#include "sim/shape_checks.h"
-#include "sim/shape_solver.h"
+#include "solve/equilibrium_check.h"
+#include "solve/reduced_hessian.h"
+#include "solve/shape_checks.h"
+#include "solve/shape_solver.h"
 
 namespace defvol {
 namespace {

@@ -9,9 +9,9 @@
 #include <iterator>
 #include <string>
 
+#include "geometry/mesh_import.h"
 #include "output/path_file.h"
 #include "scenario/scenario_loader.h"
-#include "sim/mesh_import.h"
 #include "tests/fuzz/fuzz_input_file.h"
 
 namespace defvol {

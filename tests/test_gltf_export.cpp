@@ -11,13 +11,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "geometry/mesh_import.h"
 #include "load_scenario_or_abort.h"
 #include "output/gltf_export.h"
 #include "output/gltf_scene.h"
+#include "output/render_scene.h"
 #include "render/colour_map.h"
 #include "render/lattice_surface.h"
-#include "sim/mesh_import.h"
-#include "sim/shape_checks.h"
+#include "solve/shape_checks.h"
 
 namespace {
 
@@ -89,7 +90,7 @@ TEST(GltfExport, PositionsAndNormalsAreTurnedToYUpFramePerFrame) {
   ASSERT_TRUE(bytes.ok()) << bytes.error().message;
   const tinygltf::Model m = readBack(bytes.value());
   ASSERT_EQ(m.meshes.size(), f.sc.obstacles.size() + frames.size());
-  const render::LatticeSurface surface = render::latticeSurface(f.lattice);
+  const render::LatticeSurface surface = render::latticeSurface(bodyGrid(f.lattice));
   for (size_t k = 0; k < frames.size(); ++k) {
     const std::string name = frameNode(k);
     const tinygltf::Primitive& p = m.meshes[size_t(node(m, name).mesh)].primitives.at(0);
@@ -167,7 +168,7 @@ TEST(GltfExport, StrainColoursBecomeLinearVertexColours) {
   const double range = f.sc.problem.limits.strain;
   const tinygltf::Model m =
       readBack(glbBytes(pathGltfScene(f.sc, f.lattice, frames, range, 30.0)).value());
-  const render::LatticeSurface surface = render::latticeSurface(f.lattice);
+  const render::LatticeSurface surface = render::latticeSurface(bodyGrid(f.lattice));
   for (size_t k : {size_t(0), size_t(2)}) {
     const std::string name = frameNode(k);
     const tinygltf::Primitive& p = m.meshes[size_t(node(m, name).mesh)].primitives[0];

@@ -18,24 +18,35 @@ namespace fs = std::filesystem;
 const std::map<std::string, std::set<std::string>>& allowed() {
   static const std::map<std::string, std::set<std::string>> m = {
       {"core", {"core"}},
-      {"sim", {"sim", "core"}},
-      {"planning", {"planning", "sim", "core"}},
-      {"render", {"render", "sim", "core"}},
-      {"scenario", {"scenario", "planning", "sim", "core"}},
-      {"output", {"output", "scenario", "planning", "render", "sim", "core"}},
-      {"app", {"app", "output", "scenario", "planning", "render", "sim", "core"}},
-      {"tests", {"tests", "output", "scenario", "planning", "render", "sim", "core"}},
-      {"python", {"python", "output", "scenario", "planning", "render", "sim", "core"}},
+      {"geometry", {"geometry", "core"}},
+      {"body", {"body", "geometry", "core"}},
+      {"solve", {"solve", "body", "geometry", "core"}},
+      {"planning", {"planning", "solve", "body", "geometry", "core"}},
+      {"render", {"render", "geometry", "core"}},
+      {"scenario", {"scenario", "planning", "solve", "body", "geometry", "core"}},
+      {"output", {"output", "scenario", "planning", "render", "solve", "body", "geometry", "core"}},
+      {"app",
+       {"app", "output", "scenario", "planning", "render", "solve", "body", "geometry", "core"}},
+      {"tests",
+       {"tests", "output", "scenario", "planning", "render", "solve", "body", "geometry", "core"}},
+      {"python",
+       {"python", "output", "scenario", "planning", "render", "solve", "body", "geometry", "core"}},
   };
   return m;
 }
 
-/// Third-party headers a module must not see: the physics knows no planner or GL, the renderer no
-/// planner, the planner no GL.
+/// Third-party headers a module must not see: the physics knows no planner or GL, the body no
+/// collision library and no eigensolver, the solvers no collision library (they ask geometry/),
+/// the renderer no planner, the planner no GL.
 const std::map<std::string, std::vector<std::string>>& forbiddenSystem() {
   static const std::map<std::string, std::vector<std::string>> m = {
       {"core", {"ompl/", "GL/", "Eigen/", "btBullet", "assimp/", "yaml-cpp/", "nlohmann/"}},
-      {"sim", {"ompl/", "GL/", "yaml-cpp/", "nlohmann/"}},
+      {"geometry", {"ompl/", "GL/", "yaml-cpp/", "nlohmann/", "Spectra/"}},
+      {"body",
+       {"ompl/", "GL/", "yaml-cpp/", "nlohmann/", "btBullet", "Bullet", "LinearMath/", "assimp/",
+        "Spectra/"}},
+      {"solve",
+       {"ompl/", "GL/", "yaml-cpp/", "nlohmann/", "btBullet", "Bullet", "LinearMath/", "assimp/"}},
       {"planning", {"GL/", "yaml-cpp/", "nlohmann/"}},
       {"render", {"ompl/", "yaml-cpp/"}},
       {"scenario", {"GL/", "nlohmann/"}},
@@ -124,7 +135,7 @@ std::vector<std::string> violations(const fs::path& root) {
 
 TEST(Layering, EveryIncludeRunsDownward) {
   const fs::path root(SOURCE_DIR);
-  ASSERT_TRUE(fs::is_directory(root / "sim")) << root;
+  ASSERT_TRUE(fs::is_directory(root / "body")) << root;
   const std::vector<std::string> found = violations(root);
   std::string all;
   for (const std::string& v : found)
@@ -134,16 +145,21 @@ TEST(Layering, EveryIncludeRunsDownward) {
 
 // The checker itself catches what it must (a test that cannot fail checks nothing).
 TEST(Layering, TheCheckerRejectsUpwardAndSidewaysIncludes) {
-  EXPECT_FALSE(violation("sim", {"sim/a.cpp", 1, "planning/planner.h", true}).empty());
+  EXPECT_FALSE(violation("solve", {"solve/a.cpp", 1, "planning/planner.h", true}).empty());
+  EXPECT_FALSE(violation("body", {"body/a.cpp", 1, "solve/shape_solver.h", true}).empty());
+  EXPECT_FALSE(violation("geometry", {"geometry/a.cpp", 1, "body/lattice.h", true}).empty());
+  EXPECT_FALSE(violation("render", {"render/a.cpp", 1, "body/lattice.h", true}).empty());
+  EXPECT_FALSE(violation("render", {"render/a.cpp", 1, "solve/shape_checks.h", true}).empty());
+  EXPECT_FALSE(violation("body", {"body/a.cpp", 1, "btBulletCollisionCommon.h", false}).empty());
   EXPECT_FALSE(violation("planning", {"planning/a.cpp", 1, "render/image.h", true}).empty());
   EXPECT_FALSE(violation("render", {"render/a.cpp", 1, "planning/planner.h", true}).empty());
   EXPECT_FALSE(violation("output", {"output/a.cpp", 1, "app/commands.h", true}).empty());
   EXPECT_FALSE(violation("tests", {"tests/a.cpp", 1, "app/commands.h", true}).empty());
   EXPECT_FALSE(violation("python", {"python/src/a.cpp", 1, "app/commands.h", true}).empty());
   EXPECT_FALSE(violation("scenario", {"scenario/a.cpp", 1, "output/path_file.h", true}).empty());
-  EXPECT_FALSE(violation("sim", {"sim/a.cpp", 1, "ompl/base/State.h", false}).empty());
+  EXPECT_FALSE(violation("body", {"body/a.cpp", 1, "ompl/base/State.h", false}).empty());
   EXPECT_FALSE(violation("render", {"render/a.cpp", 1, "ompl/base/State.h", false}).empty());
-  EXPECT_TRUE(violation("planning", {"planning/a.cpp", 1, "sim/lattice.h", true}).empty());
+  EXPECT_TRUE(violation("planning", {"planning/a.cpp", 1, "body/lattice.h", true}).empty());
   EXPECT_TRUE(violation("app", {"app/a.cpp", 1, "output/path_file.h", true}).empty());
   EXPECT_TRUE(violation("render", {"render/a.cpp", 1, "glyph_data.inc", true}).empty());
   std::string target;

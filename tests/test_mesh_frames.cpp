@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "sim/mesh_import.h"
+#include "geometry/mesh_import.h"
 
 namespace defvol {
 namespace {

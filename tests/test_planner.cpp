@@ -13,7 +13,7 @@
 #include "planning/workspace_corridor.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
-#include "sim/shape_checks.h"
+#include "solve/shape_checks.h"
 #include "tests/load_scenario_or_abort.h"
 
 namespace defvol {

@@ -32,7 +32,7 @@
 #include "render/png_io.h"
 #include "render/scene_renderer.h"
 #include "render/text.h"
-#include "sim/shape_checks.h"
+#include "solve/shape_checks.h"
 
 namespace {
 
@@ -194,7 +194,7 @@ TEST(ImageCompare, IdenticalSlightlyChangedVeryDifferentAndMismatchedSizes) {
 
 TEST(LatticeSurface, ClosedOutwardFacingAndStrainMatchesTheShapeCheck) {
   const Lattice lat = makeLattice({5, 3, 4}, {0.1, 0.05, 0.04});
-  const LatticeSurface s = latticeSurface(lat);
+  const LatticeSurface s = latticeSurface({{lat.nx(), lat.ny(), lat.nz()}, lat.rest()});
   // Six sides, each (a − 1)(b − 1) quads of two triangles.
   EXPECT_EQ(s.F.rows(), 2 * 2 * ((4 * 2) + (4 * 3) + (2 * 3)));
   Eigen::MatrixX3f V, N;
@@ -263,7 +263,7 @@ TEST(Render, LatticeAppearsWhereTheProjectionSaysAndNowhereElse) {
   view.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1));
   view.ground = false;
   r->setObstacles({});
-  r->setLattice(lat);
+  r->setBody({{lat.nx(), lat.ny(), lat.nz()}, lat.rest()});
   const Image im = r->render(view, {d});
   ASSERT_EQ(im.width, 200);
   ASSERT_EQ(im.height, 150);
@@ -386,8 +386,12 @@ GoldenScene overlayScene(const Lattice& lat) {
 
 Image renderGolden(SceneRenderer& r, const Lattice& lat, const GoldenScene& g) {
   r.setObstacles(g.obstacles);
-  r.setLattice(lat);
-  Image im = r.render(g.view, g.states);
+  r.setBody({{lat.nx(), lat.ny(), lat.nz()}, lat.rest()});
+  std::vector<LatticeDrawing> states = g.states;
+  if (g.view.strain_range > 0)
+    for (LatticeDrawing& d : states)
+      d.values = massStrain(lat, d.X);
+  Image im = r.render(g.view, states);
   if (g.view.strain_range > 0)
     drawStrainLegend(im, g.view.strain_range, im.width - 6, 6, 60, 12);
   return im;

@@ -7,14 +7,14 @@
 #include <fstream>
 #include <iterator>
 
+#include "body/initial_guess.h"
 #include "output/dense_path.h"
 #include "output/render_pipeline.h"
 #include "output/render_scene.h"
 #include "render/figure.h"
 #include "render/png_io.h"
 #include "scenario/scenario_loader.h"
-#include "sim/initial_guess.h"
-#include "sim/shape_solver.h"
+#include "solve/shape_solver.h"
 #include "tests/scratch_files.h"
 
 namespace {

@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "body/initial_guess.h"
 #include "broken_file_corpus.h"
+#include "geometry/mesh_import.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
-#include "sim/configuration_check.h"
-#include "sim/initial_guess.h"
-#include "sim/mesh_import.h"
+#include "solve/configuration_check.h"
 
 namespace defvol {
 namespace {
@@ -321,7 +321,7 @@ void expectEachLoadsAndIsValid(const std::vector<std::string>& names) {
     const Scenario& sc = l.scenario;
     CollisionWorld world;
     addObstacles(sc, world);
-    world.setLattice(l.lattice);
+    world.setBody(l.lattice.cells(), l.lattice.rest());
     ShapeSolver solver(l.lattice, SolverSettings{});
     std::vector<std::pair<FixedMasses, Positions>> cases;
     std::vector<Eigen::Isometry3d> poses;
@@ -439,7 +439,7 @@ LineCheck checkLine(const Loaded& l, const PipeConstraint& a, const PipeConstrai
   const Scenario& sc = l.scenario;
   CollisionWorld world;
   addObstacles(sc, world);
-  world.setLattice(l.lattice);
+  world.setBody(l.lattice.cells(), l.lattice.rest());
   ShapeSolver solver(l.lattice, SolverSettings{});
   Positions shape = hermiteGuess(l.lattice, a);
   LineCheck out;
@@ -451,7 +451,7 @@ LineCheck checkLine(const Loaded& l, const PipeConstraint& a, const PipeConstrai
     shape = r.positions;
     out.all_valid =
         out.all_valid && r.converged() && checkShape(l.lattice, shape).valid(sc.problem.limits);
-    world.updateLattice(shape, sc.problem.start.pose);
+    world.placeBody(shape, sc.problem.start.pose);
     out.colliding += world.inCollision(sc.problem.clearance);
   }
   return out;
@@ -517,7 +517,7 @@ TEST(ShippedScenarios, TheLHoleIsTheOnlyWayAndTooTightForTheRigidPipe) {
   corner.pose.translation() << -0.075, 0.0, 0.284;
   CollisionWorld world;
   addObstacles(sc, world);
-  world.setLattice(l.lattice);
+  world.setBody(l.lattice.cells(), l.lattice.rest());
   ShapeSolver solver(l.lattice, SolverSettings{});
   const ConfigurationReport r = checkConfiguration(
       solver, corner.constraint.fixedMasses(l.lattice), hermiteGuess(l.lattice, corner.constraint),
@@ -552,7 +552,7 @@ TEST(ShippedScenarios, TheJoggleWallsCornersAreTooTightForTheRigidPipeButBentItF
   second << 0, 0, -1, 1, 0, 0, 0, -1, 0;  // (x, y, z) -> (-z, x, -y): -z to +x, x to +y
   CollisionWorld world;
   addObstacles(sc, world);
-  world.setLattice(l.lattice);
+  world.setBody(l.lattice.cells(), l.lattice.rest());
   ShapeSolver solver(l.lattice, SolverSettings{});
   const PipeConstraint bent{0.359, 0.0, 0.359, 0.0, kPi / 2};
   for (const auto& [turn, centre] : {std::pair{first, Eigen::Vector3d(-0.4, 0, 0)},
@@ -584,7 +584,7 @@ TEST(ShippedScenarios, TheEndOnHolePassesTheStraightPipeEndOn) {
   // Straight and end-on, centred in the hole: valid, with room to spare.
   CollisionWorld world;
   addObstacles(sc, world);
-  world.setLattice(l.lattice);
+  world.setBody(l.lattice.cells(), l.lattice.rest());
   ShapeSolver solver(l.lattice, SolverSettings{});
   const PipeConstraint rest = PipeConstraint::rest(l.lattice);
   Eigen::Isometry3d through = Eigen::Isometry3d::Identity();
@@ -612,7 +612,7 @@ ConfigurationReport checkAt(const Loaded& l, const PipeConstraint& c, const Eige
   }
   CollisionWorld world;
   addObstacles(sc, world);
-  world.setLattice(l.lattice);
+  world.setBody(l.lattice.cells(), l.lattice.rest());
   ShapeSolver solver(l.lattice, SolverSettings{});
   return checkConfiguration(solver, c.fixedMasses(l.lattice), hermiteGuess(l.lattice, c), pose,
                             &world, sc.problem.limits, sc.problem.clearance, 1.0);
@@ -800,11 +800,11 @@ TEST(Assets, TheTunnelIsOpenAndTheCubeSolid) {
   const Lattice probe = Lattice::create(s).value();
   CollisionWorld world;
   world.addMesh(block, Eigen::Isometry3d::Identity());
-  world.setLattice(probe);
+  world.setBody(probe.cells(), probe.rest());
   const auto place = [&](double x, double y, double z) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() << x - 0.01, y, z;  // the probe's cell spans x ∈ [0, 0.02] from face A
-    world.updateLattice(probe.rest(), T);
+    world.placeBody(probe.rest(), T);
   };
   // In the vertical leg and in the horizontal leg: 0.11 from the walls, less the probe's
   // half-size.

@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "sim/lattice.h"
-#include "sim/shape_checks.h"
+#include "body/lattice.h"
+#include "solve/shape_checks.h"
 
 namespace defvol {
 namespace {

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <random>
 
-#include "sim/energy.h"
-#include "sim/equilibrium_check.h"
-#include "sim/initial_guess.h"
-#include "sim/pipe_constraint.h"
-#include "sim/shape_solver.h"
-#include "sim/spring_terms.h"
+#include "body/energy.h"
+#include "body/initial_guess.h"
+#include "body/pipe_constraint.h"
+#include "body/spring_terms.h"
+#include "solve/equilibrium_check.h"
+#include "solve/shape_solver.h"
 
 namespace defvol {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 // The collision tests' lattice: 2×2×2 masses, one cell of 0.1 m; at rest it spans x ∈ [0, 0.1],
 // y, z ∈ [−0.05, 0.05].
-#include "sim/lattice.h"
+#include "body/lattice.h"
 
 namespace defvol {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "body/lattice.h"
 #include "output/dense_path.h"
 #include "planning/planner.h"
 #include "scenario/scenario.h"
-#include "sim/lattice.h"
 
 namespace defvol::python {
 

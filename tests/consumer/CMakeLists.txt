@@ -7,11 +7,11 @@ project(defvol_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(defvol 0.1 REQUIRED COMPONENTS sim planning render)
+find_package(defvol 0.1 REQUIRED COMPONENTS solve planning render)
 
 add_executable(defvol_consumer main.cpp)
 target_compile_options(defvol_consumer PRIVATE -Wall -Wextra -Werror)
-target_link_libraries(defvol_consumer PRIVATE defvol::sim defvol::planning defvol::render)
+target_link_libraries(defvol_consumer PRIVATE defvol::solve defvol::planning defvol::render)
 
 # Every installed header, included in one translation unit against the installed include path
 # alone: a header that includes one left out of the install, or a third-party header whose package
@@ -34,7 +34,7 @@ target_link_libraries(defvol_all_headers PRIVATE defvol::output defvol::render d
 # The installed libraries are position-independent: a shared object takes them whole.
 # (By hand: CMake's WHOLE_ARCHIVE feature refuses a library that also comes in transitively.)
 set(archives "")
-foreach(module IN ITEMS core sim planning render scenario output)
+foreach(module IN ITEMS core geometry body solve planning render scenario output)
   list(APPEND archives $<TARGET_FILE:defvol::${module}>)
 endforeach()
 add_library(defvol_shared_module SHARED shared_module.cpp)

@@ -11,16 +11,16 @@
 #include <cstdlib>
 #include <string>
 
+#include "body/energy.h"
+#include "body/initial_guess.h"
+#include "body/lattice.h"
+#include "body/material.h"
+#include "body/pipe_constraint.h"
 #include "core/units.h"
 #include "planning/configuration.h"
 #include "render/camera.h"
 #include "render/scene_renderer.h"
-#include "sim/energy.h"
-#include "sim/initial_guess.h"
-#include "sim/lattice.h"
-#include "sim/material.h"
-#include "sim/pipe_constraint.h"
-#include "sim/shape_solver.h"
+#include "solve/shape_solver.h"
 
 namespace {
 
@@ -110,7 +110,7 @@ void checkRender(const Lattice& lattice, const Positions& X) {
     report(false, "renderer: " + renderer.error().message);
     return;
   }
-  renderer.value()->setLattice(lattice);
+  renderer.value()->setBody({{lattice.nx(), lattice.ny(), lattice.nz()}, lattice.rest()});
   render::View view;
   view.width = 160;
   view.height = 120;

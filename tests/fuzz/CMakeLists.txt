@@ -9,7 +9,7 @@ endforeach()
 target_link_libraries(fuzz_scenario PRIVATE defvol_scenario)
 target_compile_definitions(fuzz_scenario PRIVATE
   DEFVOL_FUZZ_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/tests/data/scenarios")
-target_link_libraries(fuzz_mesh PRIVATE defvol_sim)
+target_link_libraries(fuzz_mesh PRIVATE defvol_geometry)
 target_link_libraries(fuzz_path_json PRIVATE defvol_output)
 target_link_libraries(fuzz_png PRIVATE defvol_render)
 target_link_libraries(fuzz_sweep_manifest PRIVATE defvol_scenario)

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fuzz_input_file.h"
-#include "sim/mesh_import.h"
+#include "geometry/mesh_import.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (const std::string path = defvol::fuzz::meshAsFile(data, size); !path.empty())

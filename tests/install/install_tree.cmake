@@ -24,7 +24,9 @@ set(expected
   ${LIBDIR}/cmake/defvol/defvolTargets.cmake
   ${LIBDIR}/cmake/defvol/defvolThirdPartyTargets.cmake
   include/defvol/core/result.h
-  include/defvol/sim/lattice.h
+  include/defvol/body/lattice.h
+  include/defvol/geometry/collision_world.h
+  include/defvol/solve/shape_solver.h
   include/defvol/planning/planner.h
   include/defvol/render/scene_renderer.h
   include/defvol/scenario/scenario_loader.h
@@ -32,7 +34,7 @@ set(expected
   share/defvol/scenarios/cable_frame.yaml
   share/defvol/scenarios/suite/flat_slot.yaml
   share/defvol/assets/window_frame.stl)
-foreach(module IN ITEMS core sim planning render scenario output)
+foreach(module IN ITEMS core geometry body solve planning render scenario output)
   list(APPEND expected ${LIBDIR}/libdefvol_${module}.a)
 endforeach()
 # The Python module, when the build has one: installed, and importable from there alone.
@@ -46,7 +48,7 @@ foreach(path IN LISTS expected)
 endforeach()
 
 set(unwanted
-  include/defvol/sim/cylinder_collision_algorithm.h  # includes Bullet's headers
+  include/defvol/geometry/cylinder_collision_algorithm.h  # includes Bullet's headers
   include/defvol/render/gl_functions.h               # includes OpenGL's
   include/defvol/app
   include/defvol/tests

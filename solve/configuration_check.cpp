@@ -1,0 +1,45 @@
+#include "solve/configuration_check.h"
+
+#include <limits>
+
+namespace defvol {
+
+std::string collisionProblem(double clearance, double margin) {
+  return clearance < 0.0
+             ? "it overlaps an obstacle by " + formatNumber(-clearance) + " m"
+             : "it is " + formatNumber(clearance) + " m from an obstacle, nearer than the margin " +
+                   formatNumber(margin) + " m";
+}
+
+ConfigurationReport checkConfiguration(ShapeSolver& solver, const FixedMasses& fixed,
+                                       const Positions& start, const Eigen::Isometry3d& pose,
+                                       CollisionWorld* world, const ShapeLimits& limits,
+                                       double margin, double clearance_cap) {
+  const Lattice& lattice = solver.lattice();
+  ConfigurationReport r;
+  r.solve = solver.solve(fixed, start);
+  auto& problems = r.problems;
+  if (r.solve.status == SolveStatus::kInvalidStart) {
+    problems = judgeShape(r.solve.status, nullptr, limits).reasons;
+    r.clearance = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+  r.equilibrium = checkEquilibrium(lattice, fixed, r.solve.positions, limits, true);
+  const EquilibriumReport& eq = r.equilibrium;
+  problems =
+      judgeShape(r.solve.status, &eq.shape, limits, StabilityCheck{eq.stable, eq.min_eigenvalue})
+          .reasons;
+  if (world != nullptr && world->obstacleCount() > 0) {
+    world->placeBody(r.solve.positions, pose);
+    r.in_collision = world->inCollision(margin);
+    r.clearance = world->clearance(std::max(clearance_cap, margin));
+    if (r.in_collision)
+      problems.push_back(collisionProblem(r.clearance, margin));
+  } else {
+    r.clearance = std::numeric_limits<double>::infinity();
+  }
+  r.valid = problems.empty();
+  return r;
+}
+
+}  // namespace defvol
