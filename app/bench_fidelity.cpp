@@ -99,7 +99,7 @@ Result<Lattice> barLattice(const FidelityOptions& o, const std::string& model) {
   if (!s)
     return s.error();
   if (o.element == "trilinear")
-    s.value().fem_element = FemElementKind::kTrilinear;
+    s.value().fem.element = FemElementKind::kTrilinear;
   else if (o.element != "quadratic")
     return Error{"--element: expected quadratic or trilinear, got '" + o.element + "'"};
   return Lattice::create(s.value());
@@ -113,7 +113,7 @@ int runFidelity(const FidelityOptions& o) {
   Result<Lattice> springs = barLattice(o, o.springs);
   if (!springs)
     return badInput(springs.error().message);
-  if (springs.value().fem())
+  if (o.springs != "springs" && o.springs != "paper" && o.springs != "default")
     return badInput("--springs: expected springs or paper, got '" + o.springs + "'");
   Result<Lattice> fem = barLattice(o, "fem");
   if (!fem)
@@ -135,7 +135,8 @@ int runFidelity(const FidelityOptions& o) {
           "calculix-ccx or name the program with --ccx");
   }
 
-  const FemMesh& mesh = *fem.value().fem();
+  const FemMesh mesh = FemMesh::build(fem.value().settings().dims, fem.value().settings().spacing,
+                                      fem.value().settings().fem.element);
   fmt::print(
       "bench fidelity: bar {:g} x {:g} x {:g} m (the lattice's hull), E {:g} Pa, nu {:g}; lattice "
       "{}; springs: {}; fem: {}, {} {} elements\n",

@@ -12,6 +12,7 @@
 
 #include "app/commands.h"
 #include "app/pipe_options.h"
+#include "body/elastic_model.h"
 #include "body/initial_guess.h"
 #include "core/units.h"
 #include "output/json_file.h"
@@ -319,12 +320,13 @@ int runBench(const BenchOptions& o) {
   const auto constraints = randomConstraints(lattice.length(), o.cases, o.seed);
   std::vector<Contender> contenders =
       solversOn(lattice, {SolverKind::kNewton, SolverKind::kConjugateGradient});
-  // Another model is timed against the springs' Newton on the same constraints, in the same run.
+  // Another model is timed against the default springs' Newton on the same constraints, in the
+  // same run.
   std::optional<Lattice> springs;
-  if (lattice.fem()) {
-    LatticeSettings ls = lattice.settings();
-    ls.energy_model = EnergyModel::kSprings;
-    springs = Lattice::create(ls).value();  // the same settings passed create() as fem
+  LatticeSettings ls = lattice.settings();
+  (void)ls.setModel("springs");
+  if (ls.modelName() != lattice.settings().modelName()) {
+    springs = Lattice::create(ls).value();  // the same settings passed create() as the model
     contenders.push_back({"newton springs", &*springs, SolverKind::kNewton});
   }
   const auto runs = runCases(contenders, constraints, base.value(), o.repeats);
@@ -339,8 +341,8 @@ int runBench(const BenchOptions& o) {
       "bench minimize: {} random constraints on the {}x{}x{} pipe (seed {}), model {}{}, "
       "tolerance {:g} x force scale {:.4g} N, best of {} solves per case\n",
       o.cases, dims[0], dims[1], dims[2], o.seed, lattice.settings().modelName(),
-      lattice.fem() ? std::string(" (") + toString(lattice.settings().law) + ")" : "",
-      base.value().tolerance, lattice.forceScale(), o.repeats);
+      " (" + lattice.elastic().summary() + ")", base.value().tolerance, lattice.forceScale(),
+      o.repeats);
   j["model"] = lattice.settings().modelName();
   printSolvers(runs, o.cases, j);
   compareSolvers(runs, o.cases, j);

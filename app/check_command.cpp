@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "body/elastic_model.h"
 #include "body/initial_guess.h"
 #include "output/equilibrium_json.h"
 #include "output/json_file.h"
@@ -32,16 +33,8 @@ Status overrideModel(const CheckOptions& o, LatticeSettings& object) {
     if (Status ok = object.setModel(o.model); !ok)
       return Error{"--model: " + ok.error().message};
   }
-  if (!o.law.empty()) {
-    if (object.energy_model != EnergyModel::kFem)
-      return Error{
-          "--law: a material law needs the finite elements (--model fem, or model: fem "
-          "in the scenario)"};
-    const Result<FemLaw> law = femLawFromString(o.law);
-    if (!law)
-      return Error{"--law: " + law.error().message};
-    object.law = law.value();
-  }
+  if (!o.law.empty())
+    return object.setLaw(o.law, "--law");
   return Ok{};
 }
 
@@ -170,7 +163,7 @@ int runCheck(const CheckOptions& o) {
       "scenario '{}' ({}): {}, {}x{}x{} masses, {} obstacles{}{}\n", sc.name, sc.path,
       sc.kind == Scenario::Kind::kPlan ? "plan" : "shapes", d[0], d[1], d[2], sc.obstacles.size(),
       sc.kind == Scenario::Kind::kPlan ? (sc.anchored() ? ", anchored" : ", free-flying") : "",
-      lattice.fem() ? fmt::format(", finite elements ({})", toString(sc.problem.object.law)) : "");
+      ", " + lattice.elastic().summary());
   const nlohmann::json meshes = printMeshFrames(sc);
   const std::vector<Checked> checked = checkAll(sc, lattice);
   bool all_valid = true;

@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "app/pipe_options.h"
+#include "body/elastic_model.h"
 #include "core/units.h"
 #include "output/json_file.h"
 #include "output/minimize_json.h"
@@ -52,10 +53,8 @@ int runMinimize(const MinimizeOptions& o) {
       "defvol minimize: {}x{}x{} lattice, spacing {:g} x {:g} x {:g} m, lambda {:.4g} Pa, mu "
       "{:.4g} Pa, zeta {:g}\n",
       s.dims[0], s.dims[1], s.dims[2], sp[0], sp[1], sp[2], s.material.lambda, s.material.mu,
-      s.zeta);
-  if (s.energy_model == EnergyModel::kFem)
-    fmt::print("model: finite elements ({} {} elements), law {}\n", lattice.fem()->elementCount(),
-               toString(s.fem_element), toString(s.law));
+      s.springs.zeta);
+  fmt::print("model: {}\n", lattice.elastic().summary());
   fmt::print("constraint: B at ({:g}, {:g}, {:g}) m, theta {:g} deg, phi {:g} deg\n", c.x, c.y, c.z,
              c.theta * deg, c.phi * deg);
   fmt::print(

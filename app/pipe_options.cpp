@@ -143,13 +143,13 @@ Result<LatticeSettings> PipeOptions::latticeSettings() const {
   if (!material)
     return material.error();
   s.material = material.value();
-  s.zeta = zeta;
+  s.springs.zeta = zeta;
   if (auto m = s.setModel(model); !m)
     return Error{"--model: " + m.error().message};
   const Result<FemLaw> parsed = femLawFromString(law);
   if (!parsed)
     return Error{"--law: " + parsed.error().message};
-  s.law = parsed.value();
+  s.fem.law = parsed.value();
   return s;
 }
 

@@ -3,8 +3,10 @@
 # and the initial guess of its shape. Depends on Eigen alone; knows no solver, no obstacle, no
 # planner.
 add_library(defvol_body
+  elastic_model.cpp
   energy.cpp
   fem_energy.cpp
+  fem_model.cpp
   fem_mesh.cpp
   fixed_masses.cpp
   hyperelastic_law.cpp
@@ -12,6 +14,7 @@ add_library(defvol_body
   lattice.cpp
   material.cpp
   pipe_constraint.cpp
+  spring_model.cpp
 )
 defvol_export_library(defvol_body body)
 target_link_libraries(defvol_body PUBLIC defvol_core Eigen3::Eigen

@@ -17,8 +17,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // F = Σ_a x_a ∇N_aᵀ over the element's nodes, ∇N_a at g[3a..3a+2].
-Matrix3d deformationGradient(const Positions& X, const int* nodes, int node_count,
-                             const double* g) {
+Matrix3d deformationGradient(const Points& X, const int* nodes, int node_count, const double* g) {
   Matrix3d F = Matrix3d::Zero();
   for (int a = 0; a < node_count; ++a) {
     const double* ga = g + 3 * a;
@@ -194,10 +193,7 @@ void addStVenantKirchhoffPoint(const Material& m, const Matrix3d& F, const Point
 
 }  // namespace
 
-double femEnergy(const Lattice& lattice, const Positions& X) {
-  const FemMesh& mesh = *lattice.fem();
-  const FemLaw law = lattice.settings().law;
-  const Material& material = lattice.settings().material;
+double femEnergy(const FemMesh& mesh, FemLaw law, const Material& material, const Points& X) {
   double e = 0.0;
   for (int el = 0; el < mesh.elementCount(); ++el) {
     const FemElementType& t = mesh.typeOf(el);
@@ -213,11 +209,8 @@ double femEnergy(const Lattice& lattice, const Positions& X) {
   return e;
 }
 
-double femEnergyAndGradient(const Lattice& lattice, const Positions& X, Positions& G) {
-  const FemMesh& mesh = *lattice.fem();
-  const FemLaw law = lattice.settings().law;
-  const Material& material = lattice.settings().material;
-  G.setZero(X.rows(), 3);
+double femAddEnergyAndGradient(const FemMesh& mesh, FemLaw law, const Material& material,
+                               const Points& X, Points& G) {
   double e = 0.0;
   Matrix3d P;
   for (int el = 0; el < mesh.elementCount(); ++el) {
@@ -243,15 +236,12 @@ double femEnergyAndGradient(const Lattice& lattice, const Positions& X, Position
   return e;
 }
 
-void femElementHessian(const Lattice& lattice, int element, const Positions& X, HessianModel model,
-                       FemElementMatrix& K) {
-  const FemMesh& mesh = *lattice.fem();
+void femElementHessian(const FemMesh& mesh, FemLaw law, const Material& material, int element,
+                       const Points& X, HessianModel model, FemElementMatrix& K) {
   const FemElementType& t = mesh.typeOf(element);
   const int* nodes = mesh.nodesOf(element);
   const int n = t.node_count;
   assert(n <= kMaxNodes);
-  const FemLaw law = lattice.settings().law;
-  const Material& material = lattice.settings().material;
   K.n = n;
   K.ld = padded(n);
   K.v.assign(9 * n * K.ld, 0.0);
@@ -281,9 +271,8 @@ void femElementHessian(const Lattice& lattice, int element, const Positions& X, 
           K.v[((3 * i + k) * n + b) * ld + a] = K.v[((3 * k + i) * n + a) * ld + b];
 }
 
-Eigen::VectorXd femMassStrain(const Lattice& lattice, const Positions& X) {
-  const FemMesh& mesh = *lattice.fem();
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(lattice.massCount());
+Eigen::VectorXd femMassStrain(const FemMesh& mesh, const Points& X) {
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(X.rows());
   for (int el = 0; el < mesh.elementCount(); ++el) {
     const FemElementType& t = mesh.typeOf(el);
     const int* nodes = mesh.nodesOf(el);

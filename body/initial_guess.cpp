@@ -162,8 +162,8 @@ Positions hermiteGuess(const Lattice& lattice, const PipeConstraint& constraint)
   // half the section, cells turn inside out, outside the finite elements' domain (neo-Hookean:
   // J ≤ 0; measured on the default pipe at 0.7,0.2,0.05,40,10: two cells). Shorter tangents
   // trade the curl for compression along the curve; take the longest whose energy is finite.
-  // The springs' energy is finite on any curl, and their guess is left as it was.
-  if (!lattice.fem() || std::isfinite(energy(lattice, X)))
+  // (The springs' energy is finite on any curl: their guess stays as it was.)
+  if (std::isfinite(energy(lattice, X)))
     return X;
   constexpr int kTries = 8;
   for (int k = 1; k <= kTries; ++k) {

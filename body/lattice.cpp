@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "body/elastic_model.h"
+
 namespace defvol {
 
 std::array<double, 3> LatticeSettings::spacingForSize(const std::array<int, 3>& dims,
@@ -14,10 +16,30 @@ std::array<double, 3> LatticeSettings::spacingForSize(const std::array<int, 3>& 
   return s;
 }
 
-LatticeSettings LatticeSettings::paper() {
-  LatticeSettings s;
+SpringSettings SpringSettings::paper() {
+  SpringSettings s;
   s.angular_springs = AngularSpringSet::kPaper;
   s.extra_bending = ExtraBending::kPaper;
+  return s;
+}
+
+Status SpringSettings::validate() const {
+  if (!std::isfinite(zeta) || zeta < 0.0 || zeta >= 1.0) {
+    return Error{
+        "zeta must satisfy 0 <= zeta < 1 (it is a threshold on cos^2 of a spring angle), got " +
+        formatNumber(zeta)};
+  }
+  if (!std::isfinite(extra_bending_factor) || extra_bending_factor < 0.0) {
+    return Error{
+        "the extra bending factor (beta of Eq. 11's scaled term) must be finite and >= 0, got " +
+        formatNumber(extra_bending_factor)};
+  }
+  return Ok{};
+}
+
+LatticeSettings LatticeSettings::paper() {
+  LatticeSettings s;
+  s.springs = SpringSettings::paper();
   return s;
 }
 
@@ -26,14 +48,26 @@ Status LatticeSettings::setModel(const std::string& name) {
     energy_model = EnergyModel::kFem;
     return Ok{};
   }
-  const LatticeSettings defaults;
-  const LatticeSettings& m = name == "paper" ? paper() : defaults;
+  const SpringSettings defaults;
+  const SpringSettings& m = name == "paper" ? SpringSettings::paper() : defaults;
   if (name != "paper" && name != "default" && name != "springs")
     return Error{"unknown model '" + name + "'; expected 'springs', 'paper' or 'fem'"};
   energy_model = EnergyModel::kSprings;
-  angular_springs = m.angular_springs;
-  extra_bending = m.extra_bending;
-  extra_bending_factor = m.extra_bending_factor;
+  springs.angular_springs = m.angular_springs;
+  springs.extra_bending = m.extra_bending;
+  springs.extra_bending_factor = m.extra_bending_factor;
+  return Ok{};
+}
+
+Status LatticeSettings::setLaw(const std::string& name, const std::string& option) {
+  if (!hasLaw())
+    return Error{option +
+                 ": a material law needs the finite elements (--model fem, or model: fem in the "
+                 "scenario)"};
+  const Result<FemLaw> law = femLawFromString(name);
+  if (!law)
+    return Error{option + ": " + law.error().message};
+  fem.law = law.value();
   return Ok{};
 }
 
@@ -41,9 +75,10 @@ std::string LatticeSettings::modelName() const {
   if (energy_model == EnergyModel::kFem)
     return "fem";
   for (const char* name : {"default", "paper"}) {
-    const LatticeSettings m = std::string(name) == "paper" ? paper() : LatticeSettings{};
-    if (angular_springs == m.angular_springs && extra_bending == m.extra_bending &&
-        extra_bending_factor == m.extra_bending_factor)
+    const SpringSettings m =
+        std::string(name) == "paper" ? SpringSettings::paper() : SpringSettings{};
+    if (springs.angular_springs == m.angular_springs && springs.extra_bending == m.extra_bending &&
+        springs.extra_bending_factor == m.extra_bending_factor)
       return name;
   }
   return "custom";
@@ -106,16 +141,8 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
     return ok.error();
   if (Status ok = checkStiffnessRange(s); !ok)
     return ok.error();
-  if (!std::isfinite(s.zeta) || s.zeta < 0.0 || s.zeta >= 1.0) {
-    return Error{
-        "zeta must satisfy 0 <= zeta < 1 (it is a threshold on cos^2 of a spring angle), got " +
-        formatNumber(s.zeta)};
-  }
-  if (!std::isfinite(s.extra_bending_factor) || s.extra_bending_factor < 0.0) {
-    return Error{
-        "the extra bending factor (beta of Eq. 11's scaled term) must be finite and >= 0, got " +
-        formatNumber(s.extra_bending_factor)};
-  }
+  if (Status ok = s.springs.validate(); !ok)
+    return ok.error();
 
   Lattice lat(s);
   const auto& l = s.spacing;
@@ -132,12 +159,14 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
       }
 
   const int stride[3] = {lat.ny() * lat.nz(), lat.nz(), 1};
-  const bool opposite = s.angular_springs == AngularSpringSet::kOppositeQuadrants;
+  const bool opposite = s.springs.angular_springs == AngularSpringSet::kOppositeQuadrants;
   // Each of the two quadrants carries half: an interior mass then holds the paper's one
   // constant, and a uniform shear (both quadrants' c² equal) has the paper's energy.
   const double k_angular = 0.5 * l[0] * l[1] * l[2] * mu * (opposite ? 0.5 : 1.0);
-  const double k_extra =
-      s.extra_bending == ExtraBending::kPaper ? 1.0 : s.extra_bending_factor * k_angular;
+  const double k_extra = s.springs.extra_bending == ExtraBending::kPaper
+                             ? 1.0
+                             : s.springs.extra_bending_factor * k_angular;
+  auto springs = std::make_shared<LatticeSprings>();
   for (int p = 0; p < n; ++p) {
     const auto c = lat.coords(p);
     bool ahead[3], behind[3];  // a neighbour at +e_a, at −e_a
@@ -147,18 +176,20 @@ Result<Lattice> Lattice::create(const LatticeSettings& s) {
       if (!ahead[a])
         continue;
       const double lb = l[(a + 1) % 3], lc = l[(a + 2) % 3];
-      lat.straight_.push_back({p, p + stride[a], a, l[a], (lb * lc / l[a]) * (mu + 0.5 * lam)});
+      springs->straight.push_back({p, p + stride[a], a, l[a], (lb * lc / l[a]) * (mu + 0.5 * lam)});
     }
     for (int a = 0; a < 3; ++a)
       for (int b = a + 1; b < 3; ++b) {
         if (ahead[a] && ahead[b])
-          lat.angular_.push_back({p, p + stride[a], p + stride[b], a, b, k_angular, k_extra});
+          springs->angular.push_back({p, p + stride[a], p + stride[b], a, b, k_angular, k_extra});
         if (opposite && behind[a] && behind[b])
-          lat.angular_.push_back({p, p - stride[a], p - stride[b], a, b, k_angular, k_extra});
+          springs->angular.push_back({p, p - stride[a], p - stride[b], a, b, k_angular, k_extra});
       }
   }
-  if (s.energy_model == EnergyModel::kFem)
-    lat.fem_ = std::make_shared<const FemMesh>(FemMesh::build(s.dims, s.spacing, s.fem_element));
+  lat.springs_ = std::move(springs);
+  lat.elastic_ = makeElasticModel(s, lat.springs_);
+  // The body's energy: the sum of these terms (a new term is one more line here).
+  lat.terms_ = {lat.elastic_};
   return lat;
 }
 

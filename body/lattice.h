@@ -1,6 +1,7 @@
 #pragma once
 // The spring lattice (paper §2.2, docs/model.md "The lattice"): immutable rest geometry, springs
-// and their constants, built once from LatticeSettings. A shape is just positions (see Positions).
+// and their constants, and the energy terms of the body, built once from LatticeSettings. A shape
+// is just positions (see Positions).
 
 #include <Eigen/Core>
 #include <array>
@@ -67,17 +68,33 @@ enum class EnergyModel {
 /// The default cap on a lattice's masses.
 constexpr long long kDefaultMaxMasses = 1'000'000;
 
-struct LatticeSettings {
-  std::array<int, 3> dims{21, 3, 3};                ///< masses along x (the pipe), y, z; each ≥ 2
-  std::array<double, 3> spacing{0.05, 0.05, 0.05};  ///< rest spring lengths lx, ly, lz [m]
-  Material material{};                              ///< Lamé constants
+/// The springs' knobs (spring_model.h): their energy under EnergyModel::kSprings. (The springs'
+/// geometry is built for every model: the curvature limit and the initial guess use it.)
+struct SpringSettings {
   double zeta = 0.5;  ///< ζ in Eq. 11: c² above it adds the extra bending energy; 0 ≤ ζ < 1
   AngularSpringSet angular_springs = AngularSpringSet::kOppositeQuadrants;  ///< Eq. 10's angles
   ExtraBending extra_bending = ExtraBending::kScaled;  ///< Eq. 11's weight and form
   double extra_bending_factor = 1.0;  ///< β of ExtraBending::kScaled (dimensionless), ≥ 0
-  EnergyModel energy_model = EnergyModel::kSprings;
-  FemLaw law = FemLaw::kNeoHookean;  ///< the finite elements' law (ignored by the springs)
-  FemElementKind fem_element = FemElementKind::kQuadratic;  ///< the finite elements' grouping
+
+  /// The paper's springs exactly: its angular spring set and Eq. 11 in bare joules.
+  static SpringSettings paper();
+  /// 0 ≤ ζ < 1 and a finite β ≥ 0.
+  Status validate() const;
+};
+
+/// The finite elements' knobs (fem_model.h), used under EnergyModel::kFem.
+struct FemSettings {
+  FemLaw law = FemLaw::kNeoHookean;
+  FemElementKind element = FemElementKind::kQuadratic;  ///< how cells group into elements
+};
+
+struct LatticeSettings {
+  std::array<int, 3> dims{21, 3, 3};                ///< masses along x (the pipe), y, z; each ≥ 2
+  std::array<double, 3> spacing{0.05, 0.05, 0.05};  ///< rest spring lengths lx, ly, lz [m]
+  Material material{};                              ///< Lamé constants
+  EnergyModel energy_model = EnergyModel::kSprings;  ///< which of the two below is the energy
+  SpringSettings springs{};
+  FemSettings fem{};
   /// Lattice::create refuses more masses than this (scenario key caps.masses, --max-masses):
   /// at 9 million the solver's set-up ran out of memory after 6 GB.
   long long max_masses = kDefaultMaxMasses;
@@ -91,6 +108,11 @@ struct LatticeSettings {
   /// The model's name as setModel takes it ("default" for the default springs, as reports have
   /// always said), or "custom" for springs whose terms match neither.
   std::string modelName() const;
+  /// Whether the model takes a material law (FemSettings::law): the finite elements alone.
+  bool hasLaw() const { return energy_model == EnergyModel::kFem; }
+  /// Sets the finite elements' law by name ("neo-hookean", "stvk"); an error naming `option`
+  /// when the model is not the finite elements, which alone have a law.
+  Status setLaw(const std::string& name, const std::string& option);
 
   /// Spacing from the overall rest size (length, width, height) of the volume: size/(dims−1).
   static std::array<double, 3> spacingForSize(const std::array<int, 3>& dims,
@@ -127,6 +149,15 @@ Status checkSpacingRange(const std::array<double, 3>& spacing);
 /// (and by what factor to change Young's modulus), or Ok. Assumes a valid spacing.
 Status checkStiffnessRange(const LatticeSettings& settings);
 
+/// The springs of a lattice, built once and shared by its copies and its spring model.
+struct LatticeSprings {
+  std::vector<StraightSpring> straight;
+  std::vector<AngularSpring> angular;
+};
+
+class ElasticModel;
+class EnergyTerm;
+
 class Lattice {
  public:
   /// Validates the settings: every dimension ≥ 2, finite positive spacing within [kMinSpacing,
@@ -139,9 +170,11 @@ class Lattice {
   int ny() const { return settings_.dims[1]; }
   int nz() const { return settings_.dims[2]; }
   int massCount() const { return nx() * ny() * nz(); }
-  double zeta() const { return settings_.zeta; }
+  double zeta() const { return settings_.springs.zeta; }
   /// Eq. 11 in its smooth form (ExtraBending::kScaled) rather than the paper's.
-  bool smoothExtraBending() const { return settings_.extra_bending == ExtraBending::kScaled; }
+  bool smoothExtraBending() const {
+    return settings_.springs.extra_bending == ExtraBending::kScaled;
+  }
   const std::array<double, 3>& spacing() const { return settings_.spacing; }
 
   /// The lattice's index (docs/model.md): idx(i,j,k) = (i*ny + j)*nz + k.
@@ -152,11 +185,14 @@ class Lattice {
 
   /// #N by 3 rest positions: (i lx, (j − (ny−1)/2) ly, (k − (nz−1)/2) lz); face A centred on 0.
   const Positions& rest() const { return rest_; }
-  const std::vector<StraightSpring>& straightSprings() const { return straight_; }
-  const std::vector<AngularSpring>& angularSprings() const { return angular_; }
-  /// The finite-element partition when the model is EnergyModel::kFem, else null. (The springs
-  /// are built for either model: the curvature limit and the initial guess use their geometry.)
-  const FemMesh* fem() const { return fem_.get(); }
+  /// The springs, built for every model: the curvature limit and the initial guess use their
+  /// geometry.
+  const std::vector<StraightSpring>& straightSprings() const { return springs_->straight; }
+  const std::vector<AngularSpring>& angularSprings() const { return springs_->angular; }
+  /// The body's elasticity, the model the settings name (springs or finite elements).
+  const ElasticModel& elastic() const { return *elastic_; }
+  /// The terms whose sum is the body's energy (energy.h), the elastic model first.
+  const std::vector<std::shared_ptr<const EnergyTerm>>& energyTerms() const { return terms_; }
 
   /// The cells, the boxes between 8 neighbouring masses: cell (i, j, k), i < nx−1, j < ny−1,
   /// k < nz−1, is row (i (ny−1) + j)(nz−1) + k, its corners the masses (i+di, j+dj, k+dk) in the
@@ -178,9 +214,10 @@ class Lattice {
   explicit Lattice(const LatticeSettings& s) : settings_(s) {}
   LatticeSettings settings_;
   Positions rest_;
-  std::vector<StraightSpring> straight_;
-  std::vector<AngularSpring> angular_;
-  std::shared_ptr<const FemMesh> fem_;  // immutable, shared by copies
+  // Immutable, shared by copies.
+  std::shared_ptr<const LatticeSprings> springs_;
+  std::shared_ptr<const ElasticModel> elastic_;
+  std::vector<std::shared_ptr<const EnergyTerm>> terms_;
 };
 
 }  // namespace defvol

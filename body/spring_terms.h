@@ -1,13 +1,13 @@
 #pragma once
-// Per-spring energy, gradient and Hessian kernels shared by the whole-lattice energy functions
-// and the solvers' reduced Hessian. Internal to sim/.
+// Per-spring energy, gradient and Hessian kernels of the spring model (spring_model.h): its
+// energy, gradient and Hessian assembly share them. Internal to body/.
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 
-#include "body/energy.h"
+#include "body/energy_term.h"
 
 namespace defvol::detail {
 

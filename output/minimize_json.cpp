@@ -1,5 +1,6 @@
 #include "output/minimize_json.h"
 
+#include "body/elastic_model.h"
 #include "output/equilibrium_json.h"
 
 namespace defvol {
@@ -23,10 +24,10 @@ nlohmann::json minimizeJson(const Lattice& lattice, const PipeConstraint& c,
   nlohmann::json j;
   j["lattice"] = {s.dims[0], s.dims[1], s.dims[2]};
   j["spacing"] = {sp[0], sp[1], sp[2]};
-  j["material"] = {{"lambda", s.material.lambda}, {"mu", s.material.mu}, {"zeta", s.zeta}};
+  j["material"] = {{"lambda", s.material.lambda}, {"mu", s.material.mu}, {"zeta", s.springs.zeta}};
   j["model"] = s.modelName();
-  if (s.energy_model == EnergyModel::kFem)
-    j["law"] = toString(s.law);
+  for (const auto& [key, value] : modelParameters(s))
+    j[key] = value;
   j["constraint"] = {{"x", c.x}, {"y", c.y}, {"z", c.z}, {"theta", c.theta}, {"phi", c.phi}};
   j["solver"] = toString(settings.kind);
   j["tolerance"] = settings.tolerance;

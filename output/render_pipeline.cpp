@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "body/elastic_model.h"
 #include "core/external_program.h"
 #include "core/stopwatch.h"
 #include "output/render_scene.h"
@@ -40,11 +41,9 @@ Eigen::Vector3d freeEnd(const Lattice& lattice, const Positions& X) {
   return c / double(face.size());
 }
 
-// The legend names the strain the colours show: the springs' (l − l0)/l0, or the elements'
-// principal Green–Lagrange strain (shape_checks.h massStrain).
-std::string strainTitle(const LatticeSettings& object) {
-  return object.energy_model == EnergyModel::kFem ? "Green-Lagrange strain"
-                                                  : "strain (l - l0) / l0";
+// The legend names the strain the colours show, in the elastic model's measure.
+std::string strainTitle(const Lattice& lattice) {
+  return lattice.elastic().strainName();
 }
 
 }  // namespace
@@ -73,7 +72,7 @@ render::Image drawPanels(render::SceneRenderer& renderer, const Scenario& sc,
   const double aspect = screen.isEmpty()
                             ? 1.6
                             : std::max(0.1, screen.sizes().x() / std::max(1.0, screen.sizes().y()));
-  const std::string title = strainTitle(sc.problem.object);
+  const std::string title = strainTitle(lattice);
   const int legend_w =
       spec.strain_range > 0.0
           ? render::strainLegendWidth(spec.strain_range, font, spec.width, title) + font
@@ -154,7 +153,7 @@ render::Image drawFigure(render::SceneRenderer& renderer, const Scenario& sc,
     return {};
   if (spec.strain_range > 0.0) {
     render::drawStrainLegend(figure, spec.strain_range, figure.width - font, font,
-                             std::max(60, spec.height / 4), font, strainTitle(lattice.settings()));
+                             std::max(60, spec.height / 4), font, strainTitle(lattice));
   }
   if (!spec.caption.empty())
     render::drawCaption(figure, spec.caption, true, font);
@@ -195,7 +194,7 @@ Status drawFrame(render::SceneRenderer& renderer, const render::View& view,
   if (spec.strain_range > 0.0) {
     const int font = labelFont(spec.height);
     render::drawStrainLegend(image, spec.strain_range, image.width - font, font,
-                             std::max(60, spec.height / 4), font, strainTitle(lattice.settings()));
+                             std::max(60, spec.height / 4), font, strainTitle(lattice));
   }
   return Ok{};
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "body/elastic_model.h"
 #include "planning/planner_algorithms.h"
 
 namespace defvol {
@@ -129,9 +130,9 @@ nlohmann::json reportJson(const Scenario& sc, const PlannerSettings& settings,
        {sc.problem.object.dims[0], sc.problem.object.dims[1], sc.problem.object.dims[2]}},
       {"spacing",
        {sc.problem.object.spacing[0], sc.problem.object.spacing[1], sc.problem.object.spacing[2]}},
-      {"zeta", sc.problem.object.zeta}};
-  if (sc.problem.object.energy_model == EnergyModel::kFem)
-    j["object"]["law"] = toString(sc.problem.object.law);
+      {"zeta", sc.problem.object.springs.zeta}};
+  for (const auto& [key, value] : modelParameters(sc.problem.object))
+    j["object"][key] = value;
   j["settings"] = settingsJson(settings);
   j["time"] = timeJson(r);
   j["roadmap"] = roadmapJson(r);

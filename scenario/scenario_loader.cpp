@@ -134,7 +134,7 @@ LatticeSettings readObject(const Field& field, long long max_masses) {
   if (Status ok = checkStiffnessRange(s); !ok)
     mat.fail(ok.error().message);
   if (f.has("zeta"))
-    s.zeta = f.get("zeta").number(0.0, 1.0, false, true);
+    s.springs.zeta = f.get("zeta").number(0.0, 1.0, false, true);
   if (f.has("model")) {
     const Field model = f.get("model");
     if (!s.setModel(model.node().Scalar()))
@@ -142,12 +142,12 @@ LatticeSettings readObject(const Field& field, long long max_masses) {
   }
   if (f.has("law")) {
     const Field law = f.get("law");
-    if (s.energy_model != EnergyModel::kFem)
+    if (!s.hasLaw())
       law.fail("a material law with the spring model", "model: fem, or no law");
     const Result<FemLaw> parsed = femLawFromString(law.node().Scalar());
     if (!parsed)
       law.fail("got '" + law.node().Scalar() + "'", "neo-hookean or stvk");
-    s.law = parsed.value();
+    s.fem.law = parsed.value();
   }
   return s;
 }

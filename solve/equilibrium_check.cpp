@@ -12,7 +12,7 @@ EquilibriumReport checkEquilibrium(const Lattice& lattice, const FixedMasses& fi
   r.shape = checkShape(lattice, X);
   const ReducedHessian reduced(lattice, fixed.mask(lattice.massCount()));
   Eigen::SparseMatrix<double> H = reduced.pattern();
-  reduced.assemble(lattice, X, HessianModel::kExact, H);
+  reduced.assemble(X, HessianModel::kExact, H);
   const StabilityReport s = analyzeStability(H, compute_min_eigenvalue);
   r.stable = s.stable;
   r.min_eigenvalue = s.min_eigenvalue;

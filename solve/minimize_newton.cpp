@@ -234,7 +234,7 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
         continue;
       }
     }
-    reduced.assemble(lattice, it.X, HessianModel::kExact, ws.H);
+    reduced.assemble(it.X, HessianModel::kExact, ws.H);
     // After CG has just met negative curvature, H one step away is almost surely indefinite
     // too: skip the factorization that would only find that out.
     const bool exact = !skip_exact && ws.ldlt.factorize(ws.H);
@@ -245,7 +245,7 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
       indefinite_streak = 0;
       step = -ws.ldlt.solve(g);
     } else if (indefinite_streak++ >= kLineSearchIndefiniteSteps) {
-      reduced.assemble(lattice, it.X, ws.psd_model, ws.model);
+      reduced.assemble(it.X, ws.psd_model, ws.model);
       std::swap(ws.H, ws.model);  // factorizeProjected works on ws.H
       const bool ok = factorizeProjected(ws);
       std::swap(ws.H, ws.model);  // ws.H is the exact Hessian again, ws.ldlt the model's factor
@@ -256,7 +256,7 @@ DescentOutcome newtonDescent(const Lattice& lattice, Workspace& ws, double force
         continue;
       }
     } else {
-      reduced.assemble(lattice, it.X, ws.psd_model, ws.H);
+      reduced.assemble(it.X, ws.psd_model, ws.H);
       if (factorizeProjected(ws))
         step = -ws.ldlt.solve(g);
     }

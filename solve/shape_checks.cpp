@@ -10,7 +10,7 @@
 #include <limits>
 #include <string>
 
-#include "body/fem_energy.h"
+#include "body/elastic_model.h"
 #include "geometry/cell_gjk.h"
 
 namespace defvol {
@@ -122,33 +122,12 @@ int cellCount(const Lattice& lattice) {
 
 double maxStrain(const Lattice& lattice, const Positions& X) {
   assert(X.rows() == lattice.massCount());
-  if (lattice.fem())
-    return femMassStrain(lattice, X).cwiseAbs().maxCoeff();
-  double m = 0.0;
-  for (const auto& s : lattice.straightSprings()) {
-    const double l = (X.row(s.q) - X.row(s.p)).norm();
-    const double e = std::abs(l - s.rest) / s.rest;
-    // std::max would drop a NaN; a shape with non-finite positions must fail every limit.
-    if (!std::isfinite(e)) {
-      return kInf;
-    }
-    m = std::max(m, e);
-  }
-  return m;
+  return lattice.elastic().maxStrain(X);
 }
 
 Eigen::VectorXd massStrain(const Lattice& lattice, const Positions& X) {
-  if (lattice.fem())
-    return femMassStrain(lattice, X);
-  Eigen::VectorXd s = Eigen::VectorXd::Zero(lattice.massCount());
-  for (const StraightSpring& sp : lattice.straightSprings()) {
-    const double e = ((X.row(sp.q) - X.row(sp.p)).norm() - sp.rest) / sp.rest;
-    for (int m : {sp.p, sp.q}) {
-      if (std::abs(e) > std::abs(s[m]))
-        s[m] = e;
-    }
-  }
-  return s;
+  assert(X.rows() == lattice.massCount());
+  return lattice.elastic().massStrain(X);
 }
 
 double maxCurvature(const Lattice& lattice, const Positions& X) {

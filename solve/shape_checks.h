@@ -25,15 +25,14 @@ struct ShapeLimits {
 /// has index (i*(ny−1) + j)*(nz−1) + k and its base corner at mass (i, j, k).
 int cellCount(const Lattice& lattice);
 
-/// max |l − l0| / l0 over straight springs; for EnergyModel::kFem, the largest |principal
-/// Green–Lagrange strain| at a mass (femMassStrain).
+/// The elastic model's largest |strain| (ElasticModel::maxStrain): max |l − l0| / l0 over
+/// straight springs, or the largest |principal Green–Lagrange strain| at a mass.
 ///   X  #N by 3 positions
 double maxStrain(const Lattice& lattice, const Positions& X);
 
-/// Signed local strain at each mass: of the straight springs at the mass, the one with the
-/// largest |l − l0| / l0, with its sign (negative: compressed, positive: stretched); for
-/// EnergyModel::kFem the signed principal Green–Lagrange strain (femMassStrain). The largest
-/// |value| over all masses equals maxStrain. The renderer's strain colours.
+/// Signed local strain at each mass in the elastic model's measure (ElasticModel::massStrain;
+/// negative: compressed, positive: stretched). The largest |value| over all masses equals
+/// maxStrain. The renderer's strain colours.
 ///   X  #N by 3 positions
 ///   returns #N values
 Eigen::VectorXd massStrain(const Lattice& lattice, const Positions& X);

@@ -167,12 +167,12 @@ SolveResult ShapeSolver::solve(const FixedMasses& fixed, const Positions& start)
         break;
       // Stable iff the exact Hessian's LDLᵀ has positive pivots: one factorization of the
       // analyzed envelope. Only a saddle pays for an eigensolver.
-      ws.reduced.assemble(lattice, it.X, HessianModel::kExact, ws.H);
+      ws.reduced.assemble(it.X, HessianModel::kExact, ws.H);
       if (ws.ldlt.factorize(ws.H))
         break;
       if (ws.rest_stiffness.size() == 0) {
         ws.rest_stiffness = ws.reduced.pattern();
-        ws.reduced.assemble(lattice, lattice.rest(), HessianModel::kExact, ws.rest_stiffness);
+        ws.reduced.assemble(lattice.rest(), HessianModel::kExact, ws.rest_stiffness);
       }
       // The buckling mode when there is one; otherwise H may be only semidefinite (then
       // analyzeStability decides) or Lanczos in K's metric did not converge (then H's own most

@@ -66,7 +66,7 @@ void BM_HessianAssembly(benchmark::State& state) {
   Eigen::SparseMatrix<double> H = reduced.pattern();
   const auto model = static_cast<HessianModel>(state.range(0));
   for (auto _ : state) {
-    reduced.assemble(f.lattice, f.X, model, H);
+    reduced.assemble(f.X, model, H);
     benchmark::ClobberMemory();
   }
   state.SetLabel(toString(model));
@@ -80,7 +80,7 @@ void BM_Factorization(benchmark::State& state) {
   const Fixture& f = fixture();
   const ReducedHessian reduced(f.lattice, f.fixed.mask(f.lattice.massCount()));
   Eigen::SparseMatrix<double> H = reduced.pattern();
-  reduced.assemble(f.lattice, f.X, HessianModel::kExact, H);
+  reduced.assemble(f.X, HessianModel::kExact, H);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
       ldlt;
   ldlt.analyzePattern(H);
@@ -95,7 +95,7 @@ void BM_SkylineFactorization(benchmark::State& state) {
   const Fixture& f = fixture();
   const ReducedHessian reduced(f.lattice, f.fixed.mask(f.lattice.massCount()));
   Eigen::SparseMatrix<double> H = reduced.pattern();
-  reduced.assemble(f.lattice, f.X, HessianModel::kExact, H);
+  reduced.assemble(f.X, HessianModel::kExact, H);
   SkylineLdlt ldlt;
   ldlt.analyzePattern(H);
   for (auto _ : state) {

@@ -58,7 +58,7 @@ LatticeSettings validSettings() {
   s.dims = {5, 4, 3};
   s.spacing = {0.1, 0.2, 0.3};
   s.material = validMaterial();
-  s.zeta = 0.5;
+  s.springs.zeta = 0.5;
   return s;
 }
 
@@ -191,7 +191,7 @@ TEST(BadInputLattice, RejectsZetaOutsideHalfOpenUnitInterval) {
   for (double zeta : {-0.1, -1e-300, 1.0, 1.5, kNaN, kInf}) {
     SCOPED_TRACE(testing::Message() << "zeta " << zeta);
     LatticeSettings s = validSettings();
-    s.zeta = zeta;
+    s.springs.zeta = zeta;
     const auto r = Lattice::create(s);
     EXPECT_FALSE(r.ok());
     EXPECT_TRUE(hasWord(messageOf(r), "zeta")) << messageOf(r);
@@ -239,7 +239,7 @@ TEST(BadInputLattice, AcceptsValidSettings) {
   s.dims = {2, 2, 2};  // the smallest lattice: one cell
   EXPECT_TRUE(Lattice::create(s).ok());
   for (double zeta : {0.0, 0.999}) {  // both ends of [0, 1)
-    s.zeta = zeta;
+    s.springs.zeta = zeta;
     EXPECT_TRUE(Lattice::create(s).ok()) << "zeta " << zeta;
   }
   s.spacing = {1e-4, 1e3, 1.0};  // any positive lengths, however uneven

@@ -123,7 +123,9 @@ TEST(Cli, TheModelSwitchReachesMinimizeCheckAndBenchMinimize) {
 
   r = run("check " + std::string(SCENARIO_DIR) + "/cable_frame.yaml --model fem");
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("finite elements (neo-hookean)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("finite elements (15 quadratic elements), law neo-hookean"),
+            std::string::npos)
+      << r.out;
   r = run("check " + std::string(SCENARIO_DIR) + "/pipe_compress_fem.yaml");
   ASSERT_EQ(r.code, 0) << r.out;
 

@@ -44,7 +44,7 @@ Lattice makeLattice(std::array<int, 3> dims, std::array<double, 3> spacing, doub
   s.dims = dims;
   s.spacing = spacing;
   s.material = material;
-  s.zeta = zeta;
+  s.springs.zeta = zeta;
   auto lattice = Lattice::create(s);
   EXPECT_TRUE(lattice.ok()) << (lattice.ok() ? "" : lattice.error().message);
   return std::move(lattice).value();
@@ -758,7 +758,7 @@ TEST(LatticeModel, NamesTheModelItsTermsMake) {
   EXPECT_EQ(s.modelName(), "paper");
   EXPECT_EQ(LatticeSettings::paper().modelName(), "paper");
   ASSERT_TRUE(s.setModel("default").ok());
-  s.extra_bending_factor = 2.0;
+  s.springs.extra_bending_factor = 2.0;
   EXPECT_EQ(s.modelName(), "custom");
   EXPECT_FALSE(s.setModel("springy").ok());
 }

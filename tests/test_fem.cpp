@@ -11,6 +11,7 @@
 #include <numeric>
 #include <random>
 
+#include "body/elastic_model.h"
 #include "body/energy.h"
 #include "body/fem_energy.h"
 #include "body/fem_mesh.h"
@@ -34,7 +35,7 @@ Lattice femLattice(std::array<int, 3> dims, std::array<double, 3> size, FemLaw l
   s.spacing = LatticeSettings::spacingForSize(dims, size);
   s.material = materialFromYoungPoisson(young, poisson).value();
   s.energy_model = EnergyModel::kFem;
-  s.law = law;
+  s.fem.law = law;
   Result<Lattice> l = Lattice::create(s);
   EXPECT_TRUE(l.ok());
   return std::move(l).value();
@@ -87,7 +88,7 @@ TEST(FemMesh, BlocksCoverEveryCellOnceAndAreSymmetric) {
 
 TEST(FemMesh, EveryMassIsANodeAndTheWeightsSumToTheHull) {
   const Lattice lattice = femLattice({6, 4, 2}, {0.5, 0.09, 0.02}, FemLaw::kNeoHookean);
-  const FemMesh& mesh = *lattice.fem();
+  const FemMesh mesh = FemMesh::build(lattice.settings().dims, lattice.settings().spacing);
   std::vector<int> seen(lattice.massCount(), 0);
   double volume = 0.0;
   for (int e = 0; e < mesh.elementCount(); ++e) {
@@ -266,8 +267,8 @@ TEST(FemEnergy, RigidMotionsChangeNothing) {
   EXPECT_NEAR(ey, ex, 1e-10 * ex);
   const Positions rotated = (R * GX.transpose()).transpose();
   EXPECT_LE((GY - rotated).cwiseAbs().maxCoeff(), 1e-9 * GX.cwiseAbs().maxCoeff());
-  EXPECT_NEAR(femMassStrain(lattice, Y).cwiseAbs().maxCoeff(),
-              femMassStrain(lattice, X).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(lattice.elastic().massStrain(Y).cwiseAbs().maxCoeff(),
+              lattice.elastic().massStrain(X).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(FemEnergy, NeoHookeanIsInfiniteWhereAnElementInverts) {

@@ -213,7 +213,7 @@ TEST(ScenarioLoader, UnitsRotationsPathsAndDefaults) {
   EXPECT_FALSE(sc.anchored());
   EXPECT_EQ(sc.problem.object.dims, (std::array<int, 3>{6, 3, 3}));
   EXPECT_DOUBLE_EQ(sc.problem.object.material.lambda, 1.0e6);
-  EXPECT_DOUBLE_EQ(sc.problem.object.zeta, 0.5);
+  EXPECT_DOUBLE_EQ(sc.problem.object.springs.zeta, 0.5);
   EXPECT_DOUBLE_EQ(sc.problem.limits.strain, ShapeLimits{}.strain);
   EXPECT_EQ(sc.planner.seed, 1u);
 

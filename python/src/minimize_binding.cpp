@@ -58,9 +58,9 @@ LatticeSettings latticeSettings(const ObjectArgs& a) {
   s.material = valueOrRaise(a.lame ? materialFromLame((*a.lame)[0], (*a.lame)[1])
                                    : materialFromYoungPoisson(a.youngs_modulus, a.poisson_ratio),
                             "Material: ");
-  s.zeta = a.zeta;
+  s.springs.zeta = a.zeta;
   okOrRaise(s.setModel(a.model), "model: ");
-  s.law = valueOrRaise(femLawFromString(a.law), "law: ");
+  s.fem.law = valueOrRaise(femLawFromString(a.law), "law: ");
   return s;
 }
 

@@ -118,7 +118,9 @@ void checkRender(const Lattice& lattice, const Positions& X) {
       Eigen::AlignedBox3d(X.colwise().minCoeff().transpose(), X.colwise().maxCoeff().transpose());
   view.camera = render::frameBox(view.bounds, 160.0 / 120.0, 0.0, 1.2, 0.7);
   view.ground = false;
-  const render::Image image = renderer.value()->render(view, {{X}});
+  render::LatticeDrawing drawn;
+  drawn.X = X;
+  const render::Image image = renderer.value()->render(view, {drawn});
   Eigen::Vector2d px;
   const int middle = lattice.index(lattice.nx() / 2, lattice.ny() / 2, lattice.nz() - 1);
   const bool seen = !image.empty() &&
