@@ -14,6 +14,7 @@
 #include "app/pipe_options.h"
 #include "body/elastic_model.h"
 #include "body/initial_guess.h"
+#include "core/quantile.h"
 #include "core/units.h"
 #include "output/json_file.h"
 
@@ -44,12 +45,12 @@ Stats stats(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const double n = static_cast<double>(v.size());
   s.mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
-  s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  s.median = median(v);
   double ss = 0;
   for (double x : v)
     ss += (x - s.mean) * (x - s.mean);
   s.stddev = v.size() > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
-  s.p95 = v[static_cast<size_t>(std::ceil(0.95 * n)) - 1];  // nearest rank
+  s.p95 = quantile(v, 0.95);
   return s;
 }
 

@@ -74,20 +74,6 @@ double runTime(const BenchmarkRun& r, double limit) {
                                                 : std::max(limit, r.report.seconds);
 }
 
-double median(std::vector<double> v) {
-  return quantile(std::move(v), 0.5);
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty())
-    return 0.0;
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const size_t below = static_cast<size_t>(std::floor(at));
-  const size_t above = std::min(below + 1, v.size() - 1);
-  return v[below] + (at - static_cast<double>(below)) * (v[above] - v[below]);
-}
-
 bool quantileIsLowerBound(long long runs, long long solved, double q) {
   const double at = q * static_cast<double>(runs - 1);
   return static_cast<long long>(std::ceil(at)) >= solved;

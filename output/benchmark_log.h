@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/quantile.h"
 #include "planning/classic_settings.h"  // the baseline the commands compare against
 #include "planning/planner.h"
 #include "scenario/scenario.h"
@@ -42,13 +43,6 @@ PlanResult planRun(const Scenario& scenario, BenchmarkVariant& variant, std::uin
 /// A run's time, counting an unsolved run at the time limit (so statistics that include one are
 /// lower bounds).
 double runTime(const BenchmarkRun& run, double limit);
-
-/// The median of v (0 for an empty v).
-double median(std::vector<double> v);
-
-/// The q-quantile of v, q in [0, 1], by linear interpolation between order statistics (0 for an
-/// empty v).
-double quantile(std::vector<double> v, double q);
 
 /// Whether the q-quantile of `runs` run times (runTime: unsolved runs at the time limit, sorting
 /// after the solved ones) is only a lower bound: when the order statistics it interpolates between
