@@ -49,11 +49,11 @@ struct Checked {
 void printReport(const Checked& c, const Scenario& sc) {
   const ConfigurationReport& r = c.report;
   const EquilibriumReport& eq = r.equilibrium;
-  fmt::print("{}: {}\n", c.label, r.valid ? "valid" : "NOT VALID");
+  fmt::print("{}: {}\n", c.label, r.valid() ? "valid" : "NOT VALID");
   fmt::print("  energy      {:.6g} J  (newton: {}, {} iterations, {:.2f} ms)\n", r.solve.energy,
              toString(r.solve.status), r.solve.iterations, r.solve.seconds * 1e3);
   if (r.solve.status == SolveStatus::kInvalidStart) {
-    fmt::print("  problem     {}\n", r.problems.front());
+    fmt::print("  problem     {}\n", r.verdict.reasons.front());
     return;
   }
   fmt::print("  strain      {:.4g}  (limit {:g})\n", eq.shape.strain_max, sc.problem.limits.strain);
@@ -70,7 +70,7 @@ void printReport(const Checked& c, const Scenario& sc) {
                r.in_collision ? "IN COLLISION" : "no collision",
                r.clearance >= kClearanceCap ? "at least " : "", r.clearance, sc.problem.clearance);
   }
-  for (const auto& p : r.problems)
+  for (const auto& p : r.verdict.reasons)
     fmt::print("  problem     {}\n", p);
 }
 
@@ -79,8 +79,8 @@ nlohmann::json reportJson(const Checked& c) {
   const EquilibriumReport& eq = r.equilibrium;
   nlohmann::json j;
   j["name"] = c.label;
-  j["valid"] = r.valid;
-  j["problems"] = r.problems;
+  j["valid"] = r.valid();
+  j["problems"] = r.verdict.reasons;
   j["status"] = toString(r.solve.status);
   j["iterations"] = r.solve.iterations;
   j["seconds"] = r.solve.seconds;
@@ -169,7 +169,7 @@ int runCheck(const CheckOptions& o) {
   bool all_valid = true;
   for (const Checked& c : checked) {
     printReport(c, sc);
-    all_valid = all_valid && c.report.valid;
+    all_valid = all_valid && c.report.valid();
   }
   if (!o.json.empty()) {
     nlohmann::json j;

@@ -71,7 +71,7 @@ int runMinimize(const MinimizeOptions& o) {
       limits.value().curvature, check.shape.inverted_cells,
       check.shape.self_intersecting ? "yes" : "no", check.min_eigenvalue,
       check.stable ? "stable" : "unstable");
-  const ShapeVerdict& verdict = m.verdict;
+  const Verdict& verdict = m.verdict;
   fmt::print("valid: {}\n", verdict.valid()
                                 ? "yes"
                                 : "no: " + fmt::format("{}", fmt::join(verdict.reasons, "; ")));

@@ -79,9 +79,9 @@ void printSummary(const Scenario& sc, const PlannerSettings& settings, const Pla
     fmt::print("  corridor none: {} ({} cells searched, {:.2f} s)\n",
                corridorWhy(st.corridor_outcome), st.corridor_cells, st.corridor_seconds);
   fmt::print("  edges    {} tried, {} valid; rejected:", st.edges_tried, st.edges_valid);
-  for (int k = 1; k < kRejectionCount; ++k) {
+  for (int k = 1; k < kFaultCount; ++k) {
     if (st.edges_rejected[k])
-      fmt::print(" {} {}", toString(static_cast<Rejection>(k)), st.edges_rejected[k]);
+      fmt::print(" {} {}", toString(static_cast<Fault>(k)), st.edges_rejected[k]);
   }
   fmt::print("\n  time     minimization {:.2f} s, collision {:.2f} s, graph and other {:.2f} s\n",
              st.minimization_seconds, st.collision_seconds,

@@ -76,8 +76,8 @@ nlohmann::json roadmapJson(const PlanReport& r) {
 
 nlohmann::json edgesJson(const PlanningStats& st) {
   nlohmann::json rejected;
-  for (int k = 1; k < kRejectionCount; ++k)
-    rejected[toString(static_cast<Rejection>(k))] = st.edges_rejected[k];
+  for (int k = 1; k < kFaultCount; ++k)
+    rejected[toString(static_cast<Fault>(k))] = st.edges_rejected[k];
   // With several threads, edges checked ahead and then not needed count as tried (and in the
   // minimization and collision times, which are summed over threads).
   return {{"tried", st.edges_tried},

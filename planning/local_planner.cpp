@@ -59,7 +59,7 @@ class Continuation {
       predicted = last_.shape + hermiteGuess(ctx_.lattice(), c) - hermiteGuess(ctx_.lattice(), now);
     }
     Deformation d = ctx_.solve(c, predicted);
-    if (d.verdict == Rejection::kNotConverged && !std::isfinite(d.energy))
+    if (d.verdict == Fault::kNotConverged && !std::isfinite(d.energy))
       d = ctx_.solve(c, last_.shape);
     return d;
   }
@@ -147,14 +147,14 @@ LocalPlan planRigidly(PlanningContext& ctx, const Configuration& a, const Deform
   double t = 0.0, d = clearanceAt(0.0);
   while (t < 1.0) {
     if (ctx.stopRequested()) {
-      plan.rejection = Rejection::kStopped;
+      plan.rejection = Fault::kStopped;
       break;
     }
     const double length = std::max(d - margin, bound);
     const double t_next = speed > 0.0 ? std::min(1.0, t + length / speed) : 1.0;
     d = clearanceAt(t_next);
     if (d <= margin) {
-      plan.rejection = Rejection::kCollision;
+      plan.rejection = Fault::kCollision;
       break;
     }
     t = t_next;
@@ -169,7 +169,7 @@ LocalPlan planRigidly(PlanningContext& ctx, const Configuration& a, const Deform
   plan.reached = t;
   if (plan.valid() && shape_b &&
       maxMassMotion(shape.shape, b.pose, *shape_b, b.pose) > ctx.stepBound())
-    plan.rejection = Rejection::kOtherEndShape;
+    plan.rejection = Fault::kOtherEndShape;
   return plan;
 }
 
@@ -180,7 +180,7 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
   LocalPlan plan;
   plan.max_energy = shape_a.energy;
   if (shape_b && ctx.settings().blend_probe && blendCollides(ctx, a, shape_a.shape, b, *shape_b)) {
-    plan.rejection = Rejection::kBlendCollides;
+    plan.rejection = Fault::kBlendCollides;
     plan.last = shape_a;
     return plan;
   }
@@ -193,7 +193,7 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
   Continuation path(ctx, a, b, shape_a);
   Configuration at = a;
   double dt = first;
-  const auto done = [&](Rejection why) {
+  const auto done = [&](Fault why) {
     plan.rejection = why;
     plan.reached = path.t();
     plan.last = path.last();
@@ -201,21 +201,21 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
   };
   while (path.t() < 1.0) {
     if (ctx.stopRequested())
-      return done(Rejection::kStopped);
+      return done(Fault::kStopped);
     const double t_next = std::min(1.0, path.t() + dt);
     const Configuration next = interpolate(a, b, t_next);
     Deformation d = path.trial(t_next);
     const double moved = maxMassMotion(path.last().shape, at.pose, d.shape, next.pose);
     if (moved > bound) {
       if (dt <= smallest)
-        return done(Rejection::kSnapThrough);
+        return done(Fault::kSnapThrough);
       dt = std::max(0.5 * dt, smallest);
       continue;
     }
     if (!d.valid())
       return done(d.verdict);
     if (!ctx.collisionFree(d.shape, next.pose))
-      return done(Rejection::kCollision);
+      return done(Fault::kCollision);
     plan.max_energy = std::max(plan.max_energy, d.energy);
     path.accept(t_next, std::move(d));
     at = next;
@@ -226,8 +226,8 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
       dt = std::min(1.0, 1.5 * dt);
   }
   if (shape_b && maxMassMotion(path.last().shape, b.pose, *shape_b, b.pose) > bound)
-    return done(Rejection::kOtherEndShape);
-  return done(Rejection::kNone);
+    return done(Fault::kOtherEndShape);
+  return done(Fault::kNone);
 }
 
 std::vector<PathState> replayLocally(PlanningContext& ctx, const Configuration& a,

@@ -14,13 +14,13 @@
 namespace defvol {
 
 struct LocalPlan {
-  Rejection rejection = Rejection::kNone;  ///< kNone: valid all the way
+  Fault rejection = Fault::kNone;  ///< kNone: valid all the way
   /// The accepted interpolation parameters, increasing, ending at `reached` (1 when valid).
   std::vector<double> steps;
   double reached = 0.0;
   Deformation last;  ///< the shape at `reached` (the start shape when no step was accepted)
   double max_energy = 0.0;
-  bool valid() const { return rejection == Rejection::kNone; }
+  bool valid() const { return rejection == Fault::kNone; }
 };
 
 /// Does the blend (1−t)·shape_a + t·shape_b, placed at the pose interpolated to t, overlap an

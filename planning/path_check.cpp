@@ -23,7 +23,7 @@ std::string stateProblem(PlanningContext& ctx, const PathState& s) {
   if (!s.shape.allFinite() || !std::isfinite(s.energy))
     return "its shape or energy is not finite";
   const ShapeReport shape = checkShape(ctx.lattice(), s.shape);
-  const ShapeVerdict verdict = judgeShape(SolveStatus::kConverged, &shape, problem.limits);
+  const Verdict verdict = judgeShape(SolveStatus::kConverged, &shape, problem.limits);
   if (!verdict.valid())
     return verdict.reasons.front();
   if (!ctx.collisionFree(s.shape, s.configuration.pose))

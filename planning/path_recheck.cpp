@@ -4,6 +4,7 @@
 #include <random>
 
 #include "planning/words.h"
+#include "solve/configuration_check.h"
 #include "solve/equilibrium_check.h"
 
 namespace defvol {
@@ -83,9 +84,11 @@ PathRecheck recheckPath(const PlanningProblem& problem, CollisionWorld& world, d
              !m.empty())
       out.marginal.push_back(state + m);
     world.placeBody(s.shape, s.configuration.pose);
-    if (world.inCollision(problem.clearance))
-      problems.push_back(state +
-                         words("nearer an obstacle than the margin ", problem.clearance, " m"));
+    if (world.inCollision(problem.clearance)) {
+      // Worded as check words it (the one verdict's reasons); the distance only when needed.
+      const double clearance = world.clearance(std::max(2.0 * problem.clearance, 1e-6));
+      problems.push_back(state + collisionProblem(clearance, problem.clearance));
+    }
     if (k > 0) {
       const PathState& p = path[k - 1];
       const double step =

@@ -67,7 +67,7 @@ std::uint32_t subSeed(std::uint64_t seed, std::uint32_t purpose) {
 std::string describe(PlanningContext& ctx, const Deformation& d) {
   const bool converged = d.status == SolveStatus::kConverged;
   const ShapeReport shape = converged ? checkShape(ctx.lattice(), d.shape) : ShapeReport{};
-  const ShapeVerdict v = judgeShape(d.status, converged ? &shape : nullptr, ctx.problem().limits);
+  const Verdict v = judgeShape(d.status, converged ? &shape : nullptr, ctx.problem().limits);
   return v.reasons.empty() ? toString(d.verdict) : v.reasons.front();
 }
 

@@ -7,52 +7,6 @@
 
 namespace defvol {
 
-Rejection toRejection(ShapeFault fault) {
-  switch (fault) {
-    case ShapeFault::kNone:
-      return Rejection::kNone;
-    case ShapeFault::kUnstable:
-      return Rejection::kUnstable;
-    case ShapeFault::kNotConverged:
-      return Rejection::kNotConverged;
-    case ShapeFault::kLimits:
-      return Rejection::kLimits;
-    case ShapeFault::kInverted:
-      return Rejection::kInverted;
-    case ShapeFault::kSelfIntersection:
-      return Rejection::kSelfIntersection;
-  }
-  return Rejection::kNotConverged;
-}
-
-const char* toString(Rejection r) {
-  switch (r) {
-    case Rejection::kNone:
-      return "none";
-    case Rejection::kNotConverged:
-      return "not_converged";
-    case Rejection::kUnstable:
-      return "unstable";
-    case Rejection::kLimits:
-      return "limits";
-    case Rejection::kInverted:
-      return "inverted_cells";
-    case Rejection::kSelfIntersection:
-      return "self_intersection";
-    case Rejection::kCollision:
-      return "collision";
-    case Rejection::kSnapThrough:
-      return "snap_through";
-    case Rejection::kOtherEndShape:
-      return "other_end_shape";
-    case Rejection::kStopped:
-      return "stopped";
-    case Rejection::kBlendCollides:
-      return "blend_collides";
-  }
-  return "?";
-}
-
 void PlanningStats::addWork(const PlanningStats& w) {
   minimization_seconds += w.minimization_seconds;
   collision_seconds += w.collision_seconds;
@@ -60,7 +14,7 @@ void PlanningStats::addWork(const PlanningStats& w) {
   collision_checks += w.collision_checks;
   edges_tried += w.edges_tried;
   edges_valid += w.edges_valid;
-  for (int r = 0; r < kRejectionCount; ++r)
+  for (int r = 0; r < kFaultCount; ++r)
     edges_rejected[r] += w.edges_rejected[r];
   local_steps += w.local_steps;
 }
@@ -98,10 +52,10 @@ PlanningContext::PlanningContext(const PlanningContext& parent, CollisionWorld& 
   world_.setBody(lattice_.cells(), lattice_.rest());
 }
 
-Rejection PlanningContext::judge(const SolveResult& r) const {
+Fault PlanningContext::judge(const SolveResult& r) const {
   // A solve that did not converge is judged on its status alone: its shape is not checked.
   const ShapeReport shape = r.converged() ? checkShape(lattice_, r.positions) : ShapeReport{};
-  return toRejection(judgeShape(r.status, r.converged() ? &shape : nullptr, problem_.limits).fault);
+  return judgeShape(r.status, r.converged() ? &shape : nullptr, problem_.limits).fault;
 }
 
 Deformation PlanningContext::solve(const PipeConstraint& c, const Positions& start) {

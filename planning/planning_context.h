@@ -19,36 +19,17 @@
 #include "planning/planning_problem.h"
 #include "solve/shape_checks.h"
 #include "solve/shape_solver.h"
-#include "solve/shape_verdict.h"
+#include "solve/verdict.h"
 
 namespace defvol {
-
-/// Why a shape, a placement or an edge was turned down.
-enum class Rejection {
-  kNone,
-  kNotConverged,      ///< the minimizer hit its cap or could not descend
-  kUnstable,          ///< a saddle, not an equilibrium a real pipe stays in
-  kLimits,            ///< strain or curvature beyond the elastic limits
-  kInverted,          ///< a cell turned inside out
-  kSelfIntersection,  ///< non-adjacent cells touch
-  kCollision,         ///< nearer to an obstacle than the clearance margin
-  kSnapThrough,       ///< the shape jumps between steps, however small the step
-  kOtherEndShape,     ///< continuation arrives at another equilibrium than the end node's
-  kStopped,           ///< the planner's time ran out (or Ctrl-C) during the motion
-  kBlendCollides,     ///< predicted: the blend of the end shapes overlaps an obstacle
-};
-constexpr int kRejectionCount = 11;
-const char* toString(Rejection r);
-/// A shape's fault as the planner counts it.
-Rejection toRejection(ShapeFault fault);
 
 /// An equilibrium shape for one constraint, in face A's frame.
 struct Deformation {
   Positions shape;  ///< #N by 3
   double energy = 0.0;
-  Rejection verdict = Rejection::kNone;          ///< kNone: a valid shape
+  Fault verdict = Fault::kNone;                  ///< kNone: a valid shape
   SolveStatus status = SolveStatus::kConverged;  ///< the minimization's, for messages
-  bool valid() const { return verdict == Rejection::kNone; }
+  bool valid() const { return verdict == Fault::kNone; }
 };
 
 struct PlanningStats {
@@ -71,8 +52,8 @@ struct PlanningStats {
   long placements_free = 0;
   long edges_tried = 0;
   long edges_valid = 0;
-  std::array<long, kRejectionCount> edges_rejected{};  ///< by Rejection
-  long local_steps = 0;                                ///< accepted continuation steps
+  std::array<long, kFaultCount> edges_rejected{};  ///< by Fault
+  long local_steps = 0;                            ///< accepted continuation steps
   long edges_discarded = 0;  ///< checked ahead on another thread, then not needed
   int threads = 1;           ///< edge-checking threads
   /// With threads > 1: the wall time of the parallel loops, and the workers' busy time in them
@@ -128,7 +109,7 @@ class PlanningContext {
  private:
   using Key = std::array<double, 5>;
   static Key keyOf(const PipeConstraint& c) { return {c.x, c.y, c.z, c.theta, c.phi}; }
-  Rejection judge(const SolveResult& r) const;
+  Fault judge(const SolveResult& r) const;
 
   /// Shared by siblings. Entries are never erased, so references to them stay valid.
   struct Shapes {

@@ -12,7 +12,7 @@ namespace {
 /// counts: its minimizations and collision checks were done).
 struct EdgeVerdicts {
   long tried = 0, valid = 0;
-  std::array<long, kRejectionCount> rejected{};
+  std::array<long, kFaultCount> rejected{};
 };
 
 EdgeVerdicts verdictsOf(const PlanningStats& s) {
@@ -22,7 +22,7 @@ EdgeVerdicts verdictsOf(const PlanningStats& s) {
 /// Takes the verdicts counted since `before` out of s.
 EdgeVerdicts takeVerdictsSince(PlanningStats& s, const EdgeVerdicts& before) {
   EdgeVerdicts since{s.edges_tried - before.tried, s.edges_valid - before.valid, {}};
-  for (int r = 0; r < kRejectionCount; ++r)
+  for (int r = 0; r < kFaultCount; ++r)
     since.rejected[r] = s.edges_rejected[r] - before.rejected[r];
   s.edges_tried = before.tried;
   s.edges_valid = before.valid;
@@ -33,7 +33,7 @@ EdgeVerdicts takeVerdictsSince(PlanningStats& s, const EdgeVerdicts& before) {
 void addVerdicts(PlanningStats& s, const EdgeVerdicts& v) {
   s.edges_tried += v.tried;
   s.edges_valid += v.valid;
-  for (int r = 0; r < kRejectionCount; ++r)
+  for (int r = 0; r < kFaultCount; ++r)
     s.edges_rejected[r] += v.rejected[r];
 }
 

@@ -12,7 +12,7 @@ add_library(defvol_solve
   reduced_hessian.cpp
   shape_checks.cpp
   shape_solver.cpp
-  shape_verdict.cpp
+  verdict.cpp
   skyline_ldlt.cpp
   stability.cpp
 )

@@ -18,27 +18,24 @@ ConfigurationReport checkConfiguration(ShapeSolver& solver, const FixedMasses& f
   const Lattice& lattice = solver.lattice();
   ConfigurationReport r;
   r.solve = solver.solve(fixed, start);
-  auto& problems = r.problems;
   if (r.solve.status == SolveStatus::kInvalidStart) {
-    problems = judgeShape(r.solve.status, nullptr, limits).reasons;
+    r.verdict = judgeShape(r.solve.status, nullptr, limits);
     r.clearance = std::numeric_limits<double>::quiet_NaN();
     return r;
   }
   r.equilibrium = checkEquilibrium(lattice, fixed, r.solve.positions, limits, true);
   const EquilibriumReport& eq = r.equilibrium;
-  problems =
-      judgeShape(r.solve.status, &eq.shape, limits, StabilityCheck{eq.stable, eq.min_eigenvalue})
-          .reasons;
+  r.verdict =
+      judgeShape(r.solve.status, &eq.shape, limits, StabilityCheck{eq.stable, eq.min_eigenvalue});
   if (world != nullptr && world->obstacleCount() > 0) {
     world->placeBody(r.solve.positions, pose);
     r.in_collision = world->inCollision(margin);
     r.clearance = world->clearance(std::max(clearance_cap, margin));
     if (r.in_collision)
-      problems.push_back(collisionProblem(r.clearance, margin));
+      r.verdict.add(Fault::kCollision, collisionProblem(r.clearance, margin));
   } else {
     r.clearance = std::numeric_limits<double>::infinity();
   }
-  r.valid = problems.empty();
   return r;
 }
 

@@ -10,6 +10,7 @@
 #include "geometry/collision_world.h"
 #include "solve/equilibrium_check.h"
 #include "solve/shape_solver.h"
+#include "solve/verdict.h"
 
 namespace defvol {
 
@@ -20,8 +21,10 @@ struct ConfigurationReport {
   /// Smallest distance to an obstacle [m] (negative: penetration), at most the cap asked for;
   /// +inf without obstacles.
   double clearance = 0.0;
-  bool valid = false;
-  std::vector<std::string> problems;  ///< why not valid, one phrase each
+  /// The shape's verdict, with kCollision when the placement is too near (reasons worded for a
+  /// report, one phrase each).
+  Verdict verdict;
+  bool valid() const { return verdict.valid(); }
 };
 
 /// Why a placement with this clearance [m] is too near: overlapping, or nearer than the margin.

@@ -4,7 +4,7 @@
 
 #include "body/fixed_masses.h"
 #include "solve/shape_checks.h"
-#include "solve/shape_verdict.h"
+#include "solve/verdict.h"
 
 namespace defvol {
 
@@ -15,7 +15,7 @@ struct EquilibriumReport {
   bool within_limits = false;
   /// As an equilibrium (judgeShape of a converged solve): within limits, no inverted cell, no
   /// self-intersection, stable; and why not.
-  ShapeVerdict verdict;
+  Verdict verdict;
 };
 
 ///   X  #N by 3 shape (normally a solver's result for `fixed`)

@@ -7,7 +7,7 @@
 #include "solve/equilibrium_check.h"
 #include "solve/shape_checks.h"
 #include "solve/shape_solver.h"
-#include "solve/shape_verdict.h"
+#include "solve/verdict.h"
 
 namespace defvol {
 
@@ -15,7 +15,7 @@ struct PipeMinimization {
   FixedMasses fixed;        ///< face A at rest, face B where the constraint puts it
   SolveResult solve;        ///< positions #N by 3, energy, status
   EquilibriumReport check;  ///< limits, inversion, self-intersection, stability
-  ShapeVerdict verdict;     ///< of the solve and the check together
+  Verdict verdict;          ///< of the solve and the check together
 };
 
 /// Minimizes from hermiteGuess(lattice, constraint) and checks the shape against the limits.

@@ -342,11 +342,11 @@ TEST(Planner, BlendProbeTurnsDownAMotionThroughTheSolidWithoutMinimizing) {
     const long before = ctx.stats.minimizations;
     const LocalPlan plan = planLocally(ctx, sc.problem.start, from, goal, &to.shape);
     if (probe) {
-      EXPECT_EQ(plan.rejection, Rejection::kBlendCollides);
+      EXPECT_EQ(plan.rejection, Fault::kBlendCollides);
       EXPECT_EQ(ctx.stats.minimizations, before);
       EXPECT_EQ(plan.reached, 0.0);
     } else {
-      EXPECT_EQ(plan.rejection, Rejection::kCollision);
+      EXPECT_EQ(plan.rejection, Fault::kCollision);
       EXPECT_GT(ctx.stats.minimizations, before);
     }
   }
@@ -390,8 +390,7 @@ TEST(Planner, RigidMotionsByConservativeAdvancementAreClearAllTheWay) {
     const LocalPlan stepped = planLocally(stepping, a, shape, b, nullptr);
     advancing_checks += ctx.stats.collision_checks - before;
     stepping_checks += stepping.stats.collision_checks - stepping_before;
-    ASSERT_TRUE(plan.valid() || plan.rejection == Rejection::kCollision)
-        << toString(plan.rejection);
+    ASSERT_TRUE(plan.valid() || plan.rejection == Fault::kCollision) << toString(plan.rejection);
     EXPECT_EQ(plan.valid(), stepped.valid());
     (plan.valid() ? valid : collided) += 1;
     const double bound = ctx.stepBound();

@@ -342,9 +342,9 @@ void expectEachLoadsAndIsValid(const std::vector<std::string>& names) {
           checkConfiguration(solver, cases[i].first, cases[i].second, poses[i], &world,
                              sc.problem.limits, sc.problem.clearance, 1.0);
       std::string why;
-      for (const auto& p : r.problems)
+      for (const auto& p : r.verdict.reasons)
         why += p + "; ";
-      EXPECT_TRUE(r.valid) << "configuration " << i << ": " << why;
+      EXPECT_TRUE(r.valid()) << "configuration " << i << ": " << why;
       EXPECT_GE(r.clearance, sc.problem.clearance);
     }
   }
@@ -523,9 +523,9 @@ TEST(ShippedScenarios, TheLHoleIsTheOnlyWayAndTooTightForTheRigidPipe) {
       solver, corner.constraint.fixedMasses(l.lattice), hermiteGuess(l.lattice, corner.constraint),
       corner.pose, &world, sc.problem.limits, sc.problem.clearance, 1.0);
   std::string why;
-  for (const auto& p : r.problems)
+  for (const auto& p : r.verdict.reasons)
     why += p + "; ";
-  EXPECT_TRUE(r.valid) << why;
+  EXPECT_TRUE(r.valid()) << why;
   EXPECT_GT(r.clearance, 2.0 * sc.problem.clearance);
 }
 
@@ -564,9 +564,9 @@ TEST(ShippedScenarios, TheJoggleWallsCornersAreTooTightForTheRigidPipeButBentItF
         checkConfiguration(solver, bent.fixedMasses(l.lattice), hermiteGuess(l.lattice, bent), pose,
                            &world, sc.problem.limits, sc.problem.clearance, 1.0);
     std::string why;
-    for (const auto& p : r.problems)
+    for (const auto& p : r.verdict.reasons)
       why += p + "; ";
-    EXPECT_TRUE(r.valid) << "corner at x = " << centre.x() << ": " << why;
+    EXPECT_TRUE(r.valid()) << "corner at x = " << centre.x() << ": " << why;
     EXPECT_GT(r.clearance, 2.0 * sc.problem.clearance);
   }
 }
@@ -592,7 +592,7 @@ TEST(ShippedScenarios, TheEndOnHolePassesTheStraightPipeEndOn) {
   const ConfigurationReport r =
       checkConfiguration(solver, rest.fixedMasses(l.lattice), hermiteGuess(l.lattice, rest),
                          through, &world, sc.problem.limits, sc.problem.clearance, 1.0);
-  EXPECT_TRUE(r.valid);
+  EXPECT_TRUE(r.valid());
   EXPECT_GT(r.clearance, 0.04);  // (0.14 - 0.05) / 2 = 0.045 on every side
 }
 
@@ -620,7 +620,7 @@ ConfigurationReport checkAt(const Loaded& l, const PipeConstraint& c, const Eige
 
 std::string problems(const ConfigurationReport& r) {
   std::string why;
-  for (const auto& p : r.problems)
+  for (const auto& p : r.verdict.reasons)
     why += p + "; ";
   return why;
 }
@@ -646,7 +646,7 @@ TEST(SuiteScenes, TheCrankedDuctsCornersAreTooTightForTheRigidPipeButBentItFits)
   second.translation() << -0.075, 0.0, 0.516;
   for (const Eigen::Isometry3d& pose : {placed({0.0, -0.284, -0.075}, 90), second}) {
     const ConfigurationReport r = checkAt(l, bent, pose);
-    EXPECT_TRUE(r.valid) << "corner with face A at " << pose.translation().transpose() << ": "
+    EXPECT_TRUE(r.valid()) << "corner with face A at " << pose.translation().transpose() << ": "
                          << problems(r);
     EXPECT_GT(r.clearance, 2.0 * sc.problem.clearance);
   }
@@ -657,7 +657,7 @@ TEST(SuiteScenes, TheCrankedDuctsCornersAreTooTightForTheRigidPipeButBentItFits)
                       Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   diagonal.translation() = -0.3 * (diagonal.linear() * Eigen::Vector3d::UnitX());
   EXPECT_NEAR((diagonal.linear() * Eigen::Vector3d::UnitX()).y(), std::sqrt(0.5), 1e-9);
-  EXPECT_FALSE(checkAt(l, PipeConstraint::rest(l.lattice), diagonal).valid);
+  EXPECT_FALSE(checkAt(l, PipeConstraint::rest(l.lattice), diagonal).valid());
 }
 
 TEST(SuiteScenes, TheApartmentsDoorwaysAndHallPassTheStraightPipe) {
@@ -666,15 +666,15 @@ TEST(SuiteScenes, TheApartmentsDoorwaysAndHallPassTheStraightPipe) {
   for (const Eigen::Isometry3d& pose : {placed({-1.0, 0.55, 0.45}, 0), placed({0.0, -0.5, 0.6}, 90),
                                         placed({0.0, -0.55, 0.45}, 0)}) {
     const ConfigurationReport r = checkAt(l, rest, pose);
-    EXPECT_TRUE(r.valid) << "face A at " << pose.translation().transpose() << ": " << problems(r);
+    EXPECT_TRUE(r.valid()) << "face A at " << pose.translation().transpose() << ": " << problems(r);
     EXPECT_GT(r.clearance, 0.2);  // (0.5 - 0.05) / 2 = 0.225 in a doorway
   }
   // Level along x the pipe does not fit in the 0.9 m hall, nor standing up in a doorway (0.9 m).
-  EXPECT_FALSE(checkAt(l, rest, placed({-0.5, 0.0, 0.6}, 0)).valid);
+  EXPECT_FALSE(checkAt(l, rest, placed({-0.5, 0.0, 0.6}, 0)).valid());
   Eigen::Isometry3d standing = Eigen::Isometry3d::Identity();
   standing.linear() = Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   standing.translation() << -0.5, 0.55, 0.05;
-  EXPECT_FALSE(checkAt(l, rest, standing).valid);
+  EXPECT_FALSE(checkAt(l, rest, standing).valid());
 }
 
 TEST(SuiteScenes, TheRackIsThreadedEndOnThroughItsFrames) {
@@ -683,18 +683,18 @@ TEST(SuiteScenes, TheRackIsThreadedEndOnThroughItsFrames) {
   // Half threaded (through the frames at x = 0.2 and 0.6) and lined up east of the rack.
   for (const Eigen::Isometry3d& pose : {placed({0.0, 0.0, 0.6}, 0), placed({0.7, 0.0, 0.6}, 0)}) {
     const ConfigurationReport r = checkAt(l, rest, pose);
-    EXPECT_TRUE(r.valid) << "face A at " << pose.translation().transpose() << ": " << problems(r);
+    EXPECT_TRUE(r.valid()) << "face A at " << pose.translation().transpose() << ": " << problems(r);
     EXPECT_GT(r.clearance, 0.1);  // (0.34 - 0.05) / 2 = 0.145 in a window
   }
   // On the straight translation from the start (in front) to the goal (threaded), in the plane
   // of the front posts: collides.
-  EXPECT_FALSE(checkAt(l, rest, placed({-0.75, -0.3, 0.6}, 0)).valid);
+  EXPECT_FALSE(checkAt(l, rest, placed({-0.75, -0.3, 0.6}, 0)).valid());
   // Tilted 15 degrees in the vertical plane (over the 12.9 of the comments), centred in the rack.
   Eigen::Isometry3d tilted = Eigen::Isometry3d::Identity();
   tilted.linear() = Eigen::AngleAxisd(-15 * kPi / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
   tilted.translation() =
       Eigen::Vector3d(0, 0, 0.6) - 0.75 * (tilted.linear() * Eigen::Vector3d::UnitX());
-  EXPECT_FALSE(checkAt(l, rest, tilted).valid);
+  EXPECT_FALSE(checkAt(l, rest, tilted).valid());
 }
 
 TEST(SuiteScenes, TheGrommetPlatesGoalPassesItsHole) {
@@ -703,10 +703,10 @@ TEST(SuiteScenes, TheGrommetPlatesGoalPassesItsHole) {
   // Against the plate alone (the base is 0.01 behind face A): 0.03 on each side in the hole.
   const ConfigurationReport r =
       checkAt(l, sc.problem.goal.constraint, sc.problem.goal.pose, {"plate"});
-  EXPECT_TRUE(r.valid) << problems(r);
+  EXPECT_TRUE(r.valid()) << problems(r);
   EXPECT_GT(r.clearance, 0.02);
   // The start is on the anchor's side of the plate, clear of it.
-  EXPECT_TRUE(checkAt(l, sc.problem.start.constraint, sc.problem.start.pose, {"plate"}).valid);
+  EXPECT_TRUE(checkAt(l, sc.problem.start.constraint, sc.problem.start.pose, {"plate"}).valid());
   // On the way in: the end pushed s through the hole (centre c, axis at yaw a0), face B turned
   // from the hole's axis towards the goal's 60 degrees in proportion; valid, with room.
   const Eigen::Vector2d c(0.9062, 0.4457);
@@ -716,7 +716,7 @@ TEST(SuiteScenes, TheGrommetPlatesGoalPassesItsHole) {
     const PipeConstraint in{c.x() + s * std::cos(m), c.y() + s * std::sin(m), 0.0, tb * kPi / 180,
                             0.0};
     const ConfigurationReport w = checkAt(l, in, sc.problem.goal.pose, {"plate"});
-    EXPECT_TRUE(w.valid) << "pushed " << s << " through: " << problems(w);
+    EXPECT_TRUE(w.valid()) << "pushed " << s << " through: " << problems(w);
     EXPECT_GT(w.clearance, 0.02) << "pushed " << s << " through";
   }
 }
@@ -726,12 +726,12 @@ TEST(SuiteScenes, TheFlatSlotPassesTheStripOnlyRolledFlat) {
   const PipeConstraint rest = PipeConstraint::rest(l.lattice);
   // Straight, flat and end-on, centred in the slot: 0.05 beside it and 0.02 above and below.
   const ConfigurationReport r = checkAt(l, rest, placed({-0.4, 0.0, 0.0}, 0));
-  EXPECT_TRUE(r.valid) << problems(r);
+  EXPECT_TRUE(r.valid()) << problems(r);
   EXPECT_GT(r.clearance, 0.015);
   // Rolled 15 degrees about its axis (over the 11.7 of the comments): collides.
   Eigen::Isometry3d rolled = placed({-0.4, 0.0, 0.0}, 0);
   rolled.linear() = Eigen::AngleAxisd(15 * kPi / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  EXPECT_FALSE(checkAt(l, rest, rolled).valid);
+  EXPECT_FALSE(checkAt(l, rest, rolled).valid());
   // Face A's bounds keep the strip from reaching round the wall's edges (1.2 from the slot).
   const Scenario& sc = l.scenario;
   for (int a : {1, 2}) {
