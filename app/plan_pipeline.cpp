@@ -69,15 +69,15 @@ void printSummary(const Scenario& sc, const PlannerSettings& settings, const Pla
       "placements free\n",
       r.nodes, r.edges, r.components, st.deformations_valid, st.deformations_sampled,
       st.placements_free, st.placements_tried);
-  if (st.corridor_length > 0.0)
+  if (st.corridor.length > 0.0)
     fmt::print(
         "  corridor {} route(s), the first {:.2f} m ({:.2f} s); {} deformations laid along them, "
         "{} valid, {} free; {} end shapes re-placed\n",
-        st.corridor_routes, st.corridor_length, st.corridor_seconds, st.deformations_laid,
+        st.corridor.routes, st.corridor.length, st.corridor.seconds, st.deformations_laid,
         st.deformations_laid_valid, st.placements_laid_free, st.end_shapes_placed);
-  else if (!st.corridor_outcome.empty())
+  else if (!st.corridor.outcome.empty())
     fmt::print("  corridor none: {} ({} cells searched, {:.2f} s)\n",
-               corridorWhy(st.corridor_outcome), st.corridor_cells, st.corridor_seconds);
+               corridorWhy(st.corridor.outcome), st.corridor.cells, st.corridor.seconds);
   fmt::print("  edges    {} tried, {} valid; rejected:", st.edges_tried, st.edges_valid);
   for (int k = 1; k < kFaultCount; ++k) {
     if (st.edges_rejected[k])

@@ -40,7 +40,7 @@ nlohmann::json timeJson(const PlanReport& r) {
   const PlanningStats& st = r.stats;
   const double graph = std::max(0.0, r.seconds - st.minimization_seconds - st.collision_seconds);
   return {{"total", r.seconds},
-          {"corridor", st.corridor_seconds},
+          {"corridor", st.corridor.seconds},
           {"minimization", st.minimization_seconds},
           {"collision", st.collision_seconds},
           {"graph_and_other", graph},
@@ -62,10 +62,10 @@ nlohmann::json roadmapJson(const PlanReport& r) {
           {"deformations_laid", st.deformations_laid},
           {"deformations_laid_valid", st.deformations_laid_valid},
           {"placements_laid_free", st.placements_laid_free},
-          {"corridor_length", st.corridor_length},
-          {"corridor_outcome", st.corridor_outcome},
-          {"corridor_cells", st.corridor_cells},
-          {"corridor_routes", st.corridor_routes},
+          {"corridor_length", st.corridor.length},
+          {"corridor_outcome", st.corridor.outcome},
+          {"corridor_cells", st.corridor.cells},
+          {"corridor_routes", st.corridor.routes},
           {"end_shapes_placed", st.end_shapes_placed},
           {"placements_tried", st.placements_tried},
           {"placements_free", st.placements_free},

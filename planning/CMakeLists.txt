@@ -1,6 +1,6 @@
 # planning/: the quasi-static PRM on OMPL — state space, sampler, validity checker, continuation
-# local planner, deterministic roadmap driver, dense paths and smoothing. Depends on solve/ (and so body/, geometry/) and
-# OMPL; knows nothing of OpenGL.
+# local planner, deterministic roadmap driver, dense paths and smoothing; workspace corridors in
+# corridor/. Depends on solve/ (and so body/, geometry/) and OMPL; knows nothing of OpenGL.
 find_package(ompl REQUIRED)  # OMPL 1.5.2 on Debian: variables, not targets; its ompl.pc is broken
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 find_package(Threads REQUIRED)  # parallel edge checks (planning_workers.h)
@@ -13,7 +13,6 @@ add_library(defvol_planning
   continuation_motion_validator.cpp
   deformation_sampler.cpp
   local_planner.cpp
-  opening_axis.cpp
   ordered_speculation.cpp
   path_smoothing.cpp
   path_recheck.cpp
@@ -26,7 +25,11 @@ add_library(defvol_planning
   planning_workers.cpp
   quasi_static_prm.cpp
   search.cpp
-  workspace_corridor.cpp
+  corridor/corridor.cpp
+  corridor/corridor_guide.cpp
+  corridor/grid_search.cpp
+  corridor/opening_axis.cpp
+  corridor/pipe_laying.cpp
 )
 include(defvolThirdPartyTargets)  # defvol::ompl
 defvol_export_library(defvol_planning planning)

@@ -83,7 +83,7 @@ struct PlannerSettings {
   /// Free objects: the fraction of placements drawn by the bridge test, the rest uniform.
   double bridge_fraction = 0.5;
   /// Free objects: the fraction of deformations laid along the workspace corridor from start
-  /// to goal (workspace_corridor.h) instead of drawn uniformly; 0 turns the corridor off.
+  /// to goal (corridor/) instead of drawn uniformly; 0 turns the corridor off.
   double corridor_fraction = 0.5;
   /// The fraction of deformations drawn at the ends: for a free object the start's or the
   /// goal's own shape re-placed, for an anchored one a constraint near the start's or the goal's

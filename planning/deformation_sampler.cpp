@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/units.h"
-#include "planning/opening_axis.h"
+#include "planning/corridor/opening_axis.h"
 
 namespace defvol {
 

@@ -4,7 +4,7 @@
 // is one of
 // - uniform: a random constraint, minimized once (the paper's sampling), then N rigid placements
 //   of it, uniform or, for bridge_fraction of them, by the bridge test (narrow passages);
-// - laid along a workspace corridor (corridor_fraction; workspace_corridor.h): the constraint and
+// - laid along a workspace corridor (corridor_fraction; corridor/): the constraint and
 //   pose that put the pipe along the route, half the time centred where the route squeezes
 //   through (a hole, a slot), with noise scaled by the room there; placed near where it was laid;
 // - near an end (end_shape_fraction, anchored objects): the start's or the goal's constraint
@@ -24,8 +24,9 @@
 #include <optional>
 
 #include "planning/configuration_space.h"
+#include "planning/corridor/corridor_guide.h"
+#include "planning/corridor/pipe_laying.h"
 #include "planning/planning_context.h"
-#include "planning/workspace_corridor.h"
 
 namespace defvol {
 

@@ -32,6 +32,15 @@ struct Deformation {
   bool valid() const { return verdict == Fault::kNone; }
 };
 
+/// What a plan's corridor search did.
+struct CorridorStats {
+  double seconds = 0.0;  ///< finding the corridors
+  double length = 0.0;   ///< of the first [m]; 0 when there is none
+  std::string outcome;   ///< toString(CorridorOutcome), "" when none was searched for
+  long cells = 0;        ///< cells the search expanded
+  long routes = 0;       ///< corridors found (the first, then next-best routes)
+};
+
 struct PlanningStats {
   double minimization_seconds = 0.0;
   double collision_seconds = 0.0;
@@ -43,12 +52,8 @@ struct PlanningStats {
   long end_shapes_placed = 0;  ///< deformations that re-place the start's or the goal's shape
   long deformations_laid_valid = 0;
   long placements_laid_free = 0;
-  double corridor_seconds = 0.0;  ///< finding the corridor
-  double corridor_length = 0.0;   ///< [m]; 0 when there is none
-  std::string corridor_outcome;   ///< toString(CorridorOutcome), "" when none was searched for
-  long corridor_cells = 0;        ///< cells the corridor search expanded
-  long corridor_routes = 0;       ///< corridors found (the first, then next-best routes)
-  long placements_tried = 0;      ///< rigid transforms of valid deformations
+  CorridorStats corridor;     ///< the corridor search (corridor/corridor_guide.h)
+  long placements_tried = 0;  ///< rigid transforms of valid deformations
   long placements_free = 0;
   long edges_tried = 0;
   long edges_valid = 0;

@@ -7,8 +7,10 @@
 
 #include <random>
 
-#include "planning/opening_axis.h"
-#include "planning/workspace_corridor.h"
+#include "planning/corridor/corridor_guide.h"
+#include "planning/corridor/grid_search.h"
+#include "planning/corridor/opening_axis.h"
+#include "planning/corridor/pipe_laying.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
 #include "tests/load_scenario_or_abort.h"

@@ -7,10 +7,10 @@
 #include <random>
 
 #include "output/path_file.h"
+#include "planning/corridor/grid_search.h"
 #include "planning/path_recheck.h"
 #include "planning/planner.h"
 #include "planning/planner_algorithms.h"
-#include "planning/workspace_corridor.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
 #include "solve/shape_checks.h"
@@ -235,12 +235,12 @@ TEST(Planner, CorridorKeepsToTheBoundsOfFaceA) {
   PlannerSettings settings = sc.planner;
   const PlanResult bounded = planScenario(sc, settings);
   EXPECT_EQ(bounded.report.status, PlanStatus::kNoPath);
-  EXPECT_EQ(bounded.report.stats.corridor_outcome, "no_passage");
+  EXPECT_EQ(bounded.report.stats.corridor.outcome, "no_passage");
   sc.problem.bounds.position_min.z() = -0.5;
   settings.corridor_fraction = 0.5;
   const PlanResult let_down = planScenario(sc, settings);
-  EXPECT_EQ(let_down.report.stats.corridor_outcome, "found");
-  EXPECT_GT(let_down.report.stats.corridor_length, 0.8);
+  EXPECT_EQ(let_down.report.stats.corridor.outcome, "found");
+  EXPECT_GT(let_down.report.stats.corridor.length, 0.8);
 }
 
 TEST(Planner, InvalidStartOrGoalIsReportedBeforePlanning) {

@@ -1,5 +1,5 @@
 #pragma once
-// A corridor through the free workspace for a free object's centre line: the curve the pipe can
+// Corridors through the free workspace for a free object's centre line: the curve the pipe can
 // slide along from where it starts to where it ends, kept as far from the obstacles as it can.
 //
 // Why: a pipe threading a tunnel must have its position inside the tunnel's section and its axis
@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "geometry/collision_world.h"
-#include "planning/configuration.h"
+#include "planning/corridor/corridor.h"
 
 namespace defvol {
 
@@ -36,39 +36,6 @@ struct CorridorSettings {
   /// What plan() searches with for a centre line that keeps `need` from the walls [m]: cells of
   /// about that size (within 2–10 cm), earlier routes avoided within two cells or two needs.
   static CorridorSettings forClearance(double need);
-};
-
-/// A polyline with arc-length parametrization, extended straight beyond both ends.
-class Corridor {
- public:
-  /// points  #P by 3 (P ≥ 2), consecutive points distinct
-  /// room    #P clearances at the points [m], or empty when unknown
-  explicit Corridor(std::vector<Eigen::Vector3d> points, std::vector<double> room = {});
-  double length() const { return arc_.back(); }
-  /// The point at arc length s (any real s: straight extrapolation before 0 and after length).
-  Eigen::Vector3d at(double s) const;
-  /// The unit direction of travel at s, as the chord over [s − h, s + h].
-  Eigen::Vector3d tangent(double s, double h) const;
-  /// Arc length of the curve point nearest to p.
-  double project(const Eigen::Vector3d& p) const;
-  const std::vector<Eigen::Vector3d>& points() const { return points_; }
-  /// The arc length up to point i.
-  double arcAt(size_t i) const { return arc_[i]; }
-  /// The index of the point nearest to arc length s along the curve.
-  size_t pointNear(double s) const;
-  /// The clearance at arc length s, interpolated between points (+inf when unknown) [m].
-  double room(double s) const;
-  /// An arc length where the corridor squeezes through: point i drawn with probability
-  /// proportional to 1 / room_i², then moved uniformly within half a segment either side.
-  ///   u, v  two uniform numbers in [0, 1)
-  double narrowArc(double u, double v) const;
-
- private:
-  size_t segmentAt(double s) const;
-  std::vector<Eigen::Vector3d> points_;
-  std::vector<double> arc_;         ///< arc_[i]: length up to points_[i]
-  std::vector<double> room_;        ///< room_[i]: clearance at points_[i], or empty
-  std::vector<double> narrow_cdf_;  ///< cumulative 1 / room², normalized
 };
 
 /// How a corridor search ended.
@@ -111,40 +78,5 @@ CorridorSet findCorridors(CollisionWorld& world, const Eigen::Vector3d& from,
                           const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
                           const CorridorSettings& settings, int count,
                           const std::function<bool()>& stop = {});
-
-/// Corridors and which way the pipe lies along each: direction +1 when face B leads (is further
-/// along the curve than face A) at both start and goal, −1 when A leads at both, 0 when they
-/// disagree. For an anchored object the corridors are face B's (from where B starts to where it
-/// ends).
-struct CorridorGuide {
-  struct Route {
-    Corridor corridor;
-    int direction = 0;
-    /// Per point of the corridor, where it is too narrow for the section at any roll: the
-    /// opening's long axis there (opening_axis.h), along which the section's width must lie;
-    /// elsewhere zero. Empty when the routes have room for any roll.
-    std::vector<Eigen::Vector3d> across;
-    /// The long axis at arc length s, or nullptr where any roll fits.
-    const Eigen::Vector3d* acrossAt(double s) const;
-  };
-  std::vector<Route> routes;  ///< at least one
-  bool anchored = false;
-  double min_clearance = 0.0;  ///< the clearance the routes were searched with [m]
-};
-
-/// Face A and face B centres, and their axes (A's pointing towards B, B's outward), in the world.
-struct PipeEnds {
-  Eigen::Vector3d a, b;
-  Eigen::Vector3d axis_a, axis_b;
-};
-
-/// The ends of a pipe of arc length `length` laid along the corridor centred at arc length s:
-/// forward puts face A at s − length/2 and face B at s + length/2, each axis along the curve
-/// (the chord over ± length/6); backward the other way round.
-PipeEnds layAlong(const Corridor& corridor, double s, double length, bool forward);
-
-/// The configuration with these ends: face A at ends.a with its x axis along ends.axis_a,
-/// rolled by `roll` [rad] about it; the constraint puts face B at ends.b with axis ends.axis_b.
-Configuration configurationOf(const PipeEnds& ends, double roll);
 
 }  // namespace defvol

@@ -1,4 +1,4 @@
-#include "planning/opening_axis.h"
+#include "planning/corridor/opening_axis.h"
 
 #include <cmath>
 #include <limits>
