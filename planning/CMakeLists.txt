@@ -24,6 +24,10 @@ add_library(defvol_planning
   planning_context.cpp
   planning_workers.cpp
   quasi_static_prm.cpp
+  samplers/bridge_test.cpp
+  samplers/corridor_laying.cpp
+  samplers/end_shapes.cpp
+  samplers/sampling_draws.cpp
   search.cpp
   corridor/corridor.cpp
   corridor/corridor_guide.cpp
