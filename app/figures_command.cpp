@@ -38,14 +38,12 @@ struct Made {
 
 /// Plans quietly; the dense path, or none.
 std::optional<DensePath> planQuietly(const Scenario& sc, double time_limit, double* seconds) {
-  CollisionWorld world;
-  addObstacles(sc, world);
   PlannerSettings settings = sc.planner;
   if (time_limit > 0.0)
     settings.time_limit = std::min(settings.time_limit, time_limit);
   PlanCallbacks callbacks;
   callbacks.stop = &InterruptScope::flag();
-  const PlanResult r = plan(sc.problem, world, settings, callbacks);
+  const PlanResult r = planScenario(sc, settings, callbacks);
   *seconds = r.report.seconds;
   if (r.report.status != PlanStatus::kSolved)
     return std::nullopt;

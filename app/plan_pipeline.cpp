@@ -36,8 +36,6 @@ namespace {
 
 /// Plans with a progress line on a terminal's stderr; Ctrl-C stops the planner cleanly.
 PlanResult planWithProgress(const Scenario& sc, const PlannerSettings& settings) {
-  CollisionWorld world;
-  addObstacles(sc, world);
   const bool terminal = isatty(fileno(stderr)) != 0;
   PlanCallbacks callbacks;
   const InterruptScope interrupt;
@@ -51,7 +49,7 @@ PlanResult planWithProgress(const Scenario& sc, const PlannerSettings& settings)
                p.nodes, p.edges, p.components, p.elapsed, p.closest);
     std::fflush(stderr);
   };
-  PlanResult result = plan(sc.problem, world, settings, callbacks);
+  PlanResult result = planScenario(sc, settings, callbacks);
   if (terminal)
     fmt::print(stderr, "\n");
   return result;

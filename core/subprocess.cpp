@@ -82,7 +82,8 @@ int exitCode(int status) {
   return -1;
 }
 
-Result<ProgramOutput> runProgram(const std::vector<std::string>& argv) {
+Result<ProgramOutput> runProgram(const std::vector<std::string>& argv,
+                                 const std::string& directory) {
   int out_pipe[2], err_pipe[2];
   if (pipe2(out_pipe, O_CLOEXEC) != 0)
     return Error{"cannot start " + argv[0] + ": pipe: " + std::strerror(errno)};
@@ -96,6 +97,8 @@ Result<ProgramOutput> runProgram(const std::vector<std::string>& argv) {
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_adddup2(&actions, out_pipe[1], 1);
   posix_spawn_file_actions_adddup2(&actions, err_pipe[1], 2);
+  if (!directory.empty())
+    posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
   Result<pid_t> pid = spawn(argv, actions);
   close(out_pipe[1]);
   close(err_pipe[1]);

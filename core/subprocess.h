@@ -1,7 +1,8 @@
 #pragma once
-// Starting other programs without a shell: `sweep run` starts `defvol sweep task` processes, and
-// `sweep slurm` calls sbatch and reads the job id it prints. The arguments go to the program as
-// they are (no quoting, no word splitting, no PATH lookup surprises for names with a '/').
+// Starting other programs without a shell, the one way defvol does: `sweep run` starts `defvol
+// sweep task` processes, `sweep slurm` calls sbatch and reads the job id it prints, `run` and
+// `render` call ffmpeg, `bench fidelity` calls CalculiX. The arguments go to the program as they
+// are (no quoting, no word splitting, no PATH lookup surprises for names with a '/').
 #include <sys/types.h>
 
 #include <string>
@@ -18,8 +19,10 @@ struct ProgramOutput {
 };
 
 /// Runs argv[0] (looked up on PATH when it has no '/') with argv's arguments and stdin from
-/// /dev/null, waits for it and returns its output. An Error only when it could not be started.
-Result<ProgramOutput> runProgram(const std::vector<std::string>& argv);
+/// /dev/null, in `directory` when one is given, waits for it and returns its output. An Error
+/// only when it could not be started.
+Result<ProgramOutput> runProgram(const std::vector<std::string>& argv,
+                                 const std::string& directory = "");
 
 /// Starts argv[0] with stdout and stderr appended to `log` (created), stdin from /dev/null, and
 /// returns its pid without waiting.

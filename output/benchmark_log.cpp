@@ -59,11 +59,9 @@ PlanResult planRun(const Scenario& sc, BenchmarkVariant& v, std::uint64_t seed,
                    const std::atomic<bool>* stop) {
   PlannerSettings s = v.settings;
   s.seed = seed;
-  CollisionWorld world;
-  addObstacles(sc, world);
   PlanCallbacks callbacks;
   callbacks.stop = stop;
-  PlanResult r = plan(variantProblem(sc, v), world, s, callbacks);
+  PlanResult r = planScenario(sc, variantProblem(sc, v), s, callbacks);
   if (r.report.status != PlanStatus::kInterrupted)
     v.runs.push_back({seed, r.report});
   return r;

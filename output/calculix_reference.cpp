@@ -1,7 +1,6 @@
 #include "output/calculix_reference.h"
 
 #include <fmt/core.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -10,6 +9,7 @@
 #include <sstream>
 
 #include "core/external_program.h"
+#include "core/subprocess.h"
 
 namespace defvol {
 
@@ -99,14 +99,15 @@ Result<double> runCalculix(const std::string& ccx, const std::string& dir, const
     if (!f.flush())
       return Error{"cannot write " + inp.string()};
   }
-  const std::string cmd = "cd " + shellQuote(dir) + " && " + shellQuote(ccx) + " " +
-                          shellQuote(name) + " > " + shellQuote(name + ".log") +
-                          " 2>&1 < /dev/null";
-  const int status = std::system(cmd.c_str());
-  if (status != 0)
+  // CalculiX writes its files beside the job in the working directory.
+  const Result<ProgramOutput> ran = runProgram({ccx, name}, dir);
+  if (!ran)
+    return ran.error();
+  const fs::path log = fs::path(dir) / (name + ".log");
+  std::ofstream(log) << ran.value().out << ran.value().err;
+  if (ran.value().exit_code != 0)
     return Error{"ccx failed on " + inp.string() + " (exit status " +
-                 std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "; see " +
-                 (fs::path(dir) / (name + ".log")).string() + ")"};
+                 std::to_string(ran.value().exit_code) + "; see " + log.string() + ")"};
   const fs::path dat = fs::path(dir) / (name + ".dat");
   std::ifstream f(dat);
   std::stringstream text;

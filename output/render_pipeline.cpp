@@ -1,7 +1,5 @@
 #include "output/render_pipeline.h"
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +10,7 @@
 #include "body/elastic_model.h"
 #include "core/external_program.h"
 #include "core/stopwatch.h"
+#include "core/subprocess.h"
 #include "output/render_scene.h"
 #include "render/colour_map.h"
 #include "render/figure.h"
@@ -231,6 +230,11 @@ Status drawAndQueueFrames(render::SceneRenderer& renderer, const Scenario& sc,
   return Ok{};
 }
 
+/// The first line of a program's message, "" when it said nothing.
+std::string firstLine(const std::string& text) {
+  return text.substr(0, text.find('\n'));
+}
+
 /// animation.mp4 from the frames through ffmpeg, written to a temporary name and renamed, so a
 /// failed or interrupted ffmpeg leaves no partial file. Sets summary.video or video_note.
 void encodeVideo(const fs::path& dir, const fs::path& out, int frames, FramesSummary& summary) {
@@ -246,12 +250,12 @@ void encodeVideo(const fs::path& dir, const fs::path& out, int frames, FramesSum
   const fs::path mp4 = out / "animation.mp4";
   const fs::path tmp = out / "animation.tmp.mp4";
   // yuv420p, which every player opens, needs even sides: an odd one loses its last pixel.
-  const std::string cmd =
-      shellQuote(ffmpeg) + " -y -nostdin -loglevel error -framerate " +
-      std::to_string(kFramesPerSecond) + " -i " + shellQuote((dir / "frame_%04d.png").string()) +
-      " -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' -c:v libx264 -pix_fmt yuv420p -crf 18 " +
-      shellQuote(tmp.string()) + " < /dev/null";
-  const int status = std::system(cmd.c_str());
+  const Result<ProgramOutput> ran =
+      runProgram({ffmpeg, "-y", "-nostdin", "-loglevel", "error", "-framerate",
+                  std::to_string(kFramesPerSecond), "-i", (dir / "frame_%04d.png").string(), "-vf",
+                  "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
+                  "-crf", "18", tmp.string()});
+  const int status = ran ? ran.value().exit_code : -1;
   std::error_code ec;
   if (status == 0 && fs::exists(tmp, ec)) {
     fs::rename(tmp, mp4, ec);
@@ -260,9 +264,9 @@ void encodeVideo(const fs::path& dir, const fs::path& out, int frames, FramesSum
   }
   if (summary.video.empty()) {
     fs::remove(tmp, ec);
-    summary.video_note = "ffmpeg failed (exit status " +
-                         std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                         "): no MP4; the frames are PNGs";
+    const std::string why = !ran ? ran.error().message : firstLine(ran.value().err);
+    summary.video_note = "ffmpeg failed (exit status " + std::to_string(status) +
+                         (why.empty() ? "" : ": " + why) + "): no MP4; the frames are PNGs";
   }
 }
 

@@ -27,4 +27,16 @@ Positions initialShape(const Lattice& lattice, const ShapeCase& shape) {
   return shape.pipe ? hermiteGuess(lattice, *shape.pipe) : restGuess(lattice, shape.fixed);
 }
 
+PlanResult planScenario(const Scenario& scenario, const PlannerSettings& settings,
+                        const PlanCallbacks& callbacks) {
+  return planScenario(scenario, scenario.problem, settings, callbacks);
+}
+
+PlanResult planScenario(const Scenario& scenario, const PlanningProblem& problem,
+                        const PlannerSettings& settings, const PlanCallbacks& callbacks) {
+  CollisionWorld world;
+  addObstacles(scenario, world);
+  return plan(problem, world, settings, callbacks);
+}
+
 }  // namespace defvol

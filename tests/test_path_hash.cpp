@@ -41,9 +41,7 @@ TEST(PathHash, SmallPostPathJsonMatchesTheStoredHash) {
   PlannerSettings settings = sc.planner;
   settings.time_limit = 600.0;  // far beyond need, so a sanitizer build reaches the same plan
   settings.threads = 1;
-  CollisionWorld world;
-  addObstacles(sc, world);
-  const PlanResult r = plan(sc.problem, world, settings);
+  const PlanResult r = planScenario(sc, settings);
   ASSERT_EQ(r.report.status, PlanStatus::kSolved) << r.report.message;
   nlohmann::json j = pathJson(sc, settings, r);
   j.erase("scenario_file");                    // absolute: it names the checkout, not the plan

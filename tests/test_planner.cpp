@@ -34,12 +34,6 @@ PlannerSettings generous(PlannerSettings s) {
   return s;
 }
 
-PlanResult planScenario(const Scenario& sc, const PlannerSettings& settings) {
-  CollisionWorld world;
-  addObstacles(sc, world);
-  return plan(sc.problem, world, settings);
-}
-
 // Every dense state of a solved plan, re-checked with fresh objects (path_recheck.h): nothing
 // shared with the planner's caches or workspaces.
 void expectPathHoldsUp(const Scenario& sc, const PlanResult& r) {

@@ -67,11 +67,9 @@ PlanResult planHonouringSignals(const Scenario& sc, const PlannerSettings& setti
     const py::gil_scoped_release release;
     std::thread worker([&] {
       try {
-        CollisionWorld world;
-        addObstacles(sc, world);
         PlanCallbacks callbacks;
         callbacks.stop = &stop;
-        result = plan(sc.problem, world, settings, callbacks);
+        result = planScenario(sc, settings, callbacks);
       } catch (...) {
         failure = std::current_exception();
       }
