@@ -104,6 +104,7 @@ add_subdirectory(planning)
 add_subdirectory(render)
 add_subdirectory(scenario)
 add_subdirectory(output)
+add_subdirectory(experiments)
 add_subdirectory(app)
 include(defvolPackage)  # find_package(defvol)'s config, the scenarios and assets
 if(DEFVOL_FUZZ)

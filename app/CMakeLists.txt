@@ -25,7 +25,7 @@ add_executable(defvol
   sweep_support.cpp
   sweep_task.cpp
 )
-target_link_libraries(defvol PRIVATE defvol_output defvol_scenario defvol_options CLI11::CLI11
+target_link_libraries(defvol PRIVATE defvol_experiments defvol_output defvol_scenario defvol_options CLI11::CLI11
                                      fmt::fmt)
 # Where `run`, `figures` and `bench render` find the shipped scenarios when not installed.
 target_compile_definitions(defvol PRIVATE DEFVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

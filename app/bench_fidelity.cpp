@@ -14,7 +14,7 @@
 #include "body/initial_guess.h"
 #include "core/external_program.h"
 #include "core/units.h"
-#include "output/calculix_reference.h"
+#include "experiments/calculix_reference.h"
 #include "output/json_file.h"
 #include "solve/shape_solver.h"
 

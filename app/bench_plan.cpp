@@ -11,7 +11,7 @@
 #include "app/commands.h"
 #include "app/interrupt.h"
 #include "core/stopwatch.h"
-#include "output/benchmark_log.h"
+#include "experiments/benchmark_log.h"
 #include "output/json_file.h"
 #include "planning/planner_algorithms.h"
 #include "scenario/scenario_loader.h"

@@ -15,7 +15,7 @@
 #include "app/interrupt.h"
 #include "app/render_options.h"
 #include "core/stopwatch.h"
-#include "output/benchmark_log.h"
+#include "experiments/benchmark_log.h"
 #include "output/json_file.h"
 #include "planning/path_recheck.h"
 #include "scenario/scenario_loader.h"

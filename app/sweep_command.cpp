@@ -9,7 +9,7 @@
 #include "app/commands.h"
 #include "app/sweep_support.h"
 #include "app/sweep_task.h"
-#include "output/sweep_folder.h"
+#include "experiments/sweep_folder.h"
 
 namespace defvol::app {
 

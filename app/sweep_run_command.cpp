@@ -16,7 +16,7 @@
 #include "app/sweep_support.h"
 #include "core/stopwatch.h"
 #include "core/subprocess.h"
-#include "output/sweep_folder.h"
+#include "experiments/sweep_folder.h"
 
 namespace defvol::app {
 

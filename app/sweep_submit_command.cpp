@@ -14,9 +14,9 @@
 #include "app/sweep_support.h"
 #include "core/external_program.h"
 #include "core/subprocess.h"
+#include "experiments/sweep_folder.h"
+#include "experiments/sweep_merge.h"
 #include "output/json_file.h"
-#include "output/sweep_folder.h"
-#include "output/sweep_merge.h"
 
 namespace defvol::app {
 

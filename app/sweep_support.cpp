@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "app/commands.h"
-#include "output/sweep_merge.h"
+#include "experiments/sweep_merge.h"
 
 namespace defvol::app {
 

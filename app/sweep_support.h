@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/result.h"
-#include "scenario/sweep_manifest.h"
+#include "experiments/sweep_manifest.h"
 
 namespace defvol::app {
 

@@ -9,9 +9,9 @@
 #include "app/plan_pipeline.h"
 #include "core/host_name.h"
 #include "core/stopwatch.h"
-#include "output/benchmark_log.h"
+#include "experiments/benchmark_log.h"
+#include "experiments/sweep_folder.h"
 #include "output/json_file.h"
-#include "output/sweep_folder.h"
 #include "planning/planner.h"
 
 namespace defvol::app {

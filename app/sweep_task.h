@@ -3,7 +3,7 @@
 // `sweep run` worker, a Slurm array task, a Kubernetes pod).
 #include <string>
 
-#include "scenario/sweep_manifest.h"
+#include "experiments/sweep_manifest.h"
 
 namespace defvol::app {
 

@@ -1,6 +1,6 @@
 # libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link) where the fuzz targets read
-# input: core/ and scenario/ whole, and the files of body/, geometry/, render/ and output/ that parse or check
-# what a file says (meshes, materials, lattices, constraints; PNGs; path.json and OMPL logs). The fuzzer is guided by
+# input: core/ and scenario/ whole, and the files of body/, geometry/, render/, output/ and experiments/ that parse or check
+# what a file says (meshes, materials, lattices, constraints; PNGs; path.json; OMPL logs and sweep manifests). The fuzzer is guided by
 # the branches of that code; a fault anywhere else it reaches is still caught, since ASan and
 # UBSan instrument everything.
 #
@@ -23,7 +23,11 @@ set_source_files_properties(${_geometry_readers} DIRECTORY ${PROJECT_SOURCE_DIR}
 set_source_files_properties(${PROJECT_SOURCE_DIR}/render/png_io.cpp
                             DIRECTORY ${PROJECT_SOURCE_DIR}/render
                             PROPERTIES COMPILE_OPTIONS ${_defvol_fuzz_coverage})
-set(_output_readers json_file.cpp ompl_log.cpp path_file.cpp)
+set(_experiments_readers ompl_log.cpp sweep_manifest.cpp)
+list(TRANSFORM _experiments_readers PREPEND ${PROJECT_SOURCE_DIR}/experiments/)
+set_source_files_properties(${_experiments_readers} DIRECTORY ${PROJECT_SOURCE_DIR}/experiments
+                            PROPERTIES COMPILE_OPTIONS ${_defvol_fuzz_coverage})
+set(_output_readers json_file.cpp path_file.cpp)
 list(TRANSFORM _output_readers PREPEND ${PROJECT_SOURCE_DIR}/output/)
 set_source_files_properties(${_output_readers} DIRECTORY ${PROJECT_SOURCE_DIR}/output
                             PROPERTIES COMPILE_OPTIONS ${_defvol_fuzz_coverage})

@@ -2,9 +2,6 @@
 # resampling, scenes, frames and figures drawn from a scenario, the glTF export, OMPL benchmark
 # logs. A library so that tests and tools call it without the command line.
 add_library(defvol_output STATIC
-  benchmark_log.cpp
-  ompl_log.cpp
-  calculix_reference.cpp
   dense_path.cpp
   figures.cpp
   gltf_export.cpp
@@ -15,8 +12,6 @@ add_library(defvol_output STATIC
   report_file.cpp
   render_pipeline.cpp
   render_scene.cpp
-  sweep_folder.cpp
-  sweep_merge.cpp
 )
 defvol_export_library(defvol_output output)
 target_link_libraries(defvol_output PUBLIC defvol_scenario defvol_planning defvol_render

@@ -7,7 +7,6 @@ add_library(defvol_scenario STATIC
   planner_fields.cpp
   scenario_loader.cpp
   scenario_world.cpp
-  sweep_manifest.cpp
   yaml_fields.cpp
 )
 defvol_export_library(defvol_scenario scenario)

@@ -19,7 +19,7 @@ add_executable(defvol_unit_tests
   test_solvers.cpp
   test_sweep_manifest.cpp
 )
-target_link_libraries(defvol_unit_tests PRIVATE defvol_output defvol_solve defvol_options
+target_link_libraries(defvol_unit_tests PRIVATE defvol_experiments defvol_output defvol_solve defvol_options
                                                 TinyGLTF::TinyGLTF GTest::gtest_main)
 target_compile_definitions(defvol_unit_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -33,7 +33,7 @@ add_executable(defvol_planning_tests test_planner.cpp test_corridor.cpp test_pat
   test_quasi_static_prm.cpp
                                       test_dense_path.cpp
                                       test_ordered_speculation.cpp)
-target_link_libraries(defvol_planning_tests PRIVATE defvol_output defvol_planning defvol_options
+target_link_libraries(defvol_planning_tests PRIVATE defvol_experiments defvol_output defvol_planning defvol_options
                                                     GTest::gtest_main)
 target_compile_definitions(defvol_planning_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -42,7 +42,7 @@ gtest_discover_tests(defvol_planning_tests PROPERTIES LABELS planning DISCOVERY_
 
 # The binary end to end (exit codes, JSON, errors).
 add_executable(defvol_cli_tests test_cli.cpp test_cli_refusals.cpp test_cli_sweep.cpp)
-target_link_libraries(defvol_cli_tests PRIVATE defvol_options defvol_render defvol_output
+target_link_libraries(defvol_cli_tests PRIVATE defvol_options defvol_render defvol_experiments defvol_output
                                                GTest::gtest_main nlohmann_json::nlohmann_json)
 # node runs the Khronos glTF validator (tools/gltf, installed by tools/install-deps.sh).
 find_program(DEFVOL_NODE node)

@@ -15,7 +15,7 @@
 
 #include "cli_run.h"
 #include "core/host_name.h"
-#include "output/ompl_log.h"
+#include "experiments/ompl_log.h"
 #include "scratch_files.h"
 #include "shared_test_data.h"
 

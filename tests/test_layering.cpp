@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
@@ -25,12 +26,18 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"render", {"render", "geometry", "core"}},
       {"scenario", {"scenario", "planning", "solve", "body", "geometry", "core"}},
       {"output", {"output", "scenario", "planning", "render", "solve", "body", "geometry", "core"}},
+      {"experiments",
+       {"experiments", "output", "scenario", "planning", "render", "solve", "body", "geometry",
+        "core"}},
       {"app",
-       {"app", "output", "scenario", "planning", "render", "solve", "body", "geometry", "core"}},
+       {"app", "experiments", "output", "scenario", "planning", "render", "solve", "body",
+        "geometry", "core"}},
       {"tests",
-       {"tests", "output", "scenario", "planning", "render", "solve", "body", "geometry", "core"}},
+       {"tests", "experiments", "output", "scenario", "planning", "render", "solve", "body",
+        "geometry", "core"}},
       {"python",
-       {"python", "output", "scenario", "planning", "render", "solve", "body", "geometry", "core"}},
+       {"python", "experiments", "output", "scenario", "planning", "render", "solve", "body",
+        "geometry", "core"}},
   };
   return m;
 }
@@ -143,6 +150,22 @@ TEST(Layering, EveryIncludeRunsDownward) {
   EXPECT_TRUE(found.empty()) << found.size() << " include(s) run the wrong way:" << all;
 }
 
+// An include of a module the table does not know is taken for a third party's and not checked:
+// every library folder must be in the table.
+TEST(Layering, EveryLibraryFolderIsAModuleOfTheTable) {
+  const fs::path root(SOURCE_DIR);
+  for (const auto& entry : fs::directory_iterator(root)) {
+    const fs::path cmake = entry.path() / "CMakeLists.txt";
+    if (!entry.is_directory() || !fs::exists(cmake))
+      continue;
+    std::ifstream in(cmake);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find("add_library(defvol_") != std::string::npos)
+      EXPECT_TRUE(allowed().count(entry.path().filename().string()))
+          << entry.path().filename() << " builds a library but is not in allowed()";
+  }
+}
+
 // The checker itself catches what it must (a test that cannot fail checks nothing).
 TEST(Layering, TheCheckerRejectsUpwardAndSidewaysIncludes) {
   EXPECT_FALSE(violation("solve", {"solve/a.cpp", 1, "planning/planner.h", true}).empty());
@@ -154,6 +177,9 @@ TEST(Layering, TheCheckerRejectsUpwardAndSidewaysIncludes) {
   EXPECT_FALSE(violation("planning", {"planning/a.cpp", 1, "render/image.h", true}).empty());
   EXPECT_FALSE(violation("render", {"render/a.cpp", 1, "planning/planner.h", true}).empty());
   EXPECT_FALSE(violation("output", {"output/a.cpp", 1, "app/commands.h", true}).empty());
+  EXPECT_FALSE(violation("output", {"output/a.cpp", 1, "experiments/sweep_merge.h", true}).empty());
+  EXPECT_FALSE(
+      violation("scenario", {"scenario/a.cpp", 1, "experiments/sweep_manifest.h", true}).empty());
   EXPECT_FALSE(violation("tests", {"tests/a.cpp", 1, "app/commands.h", true}).empty());
   EXPECT_FALSE(violation("python", {"python/src/a.cpp", 1, "app/commands.h", true}).empty());
   EXPECT_FALSE(violation("scenario", {"scenario/a.cpp", 1, "output/path_file.h", true}).empty());

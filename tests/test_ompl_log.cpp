@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "core/wilson_interval.h"
-#include "output/benchmark_log.h"
-#include "output/ompl_log.h"
+#include "experiments/benchmark_log.h"
+#include "experiments/ompl_log.h"
 
 namespace defvol {
 namespace {

@@ -9,8 +9,8 @@
 #include <set>
 
 #include "broken_file_corpus.h"
+#include "experiments/sweep_manifest.h"
 #include "planning/classic_settings.h"
-#include "scenario/sweep_manifest.h"
 
 namespace defvol {
 namespace {

@@ -34,7 +34,7 @@ target_link_libraries(defvol_all_headers PRIVATE defvol::output defvol::render d
 # The installed libraries are position-independent: a shared object takes them whole.
 # (By hand: CMake's WHOLE_ARCHIVE feature refuses a library that also comes in transitively.)
 set(archives "")
-foreach(module IN ITEMS core geometry body solve planning render scenario output)
+foreach(module IN ITEMS core geometry body solve planning render scenario output experiments)
   list(APPEND archives $<TARGET_FILE:defvol::${module}>)
 endforeach()
 add_library(defvol_shared_module SHARED shared_module.cpp)

@@ -12,7 +12,7 @@ target_compile_definitions(fuzz_scenario PRIVATE
 target_link_libraries(fuzz_mesh PRIVATE defvol_geometry)
 target_link_libraries(fuzz_path_json PRIVATE defvol_output)
 target_link_libraries(fuzz_png PRIVATE defvol_render)
-target_link_libraries(fuzz_sweep_manifest PRIVATE defvol_scenario)
+target_link_libraries(fuzz_sweep_manifest PRIVATE defvol_experiments)
 target_compile_definitions(fuzz_sweep_manifest PRIVATE
   DEFVOL_FUZZ_SWEEP_DIR="${PROJECT_SOURCE_DIR}/scenarios/sweeps")
-target_link_libraries(fuzz_ompl_log PRIVATE defvol_output)
+target_link_libraries(fuzz_ompl_log PRIVATE defvol_experiments)

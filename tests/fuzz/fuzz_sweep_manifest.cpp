@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "scenario/sweep_manifest.h"
+#include "experiments/sweep_manifest.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -34,7 +34,7 @@ set(expected
   share/defvol/scenarios/cable_frame.yaml
   share/defvol/scenarios/suite/flat_slot.yaml
   share/defvol/assets/window_frame.stl)
-foreach(module IN ITEMS core geometry body solve planning render scenario output)
+foreach(module IN ITEMS core geometry body solve planning render scenario output experiments)
   list(APPEND expected ${LIBDIR}/libdefvol_${module}.a)
 endforeach()
 # The Python module, when the build has one: installed, and importable from there alone.

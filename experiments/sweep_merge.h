@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/result.h"
-#include "output/ompl_log.h"
+#include "experiments/ompl_log.h"
 
 namespace defvol {
 

@@ -1,4 +1,4 @@
-#include "scenario/sweep_manifest.h"
+#include "experiments/sweep_manifest.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "output/benchmark_log.h"
+#include "experiments/benchmark_log.h"
 
 #include <fmt/core.h>
 #include <ompl/base/PlannerStatus.h>
@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "core/host_name.h"
-#include "output/ompl_log.h"
+#include "experiments/ompl_log.h"
 #include "scenario/scenario_world.h"
 
 namespace defvol {

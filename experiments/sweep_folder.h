@@ -17,7 +17,7 @@
 #include <string>
 
 #include "core/result.h"
-#include "scenario/sweep_manifest.h"
+#include "experiments/sweep_manifest.h"
 
 namespace defvol {
 

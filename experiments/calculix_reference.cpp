@@ -1,4 +1,4 @@
-#include "output/calculix_reference.h"
+#include "experiments/calculix_reference.h"
 
 #include <fmt/core.h>
 

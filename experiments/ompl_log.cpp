@@ -1,4 +1,4 @@
-#include "output/ompl_log.h"
+#include "experiments/ompl_log.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "output/sweep_merge.h"
+#include "experiments/sweep_merge.h"
 
 #include <fmt/core.h>
 
@@ -10,9 +10,9 @@
 #include "core/input_file.h"
 #include "core/parse_number.h"
 #include "core/wilson_interval.h"
-#include "output/benchmark_log.h"
+#include "experiments/benchmark_log.h"
+#include "experiments/sweep_folder.h"
 #include "output/json_file.h"
-#include "output/sweep_folder.h"
 
 namespace defvol {
 

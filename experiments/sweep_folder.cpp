@@ -1,4 +1,4 @@
-#include "output/sweep_folder.h"
+#include "experiments/sweep_folder.h"
 
 #include <signal.h>
 #include <unistd.h>
