@@ -137,8 +137,7 @@ int planSeeds(const Scenario& sc, BenchmarkVariant& v, const BenchSuiteOptions& 
       CollisionWorld fresh;
       addObstacles(sc, fresh);
       const PathRecheck again =
-          recheckPath(variantProblem(sc, v), fresh,
-                      stepBound(sc.problem.object.spacing, v.settings.resolution), r.path);
+          recheckPath(variantProblem(sc, v), fresh, r.report.step_bound, r.path);
       held_up += again.holdsUp();
       recheck = recheckNote(again);
     }

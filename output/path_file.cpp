@@ -90,7 +90,7 @@ nlohmann::json pathJson(const Scenario& sc, const PlannerSettings& settings,
   j["lattice"] = {sc.problem.object.dims[0], sc.problem.object.dims[1], sc.problem.object.dims[2]};
   j["spacing"] = {sp[0], sp[1], sp[2]};
   j["anchored"] = sc.anchored();
-  j["step_bound"] = stepBound(sp, settings.resolution);
+  j["step_bound"] = result.report.step_bound;  // the bound the plan kept
   j["waypoints"] = nlohmann::json::array();
   for (const Configuration& c : result.waypoints)
     j["waypoints"].push_back(configurationJson(c));

@@ -5,6 +5,43 @@
 
 namespace defvol {
 
+namespace {
+
+/// "" when lo <= v <= hi (v finite), else what is wrong with the key's value.
+std::string outside(const char* key, double v, double lo, double hi) {
+  if (std::isfinite(v) && v >= lo && v <= hi)
+    return "";
+  return std::string(key) + " is " + formatNumber(v) + ", outside " + formatNumber(lo) + " to " +
+         formatNumber(hi);
+}
+
+}  // namespace
+
+Status PlannerSettings::validate() const {
+  const std::string problems[] = {
+      outside("range", range, 1e-12, 100.0),
+      outside("nodes_per_deformation", nodes_per_deformation, 1, 100000),
+      outside("neighbours", neighbours, 1, 10000),
+      outside("rigid_neighbours", rigid_neighbours, 0, 10000),
+      outside("max_deforming_edge", max_deforming_edge, 0.0, 1e3),
+      outside("enhancement_nodes", enhancement_nodes, 0, 10000000),
+      outside("time_limit", time_limit, 1e-12, kMaxTimeLimit),
+      outside("resolution", resolution, kMinResolution, 1.0),
+      outside("bridge_fraction", bridge_fraction, 0.0, 1.0),
+      outside("corridor_fraction", corridor_fraction, 0.0, 1.0),
+      outside("end_shape_fraction", end_shape_fraction, 0.0, 1.0 - corridor_fraction + 1e-12),
+      outside("corridors", corridors, 0, 20),
+      outside("threads", threads, 1, 65536),
+  };
+  for (const std::string& p : problems)
+    if (!p.empty())
+      return Error{"planner setting " + p};
+  if (!validSeed(seed))
+    return Error{std::string("planner setting seed: ") + kSeedRule + ", got " +
+                 std::to_string(seed)};
+  return Ok{};
+}
+
 bool Bounds::contains(const PipeConstraint& c) const {
   const double v[5] = {c.x, c.y, c.z, c.theta, c.phi};
   for (int d = 0; d < 5; ++d)

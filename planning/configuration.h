@@ -113,6 +113,10 @@ struct PlannerSettings {
   SolverKind solver = SolverKind::kNewton;
   bool warm_start = true;  ///< continuation from the previous step's shape (else the guess)
   bool cache = true;       ///< the deformation cache (else every lookup minimizes again)
+
+  /// Every number within the range the planner works in (the `planner:` reader's ranges): the
+  /// first that is not, named, with its range. plan() asks it of its caller.
+  Status validate() const;
 };
 
 }  // namespace defvol

@@ -255,6 +255,8 @@ std::string configurationProblem(PlanningContext& ctx, const Configuration& c) {
 PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
                 const PlannerSettings& settings, const PlanCallbacks& callbacks) {
   const Stopwatch watch;
+  // The readers (scenario, command line, Python) refuse bad settings with their own messages.
+  assert(settings.validate() && "plan() takes validated settings (PlannerSettings::validate)");
   seedOmplOnce();
   const Lattice lattice = Lattice::create(problem_in.object).value();
   PlanningProblem problem = problem_in;

@@ -7,6 +7,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "body/lattice.h"
 #include "body/material.h"
 #include "body/pipe_constraint.h"
+#include "planning/configuration.h"
 
 namespace defvol {
 namespace {
@@ -70,6 +72,29 @@ const char* const kAxis[3] = {"x", "y", "z"};
 
 // ---------------------------------------------------------------------------------------------
 // Material.
+
+// A library caller's planner settings are checked as the readers check them: the defaults pass,
+// each number outside its range is refused by name.
+TEST(BadInputPlannerSettings, ValidateNamesTheSettingOutsideItsRange) {
+  EXPECT_TRUE(PlannerSettings{}.validate());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<std::string, std::function<void(PlannerSettings&)>>> cases = {
+      {"resolution", [](PlannerSettings& p) { p.resolution = 0.0; }},
+      {"resolution", [nan](PlannerSettings& p) { p.resolution = nan; }},
+      {"time_limit", [](PlannerSettings& p) { p.time_limit = -1.0; }},
+      {"neighbours", [](PlannerSettings& p) { p.neighbours = 0; }},
+      {"end_shape_fraction", [](PlannerSettings& p) { p.end_shape_fraction = 0.6; }},
+      {"threads", [](PlannerSettings& p) { p.threads = 0; }},
+      {"seed", [](PlannerSettings& p) { p.seed = 0; }},
+  };
+  for (const auto& [key, spoil] : cases) {
+    PlannerSettings p;
+    spoil(p);
+    const Status ok = p.validate();
+    ASSERT_FALSE(ok) << key;
+    EXPECT_NE(ok.error().message.find(key), std::string::npos) << ok.error().message;
+  }
+}
 
 TEST(BadInputMaterial, YoungPoissonRejectsPoissonRatioOutsideTheOpenInterval) {
   // 0.5 is incompressible (λ infinite), beyond it and at −1 the material is unstable (negative

@@ -41,9 +41,7 @@ void expectPathHoldsUp(const Scenario& sc, const PlanResult& r) {
   CollisionWorld world;
   addObstacles(sc, world);
   const std::vector<std::string> problems =
-      recheckPath(sc.problem, world, stepBound(sc.problem.object.spacing, sc.planner.resolution),
-                  r.path)
-          .problems;
+      recheckPath(sc.problem, world, r.report.step_bound, r.path).problems;
   EXPECT_TRUE(problems.empty()) << problems.size() << " problem(s), the first: " << problems[0];
   // Smoothing never makes the path longer or its energy higher.
   EXPECT_LE(r.report.length, r.report.length_before_smoothing);
@@ -63,7 +61,8 @@ TEST(Planner, RecheckFindsAShapeOffEquilibriumAJumpAndAMissingGoal) {
   const PlanResult r = planScenario(sc, generous(sc.planner));
   ASSERT_EQ(r.report.status, PlanStatus::kSolved) << r.report.message;
   ASSERT_GE(r.path.size(), 4u);
-  const double bound = stepBound(sc.problem.object.spacing, sc.planner.resolution);
+  const double bound = r.report.step_bound;
+  EXPECT_EQ(bound, stepBound(sc.problem.object.spacing, sc.planner.resolution));
   const auto problems = [&](const std::vector<PathState>& path) {
     CollisionWorld world;
     addObstacles(sc, world);

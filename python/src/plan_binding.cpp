@@ -49,6 +49,8 @@ PlannerSettings planSettings(const Scenario& sc, std::optional<std::uint64_t> se
                             plannerAlgorithmNames());
     s.algorithm = *a;
   }
+  if (Status ok = s.validate(); !ok)
+    throw py::value_error(ok.error().message);
   return s;
 }
 
