@@ -13,6 +13,7 @@ add_library(defvol_planning
   continuation_motion_validator.cpp
   deformation_sampler.cpp
   local_planner.cpp
+  motion_records.cpp
   ordered_speculation.cpp
   path_smoothing.cpp
   path_recheck.cpp

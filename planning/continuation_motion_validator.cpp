@@ -2,28 +2,33 @@
 
 #include <ompl/base/SpaceInformation.h>
 
-#include <cassert>
-
 namespace defvol {
 
 namespace ob = ompl::base;
 
 ContinuationMotionValidator::ContinuationMotionValidator(const ob::SpaceInformationPtr& si,
                                                          const ConfigurationSpace& space,
-                                                         PlanningContext& ctx)
-    : ob::MotionValidator(si), space_(space), ctx_(ctx) {}
+                                                         PlanningContext& ctx, MotionRecords& store)
+    : ob::MotionValidator(si), space_(space), ctx_(ctx), store_(store) {}
 
 bool ContinuationMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
-  return check(s1, s2, nullptr);
+  return keep(check(s1, s2, nullptr));
 }
 
 bool ContinuationMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                               std::pair<ob::State*, double>& last_valid) const {
-  return check(s1, s2, &last_valid);
+  return keep(check(s1, s2, &last_valid));
 }
 
-bool ContinuationMotionValidator::check(const ob::State* s1, const ob::State* s2,
-                                        std::pair<ob::State*, double>* last_valid) const {
+bool ContinuationMotionValidator::keep(MotionCheck c) const {
+  for (auto& [key, record] : c.records)
+    store_.add(std::move(key), std::move(record));
+  return c.valid;
+}
+
+MotionCheck ContinuationMotionValidator::check(const ob::State* s1, const ob::State* s2,
+                                               std::pair<ob::State*, double>* last_valid) const {
+  MotionCheck out;
   const Configuration a = space_.configuration(s1);
   const Configuration b = space_.configuration(s2);
   // Copies: with the cache off, a second lookup would overwrite the first.
@@ -32,7 +37,7 @@ bool ContinuationMotionValidator::check(const ob::State* s1, const ob::State* s2
   if (!from.valid()) {  // only for states that were never nodes
     ++ctx_.stats.edges_rejected[static_cast<int>(from.verdict)];
     ++invalid_;
-    return false;
+    return out;
   }
   const bool b_is_node = ctx_.known(b.constraint);
   Positions end_shape;
@@ -46,8 +51,9 @@ bool ContinuationMotionValidator::check(const ob::State* s1, const ob::State* s2
     ++valid_;
     if (!b_is_node)
       ctx_.remember(b.constraint, plan.last);
-    records_[{ka, kb}] = {b, plan.steps, si_->distance(s1, s2), plan.max_energy};
-    return true;
+    out.records.push_back({{ka, kb}, {b, plan.steps, si_->distance(s1, s2), plan.max_energy}});
+    out.valid = true;
+    return out;
   }
   ++ctx_.stats.edges_rejected[static_cast<int>(plan.rejection)];
   ++invalid_;
@@ -58,31 +64,13 @@ bool ContinuationMotionValidator::check(const ob::State* s1, const ob::State* s2
     if (last_valid->first && plan.reached > 0.0) {
       space_.setState(reached, last_valid->first);
       ctx_.remember(reached.constraint, plan.last);
-      records_[{ka, space_.key(last_valid->first)}] = {
-          b, plan.steps, si_->distance(s1, last_valid->first), plan.max_energy};
+      out.records.push_back(
+          {{ka, space_.key(last_valid->first)},
+           {b, plan.steps, si_->distance(s1, last_valid->first), plan.max_energy}});
     }
     last_valid->second = plan.reached;
   }
-  return false;
-}
-
-const MotionRecord* ContinuationMotionValidator::record(const std::vector<double>& a,
-                                                        const std::vector<double>& b) const {
-  const auto it = records_.find({a, b});
-  return it == records_.end() ? nullptr : &it->second;
-}
-
-MotionRecord ContinuationMotionValidator::takeRecord(const ob::State* s1, const ob::State* s2) {
-  const auto it = records_.find({space_.key(s1), space_.key(s2)});
-  assert(it != records_.end() && "only accepted motions have records");
-  MotionRecord r = std::move(it->second);
-  records_.erase(it);
-  return r;
-}
-
-void ContinuationMotionValidator::addRecord(const ob::State* s1, const ob::State* s2,
-                                            MotionRecord r) {
-  records_[{space_.key(s1), space_.key(s2)}] = std::move(r);
+  return out;
 }
 
 }  // namespace defvol

@@ -34,11 +34,11 @@ std::vector<PathState> replayEdge(PlanningContext& ctx, const ConfigurationSpace
                                   const ContinuationMotionValidator& validator, const ob::State* s1,
                                   const ob::State* s2) {
   const auto k1 = space.key(s1), k2 = space.key(s2);
-  if (const MotionRecord* r = validator.record(k1, k2)) {
+  if (const MotionRecord* r = validator.records().find(k1, k2)) {
     const Configuration a = space.configuration(s1);
     return replayLocally(ctx, a, ctx.deformation(a.constraint), r->to, r->steps);
   }
-  const MotionRecord* r = validator.record(k2, k1);
+  const MotionRecord* r = validator.records().find(k2, k1);
   assert(r && "every edge of the path was checked by the motion validator");
   const Configuration b = space.configuration(s2);
   std::vector<PathState> segment =
@@ -51,9 +51,9 @@ std::size_t replayedSteps(const ConfigurationSpace& space,
                           const ContinuationMotionValidator& validator, const ob::State* s1,
                           const ob::State* s2) {
   const auto k1 = space.key(s1), k2 = space.key(s2);
-  const MotionRecord* r = validator.record(k1, k2);
+  const MotionRecord* r = validator.records().find(k1, k2);
   if (!r)
-    r = validator.record(k2, k1);
+    r = validator.records().find(k2, k1);
   assert(r && "every edge of the path was checked by the motion validator");
   return r->steps.size();
 }

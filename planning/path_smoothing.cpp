@@ -8,8 +8,8 @@ namespace defvol {
 namespace ob = ompl::base;
 
 const MotionRecord* PathSmoother::record(const ob::State* a, const ob::State* b) const {
-  const MotionRecord* r = validator_.record(space_.key(a), space_.key(b));
-  return r ? r : validator_.record(space_.key(b), space_.key(a));
+  const MotionRecord* r = validator_.records().find(space_.key(a), space_.key(b));
+  return r ? r : validator_.records().find(space_.key(b), space_.key(a));
 }
 
 PathSmoother::Measure PathSmoother::measure(const std::vector<ob::State*>& states, size_t from,
@@ -34,7 +34,8 @@ void PathSmoother::shortcut(std::vector<ob::State*>& states,
       const Measure old = measure(states, i, j);
       if (!si_->checkMotion(states[i], states[j]))
         continue;
-      const MotionRecord* r = validator_.record(space_.key(states[i]), space_.key(states[j]));
+      const MotionRecord* r =
+          validator_.records().find(space_.key(states[i]), space_.key(states[j]));
       if (r->length < old.length && r->max_energy <= old.max_energy * (1.0 + 1e-9)) {
         for (size_t k = i + 1; k < j; ++k)
           si_->freeState(states[k]);

@@ -79,7 +79,7 @@ struct OmplProblem {
       : space(lattice, ctx.problem().bounds, ctx.problem().anchor, subSeed(settings.seed, 1)),
         si(std::make_shared<ob::SpaceInformation>(space.space())) {
     si->setStateValidityChecker(std::make_shared<ConfigurationValidityChecker>(si, space, ctx));
-    validator = std::make_shared<ContinuationMotionValidator>(si, space, ctx);
+    validator = std::make_shared<ContinuationMotionValidator>(si, space, ctx, records);
     si->setMotionValidator(validator);
     GuideSearch search = corridorGuide(ctx, stopped);
     guide = std::move(search.guide);
@@ -103,6 +103,7 @@ struct OmplProblem {
 
   const ConfigurationSpace space;
   const ob::SpaceInformationPtr si;
+  MotionRecords records;  ///< the accepted motions, which the path is recomputed from
   std::shared_ptr<ContinuationMotionValidator> validator;
   std::optional<CorridorGuide> guide;
   ob::ProblemDefinitionPtr pdef;
@@ -282,10 +283,10 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
       settings.time_limit - std::min(kReservedShare * settings.time_limit, kMostReserved);
   const StopCondition stopped = [&] { return stop_requested() || watch.seconds() > search_limit; };
   ctx.setStop(stopped);
-  const OmplProblem ompl(lattice, ctx, settings, stopped);
+  OmplProblem ompl(lattice, ctx, settings, stopped);  // its records fill as motions are accepted
   if (settings.threads > 1)
     workers = std::make_unique<PlanningWorkers>(settings.threads, ompl.si, ompl.space, ctx,
-                                                *ompl.validator);
+                                                *ompl.validator, ompl.records);
   std::vector<ob::State*> states =
       search(ompl, lattice, settings, workers.get(), stopped, callbacks, watch, report);
   report.roadmap_seconds = watch.seconds();

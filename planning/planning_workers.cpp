@@ -41,8 +41,8 @@ void addVerdicts(PlanningStats& s, const EdgeVerdicts& v) {
 
 PlanningWorkers::PlanningWorkers(int threads, const ompl::base::SpaceInformationPtr& si,
                                  const ConfigurationSpace& space, PlanningContext& ctx,
-                                 ContinuationMotionValidator& validator)
-    : space_(space), ctx_(ctx), validator_(validator), runner_(threads) {
+                                 ContinuationMotionValidator& validator, MotionRecords& records)
+    : space_(space), ctx_(ctx), validator_(validator), records_(records), runner_(threads) {
   for (int w = 0; w < runner_.workers(); ++w) {
     auto worker = std::make_unique<Worker>();
     worker->world = ctx.world().clone();
@@ -51,7 +51,8 @@ PlanningWorkers::PlanningWorkers(int threads, const ompl::base::SpaceInformation
     worker->ctx->setStop([w = worker.get(), &ctx] {
       return (w->cancel && w->cancel->load(std::memory_order_relaxed)) || ctx.stopRequested();
     });
-    worker->validator = std::make_shared<ContinuationMotionValidator>(si, space, *worker->ctx);
+    worker->validator =
+        std::make_shared<ContinuationMotionValidator>(si, space, *worker->ctx, worker->records);
     workers_.push_back(std::move(worker));
   }
 }
@@ -71,9 +72,8 @@ void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
         commit(i, validator_.checkMotion(edges[i].from, edges[i].to));
     return;
   }
-  // Each accepted motion's record is taken from the worker's validator on the worker's thread
-  // (it may be checking another edge by the time the result commits).
-  std::vector<std::optional<MotionRecord>> records(edges.size());
+  // Each check's records are the worker's answer, kept by the planner when the result commits.
+  std::vector<MotionCheck> checks(edges.size());
   std::vector<EdgeVerdicts> verdicts(edges.size());
   OrderedSpeculation::Loop loop;
   loop.n = edges.size();
@@ -83,17 +83,15 @@ void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
     Worker& worker = *workers_[static_cast<std::size_t>(w)];
     worker.cancel = &cancel;
     const EdgeVerdicts before = verdictsOf(worker.ctx->stats);
-    const bool ok = worker.validator->checkMotion(edges[i].from, edges[i].to);
+    checks[i] = worker.validator->check(edges[i].from, edges[i].to, nullptr);
     verdicts[i] = takeVerdictsSince(worker.ctx->stats, before);
     worker.cancel = nullptr;
-    if (ok)
-      records[i] = worker.validator->takeRecord(edges[i].from, edges[i].to);
-    return ok;
+    return checks[i].valid;
   };
   loop.commit = [&](std::size_t i, bool ok) {
     addVerdicts(ctx_.stats, verdicts[i]);
-    if (ok)
-      validator_.addRecord(edges[i].from, edges[i].to, std::move(*records[i]));
+    for (auto& [key, record] : checks[i].records)
+      records_.add(std::move(key), std::move(record));
     commit(i, ok);
   };
   runner_.run(loop);
@@ -118,8 +116,18 @@ void PlanningWorkers::forEach(std::size_t n,
 }
 
 void PlanningWorkers::forEachMotion(
-    std::size_t n, const std::function<void(ContinuationMotionValidator&, std::size_t)>& fn) {
-  forEachWorker(n, [&](Worker& w, std::size_t i) { fn(*w.validator, i); });
+    std::size_t n,
+    const std::function<void(ContinuationMotionValidator&, MotionRecords&, std::size_t)>& fn) {
+  forEachWorker(n, [&](Worker& w, std::size_t i) { fn(*w.validator, w.records, i); });
+}
+
+void PlanningWorkers::keep(const ompl::base::State* s1, const ompl::base::State* s2,
+                           MotionRecord r) {
+  records_.add(key(s1, s2), std::move(r));
+}
+
+MotionKey PlanningWorkers::key(const ompl::base::State* s1, const ompl::base::State* s2) const {
+  return {space_.key(s1), space_.key(s2)};
 }
 
 void forEach(PlanningWorkers* workers, PlanningContext& ctx, std::size_t n,

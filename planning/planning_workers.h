@@ -31,12 +31,15 @@ class PlanningWorkers {
   /// motions through ctx); they must outlive the workers.
   PlanningWorkers(int threads, const ompl::base::SpaceInformationPtr& si,
                   const ConfigurationSpace& space, PlanningContext& ctx,
-                  ContinuationMotionValidator& validator);
+                  ContinuationMotionValidator& validator, MotionRecords& records);
   ~PlanningWorkers();
 
   int threads() const { return runner_.workers(); }
-  /// The planner's validator, which the path is recomputed from.
-  ContinuationMotionValidator& plannerValidator() { return validator_; }
+  /// Keeps a motion's record (taken from a worker's) in the planner's records, which the path is
+  /// recomputed from.
+  void keep(const ompl::base::State* s1, const ompl::base::State* s2, MotionRecord r);
+  /// The key of the motion from s1 to s2 in a MotionRecords.
+  MotionKey key(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
   /// The outcome of
   ///     for i in order: if needed(i): commit(i, validator.checkMotion(edges[i].from, .to))
@@ -52,10 +55,12 @@ class PlanningWorkers {
   /// output.
   void forEach(std::size_t n, const std::function<void(PlanningContext&, std::size_t)>& fn);
 
-  /// fn(validator, i) for i in [0, n), with the workers' motion validators (each checks through
-  /// its worker's context); fn must write only to item i's own output.
-  void forEachMotion(std::size_t n,
-                     const std::function<void(ContinuationMotionValidator&, std::size_t)>& fn);
+  /// fn(validator, kept, i) for i in [0, n), with the workers' motion validators (each checks
+  /// through its worker's context, keeping its records in `kept`); fn must write only to item
+  /// i's own output.
+  void forEachMotion(
+      std::size_t n,
+      const std::function<void(ContinuationMotionValidator&, MotionRecords&, std::size_t)>& fn);
 
   /// Adds the workers' work to stats (and the checks run ahead and dropped).
   void addStatsTo(PlanningStats& stats) const;
@@ -64,6 +69,7 @@ class PlanningWorkers {
   struct Worker {
     std::unique_ptr<CollisionWorld> world;
     std::unique_ptr<PlanningContext> ctx;
+    MotionRecords records;  ///< what its validator's checkMotion kept
     std::shared_ptr<ContinuationMotionValidator> validator;
     const std::atomic<bool>* cancel = nullptr;  ///< the running check's, on this worker's thread
   };
@@ -72,6 +78,7 @@ class PlanningWorkers {
   const ConfigurationSpace& space_;
   PlanningContext& ctx_;
   ContinuationMotionValidator& validator_;
+  MotionRecords& records_;
   std::vector<std::unique_ptr<Worker>> workers_;
   OrderedSpeculation runner_;
 };

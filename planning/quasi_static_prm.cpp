@@ -235,8 +235,8 @@ unsigned QuasiStaticPRM::addBounces(std::vector<Bounce>& batch, const std::funct
   for (Bounce& b : batch) {
     if (b.kept > 0 && !stop() && !enough()) {
       for (unsigned i = 0; i < b.records.size(); ++i)
-        workers_->plannerValidator().addRecord(i == 0 ? stateProperty_[b.from] : b.states[i - 1],
-                                               b.states[i], std::move(b.records[i]));
+        workers_->keep(i == 0 ? stateProperty_[b.from] : b.states[i - 1], b.states[i],
+                       std::move(b.records[i]));
       const Vertex last = insertMilestone(si_->cloneState(b.states[b.kept - 1]));
       addBounceChain(b.from, last, b.states, b.kept - 1);
       ++added;
@@ -252,15 +252,16 @@ void QuasiStaticPRM::runBounces(std::vector<Bounce>& batch) {
       b.kept = bounce(*si_, *si_->getMotionValidator(), stateProperty_[b.from], b.states);
     return;
   }
-  // On a worker, the accepted motions' records are taken from its validator at once (it goes on
-  // to other work) and handed to the planner's when the bounce's milestone is added.
-  workers_->forEachMotion(batch.size(), [&](ContinuationMotionValidator& v, std::size_t i) {
-    Bounce& b = batch[i];
-    b.kept = bounce(*si_, v, stateProperty_[b.from], b.states);
-    for (unsigned k = 0; k < b.kept; ++k)
-      b.records.push_back(
-          v.takeRecord(k == 0 ? stateProperty_[b.from] : b.states[k - 1], b.states[k]));
-  });
+  // On a worker, the accepted motions' records are taken from what its validator kept at once (it
+  // goes on to other work) and handed to the planner's when the bounce's milestone is added.
+  workers_->forEachMotion(
+      batch.size(), [&](ContinuationMotionValidator& v, MotionRecords& kept, std::size_t i) {
+        Bounce& b = batch[i];
+        b.kept = bounce(*si_, v, stateProperty_[b.from], b.states);
+        for (unsigned k = 0; k < b.kept; ++k)
+          b.records.push_back(kept.take(
+              workers_->key(k == 0 ? stateProperty_[b.from] : b.states[k - 1], b.states[k])));
+      });
 }
 
 QuasiStaticPRM::Vertex QuasiStaticPRM::newVertex(ob::State* state) {

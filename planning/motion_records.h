@@ -1,0 +1,42 @@
+#pragma once
+// The accepted motions of a plan, kept so that its path can be recomputed exactly: each motion's
+// record by the keys of its end states (ConfigurationSpace::key). The motion validator's check
+// returns the records it made (continuation_motion_validator.h); the plan (and each worker
+// thread) keeps them here, apart from the validator, which holds no state of its own.
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "planning/configuration.h"
+
+namespace defvol {
+
+/// What is kept of an accepted motion: enough to recompute it.
+struct MotionRecord {
+  Configuration to;           ///< the configuration planned towards (beyond the end when cut short)
+  std::vector<double> steps;  ///< accepted interpolation parameters
+  double length = 0.0;        ///< state-space distance actually travelled
+  double max_energy = 0.0;
+};
+
+/// The keys of a motion's two end states, from and to.
+using MotionKey = std::pair<std::vector<double>, std::vector<double>>;
+
+class MotionRecords {
+ public:
+  /// Keeps r as the record of the motion `key` (replacing one kept before).
+  void add(MotionKey key, MotionRecord r) { records_[std::move(key)] = std::move(r); }
+  /// The record of the motion from a to b as accepted (forward), or nullptr.
+  const MotionRecord* find(const std::vector<double>& a, const std::vector<double>& b) const {
+    const auto it = records_.find({a, b});
+    return it == records_.end() ? nullptr : &it->second;
+  }
+  /// The record of the accepted motion `key`, removed from here (a worker's records, handed to
+  /// the plan's).
+  MotionRecord take(const MotionKey& key);
+
+ private:
+  std::map<MotionKey, MotionRecord> records_;
+};
+
+}  // namespace defvol
