@@ -372,4 +372,19 @@ double CollisionWorld::clearance(double max_distance) {
   return distance > 0.0 && impl_->insideClosedMesh() ? -distance : distance;
 }
 
+bool CollisionWorld::Placed::inCollision(double margin) {
+  world_->placeBody(*X_, pose_);
+  return world_->inCollision(margin);
+}
+
+double CollisionWorld::Placed::clearance(double max_distance) {
+  world_->placeBody(*X_, pose_);
+  return world_->clearance(max_distance);
+}
+
+std::vector<double> CollisionWorld::Placed::clearances(double max_distance) {
+  world_->placeBody(*X_, pose_);
+  return world_->clearances(max_distance);
+}
+
 }  // namespace defvol

@@ -40,22 +40,44 @@ class CollisionWorld {
   ///   cells  #C by 8 corner indices into rest
   ///   rest   #P by 3 points, P > 0
   void setBody(const CellCorners& cells, const Points& rest);
-  /// The body's shape X (#P by 3, in its own frame) placed at pose in the world.
-  void placeBody(const Points& X, const Eigen::Isometry3d& pose);
 
-  /// Is any cell closer than margin ≥ 0 to an obstacle, overlapping it, or inside a closed mesh?
-  bool inCollision(double margin = 0.0);
-  /// The smallest distance between a cell and an obstacle [m], negative for penetration depth or
-  /// inside a closed mesh, and at most max_distance (returned when nothing is nearer). For any
-  /// max_distance > margin: clearance(max_distance) <= margin exactly when inCollision(margin).
-  double clearance(double max_distance);
-  /// clearance(max_distance) per obstacle, in the order they were added (#obstacles).
-  std::vector<double> clearances(double max_distance);
+  /// The body as the shape X (#P by 3, in its own frame) placed at pose in the world: the handle
+  /// every body query goes through. Each query places the body first, so it answers for this
+  /// placement alone, whatever was asked before (the world keeps no pose between queries).
+  class Placed {
+   public:
+    /// Is any cell closer than margin ≥ 0 to an obstacle, overlapping it, or inside a closed
+    /// mesh?
+    bool inCollision(double margin = 0.0);
+    /// The smallest distance between a cell and an obstacle [m], negative for penetration depth
+    /// or inside a closed mesh, and at most max_distance (returned when nothing is nearer). For
+    /// any max_distance > margin: clearance(max_distance) <= margin exactly when
+    /// inCollision(margin).
+    double clearance(double max_distance);
+    /// clearance(max_distance) per obstacle, in the order they were added (#obstacles).
+    std::vector<double> clearances(double max_distance);
+
+   private:
+    friend class CollisionWorld;
+    Placed(CollisionWorld& world, const Points& X, const Eigen::Isometry3d& pose)
+        : world_(&world), X_(&X), pose_(pose) {}
+    CollisionWorld* world_;
+    const Points* X_;  // the caller's, alive while the handle is used
+    Eigen::Isometry3d pose_;
+  };
+  /// The body (setBody first) as shape X at pose.
+  Placed at(const Points& X, const Eigen::Isometry3d& pose) { return {*this, X, pose}; }
+
   /// The distance from point p [world] to the nearest obstacle [m], at most max_distance;
   /// negative (at least -max_distance) inside a closed mesh or a solid primitive.
   double pointClearance(const Eigen::Vector3d& p, double max_distance);
 
  private:
+  void placeBody(const Points& X, const Eigen::Isometry3d& pose);
+  bool inCollision(double margin);
+  double clearance(double max_distance);
+  std::vector<double> clearances(double max_distance);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

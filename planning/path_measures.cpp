@@ -118,8 +118,7 @@ class SparseClearances {
     std::vector<std::vector<double>> raw(which.size());
     forEach(workers_, ctx_, which.size(), [&](PlanningContext& c, size_t i) {
       const PathState& s = path_[which[i]];
-      c.world().placeBody(s.shape, s.configuration.pose);
-      raw[i] = c.world().clearances(up_to);
+      raw[i] = c.world().at(s.shape, s.configuration.pose).clearances(up_to);
     });
     for (size_t i = 0; i < which.size(); ++i) {
       std::vector<double>& v = value_[which[i]];
@@ -222,9 +221,9 @@ std::vector<bool> anchorBase(const PlanningProblem& problem, const Lattice& latt
   const Result<Lattice> slab = Lattice::create(face);
   assert(slab.ok() && "a valid lattice's face is a valid lattice");
   world.setBody(slab.value().cells(), slab.value().rest());
-  world.placeBody(slab.value().rest(), *problem.anchor);
   const double reach = lattice.spacing()[0] + problem.clearance;
-  const std::vector<double> c = world.clearances(2.0 * reach);
+  const std::vector<double> c =
+      world.at(slab.value().rest(), *problem.anchor).clearances(2.0 * reach);
   world.setBody(lattice.cells(), lattice.rest());  // the slab goes out of scope
   for (size_t o = 0; o < base.size(); ++o)
     base[o] = c[o] <= reach;

@@ -83,10 +83,10 @@ PathRecheck recheckPath(const PlanningProblem& problem, CollisionWorld& world, d
     else if (const std::string m = marginality(lattice, solver, problem, s, step_bound, rng);
              !m.empty())
       out.marginal.push_back(state + m);
-    world.placeBody(s.shape, s.configuration.pose);
-    if (world.inCollision(problem.clearance)) {
+    CollisionWorld::Placed placed = world.at(s.shape, s.configuration.pose);
+    if (placed.inCollision(problem.clearance)) {
       // Worded as check words it (the one verdict's reasons); the distance only when needed.
-      const double clearance = world.clearance(std::max(2.0 * problem.clearance, 1e-6));
+      const double clearance = placed.clearance(std::max(2.0 * problem.clearance, 1e-6));
       problems.push_back(state + collisionProblem(clearance, problem.clearance));
     }
     if (k > 0) {

@@ -118,14 +118,12 @@ bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d&
                                     double margin) {
   ScopedTimer timer(stats.collision_seconds);
   ++stats.collision_checks;
-  world_.placeBody(X, pose);
-  return !world_.inCollision(margin);
+  return !world_.at(X, pose).inCollision(margin);
 }
 
 double PlanningContext::clearance(const Positions& X, const Eigen::Isometry3d& pose, double cap) {
   ScopedTimer timer(stats.collision_seconds);
-  world_.placeBody(X, pose);
-  return world_.obstacleCount() > 0 ? world_.clearance(cap) : cap;
+  return world_.obstacleCount() > 0 ? world_.at(X, pose).clearance(cap) : cap;
 }
 
 }  // namespace defvol

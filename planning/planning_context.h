@@ -81,7 +81,7 @@ class PlanningContext {
   const Lattice& lattice() const { return lattice_; }
   const PlanningProblem& problem() const { return problem_; }
   const PlannerSettings& settings() const { return settings_; }
-  /// The obstacles (and the lattice's hulls, which collisionFree() and clearance() move).
+  /// The obstacles and the lattice's hulls (queried through CollisionWorld::at).
   CollisionWorld& world() { return world_; }
   /// Largest allowed mass motion between consecutive states [m].
   double stepBound() const { return step_bound_; }

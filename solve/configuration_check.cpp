@@ -28,9 +28,9 @@ ConfigurationReport checkConfiguration(ShapeSolver& solver, const FixedMasses& f
   r.verdict =
       judgeShape(r.solve.status, &eq.shape, limits, StabilityCheck{eq.stable, eq.min_eigenvalue});
   if (world != nullptr && world->obstacleCount() > 0) {
-    world->placeBody(r.solve.positions, pose);
-    r.in_collision = world->inCollision(margin);
-    r.clearance = world->clearance(std::max(clearance_cap, margin));
+    CollisionWorld::Placed placed = world->at(r.solve.positions, pose);
+    r.in_collision = placed.inCollision(margin);
+    r.clearance = placed.clearance(std::max(clearance_cap, margin));
     if (r.in_collision)
       r.verdict.add(Fault::kCollision, collisionProblem(r.clearance, margin));
   } else {

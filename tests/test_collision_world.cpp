@@ -52,26 +52,27 @@ TEST_P(Obstacles, DistanceTouchingOverlapAndPose) {
     world.addBox({0.5, 0.5, 0.5}, at(2, 0, 0));  // spans x ∈ [1.5, 2.5]
   world.setBody(lattice.cells(), lattice.rest());
 
-  world.placeBody(lattice.rest(), at(1.2, 0, 0));  // cell x ∈ [1.2, 1.3]: 0.2 m away
-  EXPECT_NEAR(world.clearance(1.0), 0.2, kTol);
-  EXPECT_FALSE(world.inCollision(0.0));
-  EXPECT_FALSE(world.inCollision(0.19));
-  EXPECT_TRUE(world.inCollision(0.21));
-  EXPECT_NEAR(world.clearance(0.1), 0.1, kTol);  // capped at max_distance
+  CollisionWorld::Placed placed =
+      world.at(lattice.rest(), at(1.2, 0, 0));  // cell x ∈ [1.2, 1.3]: 0.2 m away
+  EXPECT_NEAR(placed.clearance(1.0), 0.2, kTol);
+  EXPECT_FALSE(placed.inCollision(0.0));
+  EXPECT_FALSE(placed.inCollision(0.19));
+  EXPECT_TRUE(placed.inCollision(0.21));
+  EXPECT_NEAR(placed.clearance(0.1), 0.1, kTol);  // capped at max_distance
 
-  world.placeBody(lattice.rest(), at(1.4, 0, 0));  // touching the face
-  EXPECT_NEAR(world.clearance(1.0), 0.0, kTol);
-  EXPECT_TRUE(world.inCollision(0.0));
+  placed = world.at(lattice.rest(), at(1.4, 0, 0));  // touching the face
+  EXPECT_NEAR(placed.clearance(1.0), 0.0, kTol);
+  EXPECT_TRUE(placed.inCollision(0.0));
 
-  world.placeBody(lattice.rest(), at(1.45, 0, 0));  // 5 cm into the box
-  EXPECT_NEAR(world.clearance(1.0), -0.05, kTol);
-  EXPECT_TRUE(world.inCollision(0.0));
+  placed = world.at(lattice.rest(), at(1.45, 0, 0));  // 5 cm into the box
+  EXPECT_NEAR(placed.clearance(1.0), -0.05, kTol);
+  EXPECT_TRUE(placed.inCollision(0.0));
 
   // Turned 90° about z, beside the box along −y: the cell spans y ∈ [−0.9, −0.8], box y ≥ −0.5.
   Eigen::Isometry3d turned = at(2, -0.9, 0);
   turned.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  world.placeBody(lattice.rest(), turned);
-  EXPECT_NEAR(world.clearance(1.0), 0.3, kTol);
+  placed = world.at(lattice.rest(), turned);
+  EXPECT_NEAR(placed.clearance(1.0), 0.3, kTol);
 
   // A shape change: one corner pulled 0.25 m towards the box (+y) moves the nearest point.
   Positions X = lattice.rest();
@@ -79,8 +80,24 @@ TEST_P(Obstacles, DistanceTouchingOverlapAndPose) {
   for (int m : {lattice.index(1, 0, 0), lattice.index(1, 1, 0), lattice.index(1, 0, 1),
                 lattice.index(1, 1, 1)})
     X(m, 0) += 0.25;
-  world.placeBody(X, turned);
-  EXPECT_NEAR(world.clearance(1.0), 0.05, kTol);
+  placed = world.at(X, turned);
+  EXPECT_NEAR(placed.clearance(1.0), 0.05, kTol);
+}
+
+// Each query answers for its own placement: two placements asked in turn do not see each other
+// (the world keeps no pose between queries).
+TEST(CollisionWorld, PlacementsAskedInTurnAnswerForThemselves) {
+  const Lattice lattice = cube();
+  CollisionWorld world;
+  world.addBox({0.5, 0.5, 0.5}, at(2, 0, 0));
+  world.setBody(lattice.cells(), lattice.rest());
+  CollisionWorld::Placed away = world.at(lattice.rest(), at(1.2, 0, 0));
+  CollisionWorld::Placed inside = world.at(lattice.rest(), at(1.45, 0, 0));
+  EXPECT_FALSE(away.inCollision(0.0));
+  EXPECT_TRUE(inside.inCollision(0.0));
+  EXPECT_NEAR(away.clearance(1.0), 0.2, kTol);
+  EXPECT_NEAR(inside.clearance(1.0), -0.05, kTol);
+  EXPECT_FALSE(away.inCollision(0.0));
 }
 
 INSTANTIATE_TEST_SUITE_P(CollisionWorld, Obstacles, ::testing::Values(false, true),
@@ -95,13 +112,13 @@ TEST(CollisionWorld, SphereAndCylinder) {
     world.addSphere(0.3, at(1, 0, 0));
     world.setBody(lattice.cells(), lattice.rest());
     // The cell's face x = 0.1 is 0.9 from the centre, straight on: clearance 0.6.
-    EXPECT_NEAR(world.clearance(2.0), 0.6, kTol);
+    EXPECT_NEAR(world.at(lattice.rest(), Eigen::Isometry3d::Identity()).clearance(2.0), 0.6, kTol);
   }
   {
     CollisionWorld world;
     world.addCylinder(0.2, 1.0, at(0, 1, 0));  // axis z through (0, 1): side at y = 0.8
     world.setBody(lattice.cells(), lattice.rest());
-    EXPECT_NEAR(world.clearance(2.0), 0.75, kTol);
+    EXPECT_NEAR(world.at(lattice.rest(), Eigen::Isometry3d::Identity()).clearance(2.0), 0.75, kTol);
   }
 }
 
@@ -110,11 +127,12 @@ TEST(CollisionWorld, InsideAClosedMeshCollides) {
   CollisionWorld world;
   world.addMesh(boxMesh(2.0), at(0, 0, 0));
   world.setBody(lattice.cells(), lattice.rest());
-  EXPECT_TRUE(world.inCollision(0.0));  // no triangle near, but enclosed
-  EXPECT_LT(world.clearance(0.5), 0.0);
-  world.placeBody(lattice.rest(), at(5, 0, 0));
-  EXPECT_FALSE(world.inCollision(0.0));
-  EXPECT_NEAR(world.clearance(10.0), 3.0, kTol);
+  EXPECT_TRUE(world.at(lattice.rest(), Eigen::Isometry3d::Identity())
+                  .inCollision(0.0));  // no triangle near, but enclosed
+  EXPECT_LT(world.at(lattice.rest(), Eigen::Isometry3d::Identity()).clearance(0.5), 0.0);
+  CollisionWorld::Placed placed = world.at(lattice.rest(), at(5, 0, 0));
+  EXPECT_FALSE(placed.inCollision(0.0));
+  EXPECT_NEAR(placed.clearance(10.0), 3.0, kTol);
 }
 
 // Inside a closed mesh near its face, a clearance that reaches the face is still an inside one:
@@ -128,13 +146,14 @@ TEST(CollisionWorld, ClearanceAgreesWithInCollisionNearTheInsideOfAClosedMesh) {
   const Eigen::Vector3d extent = lattice.rest().colwise().maxCoeff().transpose();
   for (const double cap : {0.06, 0.5, 10.0}) {
     SCOPED_TRACE("cap " + std::to_string(cap));
-    world.placeBody(lattice.rest(), at(2.0 - extent.x() - 0.05, 0, 0));  // 5 cm from +x inside
-    EXPECT_TRUE(world.inCollision(0.01));
-    EXPECT_NEAR(world.clearance(cap), -0.05, kTol);
-    EXPECT_NEAR(world.clearances(cap)[0], -0.05, kTol);
-    world.placeBody(lattice.rest(), at(2.05, 0, 0));  // 5 cm from +x outside
-    EXPECT_FALSE(world.inCollision(0.01));
-    EXPECT_NEAR(world.clearance(cap), 0.05, kTol);
+    CollisionWorld::Placed placed =
+        world.at(lattice.rest(), at(2.0 - extent.x() - 0.05, 0, 0));  // 5 cm from +x inside
+    EXPECT_TRUE(placed.inCollision(0.01));
+    EXPECT_NEAR(placed.clearance(cap), -0.05, kTol);
+    EXPECT_NEAR(placed.clearances(cap)[0], -0.05, kTol);
+    placed = world.at(lattice.rest(), at(2.05, 0, 0));  // 5 cm from +x outside
+    EXPECT_FALSE(placed.inCollision(0.01));
+    EXPECT_NEAR(placed.clearance(cap), 0.05, kTol);
   }
 }
 
@@ -174,7 +193,7 @@ TEST(CollisionWorld, OpenMeshHasNoInside) {
   CollisionWorld world;
   world.addMesh(m, at(0, 0, 0));
   world.setBody(lattice.cells(), lattice.rest());
-  EXPECT_FALSE(world.inCollision(0.0));
+  EXPECT_FALSE(world.at(lattice.rest(), Eigen::Isometry3d::Identity()).inCollision(0.0));
 }
 
 std::filesystem::path scratchFile(const std::string& name, const std::string& text) {

@@ -119,10 +119,10 @@ TEST(CylinderDistance, TheCollisionWorldReportsItExactly) {
     if (truth < 0.005)
       continue;  // overlaps are Bullet's own depth; margins below want room
     ++checked;
-    world.placeBody(lattice.rest(), axis * T);
-    EXPECT_NEAR(world.clearance(1.0), truth, 1e-10) << k;
-    EXPECT_FALSE(world.inCollision(truth - 1e-9)) << k;
-    EXPECT_TRUE(world.inCollision(truth + 1e-9)) << k;
+    CollisionWorld::Placed placed = world.at(lattice.rest(), axis * T);
+    EXPECT_NEAR(placed.clearance(1.0), truth, 1e-10) << k;
+    EXPECT_FALSE(placed.inCollision(truth - 1e-9)) << k;
+    EXPECT_TRUE(placed.inCollision(truth + 1e-9)) << k;
     const Eigen::Vector3d p = cell.o;  // a corner, as a point query
     EXPECT_NEAR(world.pointClearance(axis * p, 1.0), pointCylinderDistance(p, kRadius, kHalfHeight),
                 1e-10)

@@ -153,8 +153,8 @@ TEST(DensePath, MeasuresEqualThoseOfMeasuringEveryState) {
     every.clearance_by_obstacle.assign(3, cap);
     double previous = cap;
     for (size_t k = 0; k < path.size(); ++k) {
-      ctx.world().placeBody(path[k].shape, path[k].configuration.pose);
-      const std::vector<double> c = ctx.world().clearances(cap);
+      const std::vector<double> c =
+          ctx.world().at(path[k].shape, path[k].configuration.pose).clearances(cap);
       double here = cap;
       for (size_t o = 0; o < c.size(); ++o) {
         every.clearance_by_obstacle[o] = std::min(every.clearance_by_obstacle[o], c[o]);

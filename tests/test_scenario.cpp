@@ -451,8 +451,7 @@ LineCheck checkLine(const Loaded& l, const PipeConstraint& a, const PipeConstrai
     shape = r.positions;
     out.all_valid =
         out.all_valid && r.converged() && checkShape(l.lattice, shape).valid(sc.problem.limits);
-    world.placeBody(shape, sc.problem.start.pose);
-    out.colliding += world.inCollision(sc.problem.clearance);
+    out.colliding += world.at(shape, sc.problem.start.pose).inCollision(sc.problem.clearance);
   }
   return out;
 }
@@ -647,7 +646,7 @@ TEST(SuiteScenes, TheCrankedDuctsCornersAreTooTightForTheRigidPipeButBentItFits)
   for (const Eigen::Isometry3d& pose : {placed({0.0, -0.284, -0.075}, 90), second}) {
     const ConfigurationReport r = checkAt(l, bent, pose);
     EXPECT_TRUE(r.valid()) << "corner with face A at " << pose.translation().transpose() << ": "
-                         << problems(r);
+                           << problems(r);
     EXPECT_GT(r.clearance, 2.0 * sc.problem.clearance);
   }
   // The straight pipe across the first bend at 45 degrees (along +y and +z), centred on the
@@ -804,19 +803,15 @@ TEST(Assets, TheTunnelIsOpenAndTheCubeSolid) {
   const auto place = [&](double x, double y, double z) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() << x - 0.01, y, z;  // the probe's cell spans x ∈ [0, 0.02] from face A
-    world.placeBody(probe.rest(), T);
+    return world.at(probe.rest(), T);
   };
   // In the vertical leg and in the horizontal leg: 0.11 from the walls, less the probe's
   // half-size.
-  place(0, 0, 0.25);
-  EXPECT_NEAR(world.clearance(1.0), 0.10, 1e-6);
-  place(0.25, 0, 0);
-  EXPECT_NEAR(world.clearance(1.0), 0.10, 1e-6);
+  EXPECT_NEAR(place(0, 0, 0.25).clearance(1.0), 0.10, 1e-6);
+  EXPECT_NEAR(place(0.25, 0, 0).clearance(1.0), 0.10, 1e-6);
   // Inside the cube's solid part, and above the plate.
-  place(0, 0.25, -0.25);
-  EXPECT_TRUE(world.inCollision());
-  place(0.6, 0.6, 0.6);
-  EXPECT_NEAR(world.clearance(1.0), 0.6 - 0.45 - 0.01, 1e-6);
+  EXPECT_TRUE(place(0, 0.25, -0.25).inCollision());
+  EXPECT_NEAR(place(0.6, 0.6, 0.6).clearance(1.0), 0.6 - 0.45 - 0.01, 1e-6);
 }
 
 }  // namespace
