@@ -4,7 +4,7 @@
 Each solid is a set of cells of a rectilinear grid (cut coordinates per axis); the mesh is the
 boundary between solid and empty cells, two triangles per cell face, wound counter-clockwise seen
 from outside. Every face lies on the same grid, so the surface is closed with no T-junctions:
-sim/collision_world.h can tell inside from outside. Run from anywhere:
+geometry/collision_world.h can tell inside from outside. Run from anywhere:
 
     python3 assets/make_assets.py
 

@@ -84,7 +84,7 @@ Positions perturbedRest(const Lattice& lattice, std::mt19937& rng, double amplit
   return X;
 }
 
-// cos² θ of every angular spring, computed here from the positions (not by sim/).
+// cos² θ of every angular spring, computed here from the positions (not by body/).
 std::vector<double> angularCos2(const Lattice& lattice, const Positions& X) {
   std::vector<double> out;
   for (const auto& s : lattice.angularSprings()) {

@@ -1,4 +1,4 @@
-// Shape validity (sim/shape_checks.h): elastic limits, inverted cells, self-intersection. Every
+// Shape validity (solve/shape_checks.h): elastic limits, inverted cells, self-intersection. Every
 // shape is built analytically from the rest positions, so no solver is involved.
 
 #include <gtest/gtest.h>
