@@ -21,6 +21,14 @@ bool ContinuationMotionValidator::checkMotion(const ob::State* s1, const ob::Sta
 }
 
 bool ContinuationMotionValidator::keep(MotionCheck c) const {
+  PlanningStats& stats = ctx_.stats;
+  ++stats.edges_tried;
+  ++(c.valid ? valid_ : invalid_);
+  if (c.valid)
+    ++stats.edges_valid;
+  else
+    ++stats.edges_rejected[static_cast<int>(c.fault)];
+  stats.local_steps += c.steps;
   for (auto& [key, record] : c.records)
     store_.add(std::move(key), std::move(record));
   return c.valid;
@@ -33,10 +41,8 @@ MotionCheck ContinuationMotionValidator::check(const ob::State* s1, const ob::St
   const Configuration b = space_.configuration(s2);
   // Copies: with the cache off, a second lookup would overwrite the first.
   const Deformation from = ctx_.deformation(a.constraint);
-  ++ctx_.stats.edges_tried;
   if (!from.valid()) {  // only for states that were never nodes
-    ++ctx_.stats.edges_rejected[static_cast<int>(from.verdict)];
-    ++invalid_;
+    out.fault = from.verdict;
     return out;
   }
   const bool b_is_node = ctx_.known(b.constraint);
@@ -46,17 +52,15 @@ MotionCheck ContinuationMotionValidator::check(const ob::State* s1, const ob::St
   const LocalPlan plan = planLocally(ctx_, a, from, b, b_is_node ? &end_shape : nullptr);
 
   const std::vector<double> ka = space_.key(s1), kb = space_.key(s2);
+  out.steps = static_cast<long>(plan.steps.size());
+  out.fault = plan.rejection;
   if (plan.valid()) {
-    ++ctx_.stats.edges_valid;
-    ++valid_;
     if (!b_is_node)
       ctx_.remember(b.constraint, plan.last);
     out.records.push_back({{ka, kb}, {b, plan.steps, si_->distance(s1, s2), plan.max_energy}});
     out.valid = true;
     return out;
   }
-  ++ctx_.stats.edges_rejected[static_cast<int>(plan.rejection)];
-  ++invalid_;
   if (last_valid) {
     // OMPL wants the last valid state along the motion; it becomes a node (random bounce), so
     // its shape is remembered and its motion recorded like any accepted one.

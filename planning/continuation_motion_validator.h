@@ -18,6 +18,8 @@ namespace defvol {
 /// stretch up to the last valid state OMPL asked for. The caller keeps the records.
 struct MotionCheck {
   bool valid = false;
+  Fault fault = Fault::kNone;  ///< why not valid
+  long steps = 0;              ///< continuation steps accepted along it
   std::vector<std::pair<MotionKey, MotionRecord>> records;
 };
 
@@ -31,15 +33,19 @@ class ContinuationMotionValidator : public ompl::base::MotionValidator {
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& last_valid) const override;
 
-  /// The motion from s1 to s2 checked by continuation, with the records it made (nothing kept).
+  /// The motion from s1 to s2 checked by continuation, with its verdict and the records it made
+  /// (nothing kept, nothing counted: keep() does both).
   ///   last_valid  as OMPL's checkMotion: set to the last valid state and its fraction, or null
   MotionCheck check(const ompl::base::State* s1, const ompl::base::State* s2,
                     std::pair<ompl::base::State*, double>* last_valid) const;
-  /// The records checkMotion kept.
+  /// Counts a check in the plan's statistics (the edge counts are the checks kept, so that a
+  /// plan's counts do not depend on its threads) and keeps its records; returns c.valid.
+  /// checkMotion keeps every check; a speculative worker's check is kept when it commits.
+  bool keep(MotionCheck c) const;
+  /// The records kept.
   const MotionRecords& records() const { return store_; }
 
  private:
-  bool keep(MotionCheck c) const;
   const ConfigurationSpace& space_;
   PlanningContext& ctx_;
   MotionRecords& store_;

@@ -138,7 +138,6 @@ LocalPlan planRigidly(PlanningContext& ctx, const Configuration& a, const Deform
   const double speed = rigidSpeed(shape.shape, a, b);
   double reach = 1.0;
   const auto clearanceAt = [&](double t) {
-    ++ctx.stats.collision_checks;
     const double cap = margin + reach * bound;
     const double d = ctx.clearance(shape.shape, interpolate(a, b, t).pose, cap);
     reach = std::clamp(d >= cap ? 2.0 * reach : 2.0 * (d - margin) / bound, 1.0, kMaxReach);
@@ -165,7 +164,6 @@ LocalPlan planRigidly(PlanningContext& ctx, const Configuration& a, const Deform
     plan.steps.push_back(k * h);
   if (t > 0.0)
     plan.steps.push_back(t);
-  ctx.stats.local_steps += static_cast<long>(plan.steps.size());
   plan.reached = t;
   if (plan.valid() && shape_b &&
       maxMassMotion(shape.shape, b.pose, *shape_b, b.pose) > ctx.stepBound())
@@ -220,7 +218,6 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
     path.accept(t_next, std::move(d));
     at = next;
     plan.steps.push_back(t_next);
-    ++ctx.stats.local_steps;
     // Grow again after easy steps: a step that moved masses by less than half the bound.
     if (moved < 0.5 * bound)
       dt = std::min(1.0, 1.5 * dt);

@@ -123,6 +123,7 @@ bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d&
 
 double PlanningContext::clearance(const Positions& X, const Eigen::Isometry3d& pose, double cap) {
   ScopedTimer timer(stats.collision_seconds);
+  ++stats.collision_checks;
   return world_.obstacleCount() > 0 ? world_.at(X, pose).clearance(cap) : cap;
 }
 

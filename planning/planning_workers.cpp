@@ -5,40 +5,6 @@
 
 namespace defvol {
 
-namespace {
-
-/// The edge verdicts a context has counted: a speculative check's count only when it commits,
-/// so that the report's edge counts are those of one thread (a dropped check's work still
-/// counts: its minimizations and collision checks were done).
-struct EdgeVerdicts {
-  long tried = 0, valid = 0;
-  std::array<long, kFaultCount> rejected{};
-};
-
-EdgeVerdicts verdictsOf(const PlanningStats& s) {
-  return {s.edges_tried, s.edges_valid, s.edges_rejected};
-}
-
-/// Takes the verdicts counted since `before` out of s.
-EdgeVerdicts takeVerdictsSince(PlanningStats& s, const EdgeVerdicts& before) {
-  EdgeVerdicts since{s.edges_tried - before.tried, s.edges_valid - before.valid, {}};
-  for (int r = 0; r < kFaultCount; ++r)
-    since.rejected[r] = s.edges_rejected[r] - before.rejected[r];
-  s.edges_tried = before.tried;
-  s.edges_valid = before.valid;
-  s.edges_rejected = before.rejected;
-  return since;
-}
-
-void addVerdicts(PlanningStats& s, const EdgeVerdicts& v) {
-  s.edges_tried += v.tried;
-  s.edges_valid += v.valid;
-  for (int r = 0; r < kFaultCount; ++r)
-    s.edges_rejected[r] += v.rejected[r];
-}
-
-}  // namespace
-
 PlanningWorkers::PlanningWorkers(int threads, const ompl::base::SpaceInformationPtr& si,
                                  const ConfigurationSpace& space, PlanningContext& ctx,
                                  ContinuationMotionValidator& validator, MotionRecords& records)
@@ -74,7 +40,6 @@ void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
   }
   // Each check's records are the worker's answer, kept by the planner when the result commits.
   std::vector<MotionCheck> checks(edges.size());
-  std::vector<EdgeVerdicts> verdicts(edges.size());
   OrderedSpeculation::Loop loop;
   loop.n = edges.size();
   loop.needed = needed;
@@ -82,16 +47,14 @@ void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
   loop.check = [&](int w, std::size_t i, const std::atomic<bool>& cancel) {
     Worker& worker = *workers_[static_cast<std::size_t>(w)];
     worker.cancel = &cancel;
-    const EdgeVerdicts before = verdictsOf(worker.ctx->stats);
     checks[i] = worker.validator->check(edges[i].from, edges[i].to, nullptr);
-    verdicts[i] = takeVerdictsSince(worker.ctx->stats, before);
     worker.cancel = nullptr;
     return checks[i].valid;
   };
   loop.commit = [&](std::size_t i, bool ok) {
-    addVerdicts(ctx_.stats, verdicts[i]);
-    for (auto& [key, record] : checks[i].records)
-      records_.add(std::move(key), std::move(record));
+    // Counted and kept by the planner's validator, as if it had checked the edge itself (a
+    // dropped check's work still counts in its worker's minimizations and collision checks).
+    validator_.keep(std::move(checks[i]));
     commit(i, ok);
   };
   runner_.run(loop);
