@@ -22,6 +22,7 @@
 #include "planning/path_measures.h"
 #include "planning/path_replay.h"
 #include "planning/path_smoothing.h"
+#include "planning/phase_deadline.h"
 #include "planning/planning_workers.h"
 #include "planning/search.h"
 #include "solve/configuration_check.h"
@@ -278,10 +279,10 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
 
   if (!startAndGoalValid(ctx, report))
     return finish();
-  const auto stop_requested = [&] { return callbacks.stop && callbacks.stop->load(); };
-  const double search_limit =
-      settings.time_limit - std::min(kReservedShare * settings.time_limit, kMostReserved);
-  const StopCondition stopped = [&] { return stop_requested() || watch.seconds() > search_limit; };
+  PhaseDeadline deadline(callbacks.stop, watch);
+  deadline.stopAt(settings.time_limit -
+                  std::min(kReservedShare * settings.time_limit, kMostReserved));
+  const StopCondition stopped = [&deadline] { return deadline(); };
   ctx.setStop(stopped);
   OmplProblem ompl(lattice, ctx, settings, stopped);  // its records fill as motions are accepted
   if (settings.threads > 1)
@@ -291,18 +292,15 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
       search(ompl, lattice, settings, workers.get(), stopped, callbacks, watch, report);
   report.roadmap_seconds = watch.seconds();
   if (states.empty()) {
-    report.status = stop_requested() ? PlanStatus::kInterrupted : PlanStatus::kNoPath;
+    report.status = deadline.requested() ? PlanStatus::kInterrupted : PlanStatus::kNoPath;
     return finish();
   }
   // Smoothing stops in time for the dense path of the path as it stands (smoothing only
   // shortens it).
   const double dense_seconds = densePathSeconds(ompl, ctx, workers.get(), states);
-  const StopCondition smoothing_stopped = [&] {
-    return stop_requested() || watch.seconds() > settings.time_limit - dense_seconds;
-  };
-  ctx.setStop(smoothing_stopped);
-  smooth(ompl, states, smoothing_stopped, report);
-  ctx.setStop({});  // replays do not stop: their steps were all accepted
+  deadline.stopAt(settings.time_limit - dense_seconds);
+  smooth(ompl, states, stopped, report);
+  deadline.never();
   const Stopwatch replay;
   for (const ob::State* s : states)
     result.waypoints.push_back(ompl.space.configuration(s));

@@ -85,8 +85,9 @@ class PlanningContext {
   CollisionWorld& world() { return world_; }
   /// Largest allowed mass motion between consecutive states [m].
   double stepBound() const { return step_bound_; }
-  /// The planner's stop condition (time limit, Ctrl-C), asked between local-planner steps so
-  /// that a long motion does not run past the limit; none by default.
+  /// The planner's stop condition (its PhaseDeadline, set once by plan(); a worker's also stops
+  /// on its cancelled check), asked between local-planner steps so that a long motion does not
+  /// run past the limit; none by default.
   void setStop(std::function<bool()> stop) { stop_ = std::move(stop); }
   bool stopRequested() const { return stop_ && stop_(); }
 
