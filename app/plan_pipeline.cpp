@@ -65,29 +65,31 @@ void printSummary(const Scenario& sc, const PlannerSettings& settings, const Pla
   fmt::print(
       "  roadmap  {} nodes, {} edges, {} components; {} of {} deformations valid, {} of {} "
       "placements free\n",
-      r.nodes, r.edges, r.components, st.deformations_valid, st.deformations_sampled,
-      st.placements_free, st.placements_tried);
+      r.nodes, r.edges, r.components, st.sampling.deformations_valid,
+      st.sampling.deformations_sampled, st.sampling.placements_free, st.sampling.placements_tried);
   if (st.corridor.length > 0.0)
     fmt::print(
         "  corridor {} route(s), the first {:.2f} m ({:.2f} s); {} deformations laid along them, "
         "{} valid, {} free; {} end shapes re-placed\n",
-        st.corridor.routes, st.corridor.length, st.corridor.seconds, st.deformations_laid,
-        st.deformations_laid_valid, st.placements_laid_free, st.end_shapes_placed);
+        st.corridor.routes, st.corridor.length, st.corridor.seconds, st.sampling.deformations_laid,
+        st.sampling.deformations_laid_valid, st.sampling.placements_laid_free,
+        st.sampling.end_shapes_placed);
   else if (!st.corridor.outcome.empty())
     fmt::print("  corridor none: {} ({} cells searched, {:.2f} s)\n",
                corridorWhy(st.corridor.outcome), st.corridor.cells, st.corridor.seconds);
-  fmt::print("  edges    {} tried, {} valid; rejected:", st.edges_tried, st.edges_valid);
+  fmt::print("  edges    {} tried, {} valid; rejected:", st.edges.tried, st.edges.valid);
   for (int k = 1; k < kFaultCount; ++k) {
-    if (st.edges_rejected[k])
-      fmt::print(" {} {}", toString(static_cast<Fault>(k)), st.edges_rejected[k]);
+    if (st.edges.rejected[k])
+      fmt::print(" {} {}", toString(static_cast<Fault>(k)), st.edges.rejected[k]);
   }
   fmt::print("\n  time     minimization {:.2f} s, collision {:.2f} s, graph and other {:.2f} s\n",
-             st.minimization_seconds, st.collision_seconds,
-             std::max(0.0, r.seconds - st.minimization_seconds - st.collision_seconds));
-  if (st.threads > 1 && st.parallel_seconds > 0.0)
-    fmt::print("  threads  {}: {:.2f} s in parallel loops, workers busy {:.0f} % of it\n",
-               st.threads, st.parallel_seconds,
-               100.0 * st.worker_busy_seconds / (st.threads * st.parallel_seconds));
+             st.work.minimization_seconds, st.work.collision_seconds,
+             std::max(0.0, r.seconds - st.work.minimization_seconds - st.work.collision_seconds));
+  if (st.parallel.threads > 1 && st.parallel.seconds > 0.0)
+    fmt::print(
+        "  threads  {}: {:.2f} s in parallel loops, workers busy {:.0f} % of it\n",
+        st.parallel.threads, st.parallel.seconds,
+        100.0 * st.parallel.worker_busy_seconds / (st.parallel.threads * st.parallel.seconds));
 }
 
 }  // namespace

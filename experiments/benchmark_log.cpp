@@ -107,10 +107,10 @@ OmplLogPlanner logPlanner(const BenchmarkVariant& v, double limit) {
   for (const BenchmarkRun& run : v.runs) {
     const PlanReport& r = run.report;
     const bool solved = r.status == PlanStatus::kSolved;
-    p.runs.push_back({streamed(r.stats.collision_seconds), std::to_string(r.stats.edges_tried),
+    p.runs.push_back({streamed(r.stats.work.collision_seconds), std::to_string(r.stats.edges.tried),
                       std::to_string(r.edges), std::to_string(r.nodes),
                       solved ? fmt::format("{}", r.max_energy) : "",
-                      streamed(r.stats.minimization_seconds),
+                      streamed(r.stats.work.minimization_seconds),
                       solved ? fmt::format("{}", r.length) : "", std::to_string(run.seed),
                       streamed(r.smoothing_seconds), solved ? "1" : "0",
                       std::to_string(statusEnum(r.status)), streamed(runTime(run, limit))});

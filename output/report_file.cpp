@@ -38,18 +38,19 @@ nlohmann::json settingsJson(const PlannerSettings& settings) {
 
 nlohmann::json timeJson(const PlanReport& r) {
   const PlanningStats& st = r.stats;
-  const double graph = std::max(0.0, r.seconds - st.minimization_seconds - st.collision_seconds);
+  const double graph =
+      std::max(0.0, r.seconds - st.work.minimization_seconds - st.work.collision_seconds);
   return {{"total", r.seconds},
           {"corridor", st.corridor.seconds},
-          {"minimization", st.minimization_seconds},
-          {"collision", st.collision_seconds},
+          {"minimization", st.work.minimization_seconds},
+          {"collision", st.work.collision_seconds},
           {"graph_and_other", graph},
           {"roadmap", r.roadmap_seconds},
           {"smoothing", r.smoothing_seconds},
           {"dense_path", r.path_seconds},
-          {"threads", st.threads},
-          {"parallel", st.parallel_seconds},
-          {"worker_busy", st.worker_busy_seconds}};
+          {"threads", st.parallel.threads},
+          {"parallel", st.parallel.seconds},
+          {"worker_busy", st.parallel.worker_busy_seconds}};
 }
 
 nlohmann::json roadmapJson(const PlanReport& r) {
@@ -57,32 +58,32 @@ nlohmann::json roadmapJson(const PlanReport& r) {
   return {{"nodes", r.nodes},
           {"edges", r.edges},
           {"components", r.components},
-          {"deformations_sampled", st.deformations_sampled},
-          {"deformations_valid", st.deformations_valid},
-          {"deformations_laid", st.deformations_laid},
-          {"deformations_laid_valid", st.deformations_laid_valid},
-          {"placements_laid_free", st.placements_laid_free},
+          {"deformations_sampled", st.sampling.deformations_sampled},
+          {"deformations_valid", st.sampling.deformations_valid},
+          {"deformations_laid", st.sampling.deformations_laid},
+          {"deformations_laid_valid", st.sampling.deformations_laid_valid},
+          {"placements_laid_free", st.sampling.placements_laid_free},
           {"corridor_length", st.corridor.length},
           {"corridor_outcome", st.corridor.outcome},
           {"corridor_cells", st.corridor.cells},
           {"corridor_routes", st.corridor.routes},
-          {"end_shapes_placed", st.end_shapes_placed},
-          {"placements_tried", st.placements_tried},
-          {"placements_free", st.placements_free},
-          {"minimizations", st.minimizations},
-          {"collision_checks", st.collision_checks},
-          {"local_steps", st.local_steps}};
+          {"end_shapes_placed", st.sampling.end_shapes_placed},
+          {"placements_tried", st.sampling.placements_tried},
+          {"placements_free", st.sampling.placements_free},
+          {"minimizations", st.work.minimizations},
+          {"collision_checks", st.work.collision_checks},
+          {"local_steps", st.edges.local_steps}};
 }
 
 nlohmann::json edgesJson(const PlanningStats& st) {
   nlohmann::json rejected;
   for (int k = 1; k < kFaultCount; ++k)
-    rejected[toString(static_cast<Fault>(k))] = st.edges_rejected[k];
+    rejected[toString(static_cast<Fault>(k))] = st.edges.rejected[k];
   // With several threads, edges checked ahead and then not needed count as tried (and in the
   // minimization and collision times, which are summed over threads).
-  return {{"tried", st.edges_tried},
-          {"valid", st.edges_valid},
-          {"discarded", st.edges_discarded},
+  return {{"tried", st.edges.tried},
+          {"valid", st.edges.valid},
+          {"discarded", st.parallel.edges_discarded},
           {"rejected", rejected}};
 }
 

@@ -23,6 +23,7 @@ add_library(defvol_planning
   planner.cpp
   planner_algorithms.cpp
   planning_context.cpp
+  planning_stats.cpp
   planning_workers.cpp
   quasi_static_prm.cpp
   samplers/bridge_test.cpp

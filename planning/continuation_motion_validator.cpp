@@ -21,17 +21,8 @@ bool ContinuationMotionValidator::checkMotion(const ob::State* s1, const ob::Sta
 }
 
 bool ContinuationMotionValidator::keep(MotionCheck c) const {
-  PlanningStats& stats = ctx_.stats;
-  ++stats.edges_tried;
-  ++(c.valid ? valid_ : invalid_);
-  if (c.valid)
-    ++stats.edges_valid;
-  else
-    ++stats.edges_rejected[static_cast<int>(c.fault)];
-  stats.local_steps += c.steps;
-  for (auto& [key, record] : c.records)
-    store_.add(std::move(key), std::move(record));
-  return c.valid;
+  ++(c.valid ? valid_ : invalid_);  // OMPL's own counts
+  return store_.keep(std::move(c));
 }
 
 MotionCheck ContinuationMotionValidator::check(const ob::State* s1, const ob::State* s2,

@@ -13,8 +13,13 @@ namespace ob = ompl::base;
 
 DeformationSampler::DeformationSampler(const ob::SpaceInformation* si,
                                        const ConfigurationSpace& space, PlanningContext& ctx,
-                                       std::uint32_t seed, const CorridorGuide* guide)
-    : ob::ValidStateSampler(si), space_(space), ctx_(ctx), uniform_(si->allocStateSampler()) {
+                                       SamplingCounts& counts, std::uint32_t seed,
+                                       const CorridorGuide* guide)
+    : ob::ValidStateSampler(si),
+      space_(space),
+      ctx_(ctx),
+      counts_(counts),
+      uniform_(si->allocStateSampler()) {
   // uniform_ comes from ConfigurationSpace's allocator, seeded per run; rng_ from the run too.
   name_ = "deformation";
   rng_.setLocalSeed(seed);
@@ -33,8 +38,8 @@ std::optional<PipeConstraint> DeformationSampler::drawConstraint(double r, ob::S
     laid_ = laying_->lay();
     if (!laid_)
       return std::nullopt;
-    ++ctx_.stats.deformations_laid;
-    ++ctx_.stats.deformations_sampled;
+    ++counts_.deformations_laid;
+    ++counts_.deformations_sampled;
     kind_ = Kind::kLaid;
     return laid_->configuration.constraint;
   }
@@ -42,7 +47,7 @@ std::optional<PipeConstraint> DeformationSampler::drawConstraint(double r, ob::S
     kind_ = Kind::kEndShape;
     const Configuration& end = rng_.uniform01() < 0.5 ? ctx_.problem().start : ctx_.problem().goal;
     end_pose_ = end.pose;
-    ++ctx_.stats.end_shapes_placed;
+    ++counts_.end_shapes_placed;
     return end.constraint;
   }
   kind_ = Kind::kUniform;
@@ -50,11 +55,11 @@ std::optional<PipeConstraint> DeformationSampler::drawConstraint(double r, ob::S
       r < settings.corridor_fraction + settings.end_shape_fraction) {
     const std::optional<PipeConstraint> near = nearAnEnd(ctx_, draws_);
     if (near)
-      ++ctx_.stats.deformations_sampled;
+      ++counts_.deformations_sampled;
     return near;
   }
   uniform_->sampleUniform(scratch);
-  ++ctx_.stats.deformations_sampled;
+  ++counts_.deformations_sampled;
   return space_.configuration(scratch).constraint;
 }
 
@@ -72,9 +77,9 @@ bool DeformationSampler::newDeformation() {
     if (!d.valid())
       continue;
     if (kind_ != Kind::kEndShape)
-      ++ctx_.stats.deformations_valid;
+      ++counts_.deformations_valid;
     if (kind_ == Kind::kLaid)
-      ++ctx_.stats.deformations_laid_valid;
+      ++counts_.deformations_laid_valid;
     current_ = *c;
     current_shape_ = d.shape;
     ctx_.markNode(*c);
@@ -121,7 +126,7 @@ bool DeformationSampler::sample(ob::State* state) {
   if (placements_left_ == 0 && !newDeformation())
     return false;
   --placements_left_;
-  ++ctx_.stats.placements_tried;
+  ++counts_.placements_tried;
   const std::optional<Eigen::Isometry3d> pose = placement(state);
   if (!pose)
     return false;
@@ -130,8 +135,8 @@ bool DeformationSampler::sample(ob::State* state) {
   cfg.pose = *pose;
   space_.setState(cfg, state);
   const bool free = ctx_.collisionFree(current_shape_, cfg.pose);
-  ctx_.stats.placements_free += free ? 1 : 0;
-  ctx_.stats.placements_laid_free += free && laid_ ? 1 : 0;
+  counts_.placements_free += free ? 1 : 0;
+  counts_.placements_laid_free += free && laid_ ? 1 : 0;
   return free;
 }
 

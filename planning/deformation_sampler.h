@@ -34,9 +34,11 @@ namespace defvol {
 
 class DeformationSampler : public ompl::base::ValidStateSampler {
  public:
-  ///   guide  the corridors, or nullptr (none found, or turned off); must outlive the sampler
+  ///   counts  where the sampler counts its draws (shared by the samplers a plan allocates);
+  ///           must outlive the sampler
+  ///   guide   the corridors, or nullptr (none found, or turned off); must outlive the sampler
   DeformationSampler(const ompl::base::SpaceInformation* si, const ConfigurationSpace& space,
-                     PlanningContext& ctx, std::uint32_t seed,
+                     PlanningContext& ctx, SamplingCounts& counts, std::uint32_t seed,
                      const CorridorGuide* guide = nullptr);
   /// One collision-free placement of a valid deformation, or false after a few failed tries
   /// (PRM then checks its termination condition and asks again).
@@ -57,6 +59,7 @@ class DeformationSampler : public ompl::base::ValidStateSampler {
 
   const ConfigurationSpace& space_;
   PlanningContext& ctx_;
+  SamplingCounts& counts_;
   ompl::base::StateSamplerPtr uniform_;
   PipeConstraint current_;
   Positions current_shape_;  ///< the deformation's shape, placed N times

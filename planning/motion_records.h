@@ -1,13 +1,16 @@
 #pragma once
-// The accepted motions of a plan, kept so that its path can be recomputed exactly: each motion's
-// record by the keys of its end states (ConfigurationSpace::key). The motion validator's check
-// returns the records it made (continuation_motion_validator.h); the plan (and each worker
-// thread) keeps them here, apart from the validator, which holds no state of its own.
+// The motion checks a plan kept: the accepted motions, so that its path can be recomputed
+// exactly (each motion's record by the keys of its end states, ConfigurationSpace::key), and the
+// count of the checks as edges tried, valid and rejected. The motion validator's check returns
+// what it found and the records it made (continuation_motion_validator.h); the plan (and each
+// worker thread) keeps them here, apart from the validator, which holds no state of its own.
 #include <map>
 #include <utility>
 #include <vector>
 
 #include "planning/configuration.h"
+#include "planning/planning_stats.h"
+#include "solve/verdict.h"
 
 namespace defvol {
 
@@ -22,8 +25,22 @@ struct MotionRecord {
 /// The keys of a motion's two end states, from and to.
 using MotionKey = std::pair<std::vector<double>, std::vector<double>>;
 
+/// What checking one motion found, and the records of what it accepted: the motion, or the
+/// stretch up to the last valid state OMPL asked for.
+struct MotionCheck {
+  bool valid = false;
+  Fault fault = Fault::kNone;  ///< why not valid
+  long steps = 0;              ///< continuation steps accepted along it
+  std::vector<std::pair<MotionKey, MotionRecord>> records;
+};
+
 class MotionRecords {
  public:
+  /// Counts c among the edges and keeps its records; returns c.valid. The edge counts are of
+  /// the checks kept, so that a plan's counts do not depend on its threads.
+  bool keep(MotionCheck c);
+  /// The checks kept, as edges.
+  const EdgeCounts& edges() const { return edges_; }
   /// Keeps r as the record of the motion `key` (replacing one kept before).
   void add(MotionKey key, MotionRecord r) { records_[std::move(key)] = std::move(r); }
   /// The record of the motion from a to b as accepted (forward), or nullptr.
@@ -37,6 +54,7 @@ class MotionRecords {
 
  private:
   std::map<MotionKey, MotionRecord> records_;
+  EdgeCounts edges_;
 };
 
 }  // namespace defvol

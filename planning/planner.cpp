@@ -84,14 +84,14 @@ struct OmplProblem {
     si->setMotionValidator(validator);
     GuideSearch search = corridorGuide(ctx, stopped);
     guide = std::move(search.guide);
-    ctx.stats.corridor = search.stats;
+    corridor = search.stats;
     const std::uint32_t sampler_seed = subSeed(settings.seed, 2);
     const CorridorGuide* guide_ptr = guide ? &*guide : nullptr;
     const ConfigurationSpace& sp = space;
-    si->setValidStateSamplerAllocator(
-        [&sp, &ctx, sampler_seed, guide_ptr](const ob::SpaceInformation* s) {
-          return std::make_shared<DeformationSampler>(s, sp, ctx, sampler_seed, guide_ptr);
-        });
+    si->setValidStateSamplerAllocator([this, &sp, &ctx, sampler_seed,
+                                       guide_ptr](const ob::SpaceInformation* s) {
+      return std::make_shared<DeformationSampler>(s, sp, ctx, sampling, sampler_seed, guide_ptr);
+    });
     si->setup();
     ob::ScopedState<> start(si), goal(si);
     space.setState(ctx.problem().start, start.get());
@@ -107,6 +107,8 @@ struct OmplProblem {
   MotionRecords records;  ///< the accepted motions, which the path is recomputed from
   std::shared_ptr<ContinuationMotionValidator> validator;
   std::optional<CorridorGuide> guide;
+  CorridorStats corridor;   ///< what the search for the guide did
+  SamplingCounts sampling;  ///< the sampler's draws
   ob::ProblemDefinitionPtr pdef;
 };
 
@@ -170,12 +172,11 @@ void smooth(const OmplProblem& ompl, std::vector<ob::State*>& states, const Stop
 double densePathSeconds(const OmplProblem& ompl, const PlanningContext& ctx,
                         const PlanningWorkers* workers, const std::vector<ob::State*>& states) {
   constexpr double kChecksPerState = 10.0;  // measured: clearances, the check, their set-up
-  PlanningStats stats = ctx.stats;
+  WorkCounts work = ctx.work();
   if (workers)
-    workers->addStatsTo(stats);
-  const auto mean = [](double seconds, long count) { return count > 0 ? seconds / count : 0.0; };
-  const double per_state = mean(stats.minimization_seconds, stats.minimizations) +
-                           kChecksPerState * mean(stats.collision_seconds, stats.collision_checks);
+    work += workers->work();
+  const double per_state =
+      work.secondsPerMinimization() + kChecksPerState * work.secondsPerCollisionCheck();
   std::size_t steps = 1;
   for (size_t k = 0; k + 1 < states.size(); ++k)
     steps += replayedSteps(ompl.space, *ompl.validator, states[k], states[k + 1]);
@@ -215,6 +216,26 @@ void measureAndCheck(PlanningContext& ctx, PlanningWorkers* workers, PlanResult&
     return;
   }
   report.status = PlanStatus::kSolved;
+}
+
+/// The report's statistics, put together from the parts that counted them: the context's work,
+/// the sampler's draws, the kept checks' edges, the corridor search, and the workers' (ompl and
+/// workers are null before the search).
+PlanningStats collectStats(const PlanningContext& ctx, const OmplProblem* ompl,
+                           const PlanningWorkers* workers) {
+  PlanningStats stats;
+  stats.work = ctx.work();
+  if (ompl) {
+    stats.sampling = ompl->sampling;
+    stats.edges = ompl->records.edges();
+    stats.corridor = ompl->corridor;
+  }
+  if (workers) {
+    stats.work += workers->work();
+    stats.edges += workers->edges();
+    stats.parallel = workers->parallel();
+  }
+  return stats;
 }
 
 }  // namespace
@@ -269,16 +290,14 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   report.step_bound = ctx.stepBound();
   report.anchor_base = problem.anchor_base;
   std::unique_ptr<PlanningWorkers> workers;  // from the search on, with threads > 1
-  const auto finish = [&]() -> PlanResult& {
+  const auto finish = [&](const OmplProblem* ompl) -> PlanResult& {
     report.seconds = watch.seconds();
-    if (workers)
-      workers->addStatsTo(ctx.stats);
-    report.stats = ctx.stats;
+    report.stats = collectStats(ctx, ompl, workers.get());
     return result;
   };
 
   if (!startAndGoalValid(ctx, report))
-    return finish();
+    return finish(nullptr);
   PhaseDeadline deadline(callbacks.stop, watch);
   deadline.stopAt(settings.time_limit -
                   std::min(kReservedShare * settings.time_limit, kMostReserved));
@@ -293,7 +312,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   report.roadmap_seconds = watch.seconds();
   if (states.empty()) {
     report.status = deadline.requested() ? PlanStatus::kInterrupted : PlanStatus::kNoPath;
-    return finish();
+    return finish(&ompl);
   }
   // Smoothing stops in time for the dense path of the path as it stands (smoothing only
   // shortens it).
@@ -309,7 +328,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
     ompl.si->freeState(s);
   measureAndCheck(ctx, workers.get(), result);
   report.path_seconds = replay.seconds();
-  return finish();
+  return finish(&ompl);
 }
 
 }  // namespace defvol

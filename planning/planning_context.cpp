@@ -7,18 +7,6 @@
 
 namespace defvol {
 
-void PlanningStats::addWork(const PlanningStats& w) {
-  minimization_seconds += w.minimization_seconds;
-  collision_seconds += w.collision_seconds;
-  minimizations += w.minimizations;
-  collision_checks += w.collision_checks;
-  edges_tried += w.edges_tried;
-  edges_valid += w.edges_valid;
-  for (int r = 0; r < kFaultCount; ++r)
-    edges_rejected[r] += w.edges_rejected[r];
-  local_steps += w.local_steps;
-}
-
 namespace {
 
 SolverSettings solverSettings(const PlannerSettings& settings) {
@@ -61,9 +49,9 @@ Fault PlanningContext::judge(const SolveResult& r) const {
 Deformation PlanningContext::solve(const PipeConstraint& c, const Positions& start) {
   SolveResult r;
   {
-    ScopedTimer timer(stats.minimization_seconds);
+    ScopedTimer timer(work_.minimization_seconds);
     r = solver_.solve(c.fixedMasses(lattice_), start);
-    ++stats.minimizations;
+    ++work_.minimizations;
   }
   Deformation d;
   d.verdict = judge(r);
@@ -116,14 +104,14 @@ bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d&
 
 bool PlanningContext::collisionFree(const Positions& X, const Eigen::Isometry3d& pose,
                                     double margin) {
-  ScopedTimer timer(stats.collision_seconds);
-  ++stats.collision_checks;
+  ScopedTimer timer(work_.collision_seconds);
+  ++work_.collision_checks;
   return !world_.at(X, pose).inCollision(margin);
 }
 
 double PlanningContext::clearance(const Positions& X, const Eigen::Isometry3d& pose, double cap) {
-  ScopedTimer timer(stats.collision_seconds);
-  ++stats.collision_checks;
+  ScopedTimer timer(work_.collision_seconds);
+  ++work_.collision_checks;
   return world_.obstacleCount() > 0 ? world_.at(X, pose).clearance(cap) : cap;
 }
 

@@ -17,6 +17,7 @@
 #include "geometry/collision_world.h"
 #include "planning/configuration.h"
 #include "planning/planning_problem.h"
+#include "planning/planning_stats.h"
 #include "solve/shape_checks.h"
 #include "solve/shape_solver.h"
 #include "solve/verdict.h"
@@ -32,50 +33,13 @@ struct Deformation {
   bool valid() const { return verdict == Fault::kNone; }
 };
 
-/// What a plan's corridor search did.
-struct CorridorStats {
-  double seconds = 0.0;  ///< finding the corridors
-  double length = 0.0;   ///< of the first [m]; 0 when there is none
-  std::string outcome;   ///< toString(CorridorOutcome), "" when none was searched for
-  long cells = 0;        ///< cells the search expanded
-  long routes = 0;       ///< corridors found (the first, then next-best routes)
-};
-
-struct PlanningStats {
-  double minimization_seconds = 0.0;
-  double collision_seconds = 0.0;
-  long minimizations = 0;
-  long collision_checks = 0;
-  long deformations_sampled = 0;  ///< random constraints minimized for new nodes
-  long deformations_valid = 0;
-  long deformations_laid = 0;  ///< of those sampled, laid along the corridor
-  long end_shapes_placed = 0;  ///< deformations that re-place the start's or the goal's shape
-  long deformations_laid_valid = 0;
-  long placements_laid_free = 0;
-  CorridorStats corridor;     ///< the corridor search (corridor/corridor_guide.h)
-  long placements_tried = 0;  ///< rigid transforms of valid deformations
-  long placements_free = 0;
-  long edges_tried = 0;
-  long edges_valid = 0;
-  std::array<long, kFaultCount> edges_rejected{};  ///< by Fault
-  long local_steps = 0;                            ///< accepted continuation steps
-  long edges_discarded = 0;  ///< checked ahead on another thread, then not needed
-  int threads = 1;           ///< edge-checking threads
-  /// With threads > 1: the wall time of the parallel loops, and the workers' busy time in them
-  /// (their ratio over threads is how well the workers were used).
-  double parallel_seconds = 0.0, worker_busy_seconds = 0.0;
-
-  /// Adds the work counted by a worker's context (minimizations, collisions, edges, steps).
-  void addWork(const PlanningStats& worker);
-};
-
 class PlanningContext {
  public:
   /// The world holds the obstacles; the context gives it the lattice.
   PlanningContext(const Lattice& lattice, const PlanningProblem& problem, CollisionWorld& world,
                   const PlannerSettings& settings);
   /// A sibling for another thread: the same problem and node shapes (deformation(), known()),
-  /// its own solver, statistics and stop condition, and `world` (a clone of parent's).
+  /// its own solver, work counts and stop condition, and `world` (a clone of parent's).
   PlanningContext(const PlanningContext& parent, CollisionWorld& world);
 
   const Lattice& lattice() const { return lattice_; }
@@ -110,7 +74,8 @@ class PlanningContext {
   /// Smallest distance to an obstacle, at most cap [m].
   double clearance(const Positions& X, const Eigen::Isometry3d& pose, double cap);
 
-  PlanningStats stats;
+  /// The minimizations and collision checks this context ran, and their time.
+  const WorkCounts& work() const { return work_; }
 
  private:
   using Key = std::array<double, 5>;
@@ -134,6 +99,7 @@ class PlanningContext {
   std::shared_ptr<Shapes> shapes_;
   Deformation scratch_;  ///< the last uncached lookup (cache off)
   std::function<bool()> stop_;
+  WorkCounts work_;
 };
 
 }  // namespace defvol

@@ -103,13 +103,27 @@ void forEach(PlanningWorkers* workers, PlanningContext& ctx, std::size_t n,
     fn(ctx, i);
 }
 
-void PlanningWorkers::addStatsTo(PlanningStats& stats) const {
+WorkCounts PlanningWorkers::work() const {
+  WorkCounts sum;
   for (const auto& worker : workers_)
-    stats.addWork(worker->ctx->stats);
-  stats.edges_discarded += runner_.counts().discarded;
-  stats.parallel_seconds += runner_.counts().run_seconds;
-  stats.worker_busy_seconds += runner_.counts().busy_seconds;
-  stats.threads = threads();
+    sum += worker->ctx->work();
+  return sum;
+}
+
+EdgeCounts PlanningWorkers::edges() const {
+  EdgeCounts sum;
+  for (const auto& worker : workers_)
+    sum += worker->records.edges();
+  return sum;
+}
+
+ParallelCounts PlanningWorkers::parallel() const {
+  ParallelCounts p;
+  p.threads = threads();
+  p.edges_discarded = runner_.counts().discarded;
+  p.seconds = runner_.counts().run_seconds;
+  p.worker_busy_seconds = runner_.counts().busy_seconds;
+  return p;
 }
 
 }  // namespace defvol

@@ -62,8 +62,13 @@ class PlanningWorkers {
       std::size_t n,
       const std::function<void(ContinuationMotionValidator&, MotionRecords&, std::size_t)>& fn);
 
-  /// Adds the workers' work to stats (and the checks run ahead and dropped).
-  void addStatsTo(PlanningStats& stats) const;
+  /// The minimizations and collision checks of the workers' contexts, summed.
+  WorkCounts work() const;
+  /// The edges the workers' own validators kept (forEachMotion; checkInOrder's checks are kept
+  /// by the planner's validator).
+  EdgeCounts edges() const;
+  /// The threads, their loops' time and the checks run ahead and dropped.
+  ParallelCounts parallel() const;
 
  private:
   struct Worker {

@@ -160,9 +160,10 @@ TEST(Layering, EveryLibraryFolderIsAModuleOfTheTable) {
       continue;
     std::ifstream in(cmake);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (text.find("add_library(defvol_") != std::string::npos)
-      EXPECT_TRUE(allowed().count(entry.path().filename().string()))
-          << entry.path().filename() << " builds a library but is not in allowed()";
+    if (text.find("add_library(defvol_") == std::string::npos)
+      continue;
+    EXPECT_TRUE(allowed().count(entry.path().filename().string()))
+        << entry.path().filename() << " builds a library but is not in allowed()";
   }
 }
 

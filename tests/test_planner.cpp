@@ -120,7 +120,7 @@ TEST(Planner, ThreadsTheLHole) {
     inside = inside || (X.row(2).maxCoeff() < 0.40 && X.row(0).maxCoeff() < 0.40);
   }
   EXPECT_TRUE(inside);
-  EXPECT_GT(r.report.stats.deformations_laid_valid, 0);
+  EXPECT_GT(r.report.stats.sampling.deformations_laid_valid, 0);
 }
 
 TEST(Planner, SameSeedSameBytesDifferentSeedRuns) {
@@ -160,13 +160,13 @@ TEST_P(PlannerThreads, SameBytesForOneTwoAndFourThreads) {
   for (int threads : {2, 4}) {
     settings.threads = threads;
     const PlanResult r = planScenario(sc, settings);
-    EXPECT_EQ(r.report.stats.threads, threads);
+    EXPECT_EQ(r.report.stats.parallel.threads, threads);
     EXPECT_EQ(r.report.nodes, one.report.nodes);
     EXPECT_EQ(r.report.edges, one.report.edges);
     // Edges checked ahead and dropped are counted apart, so the verdicts are one thread's.
-    EXPECT_EQ(r.report.stats.edges_tried, one.report.stats.edges_tried);
-    EXPECT_EQ(r.report.stats.edges_valid, one.report.stats.edges_valid);
-    EXPECT_EQ(r.report.stats.edges_rejected, one.report.stats.edges_rejected);
+    EXPECT_EQ(r.report.stats.edges.tried, one.report.stats.edges.tried);
+    EXPECT_EQ(r.report.stats.edges.valid, one.report.stats.edges.valid);
+    EXPECT_EQ(r.report.stats.edges.rejected, one.report.stats.edges.rejected);
     EXPECT_EQ(pathJson(sc, settings, r).dump(), bytes) << threads << " threads";
     if (threads == 4)
       expectPathHoldsUp(sc, r);
@@ -176,8 +176,8 @@ TEST_P(PlannerThreads, SameBytesForOneTwoAndFourThreads) {
 INSTANTIATE_TEST_SUITE_P(Scenarios, PlannerThreads,
                          ::testing::Values(ThreadsCase{"small_post", 0},
                                            ThreadsCase{"cable_frame", 3}),
-                         [](const ::testing::TestParamInfo<ThreadsCase>& info) {
-                           return std::string(info.param.scenario);
+                         [](const ::testing::TestParamInfo<ThreadsCase>& c) {
+                           return std::string(c.param.scenario);
                          });
 
 // Every OMPL planner plans through the same space, sampler, validity checker and continuation
@@ -332,15 +332,15 @@ TEST(Planner, BlendProbeTurnsDownAMotionThroughTheSolidWithoutMinimizing) {
     ASSERT_TRUE(to.valid()) << toString(to.verdict);
     ASSERT_TRUE(ctx.collisionFree(to.shape, goal.pose));
     EXPECT_TRUE(blendCollides(ctx, sc.problem.start, from.shape, goal, to.shape));
-    const long before = ctx.stats.minimizations;
+    const long before = ctx.work().minimizations;
     const LocalPlan plan = planLocally(ctx, sc.problem.start, from, goal, &to.shape);
     if (probe) {
       EXPECT_EQ(plan.rejection, Fault::kBlendCollides);
-      EXPECT_EQ(ctx.stats.minimizations, before);
+      EXPECT_EQ(ctx.work().minimizations, before);
       EXPECT_EQ(plan.reached, 0.0);
     } else {
       EXPECT_EQ(plan.rejection, Fault::kCollision);
-      EXPECT_GT(ctx.stats.minimizations, before);
+      EXPECT_GT(ctx.work().minimizations, before);
     }
   }
 }
@@ -377,12 +377,12 @@ TEST(Planner, RigidMotionsByConservativeAdvancementAreClearAllTheWay) {
       randomPose(a);
     while (!ctx.collisionFree(shape.shape, a.pose));
     randomPose(b);
-    const long before = ctx.stats.collision_checks,
-               stepping_before = stepping.stats.collision_checks;
+    const long before = ctx.work().collision_checks,
+               stepping_before = stepping.work().collision_checks;
     const LocalPlan plan = planLocally(ctx, a, shape, b, nullptr);
     const LocalPlan stepped = planLocally(stepping, a, shape, b, nullptr);
-    advancing_checks += ctx.stats.collision_checks - before;
-    stepping_checks += stepping.stats.collision_checks - stepping_before;
+    advancing_checks += ctx.work().collision_checks - before;
+    stepping_checks += stepping.work().collision_checks - stepping_before;
     ASSERT_TRUE(plan.valid() || plan.rejection == Fault::kCollision) << toString(plan.rejection);
     EXPECT_EQ(plan.valid(), stepped.valid());
     (plan.valid() ? valid : collided) += 1;

@@ -1,0 +1,76 @@
+#pragma once
+// What a plan counted, part by part. Each part of the planner counts its own work in a value of
+// its own — the context its minimizations and collision checks, the sampler its draws, the kept
+// motion checks their edges, the workers their parallel loops, the corridor search its search —
+// and plan() puts the parts together once, at the end, into the report's PlanningStats.
+#include <array>
+#include <string>
+
+#include "solve/verdict.h"
+
+namespace defvol {
+
+/// The physics and geometry a context was asked for (PlanningContext::work()); summed over the
+/// threads, so it includes checks run ahead and dropped.
+struct WorkCounts {
+  double minimization_seconds = 0.0;
+  double collision_seconds = 0.0;
+  long minimizations = 0;
+  long collision_checks = 0;
+
+  WorkCounts& operator+=(const WorkCounts& o);
+  /// Mean time of one minimization and of one collision check [s] (0 before the first).
+  double secondsPerMinimization() const;
+  double secondsPerCollisionCheck() const;
+};
+
+/// The roadmap sampler's draws (DeformationSampler).
+struct SamplingCounts {
+  long deformations_sampled = 0;  ///< random constraints minimized for new nodes
+  long deformations_valid = 0;
+  long deformations_laid = 0;  ///< of those sampled, laid along the corridor
+  long deformations_laid_valid = 0;
+  long end_shapes_placed = 0;  ///< deformations that re-place the start's or the goal's shape
+  long placements_tried = 0;   ///< rigid transforms of valid deformations
+  long placements_free = 0;
+  long placements_laid_free = 0;
+};
+
+/// The motion checks kept (MotionRecords::keep): a plan's edges, the same for any number of
+/// threads.
+struct EdgeCounts {
+  long tried = 0;
+  long valid = 0;
+  std::array<long, kFaultCount> rejected{};  ///< by Fault
+  long local_steps = 0;                      ///< accepted continuation steps
+
+  EdgeCounts& operator+=(const EdgeCounts& o);
+};
+
+/// The worker threads' loops (PlanningWorkers::parallel()).
+struct ParallelCounts {
+  int threads = 1;           ///< edge-checking threads
+  long edges_discarded = 0;  ///< checked ahead on another thread, then not needed
+  /// With threads > 1: the wall time of the parallel loops, and the workers' busy time in them
+  /// (their ratio over threads is how well the workers were used).
+  double seconds = 0.0, worker_busy_seconds = 0.0;
+};
+
+/// What a plan's corridor search did (corridor/corridor_guide.h).
+struct CorridorStats {
+  double seconds = 0.0;  ///< finding the corridors
+  double length = 0.0;   ///< of the first [m]; 0 when there is none
+  std::string outcome;   ///< toString(CorridorOutcome), "" when none was searched for
+  long cells = 0;        ///< cells the search expanded
+  long routes = 0;       ///< corridors found (the first, then next-best routes)
+};
+
+struct PlanningStats {
+  WorkCounts work;
+  SamplingCounts sampling;
+  EdgeCounts edges;
+  ParallelCounts parallel;
+  CorridorStats corridor;
+};
+
+}  // namespace defvol
