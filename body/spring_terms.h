@@ -139,10 +139,13 @@ inline Matrix6d projectedAngularHessian(const Eigen::Vector3d& uh, const Eigen::
 /// Eq. 10 + 11 as a function of the two edge vectors u = x_a − x_p, v = x_b − x_p; k, k_extra
 /// as in AngularSpring, smooth as in angularProfile.
 /// grad = (∂E/∂u, ∂E/∂v); hess is the 6×6 Hessian in (u, v). +∞ outside the domain.
-/// hess follows model (see HessianModel in energy.h).
-inline double angularTerm(const Eigen::Vector3d& u, const Eigen::Vector3d& v, double k,
-                          double k_extra, double zeta, bool smooth, Vector6d* grad, Matrix6d* hess,
-                          HessianModel model = HessianModel::kExact) {
+/// hess follows model (see HessianModel in body/energy_term.h).
+/// Always inlined: with three callers in spring_model.cpp GCC kept one out of line, and
+/// Newton's minimizations took 5 % longer (bench minimize, springs).
+[[gnu::always_inline]] inline double angularTerm(const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                                                 double k, double k_extra, double zeta, bool smooth,
+                                                 Vector6d* grad, Matrix6d* hess,
+                                                 HessianModel model = HessianModel::kExact) {
   const double a = u.norm(), b = v.norm();
   const double c = (a > 0.0 && b > 0.0) ? u.dot(v) / (a * b) : 1.0;
   double g1 = 0.0, g2 = 0.0;
