@@ -3,6 +3,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "body/initial_guess.h"
 #include "output/equilibrium_json.h"
 #include "output/json_file.h"
+#include "planning/path_measures.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_world.h"
 #include "solve/configuration_check.h"
@@ -46,7 +48,39 @@ struct Checked {
   ConfigurationReport report;
 };
 
-void printReport(const Checked& c, const Scenario& sc) {
+/// What every placement is measured against: the obstacles' names, and which is the base an
+/// anchored face A rests against (its clearance is the anchor's, fixed: left out of the shape's
+/// clearance, as plan's report does).
+struct ObstacleSet {
+  std::vector<std::string> names;
+  std::vector<bool> anchor_base;
+};
+
+/// The smallest of the clearances, the anchor's base left out, at most the cap (and the cap
+/// with no other obstacle).
+double clearanceBesidesTheBase(const std::vector<double>& by_obstacle, const ObstacleSet& set) {
+  double c = kClearanceCap;
+  for (size_t o = 0; o < by_obstacle.size(); ++o)
+    if (!set.anchor_base[o])
+      c = std::min(c, by_obstacle[o]);
+  return c;
+}
+
+std::string metres(double clearance) {
+  return fmt::format("{}{:.4g} m", clearance >= kClearanceCap ? "at least " : "", clearance);
+}
+
+/// "ground 0.12 m, rack 0.0345 m, wall 0.002 m (the anchor's base)".
+std::string byObstacle(const std::vector<double>& by_obstacle, const ObstacleSet& set) {
+  std::string out;
+  for (size_t o = 0; o < by_obstacle.size(); ++o) {
+    out += fmt::format("{}{} {}{}", o ? ", " : "", set.names[o], metres(by_obstacle[o]),
+                       set.anchor_base[o] ? " (the anchor's base)" : "");
+  }
+  return out;
+}
+
+void printReport(const Checked& c, const Scenario& sc, const ObstacleSet& set) {
   const ConfigurationReport& r = c.report;
   const EquilibriumReport& eq = r.equilibrium;
   fmt::print("{}: {}\n", c.label, r.valid() ? "valid" : "NOT VALID");
@@ -66,15 +100,19 @@ void printReport(const Checked& c, const Scenario& sc) {
   if (sc.obstacles.empty()) {
     fmt::print("  obstacles   none\n");
   } else {
-    fmt::print("  obstacles   {}, clearance {}{:.4g} m  (margin {:g} m)\n",
+    const bool has_base =
+        std::find(set.anchor_base.begin(), set.anchor_base.end(), true) != set.anchor_base.end();
+    fmt::print("  obstacles   {}, clearance {}{}  (margin {:g} m)\n",
                r.in_collision ? "IN COLLISION" : "no collision",
-               r.clearance >= kClearanceCap ? "at least " : "", r.clearance, sc.problem.clearance);
+               metres(clearanceBesidesTheBase(c.report.clearance_by_obstacle, set)),
+               has_base ? " besides the anchor's base" : "", sc.problem.clearance);
+    fmt::print("  clearances  {}\n", byObstacle(c.report.clearance_by_obstacle, set));
   }
   for (const auto& p : r.verdict.reasons)
     fmt::print("  problem     {}\n", p);
 }
 
-nlohmann::json reportJson(const Checked& c) {
+nlohmann::json reportJson(const Checked& c, const ObstacleSet& set) {
   const ConfigurationReport& r = c.report;
   const EquilibriumReport& eq = r.equilibrium;
   nlohmann::json j;
@@ -87,7 +125,18 @@ nlohmann::json reportJson(const Checked& c) {
   j["energy"] = r.solve.energy;
   j.update(equilibriumJson(eq));
   j["in_collision"] = r.in_collision;
-  j["clearance"] = std::isfinite(r.clearance) ? nlohmann::json(r.clearance) : nlohmann::json();
+  if (c.report.clearance_by_obstacle.empty()) {  // not placed: the shape did not converge
+    j["clearance"] = nullptr;
+    return j;
+  }
+  j["clearance"] = clearanceBesidesTheBase(c.report.clearance_by_obstacle, set);
+  nlohmann::json by_obstacle = nlohmann::json::array();
+  for (size_t o = 0; o < c.report.clearance_by_obstacle.size(); ++o) {
+    by_obstacle.push_back({{"name", set.names[o]},
+                           {"clearance", c.report.clearance_by_obstacle[o]},
+                           {"anchor_base", static_cast<bool>(set.anchor_base[o])}});
+  }
+  j["clearance_by_obstacle"] = by_obstacle;
   return j;
 }
 
@@ -115,19 +164,29 @@ nlohmann::json printMeshFrames(const Scenario& sc) {
                       {"zero_area_triangles", flat},
                       {"frame", describe(ob.mesh_frame)},
                       {"unit", ob.mesh_frame.unit},
+                      {"unit_stated", ob.mesh_frame.unit_stated},
                       {"scale", {ob.scale.x(), ob.scale.y(), ob.scale.z()}}});
   }
   return meshes;
 }
 
+struct CheckRun {
+  std::vector<Checked> checked;
+  ObstacleSet obstacles;
+};
+
 /// The start and goal (a plan) or every shape (a shapes scenario), each minimized, judged and
-/// placed.
-std::vector<Checked> checkAll(const Scenario& sc, const Lattice& lattice) {
+/// placed; the obstacles they were placed among.
+CheckRun checkAll(const Scenario& sc, const Lattice& lattice) {
   CollisionWorld world;
   addObstacles(sc, world);
+  CheckRun run;
+  for (const Obstacle& ob : sc.obstacles)
+    run.obstacles.names.push_back(ob.name);
+  run.obstacles.anchor_base = anchorBase(sc.problem, lattice, world);
   world.setBody(lattice.cells(), lattice.rest());
+  std::vector<Checked>& checked = run.checked;
   ShapeSolver solver(lattice, SolverSettings{});
-  std::vector<Checked> checked;
   if (sc.kind == Scenario::Kind::kPlan) {
     for (const auto* cfg : {&sc.problem.start, &sc.problem.goal}) {
       const FixedMasses fixed = cfg->constraint.fixedMasses(lattice);
@@ -144,8 +203,7 @@ std::vector<Checked> checkAll(const Scenario& sc, const Lattice& lattice) {
                                           sc.problem.clearance, kClearanceCap)});
     }
   }
-
-  return checked;
+  return run;
 }
 
 int runCheck(const CheckOptions& o) {
@@ -165,10 +223,10 @@ int runCheck(const CheckOptions& o) {
       sc.kind == Scenario::Kind::kPlan ? (sc.anchored() ? ", anchored" : ", free-flying") : "",
       ", " + lattice.elastic().summary());
   const nlohmann::json meshes = printMeshFrames(sc);
-  const std::vector<Checked> checked = checkAll(sc, lattice);
+  const CheckRun run = checkAll(sc, lattice);
   bool all_valid = true;
-  for (const Checked& c : checked) {
-    printReport(c, sc);
+  for (const Checked& c : run.checked) {
+    printReport(c, sc, run.obstacles);
     all_valid = all_valid && c.report.valid();
   }
   if (!o.json.empty()) {
@@ -179,8 +237,8 @@ int runCheck(const CheckOptions& o) {
     j["valid"] = all_valid;
     j["meshes"] = meshes;
     j["checked"] = nlohmann::json::array();
-    for (const Checked& c : checked)
-      j["checked"].push_back(reportJson(c));
+    for (const Checked& c : run.checked)
+      j["checked"].push_back(reportJson(c, run.obstacles));
     if (auto ok = writeJsonFile(o.json, j); !ok)
       return badInput(ok.error().message);
     fmt::print("wrote {}\n", o.json);

@@ -84,9 +84,12 @@ std::string describe(const MeshFrame& f) {
   std::string unit;
   if (f.format == "glTF")
     unit = "metres (the glTF spec)";
+  else if (!f.unit_stated)
+    unit = "no unit (taken as metres)";
   else
     unit = "unit " + formatNumber(f.unit) + " m" + (f.unit != 1.0 ? " → scaled to metres" : "");
-  const bool as_read = f.up == UpAxis::kZ && f.unit == 1.0;
+  // "As read" only where the file itself said Z up and metres: a default is an assumption.
+  const bool as_read = f.up == UpAxis::kZ && f.unit_stated && f.unit == 1.0;
   return f.format + ", " + up + ", " + unit + (as_read ? " (as read)" : "");
 }
 

@@ -25,8 +25,8 @@ struct MeshFrame {
 Result<MeshFrame> readColladaFrame(const std::string& path);
 
 /// One line for people: the format, the up axis and unit read, and what was done to them, e.g.
-/// "COLLADA, Z_UP, unit 1 m (as read)" or "COLLADA, Y_UP turned to Z up, unit 0.01 m → scaled
-/// to metres".
+/// "COLLADA, Z_UP, unit 1 m (as read)", "COLLADA, Z_UP, no unit (taken as metres)" or
+/// "COLLADA, Y_UP turned to Z up, unit 0.01 m → scaled to metres".
 std::string describe(const MeshFrame& frame);
 
 }  // namespace defvol

@@ -31,6 +31,7 @@ ConfigurationReport checkConfiguration(ShapeSolver& solver, const FixedMasses& f
     CollisionWorld::Placed placed = world->at(r.solve.positions, pose);
     r.in_collision = placed.inCollision(margin);
     r.clearance = placed.clearance(std::max(clearance_cap, margin));
+    r.clearance_by_obstacle = placed.clearances(std::max(clearance_cap, margin));
     if (r.in_collision)
       r.verdict.add(Fault::kCollision, collisionProblem(r.clearance, margin));
   } else {

@@ -1,7 +1,7 @@
 #pragma once
 // Is a configuration (a constraint and a pose) one the object may be in? Minimizes its shape,
 // checks the equilibrium (limits, inversion, self-intersection, stability) and places the shape
-// among the obstacles. The shape's verdict (shape_verdict.h) and the placement's come with their
+// among the obstacles. The shape's verdict (verdict.h) and the placement's come with their
 // reasons, worded for a report.
 #include <Eigen/Geometry>
 #include <string>
@@ -21,6 +21,8 @@ struct ConfigurationReport {
   /// Smallest distance to an obstacle [m] (negative: penetration), at most the cap asked for;
   /// +inf without obstacles.
   double clearance = 0.0;
+  /// The same per obstacle, in the order they were added (empty without obstacles or a shape).
+  std::vector<double> clearance_by_obstacle;
   /// The shape's verdict, with kCollision when the placement is too near (reasons worded for a
   /// report, one phrase each).
   Verdict verdict;

@@ -196,6 +196,36 @@ TEST(Cli, CheckValidScenarioExits0AndWritesItsReport) {
   }
 }
 
+// As plan's report: the clearance per obstacle, and the shape's clearance with the base an
+// anchored face A rests against left out (cable_frame's face A is 2 cm above its base).
+TEST(Cli, CheckGivesClearancePerObstacleWithTheAnchorsBaseApart) {
+  const auto path = scratch("check_base.json");
+  const CliRun r =
+      run("check " + std::string(SCENARIO_DIR) + "/cable_frame.yaml --json " + path.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("besides the anchor's base"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("base 0.02 m (the anchor's base)"), std::string::npos) << r.out;
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const auto& c : j["checked"]) {
+    ASSERT_EQ(c["clearance_by_obstacle"].size(), 3u) << c;
+    double besides_base = 1.0;
+    int bases = 0;
+    for (const auto& o : c["clearance_by_obstacle"]) {
+      if (o["anchor_base"].get<bool>()) {
+        ++bases;
+        EXPECT_EQ(o["name"], "base");
+        EXPECT_NEAR(o["clearance"].get<double>(), 0.02, 1e-6);
+      } else {
+        besides_base = std::min(besides_base, o["clearance"].get<double>());
+      }
+    }
+    EXPECT_EQ(bases, 1);
+    EXPECT_EQ(c["clearance"].get<double>(), besides_base);
+    EXPECT_GT(besides_base, 0.2);  // the frame, metres away from the base's 2 cm
+  }
+}
+
 TEST(Cli, CheckSaysWhichConfigurationIsInvalidAndExits1) {
   const CliRun r = run("check " + std::string(TEST_DATA_DIR) + "/scenarios/goal_in_post.yaml");
   EXPECT_EQ(r.code, 1) << r.out;
@@ -441,7 +471,7 @@ TEST(Cli, CheckOnAnOmplAppSceneReadsColladaOrPointsAtTheCopyScript) {
                     "OMPLAPP_DIR to check the COLLADA frame message";
   const CliRun r = run("check " + home);
   EXPECT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("mesh Home_env.dae: COLLADA, Z_UP, unit 1 m (as read); then the "
+  EXPECT_NE(r.out.find("mesh Home_env.dae: COLLADA, Z_UP, no unit (taken as metres); then the "
                        "scenario's scale 0.01"),
             std::string::npos)
       << r.out;

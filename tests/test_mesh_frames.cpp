@@ -43,6 +43,17 @@ TEST(MeshFrames, ColladaZUpIsTakenAsWritten) {
   EXPECT_EQ(m.frame.up, UpAxis::kZ);
   EXPECT_FALSE(m.frame.up_by_default);
   EXPECT_EQ(m.frame.unit, 1.0);
+  EXPECT_FALSE(m.frame.unit_stated);
+  // Silent on its unit: metres is the spec's default, an assumption the line must not hide.
+  EXPECT_EQ(describe(m.frame), "COLLADA, Z_UP, no unit (taken as metres)");
+}
+
+TEST(MeshFrames, ColladaStatingZUpAndMetresIsAsRead) {
+  const ImportedMesh m = load("triangle_z_up_m.dae");
+  Eigen::Matrix3d v;
+  v << 1, 2, 3, 4, 5, 6, 7, 8, 10;
+  expectVertices(m.mesh, v);
+  EXPECT_TRUE(m.frame.unit_stated);
   EXPECT_EQ(describe(m.frame), "COLLADA, Z_UP, unit 1 m (as read)");
 }
 
@@ -53,7 +64,7 @@ TEST(MeshFrames, ColladaYUpIsTurnedSoThatYBecomesZ) {
   v << 1, -3, 2, 4, -6, 5, 7, -10, 8;
   expectVertices(m.mesh, v);
   EXPECT_EQ(m.frame.up, UpAxis::kY);
-  EXPECT_EQ(describe(m.frame), "COLLADA, Y_UP turned to Z up, unit 1 m");
+  EXPECT_EQ(describe(m.frame), "COLLADA, Y_UP turned to Z up, no unit (taken as metres)");
 }
 
 TEST(MeshFrames, ColladaWithoutUpAxisIsYUpByTheSpec) {
