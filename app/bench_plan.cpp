@@ -44,7 +44,9 @@ double mean(const std::vector<double>& v) {
 void printSummary(const BenchmarkVariant& v, double limit) {
   std::vector<double> times, lengths, energies;
   int solved = 0;
+  WorkCounts work;  // over every run: collision checks per second of checking, on any thread
   for (const BenchmarkRun& r : v.runs) {
+    work += r.report.stats.work;
     times.push_back(runTime(r, limit));
     if (r.report.status == PlanStatus::kSolved) {
       ++solved;
@@ -58,9 +60,11 @@ void printSummary(const BenchmarkVariant& v, double limit) {
   const std::string energy = solved ? fmt::format("{:.4g}", median(energies)) : "-";
   // With an unsolved run the times are lower bounds ('>=').
   const char* bound = solved < static_cast<int>(v.runs.size()) ? ">=" : "";
-  fmt::print("{:<14} {:>3}/{:<3} {:>10} {:>10} {:>14} {:>16}\n", v.label, solved, v.runs.size(),
-             fmt::format("{}{:.3f}", bound, median(times)),
-             fmt::format("{}{:.3f}", bound, mean(times)), length, energy);
+  const double per_check = work.secondsPerCollisionCheck();
+  fmt::print("{:<14} {:>3}/{:<3} {:>10} {:>10} {:>14} {:>16} {:>10}\n", v.label, solved,
+             v.runs.size(), fmt::format("{}{:.3f}", bound, median(times)),
+             fmt::format("{}{:.3f}", bound, mean(times)), length, energy,
+             per_check > 0.0 ? fmt::format("{:.0f}", 1.0 / per_check) : "-");
 }
 
 /// The planners to compare, in the order they run per seed: the scenario's (or each of
@@ -175,8 +179,8 @@ int runBenchPlan(const BenchPlanOptions& o) {
     return 1;
   }
   const double total = watch.seconds();
-  fmt::print("{:<14} {:>7} {:>10} {:>10} {:>14} {:>16}\n", "planner", "solved", "median s",
-             "mean s", "median length", "median max E [J]");
+  fmt::print("{:<14} {:>7} {:>10} {:>10} {:>14} {:>16} {:>10}\n", "planner", "solved", "median s",
+             "mean s", "median length", "median max E [J]", "checks/s");
   for (const BenchmarkVariant& v : variants)
     printSummary(v, base.time_limit);
   printRatios(variants, base.time_limit);

@@ -82,9 +82,16 @@ void printSummary(const Scenario& sc, const PlannerSettings& settings, const Pla
     if (st.edges.rejected[k])
       fmt::print(" {} {}", toString(static_cast<Fault>(k)), st.edges.rejected[k]);
   }
-  fmt::print("\n  time     minimization {:.2f} s, collision {:.2f} s, graph and other {:.2f} s\n",
-             st.work.minimization_seconds, st.work.collision_seconds,
-             std::max(0.0, r.seconds - st.work.minimization_seconds - st.work.collision_seconds));
+  const PhaseTimes& p = r.phases;
+  fmt::print(
+      "\n  time     start and goal {:.2f} s, set-up {:.2f} s, search {:.2f} s, smoothing {:.2f} s, "
+      "dense path {:.2f} s\n",
+      p.start_and_goal, p.setup, p.search, p.smoothing, p.dense_path);
+  fmt::print(
+      "  work     minimization {:.2f} s, collision {:.2f} s ({} checks, {:.0f} per second){}\n",
+      st.work.minimization_seconds, st.work.collision_seconds, st.work.collision_checks,
+      st.work.collision_seconds > 0.0 ? st.work.collision_checks / st.work.collision_seconds : 0.0,
+      st.parallel.threads > 1 ? ", summed over the threads" : "");
   if (st.parallel.threads > 1 && st.parallel.seconds > 0.0)
     fmt::print(
         "  threads  {}: {:.2f} s in parallel loops, workers busy {:.0f} % of it\n",

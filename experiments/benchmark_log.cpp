@@ -112,7 +112,7 @@ OmplLogPlanner logPlanner(const BenchmarkVariant& v, double limit) {
                       solved ? fmt::format("{}", r.max_energy) : "",
                       streamed(r.stats.work.minimization_seconds),
                       solved ? fmt::format("{}", r.length) : "", std::to_string(run.seed),
-                      streamed(r.smoothing_seconds), solved ? "1" : "0",
+                      streamed(r.phases.smoothing), solved ? "1" : "0",
                       std::to_string(statusEnum(r.status)), streamed(runTime(run, limit))});
   }
   return p;

@@ -38,16 +38,17 @@ nlohmann::json settingsJson(const PlannerSettings& settings) {
 
 nlohmann::json timeJson(const PlanReport& r) {
   const PlanningStats& st = r.stats;
-  const double graph =
-      std::max(0.0, r.seconds - st.work.minimization_seconds - st.work.collision_seconds);
+  const PhaseTimes& p = r.phases;
+  // The phases are wall time; minimization and collision are work summed over the threads.
   return {{"total", r.seconds},
+          {"start_and_goal", p.start_and_goal},
+          {"setup", p.setup},
           {"corridor", st.corridor.seconds},
+          {"search", p.search},
+          {"smoothing", p.smoothing},
+          {"dense_path", p.dense_path},
           {"minimization", st.work.minimization_seconds},
           {"collision", st.work.collision_seconds},
-          {"graph_and_other", graph},
-          {"roadmap", r.roadmap_seconds},
-          {"smoothing", r.smoothing_seconds},
-          {"dense_path", r.path_seconds},
           {"threads", st.parallel.threads},
           {"parallel", st.parallel.seconds},
           {"worker_busy", st.parallel.worker_busy_seconds}};

@@ -159,7 +159,7 @@ void smooth(const OmplProblem& ompl, std::vector<ob::State*>& states, const Stop
   report.max_energy_before_smoothing = before.max_energy;
   const Stopwatch smoothing;
   smoother.shortcut(states, stopped);
-  report.smoothing_seconds = smoothing.seconds();
+  report.phases.smoothing = smoothing.seconds();
   const auto after = smoother.measure(states, 0, states.size() - 1);
   report.waypoints = static_cast<int>(states.size());
   report.length = after.length;
@@ -296,20 +296,26 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
     return result;
   };
 
-  if (!startAndGoalValid(ctx, report))
+  const Stopwatch start_and_goal;
+  const bool ends_valid = startAndGoalValid(ctx, report);
+  report.phases.start_and_goal = start_and_goal.seconds();
+  if (!ends_valid)
     return finish(nullptr);
   PhaseDeadline deadline(callbacks.stop, watch);
   deadline.stopAt(settings.time_limit -
                   std::min(kReservedShare * settings.time_limit, kMostReserved));
   const StopCondition stopped = [&deadline] { return deadline(); };
   ctx.setStop(stopped);
+  const Stopwatch setup;
   OmplProblem ompl(lattice, ctx, settings, stopped);  // its records fill as motions are accepted
   if (settings.threads > 1)
     workers = std::make_unique<PlanningWorkers>(settings.threads, ompl.si, ompl.space, ctx,
                                                 *ompl.validator, ompl.records);
+  report.phases.setup = setup.seconds();
+  const Stopwatch searching;
   std::vector<ob::State*> states =
       search(ompl, lattice, settings, workers.get(), stopped, callbacks, watch, report);
-  report.roadmap_seconds = watch.seconds();
+  report.phases.search = searching.seconds();
   if (states.empty()) {
     report.status = deadline.requested() ? PlanStatus::kInterrupted : PlanStatus::kNoPath;
     return finish(&ompl);
@@ -327,7 +333,7 @@ PlanResult plan(const PlanningProblem& problem_in, CollisionWorld& world,
   for (ob::State* s : states)
     ompl.si->freeState(s);
   measureAndCheck(ctx, workers.get(), result);
-  report.path_seconds = replay.seconds();
+  report.phases.dense_path = replay.seconds();
   return finish(&ompl);
 }
 

@@ -28,11 +28,23 @@ struct PlanCallbacks {
   const std::atomic<bool>* stop = nullptr;            ///< set (e.g. by Ctrl-C) to stop early
 };
 
+/// The wall time of each phase of a plan [s], each timed on its own: they add up to the total
+/// but for the few steps between them. (The minimization and collision times in the stats are
+/// work summed over the threads, spread over the phases.)
+struct PhaseTimes {
+  double start_and_goal = 0.0;  ///< minimizing and placing the start and the goal
+  double setup = 0.0;   ///< OMPL's problem, the corridor search (stats.corridor.seconds), threads
+  double search = 0.0;  ///< the roadmap (or OMPL's planner), until a path or the stop
+  double smoothing = 0.0;   ///< shortcuts
+  double dense_path = 0.0;  ///< every step replayed, the path measured and checked
+};
+
 struct PlanReport {
   PlanStatus status = PlanStatus::kNoPath;
-  std::string message;  ///< for the invalid start or goal: which and why
-  double seconds = 0.0, roadmap_seconds = 0.0, smoothing_seconds = 0.0, path_seconds = 0.0;
-  PlanningStats stats;  ///< minimization and collision time are inside it
+  std::string message;   ///< for the invalid start or goal: which and why
+  double seconds = 0.0;  ///< the whole plan, wall time
+  PhaseTimes phases;
+  PlanningStats stats;
   unsigned long nodes = 0, edges = 0, components = 0;
   // The path (when solved)
   int waypoints_before_smoothing = 0, waypoints = 0;

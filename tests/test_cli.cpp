@@ -279,8 +279,20 @@ TEST(Cli, PlanWritesPathAndReportAndRepeatsByteForByte) {
   EXPECT_EQ(report["settings"]["threads"].get<int>() >= 1, true);
   for (const char* key : {"time", "roadmap", "edges", "path"})
     EXPECT_TRUE(report.contains(key));
-  for (const char* key : {"minimization", "collision", "graph_and_other"})
+  for (const char* key : {"minimization", "collision", "corridor", "threads"})
     EXPECT_TRUE(report["time"].contains(key)) << key;
+  // The phases are timed on their own: they add up to the total but for the steps between them
+  // (a few milliseconds of a plan; 5 % is room for a loaded machine, not for a phase left out).
+  double phases = 0.0;
+  for (const char* key : {"start_and_goal", "setup", "search", "smoothing", "dense_path"}) {
+    ASSERT_TRUE(report["time"].contains(key)) << key;
+    EXPECT_GE(report["time"][key].get<double>(), 0.0) << key;
+    phases += report["time"][key].get<double>();
+  }
+  const double total = report["time"]["total"].get<double>();
+  EXPECT_LE(phases, total);
+  EXPECT_GE(phases, 0.95 * total - 0.01);
+  EXPECT_LE(report["time"]["corridor"].get<double>(), report["time"]["setup"].get<double>());
   for (const char* key : {"length", "max_energy", "min_clearance"})
     EXPECT_TRUE(report["path"].contains(key)) << key;
 }
