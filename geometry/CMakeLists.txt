@@ -2,7 +2,8 @@
 # exact cylinder distances, GJK between cells, triangle meshes from files and their frames. Takes
 # plain points and cells, not the body. Depends on Eigen, Bullet and assimp.
 add_library(defvol_geometry
-  cell_gjk.cpp
+  gjk.cpp
+  triangle_bvh.cpp
   collision_world.cpp
   cylinder_collision_algorithm.cpp
   cylinder_distance.cpp

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "geometry/cylinder_collision_algorithm.h"
+#include "geometry/gjk.h"
+#include "geometry/triangle_bvh.h"
 
 namespace defvol {
 
@@ -27,9 +29,13 @@ btTransform bt(const Eigen::Isometry3d& pose) {
   return btTransform(basis, bt(Eigen::Vector3d(pose.translation())));
 }
 
-// Filter groups: cells meet obstacles, never each other.
+// Filter groups: cells meet obstacles, never each other. Meshes are measured by their own trees
+// (triangle_bvh.h), not by Bullet's contact tests, which gather every triangle within a query's
+// radius; Bullet still casts the rays that tell inside from outside, and measures a cell that
+// cuts a mesh (its penetration depth).
 constexpr int kObstacleGroup = 1;
 constexpr int kCellGroup = 2;
+constexpr int kMeshGroup = 4;
 
 // The cell hulls carry margin m: Bullet then tests the hull grown by m, whose distance to a
 // convex piece is the hull's minus m. Growing by the query's own radius turns "nearer than m"
@@ -88,8 +94,9 @@ struct CollisionWorld::Impl {
   }
 
   struct Obstacle {
-    // Shared with clones: Bullet's shapes are read-only during queries.
+    // Shared with clones: Bullet's shapes and the trees are read-only during queries.
     std::shared_ptr<btTriangleMesh> triangles;  // meshes only
+    std::shared_ptr<const TriangleBvh> tree;    // meshes only, in world coordinates
     std::shared_ptr<btCollisionShape> shape;
     std::unique_ptr<btCollisionObject> object;
     bool closed = false;
@@ -100,6 +107,7 @@ struct CollisionWorld::Impl {
   Points rest;               // the body's rest points, kept for clones
   std::vector<std::unique_ptr<btConvexHullShape>> hulls;
   std::vector<std::unique_ptr<btCollisionObject>> cells;
+  std::vector<CellHull> placed;  // each cell's corners where the body was last placed [world]
   // The body's first point where it was last placed [world]: the probe for "inside a closed
   // mesh". None without a body.
   std::optional<Eigen::Vector3d> probe;
@@ -121,7 +129,7 @@ struct CollisionWorld::Impl {
     o.object->setCollisionShape(o.shape.get());
     o.object->setWorldTransform(at);
     o.object->setUserIndex(static_cast<int>(obstacles.size()));
-    world.addCollisionObject(o.object.get(), kObstacleGroup, kCellGroup);
+    world.addCollisionObject(o.object.get(), o.tree ? kMeshGroup : kObstacleGroup, kCellGroup);
     obstacles.push_back(std::move(o));
     return static_cast<int>(obstacles.size()) - 1;
   }
@@ -197,7 +205,7 @@ struct CollisionWorld::Impl {
   std::vector<bool> crossingParity(const Eigen::Vector3d& p, const Eigen::Vector3d& dir, int only) {
     btCollisionWorld::AllHitsRayResultCallback hits(bt(p), bt(Eigen::Vector3d(p + 1e4 * dir)));
     hits.m_collisionFilterGroup = kCellGroup;
-    hits.m_collisionFilterMask = kObstacleGroup;
+    hits.m_collisionFilterMask = kObstacleGroup | kMeshGroup;
     world.rayTest(hits.m_rayFromWorld, hits.m_rayToWorld, hits);
     std::vector<bool> parity(obstacles.size(), false);
     for (size_t i = 0; i < obstacles.size(); ++i) {
@@ -216,6 +224,41 @@ struct CollisionWorld::Impl {
       parity[i] = fractions.size() % 2 == 1;
     }
     return parity;
+  }
+
+  // The smallest distance from a cell to mesh obstacle o [m], when below bound (else the
+  // bound): by the obstacle's tree, or, for a cell that cuts the mesh, by Bullet with the hulls
+  // grown by `grown` (its penetration depth, at most 0).
+  double meshDistance(size_t o, size_t cell, double bound, double grown) {
+    const TriangleBvh::Nearest n = obstacles[o].tree->nearest({placed[cell].data(), 8}, bound);
+    if (!n.overlap)
+      return n.distance;
+    setCellMargin(grown);
+    MinDistance pair;
+    world.contactPairTest(cells[cell].get(), obstacles[o].object.get(), pair);
+    return std::isfinite(pair.min) ? std::min(pair.min + grown, 0.0) : 0.0;
+  }
+
+  // The smallest distance from any cell to any mesh obstacle, when below bound (else the bound).
+  double nearestMesh(double bound, double grown) {
+    double best = bound;
+    for (size_t o = 0; o < obstacles.size(); ++o)
+      if (obstacles[o].tree)
+        for (size_t c = 0; c < cells.size(); ++c)
+          best = std::min(best, meshDistance(o, c, best, grown));
+    return best;
+  }
+
+  // Is some cell within margin of a mesh obstacle? Exactly when nearestMesh(bound) <= margin for
+  // a bound above it: the trees find the same smallest distance below any bound.
+  bool nearMesh(double margin) {
+    const double above = std::nextafter(margin, std::numeric_limits<double>::infinity());
+    for (size_t o = 0; o < obstacles.size(); ++o)
+      if (obstacles[o].tree)
+        for (size_t c = 0; c < cells.size(); ++c)
+          if (obstacles[o].tree->nearest({placed[c].data(), 8}, above).distance <= margin)
+            return true;
+    return false;
   }
 };
 
@@ -253,6 +296,11 @@ int CollisionWorld::addMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& p
   }
   o.shape = std::make_shared<btBvhTriangleMeshShape>(o.triangles.get(), true);
   o.closed = isClosed(mesh);
+  TriangleMesh placed = mesh;  // as Bullet has it: scaled, then posed
+  for (Eigen::Index v = 0; v < placed.V.rows(); ++v)
+    placed.V.row(v) =
+        (pose * Eigen::Vector3d(mesh.V.row(v).transpose().cwiseProduct(scale))).transpose();
+  o.tree = std::make_shared<const TriangleBvh>(placed);
   return impl_->add(std::move(o), pose);
 }
 
@@ -261,6 +309,7 @@ std::unique_ptr<CollisionWorld> CollisionWorld::clone() const {
   for (const Impl::Obstacle& o : impl_->obstacles) {
     Impl::Obstacle shared;
     shared.triangles = o.triangles;
+    shared.tree = o.tree;
     shared.shape = o.shape;
     shared.closed = o.closed;
     copy->impl_->add(std::move(shared), o.object->getWorldTransform());
@@ -281,6 +330,7 @@ void CollisionWorld::setBody(const CellCorners& cells, const Points& rest) {
     w.world.removeCollisionObject(c.get());
   w.cells.clear();
   w.hulls.clear();
+  w.placed.assign(static_cast<size_t>(cells.rows()), CellHull{});
   w.cell_corners = cells;
   w.rest = rest;
   for (Eigen::Index c = 0; c < cells.rows(); ++c) {
@@ -306,9 +356,11 @@ void CollisionWorld::placeBody(const Points& X, const Eigen::Isometry3d& pose) {
   const btTransform transform = bt(pose);
   for (size_t c = 0; c < w.cells.size(); ++c) {
     btVector3* points = w.hulls[c]->getUnscaledPoints();
-    for (int n = 0; n < 8; ++n)
-      points[n] =
-          bt(Eigen::Vector3d(X.row(w.cell_corners(static_cast<Eigen::Index>(c), n)).transpose()));
+    for (int n = 0; n < 8; ++n) {
+      const Eigen::Vector3d x = X.row(w.cell_corners(static_cast<Eigen::Index>(c), n)).transpose();
+      points[n] = bt(x);
+      w.placed[c][n] = pose * x;
+    }
     // Moving a hull's points leaves its cached bounds stale: recompute them, then the world's
     // box, or the broadphase misses the contact.
     w.hulls[c]->recalcLocalAabb();
@@ -321,7 +373,7 @@ bool CollisionWorld::inCollision(double margin) {
   assert(margin >= 0.0);
   // A hair of margin keeps exact touching (distance 0) on the reported side.
   const double m = std::max(margin, 1e-9);
-  return impl_->minReported(m) <= 0.0 || impl_->insideClosedMesh();
+  return impl_->minReported(m) <= 0.0 || impl_->nearMesh(m) || impl_->insideClosedMesh();
 }
 
 double CollisionWorld::pointClearance(const Eigen::Vector3d& p, double max_distance) {
@@ -334,10 +386,15 @@ double CollisionWorld::pointClearance(const Eigen::Vector3d& p, double max_dista
   probe.setWorldTransform(bt(Eigen::Isometry3d(Eigen::Translation3d(p))));
   MinDistance result;
   impl_->world.contactTest(&probe, result);
+  double d =
+      std::isfinite(result.min) ? std::min(result.min + max_distance, max_distance) : max_distance;
+  for (const Impl::Obstacle& o : impl_->obstacles)
+    if (o.tree)
+      d = std::min(d, o.tree->nearest({&p, 1}, d).distance);
+  // Inside a closed mesh or a solid primitive: the distance out, negative.
   if (impl_->insideClosedMesh(p))
-    return std::isfinite(result.min) ? -(result.min + max_distance) : -max_distance;
-  return std::isfinite(result.min) ? std::min(result.min + max_distance, max_distance)
-                                   : max_distance;
+    return d < max_distance ? -d : -max_distance;
+  return d;
 }
 
 std::vector<double> CollisionWorld::clearances(double max_distance) {
@@ -352,8 +409,11 @@ std::vector<double> CollisionWorld::clearances(double max_distance) {
       w.probe ? w.insideEach(*w.probe, -1) : std::vector<bool>(w.obstacles.size(), false);
   for (size_t i = 0; i < out.size(); ++i) {
     const double reported = result.min[i];
-    const double distance =
+    double distance =
         std::isfinite(reported) ? std::min(reported + max_distance, max_distance) : max_distance;
+    if (w.obstacles[i].tree)
+      for (size_t c = 0; c < w.cells.size(); ++c)
+        distance = std::min(distance, w.meshDistance(i, c, distance, max_distance));
     out[i] = distance > 0.0 && inside[i] ? -distance : distance;
   }
   return out;
@@ -362,8 +422,9 @@ std::vector<double> CollisionWorld::clearances(double max_distance) {
 double CollisionWorld::clearance(double max_distance) {
   assert(max_distance > 0.0);
   const double reported = impl_->minReported(max_distance);
-  const double distance =
+  double distance =
       std::isfinite(reported) ? std::min(reported + max_distance, max_distance) : max_distance;
+  distance = std::min(distance, impl_->nearestMesh(distance, max_distance));
   // Apart from every surface the lattice is wholly inside a closed mesh or wholly outside, and
   // one mass tells which, as inCollision() asks: near a surface is not outside (a pipe inside a
   // solid, near its face, is in collision), so the two agree that clearance() <= margin exactly

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "body/elastic_model.h"
-#include "geometry/cell_gjk.h"
+#include "geometry/gjk.h"
 
 namespace defvol {
 

@@ -1,6 +1,7 @@
-#include "geometry/cell_gjk.h"
+#include "geometry/gjk.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <limits>
 
 namespace defvol {
@@ -10,6 +11,8 @@ namespace {
 using Eigen::Vector3d;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Relative gap between the bounds below which |v| counts as the distance.
+constexpr double kRelGap = 1e-10;
 
 struct Simplex {
   std::array<Vector3d, 4> p;
@@ -24,21 +27,24 @@ void copySimplex(const Simplex& from, Simplex& to) {
   to.n = from.n;
 }
 
-Vector3d support(const CellHull& a, const CellHull& b, const Vector3d& d) {
+Vector3d support(PointSet a, PointSet b, const Vector3d& d) {
   int ia = 0, ib = 0;
-  double best_a = a[0].dot(d), best_b = b[0].dot(d);
-  for (int i = 1; i < 8; ++i) {
-    const double da = a[i].dot(d), db = b[i].dot(d);
+  double best_a = a.points[0].dot(d), best_b = b.points[0].dot(d);
+  for (int i = 1; i < a.n; ++i) {
+    const double da = a.points[i].dot(d);
     if (da > best_a) {
       best_a = da;
       ia = i;
     }
+  }
+  for (int i = 1; i < b.n; ++i) {
+    const double db = b.points[i].dot(d);
     if (db < best_b) {
       best_b = db;
       ib = i;
     }
   }
-  return a[ia] - b[ib];
+  return a.points[ia] - b.points[ib];
 }
 
 Vector3d closestOnSegment(const Vector3d& a, const Vector3d& b, Simplex& out) {
@@ -126,6 +132,13 @@ Vector3d closestOnTetrahedron(const Simplex& s, Simplex& out, bool& inside) {
   return best;
 }
 
+bool inSimplex(const Simplex& s, const Vector3d& w) {
+  for (int i = 0; i < s.n; ++i)
+    if (s.p[i] == w)
+      return true;
+  return false;
+}
+
 /// Reduces s to the face carrying its closest point to the origin and returns that point.
 Vector3d closestOnSimplex(Simplex& s, bool& inside) {
   inside = false;
@@ -150,14 +163,13 @@ Vector3d closestOnSimplex(Simplex& s, bool& inside) {
 
 }  // namespace
 
-bool hullsWithin(const CellHull& a, const CellHull& b, double tol) {
+bool hullsWithin(const CellHull& a_hull, const CellHull& b_hull, double tol) {
   // The difference of two 8-point sets has at most 64 vertices, and GJK never revisits a simplex.
   constexpr int kMaxIterations = 64;
-  // Relative gap between the bounds below which |v| counts as the distance.
-  constexpr double kRelGap = 1e-10;
+  const PointSet a{a_hull.data(), 8}, b{b_hull.data(), 8};
   const double tol2 = tol * tol;
   Simplex s;
-  s.p[0] = a[0] - b[0];
+  s.p[0] = a.points[0] - b.points[0];
   s.n = 1;
   Vector3d v = s.p[0];
   for (int it = 0; it < kMaxIterations; ++it) {
@@ -176,10 +188,8 @@ bool hullsWithin(const CellHull& a, const CellHull& b, double tol) {
       return true;
     }
     // A repeated support point would not shrink the simplex: stuck between the bounds.
-    for (int i = 0; i < s.n; ++i) {
-      if (s.p[i] == w) {
-        return true;
-      }
+    if (inSimplex(s, w)) {
+      return true;
     }
     s.p[s.n++] = w;
     bool inside = false;
@@ -194,6 +204,38 @@ bool hullsWithin(const CellHull& a, const CellHull& b, double tol) {
     v = next;
   }
   return true;
+}
+
+double hullDistance(PointSet a, PointSet b, bool* overlap) {
+  // The difference has at most a.n × b.n vertices, and GJK never revisits a simplex.
+  const int max_iterations = a.n * b.n + 4;
+  *overlap = false;
+  Simplex s;
+  s.p[0] = a.points[0] - b.points[0];
+  s.n = 1;
+  Vector3d v = s.p[0];
+  for (int it = 0; it < max_iterations; ++it) {
+    const double vv = v.squaredNorm();
+    if (vv == 0.0)
+      break;
+    const Vector3d w = support(a, b, -v);
+    // Converged: the lower bound v·w/|v| meets the upper one |v|, or a support point repeats,
+    // or rounding stalls the descent; |v| stays an upper bound throughout.
+    if (vv - v.dot(w) <= kRelGap * vv || inSimplex(s, w))
+      return std::sqrt(vv);
+    s.p[s.n++] = w;
+    bool inside = false;
+    const Vector3d next = closestOnSimplex(s, inside);
+    if (inside)
+      break;
+    if (!(next.squaredNorm() < vv))
+      return std::sqrt(vv);
+    v = next;
+  }
+  if (v.squaredNorm() > 0.0 && s.n < 4)  // the iteration cap: |v| is still an upper bound
+    return v.norm();
+  *overlap = true;
+  return 0.0;
 }
 
 }  // namespace defvol
