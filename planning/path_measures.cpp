@@ -118,7 +118,7 @@ class SparseClearances {
     std::vector<std::vector<double>> raw(which.size());
     forEach(workers_, ctx_, which.size(), [&](PlanningContext& c, size_t i) {
       const PathState& s = path_[which[i]];
-      raw[i] = c.world().at(s.shape, s.configuration.pose).clearances(up_to);
+      raw[i] = c.clearances(s.shape, s.configuration.pose, up_to);
     });
     for (size_t i = 0; i < which.size(); ++i) {
       std::vector<double>& v = value_[which[i]];

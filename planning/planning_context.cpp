@@ -115,4 +115,11 @@ double PlanningContext::clearance(const Positions& X, const Eigen::Isometry3d& p
   return world_.obstacleCount() > 0 ? world_.at(X, pose).clearance(cap) : cap;
 }
 
+std::vector<double> PlanningContext::clearances(const Positions& X, const Eigen::Isometry3d& pose,
+                                                double cap) {
+  ScopedTimer timer(work_.collision_seconds);
+  ++work_.collision_checks;
+  return world_.at(X, pose).clearances(cap);
+}
+
 }  // namespace defvol

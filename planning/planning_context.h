@@ -73,6 +73,8 @@ class PlanningContext {
   bool collisionFree(const Positions& X, const Eigen::Isometry3d& pose, double margin);
   /// Smallest distance to an obstacle, at most cap [m].
   double clearance(const Positions& X, const Eigen::Isometry3d& pose, double cap);
+  /// The same per obstacle (#obstacles).
+  std::vector<double> clearances(const Positions& X, const Eigen::Isometry3d& pose, double cap);
 
   /// The minimizations and collision checks this context ran, and their time.
   const WorkCounts& work() const { return work_; }
