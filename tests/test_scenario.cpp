@@ -387,10 +387,10 @@ std::vector<std::string> shippedIn(const std::string& folder) {
 }
 
 TEST(OmplAppScenarios, EachLoadsAndItsConfigurationsAreValid) {
-  if (!omplAppMeshesPresent())
+  if (!omplAppMeshesPresent({"Home_env.dae", "Abstract_env.dae", "spirelli_env.dae"}))
     GTEST_SKIP() << kOmplAppSkip;
   const std::vector<std::string> names = shippedIn("ompl_app");
-  EXPECT_EQ(names.size(), 6u);
+  EXPECT_EQ(names.size(), 7u);
   expectEachLoadsAndIsValid(names);
 }
 

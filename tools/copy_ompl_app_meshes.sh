@@ -11,7 +11,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dest=assets/ompl_app
-files=(Home_env.dae Abstract_env.dae Twistycool_env.dae bugtrap_env.dae cubicles_env.dae Apartment_env.dae)
+files=(Home_env.dae Abstract_env.dae Twistycool_env.dae bugtrap_env.dae cubicles_env.dae Apartment_env.dae
+  spirelli_env.dae)
 
 if [ $# -ne 1 ]; then
   echo "usage: $0 OMPLAPP_DIR   (a local checkout of OMPL.app, e.g. a git clone of" \
