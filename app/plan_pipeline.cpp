@@ -82,6 +82,9 @@ void printSummary(const Scenario& sc, const PlannerSettings& settings, const Pla
     if (st.edges.rejected[k])
       fmt::print(" {} {}", toString(static_cast<Fault>(k)), st.edges.rejected[k]);
   }
+  if (st.edges.cached > 0 || st.edges.retried > 0)
+    fmt::print("; {} answered from an earlier rejection, {} checked again after one",
+               st.edges.cached, st.edges.retried);
   const PhaseTimes& p = r.phases;
   fmt::print(
       "\n  time     start and goal {:.2f} s, set-up {:.2f} s, search {:.2f} s, smoothing {:.2f} s, "

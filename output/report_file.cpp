@@ -84,6 +84,8 @@ nlohmann::json edgesJson(const PlanningStats& st) {
   // minimization and collision times, which are summed over threads).
   return {{"tried", st.edges.tried},
           {"valid", st.edges.valid},
+          {"cached", st.edges.cached},
+          {"retried", st.edges.retried},
           {"discarded", st.parallel.edges_discarded},
           {"rejected", rejected}};
 }

@@ -12,7 +12,15 @@ ContinuationMotionValidator::ContinuationMotionValidator(const ob::SpaceInformat
     : ob::MotionValidator(si), space_(space), ctx_(ctx), store_(store) {}
 
 bool ContinuationMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
+  if (store_.rejection(key(s1, s2))) {
+    store_.keepCached();
+    return false;
+  }
   return keep(check(s1, s2, nullptr));
+}
+
+MotionKey ContinuationMotionValidator::key(const ob::State* s1, const ob::State* s2) const {
+  return {space_.key(s1), space_.key(s2)};
 }
 
 bool ContinuationMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
@@ -28,6 +36,7 @@ bool ContinuationMotionValidator::keep(MotionCheck c) const {
 MotionCheck ContinuationMotionValidator::check(const ob::State* s1, const ob::State* s2,
                                                std::pair<ob::State*, double>* last_valid) const {
   MotionCheck out;
+  out.key = key(s1, s2);
   const Configuration a = space_.configuration(s1);
   const Configuration b = space_.configuration(s2);
   // Copies: with the cache off, a second lookup would overwrite the first.
@@ -37,12 +46,14 @@ MotionCheck ContinuationMotionValidator::check(const ob::State* s1, const ob::St
     return out;
   }
   const bool b_is_node = ctx_.known(b.constraint);
+  out.repeatable = b_is_node;
   Positions end_shape;
   if (b_is_node)
     end_shape = ctx_.deformation(b.constraint).shape;
   const LocalPlan plan = planLocally(ctx_, a, from, b, b_is_node ? &end_shape : nullptr);
 
-  const std::vector<double> ka = space_.key(s1), kb = space_.key(s2);
+  const std::vector<double>& ka = out.key.first;
+  const std::vector<double>& kb = out.key.second;
   out.steps = static_cast<long>(plan.steps.size());
   out.fault = plan.rejection;
   if (plan.valid()) {

@@ -17,6 +17,7 @@ class ContinuationMotionValidator : public ompl::base::MotionValidator {
   ContinuationMotionValidator(const ompl::base::SpaceInformationPtr& si,
                               const ConfigurationSpace& space, PlanningContext& ctx,
                               MotionRecords& store);
+  /// A motion rejected for good before is answered from the store (MotionRecords::rejection).
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& last_valid) const override;
@@ -32,6 +33,8 @@ class ContinuationMotionValidator : public ompl::base::MotionValidator {
   bool keep(MotionCheck c) const;
   /// The records kept.
   const MotionRecords& records() const { return store_; }
+  /// The key of the motion from s1 to s2 in a MotionRecords.
+  MotionKey key(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
  private:
   const ConfigurationSpace& space_;

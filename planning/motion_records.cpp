@@ -10,6 +10,8 @@ bool MotionRecords::keep(MotionCheck c) {
     ++edges_.valid;
   else
     ++edges_.rejected[static_cast<int>(c.fault)];
+  if (definite(c) && !rejected_.emplace(c.key, c.fault).second)
+    ++edges_.retried;
   edges_.local_steps += c.steps;
   for (auto& [key, record] : c.records)
     add(std::move(key), std::move(record));

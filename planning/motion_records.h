@@ -28,17 +28,37 @@ using MotionKey = std::pair<std::vector<double>, std::vector<double>>;
 /// What checking one motion found, and the records of what it accepted: the motion, or the
 /// stretch up to the last valid state OMPL asked for.
 struct MotionCheck {
+  MotionKey key;  ///< the motion's, from and to
   bool valid = false;
   Fault fault = Fault::kNone;  ///< why not valid
   long steps = 0;              ///< continuation steps accepted along it
+  /// The verdict holds whenever the motion is checked again: it ended on a node, whose shape no
+  /// later motion replaces (a motion towards any other state may be answered otherwise once the
+  /// state is a node, its end shape given).
+  bool repeatable = false;
   std::vector<std::pair<MotionKey, MotionRecord>> records;
 };
 
+/// A rejection that holds whenever the motion is checked again: a repeatable check's, for any
+/// fault but running out of time.
+inline bool definite(const MotionCheck& c) {
+  return c.repeatable && !c.valid && c.fault != Fault::kStopped;
+}
+
 class MotionRecords {
  public:
-  /// Counts c among the edges and keeps its records; returns c.valid. The edge counts are of
-  /// the checks kept, so that a plan's counts do not depend on its threads.
+  /// Counts c among the edges and keeps its records, and its verdict when it is a definite
+  /// rejection; returns c.valid. The edge counts are of the checks kept, so that a plan's counts
+  /// do not depend on its threads.
   bool keep(MotionCheck c);
+  /// The definite rejection kept for the motion `key`, or nullptr: a check's verdict depends on
+  /// its two states alone, so the motion need not be checked again.
+  const Fault* rejection(const MotionKey& key) const {
+    const auto it = rejected_.find(key);
+    return it == rejected_.end() ? nullptr : &it->second;
+  }
+  /// Counts a motion answered from its kept rejection instead of a check.
+  void keepCached() { ++edges_.cached; }
   /// The checks kept, as edges.
   const EdgeCounts& edges() const { return edges_; }
   /// Keeps r as the record of the motion `key` (replacing one kept before).
@@ -54,6 +74,7 @@ class MotionRecords {
 
  private:
   std::map<MotionKey, MotionRecord> records_;
+  std::map<MotionKey, Fault> rejected_;  ///< definite rejections
   EdgeCounts edges_;
 };
 

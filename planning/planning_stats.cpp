@@ -24,6 +24,8 @@ EdgeCounts& EdgeCounts::operator+=(const EdgeCounts& o) {
   for (int r = 0; r < kFaultCount; ++r)
     rejected[r] += o.rejected[r];
   local_steps += o.local_steps;
+  cached += o.cached;
+  retried += o.retried;
   return *this;
 }
 

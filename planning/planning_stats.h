@@ -43,6 +43,11 @@ struct EdgeCounts {
   long valid = 0;
   std::array<long, kFaultCount> rejected{};  ///< by Fault
   long local_steps = 0;                      ///< accepted continuation steps
+  /// Asked again after a definite rejection (any fault but kStopped) and answered from it,
+  /// without a check (not counted in tried).
+  long cached = 0;
+  /// Checked again after a definite rejection: 0, unless the cache is bypassed.
+  long retried = 0;
 
   EdgeCounts& operator+=(const EdgeCounts& o);
 };

@@ -39,12 +39,19 @@ void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
     return;
   }
   // Each check's records are the worker's answer, kept by the planner when the result commits.
+  // A motion rejected for good before the loop is not checked; one rejected earlier in the loop
+  // is answered from that rejection when it commits, as checkMotion would have answered it.
   std::vector<MotionCheck> checks(edges.size());
+  std::vector<char> rejected_before(edges.size());
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    rejected_before[i] = records_.rejection(key(edges[i].from, edges[i].to)) != nullptr;
   OrderedSpeculation::Loop loop;
   loop.n = edges.size();
   loop.needed = needed;
   loop.group = group;
   loop.check = [&](int w, std::size_t i, const std::atomic<bool>& cancel) {
+    if (rejected_before[i])
+      return false;
     Worker& worker = *workers_[static_cast<std::size_t>(w)];
     worker.cancel = &cancel;
     checks[i] = worker.validator->check(edges[i].from, edges[i].to, nullptr);
@@ -54,6 +61,11 @@ void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
   loop.commit = [&](std::size_t i, bool ok) {
     // Counted and kept by the planner's validator, as if it had checked the edge itself (a
     // dropped check's work still counts in its worker's minimizations and collision checks).
+    if (rejected_before[i] || records_.rejection(key(edges[i].from, edges[i].to))) {
+      records_.keepCached();
+      commit(i, false);
+      return;
+    }
     validator_.keep(std::move(checks[i]));
     commit(i, ok);
   };
@@ -90,7 +102,7 @@ void PlanningWorkers::keep(const ompl::base::State* s1, const ompl::base::State*
 }
 
 MotionKey PlanningWorkers::key(const ompl::base::State* s1, const ompl::base::State* s2) const {
-  return {space_.key(s1), space_.key(s2)};
+  return validator_.key(s1, s2);
 }
 
 void forEach(PlanningWorkers* workers, PlanningContext& ctx, std::size_t n,

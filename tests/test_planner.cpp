@@ -123,6 +123,22 @@ TEST(Planner, ThreadsTheLHole) {
   EXPECT_GT(r.report.stats.sampling.deformations_laid_valid, 0);
 }
 
+// A roadmap asks for some motions more than once (small_post seed 2: twice); a motion rejected
+// for good (between two nodes, for any reason but the time limit) is answered from its verdict
+// and never checked again, with one thread as with two.
+TEST(Planner, NoMotionIsCheckedAgainAfterADefiniteRejection) {
+  const Scenario sc = smallPost();
+  PlannerSettings settings = generous(sc.planner);
+  settings.seed = 2;
+  for (int threads : {1, 2}) {
+    settings.threads = threads;
+    const PlanResult r = planScenario(sc, settings);
+    ASSERT_EQ(r.report.status, PlanStatus::kSolved) << r.report.message;
+    EXPECT_GT(r.report.stats.edges.cached, 0) << threads << " threads";
+    EXPECT_EQ(r.report.stats.edges.retried, 0) << threads << " threads";
+  }
+}
+
 TEST(Planner, SameSeedSameBytesDifferentSeedRuns) {
   Scenario sc = smallPost();
   const PlannerSettings settings = generous(sc.planner);
@@ -167,6 +183,8 @@ TEST_P(PlannerThreads, SameBytesForOneTwoAndFourThreads) {
     EXPECT_EQ(r.report.stats.edges.tried, one.report.stats.edges.tried);
     EXPECT_EQ(r.report.stats.edges.valid, one.report.stats.edges.valid);
     EXPECT_EQ(r.report.stats.edges.rejected, one.report.stats.edges.rejected);
+    EXPECT_EQ(r.report.stats.edges.cached, one.report.stats.edges.cached);
+    EXPECT_EQ(r.report.stats.edges.retried, 0);
     EXPECT_EQ(pathJson(sc, settings, r).dump(), bytes) << threads << " threads";
     if (threads == 4)
       expectPathHoldsUp(sc, r);
