@@ -1,5 +1,6 @@
 # geometry/: obstacles and distances — a Bullet collision world over the body's convex cells,
-# exact cylinder distances, GJK between cells, triangle meshes from files and their frames. Takes
+# exact cylinder distances, GJK between small point sets, a tree per mesh for distances to it,
+# triangle meshes from files and their frames. Takes
 # plain points and cells, not the body. Depends on Eigen, Bullet and assimp.
 add_library(defvol_geometry
   gjk.cpp
