@@ -259,6 +259,25 @@ def slot_wall():
     return boundary([xs, ys, zs], lambda i, j, k: not (j == 1 and k == 1))
 
 
+def two_rooms():
+    """Two rooms side by side under a ceiling, one closed shell: inside x in [-1.2, 1.2], y in
+    [-0.75, 0.75], z in [0, 0.8], walls, floor and ceiling 0.05 thick. A partition 0.3 thick
+    (y in [-0.15, 0.15]) splits it into a south and a north room, each 0.6 deep (y) and 2.4 long
+    (x), with one window 0.3 x 0.3 through it: x in [-0.15, 0.15], z in [0.25, 0.55]."""
+    xs = [-1.25, -1.2, -0.15, 0.15, 1.2, 1.25]
+    ys = [-0.8, -0.75, -0.15, 0.15, 0.75, 0.8]
+    zs = [-0.05, 0.0, 0.25, 0.55, 0.8, 0.85]
+
+    def solid(i, j, k):
+        if i in (0, 4) or j in (0, 4) or k in (0, 4):
+            return True  # the shell
+        if j == 2:
+            return not (i == 2 and k == 2)  # the partition, its window
+        return False
+
+    return boundary([xs, ys, zs], solid)
+
+
 def main():
     verts, tris = l_hole_block()
     write_obj(os.path.join(HERE, "l_hole_block.obj"), verts, tris,
@@ -283,7 +302,9 @@ def main():
             ("grommet_plate.obj", grommet_plate,
              "plate 0.04 x 1.6 x 1.6 centred on the origin, normal along x; square hole 0.12"),
             ("slot_wall.obj", slot_wall,
-             "wall 0.1 x 2.4 x 2.4 centred on the origin, normal along x; slot 0.3 x 0.07")]:
+             "wall 0.1 x 2.4 x 2.4 centred on the origin, normal along x; slot 0.3 x 0.07"),
+            ("two_rooms.obj", two_rooms,
+             "two rooms 2.4 x 0.6 x 0.8 inside a shell; a partition 0.3 thick, window 0.3 x 0.3")]:
         verts, tris = make()
         write_obj(os.path.join(HERE, name), verts, tris,
                   ["defvol: %s (assets/make_assets.py)" % header.split(";")[0], header + "; metres"])

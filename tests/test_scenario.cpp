@@ -743,6 +743,40 @@ TEST(SuiteScenes, TheFlatSlotPassesTheStripOnlyRolledFlat) {
 
 // ---- the project's meshes ---------------------------------------------------------------------
 
+// ---- scenes where only a bent shape passes (scenarios/bending/) --------------------------------
+
+TEST(BendingScenarios, EachLoadsAndItsConfigurationsAreValid) {
+  const std::vector<std::string> names = shippedIn("bending");
+  EXPECT_GE(names.size(), 1u);
+  expectEachLoadsAndIsValid(names);
+}
+
+// The header's two halves: no straight pole reaches through (the bound, from the building's
+// own measures), and the U through the window is a valid configuration with room to spare.
+TEST(BendingScenarios, ThePoleBetweenTheRoomsPassesOnlyBent) {
+  const Loaded l = loadShipped("bending/pole_rooms.yaml");
+  const double L = l.lattice.length(), t = 0.04, T = 0.3, w = 0.3, depth = 0.6;
+  const double alpha = std::atan(std::sqrt(2.0) * (w - t) / T);
+  EXPECT_GT(L * std::cos(alpha) - T, depth + 0.04);
+  const PipeConstraint u{0.0, 0.5, 0.0, kPi, 0.0};
+  const ConfigurationReport r = checkAt(l, u, placed({-0.573, -0.25, 0.4}, 0.0));
+  EXPECT_TRUE(r.valid()) << problems(r);
+  EXPECT_GT(r.clearance, 0.05);
+  // Its turn is in the window: masses inside the partition's slab, all within its opening.
+  const Eigen::Isometry3d pose = placed({-0.573, -0.25, 0.4}, 0.0);
+  int in_slab = 0;
+  for (Eigen::Index m = 0; m < r.solve.positions.rows(); ++m) {
+    const Eigen::Vector3d p = pose * Eigen::Vector3d(r.solve.positions.row(m).transpose());
+    if (std::abs(p.y()) > 0.15)
+      continue;
+    ++in_slab;
+    EXPECT_LT(std::abs(p.x()), 0.15);
+    EXPECT_GT(p.z(), 0.25);
+    EXPECT_LT(p.z(), 0.55);
+  }
+  EXPECT_GT(in_slab, 5);
+}
+
 TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
   struct Expected {
     const char* file;
@@ -758,7 +792,8 @@ TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
                             Expected{"cranked_duct.obj", {-0.5, -0.9, -0.5}, {1.2, 0.5, 1.2}},
                             Expected{"rack.obj", {-0.63, -0.33, 0}, {0.63, 0.33, 1.23}},
                             Expected{"grommet_plate.obj", {-0.02, -0.8, -0.8}, {0.02, 0.8, 0.8}},
-                            Expected{"slot_wall.obj", {-0.05, -1.2, -1.2}, {0.05, 1.2, 1.2}}}) {
+                            Expected{"slot_wall.obj", {-0.05, -1.2, -1.2}, {0.05, 1.2, 1.2}},
+                            Expected{"two_rooms.obj", {-1.25, -0.8, -0.05}, {1.25, 0.8, 0.85}}}) {
     SCOPED_TRACE(e.file);
     const Result<ImportedMesh> m = loadMesh(std::string(ASSET_DIR) + "/" + e.file);
     ASSERT_TRUE(m.ok()) << m.error().message;
