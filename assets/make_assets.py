@@ -278,6 +278,21 @@ def two_rooms():
     return boundary([xs, ys, zs], solid)
 
 
+def weave_rack():
+    """A rack of three posts between two rails, in the x-z plane, 0.04 thick (y in [-0.02, 0.02]):
+    rails along x in [-0.6, 0.6] at z in [0, 0.04] and [0.52, 0.56], posts 0.04 square centred at
+    x = -0.33, 0 and 0.37. Its two windows between the posts (z in [0.04, 0.52]) are the way a
+    cable weaves behind the middle post."""
+    xs = [-0.6, -0.35, -0.31, -0.02, 0.02, 0.35, 0.39, 0.6]
+    ys = [-0.02, 0.02]
+    zs = [0.0, 0.04, 0.52, 0.56]
+
+    def solid(i, j, k):
+        return k != 1 or i in (1, 3, 5)
+
+    return boundary([xs, ys, zs], solid)
+
+
 def main():
     verts, tris = l_hole_block()
     write_obj(os.path.join(HERE, "l_hole_block.obj"), verts, tris,
@@ -304,7 +319,9 @@ def main():
             ("slot_wall.obj", slot_wall,
              "wall 0.1 x 2.4 x 2.4 centred on the origin, normal along x; slot 0.3 x 0.07"),
             ("two_rooms.obj", two_rooms,
-             "two rooms 2.4 x 0.6 x 0.8 inside a shell; a partition 0.3 thick, window 0.3 x 0.3")]:
+             "two rooms 2.4 x 0.6 x 0.8 inside a shell; a partition 0.3 thick, window 0.3 x 0.3"),
+            ("weave_rack.obj", weave_rack,
+             "rack 1.2 x 0.04 x 0.56 of three posts between two rails, in the x-z plane")]:
         verts, tris = make()
         write_obj(os.path.join(HERE, name), verts, tris,
                   ["defvol: %s (assets/make_assets.py)" % header.split(";")[0], header + "; metres"])

@@ -777,6 +777,41 @@ TEST(BendingScenarios, ThePoleBetweenTheRoomsPassesOnlyBent) {
   EXPECT_GT(in_slab, 5);
 }
 
+// The goal weaves: its centre line is in front of the rack (y < 0) at the outer posts and
+// behind it at the middle one, clear of each by more than the cable's half width and the margin,
+// where a straight line crosses the rack's plane once at most.
+TEST(BendingScenarios, TheCableWeaveGoalCrossesTheRackTwice) {
+  const Loaded l = loadShipped("bending/cable_weave.yaml");
+  const Scenario& sc = l.scenario;
+  ASSERT_TRUE(sc.problem.anchor.has_value());
+  const ConfigurationReport r = checkAt(l, sc.problem.goal.constraint, *sc.problem.anchor);
+  ASSERT_TRUE(r.valid()) << problems(r);
+  EXPECT_GT(r.clearance, 0.02);
+  const auto& d = sc.problem.object.dims;
+  std::vector<Eigen::Vector3d> centre(d[0], Eigen::Vector3d::Zero());
+  for (int i = 0; i < d[0]; ++i) {
+    for (int j = 0; j < d[1]; ++j)
+      for (int k = 0; k < d[2]; ++k)
+        centre[i] += *sc.problem.anchor *
+                     Eigen::Vector3d(r.solve.positions.row(l.lattice.index(i, j, k)).transpose());
+    centre[i] /= d[1] * d[2];
+  }
+  // The centre line's y where it passes x (between the slices around it).
+  const auto yAt = [&](double x) {
+    for (int i = 0; i + 1 < d[0]; ++i)
+      if ((centre[i].x() - x) * (centre[i + 1].x() - x) <= 0.0) {
+        const double f = (x - centre[i].x()) / (centre[i + 1].x() - centre[i].x());
+        return centre[i].y() + f * (centre[i + 1].y() - centre[i].y());
+      }
+    ADD_FAILURE() << "the centre line does not pass x = " << x;
+    return 0.0;
+  };
+  const double reach = 0.02 + 0.015 + sc.problem.clearance;  // post half width, cable half width
+  EXPECT_LT(yAt(-0.33), -reach);
+  EXPECT_GT(yAt(0.0), reach);
+  EXPECT_LT(yAt(0.37), -reach);
+}
+
 TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
   struct Expected {
     const char* file;
@@ -793,7 +828,8 @@ TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
                             Expected{"rack.obj", {-0.63, -0.33, 0}, {0.63, 0.33, 1.23}},
                             Expected{"grommet_plate.obj", {-0.02, -0.8, -0.8}, {0.02, 0.8, 0.8}},
                             Expected{"slot_wall.obj", {-0.05, -1.2, -1.2}, {0.05, 1.2, 1.2}},
-                            Expected{"two_rooms.obj", {-1.25, -0.8, -0.05}, {1.25, 0.8, 0.85}}}) {
+                            Expected{"two_rooms.obj", {-1.25, -0.8, -0.05}, {1.25, 0.8, 0.85}},
+                            Expected{"weave_rack.obj", {-0.6, -0.02, 0}, {0.6, 0.02, 0.56}}}) {
     SCOPED_TRACE(e.file);
     const Result<ImportedMesh> m = loadMesh(std::string(ASSET_DIR) + "/" + e.file);
     ASSERT_TRUE(m.ok()) << m.error().message;
