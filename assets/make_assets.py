@@ -293,6 +293,22 @@ def weave_rack():
     return boundary([xs, ys, zs], solid)
 
 
+def u_bend_duct():
+    """A block x in [0, 0.9], y in [-0.3, 0.8], z in [0.1, 0.5] with a U-shaped duct of square
+    section 0.16 (z in [0.22, 0.38]): in through the -x face at y in [-0.08, 0.08], along +x to a
+    chamber x in [0.52, 0.75] across y in [-0.08, 0.58], and back along -x at y in [0.42, 0.58],
+    out through the -x face again. Between the legs a septum y in [0.08, 0.42], x < 0.52."""
+    xs = [0.0, 0.52, 0.75, 0.9]
+    ys = [-0.3, -0.08, 0.08, 0.42, 0.58, 0.8]
+    zs = [0.1, 0.22, 0.38, 0.5]
+
+    def solid(i, j, k):
+        duct = k == 1 and ((i == 0 and j in (1, 3)) or (i == 1 and j in (1, 2, 3)))
+        return not duct
+
+    return boundary([xs, ys, zs], solid)
+
+
 def main():
     verts, tris = l_hole_block()
     write_obj(os.path.join(HERE, "l_hole_block.obj"), verts, tris,
@@ -321,7 +337,9 @@ def main():
             ("two_rooms.obj", two_rooms,
              "two rooms 2.4 x 0.6 x 0.8 inside a shell; a partition 0.3 thick, window 0.3 x 0.3"),
             ("weave_rack.obj", weave_rack,
-             "rack 1.2 x 0.04 x 0.56 of three posts between two rails, in the x-z plane")]:
+             "rack 1.2 x 0.04 x 0.56 of three posts between two rails, in the x-z plane"),
+            ("u_bend_duct.obj", u_bend_duct,
+             "block 0.9 x 1.1 x 0.4 with a U-shaped duct of section 0.16, both mouths on -x")]:
         verts, tris = make()
         write_obj(os.path.join(HERE, name), verts, tris,
                   ["defvol: %s (assets/make_assets.py)" % header.split(";")[0], header + "; metres"])

@@ -812,6 +812,24 @@ TEST(BendingScenarios, TheCableWeaveGoalCrossesTheRackTwice) {
   EXPECT_LT(yAt(0.37), -reach);
 }
 
+// The goal lies wholly inside the duct's bounding box, whose diagonal is shorter than the hose:
+// no straight hose fits there.
+TEST(BendingScenarios, TheHoseUBendGoalIsInsideTheDuct) {
+  const Loaded l = loadShipped("bending/hose_u_bend.yaml");
+  const Scenario& sc = l.scenario;
+  const Eigen::Vector3d lo(0.0, -0.08, 0.22), hi(0.75, 0.58, 0.38);
+  EXPECT_LT((hi - lo).norm(), l.lattice.length());
+  const ConfigurationReport r = checkAt(l, sc.problem.goal.constraint, sc.problem.goal.pose);
+  ASSERT_TRUE(r.valid()) << problems(r);
+  EXPECT_GT(r.clearance, 0.02);
+  for (Eigen::Index m = 0; m < r.solve.positions.rows(); ++m) {
+    const Eigen::Vector3d p =
+        sc.problem.goal.pose * Eigen::Vector3d(r.solve.positions.row(m).transpose());
+    EXPECT_TRUE((p.array() > lo.array()).all() && (p.array() < hi.array()).all())
+        << "mass " << m << " at " << p.transpose();
+  }
+}
+
 TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
   struct Expected {
     const char* file;
@@ -829,7 +847,8 @@ TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
                             Expected{"grommet_plate.obj", {-0.02, -0.8, -0.8}, {0.02, 0.8, 0.8}},
                             Expected{"slot_wall.obj", {-0.05, -1.2, -1.2}, {0.05, 1.2, 1.2}},
                             Expected{"two_rooms.obj", {-1.25, -0.8, -0.05}, {1.25, 0.8, 0.85}},
-                            Expected{"weave_rack.obj", {-0.6, -0.02, 0}, {0.6, 0.02, 0.56}}}) {
+                            Expected{"weave_rack.obj", {-0.6, -0.02, 0}, {0.6, 0.02, 0.56}},
+                            Expected{"u_bend_duct.obj", {0, -0.3, 0.1}, {0.9, 0.8, 0.5}}}) {
     SCOPED_TRACE(e.file);
     const Result<ImportedMesh> m = loadMesh(std::string(ASSET_DIR) + "/" + e.file);
     ASSERT_TRUE(m.ok()) << m.error().message;
