@@ -11,6 +11,7 @@ geometry/collision_world.h can tell inside from outside. Run from anywhere:
 Dimensions (metres) are documented in assets/README.md; change them here and regenerate.
 Standard library only.
 """
+import math
 import os
 import struct
 
@@ -309,6 +310,68 @@ def u_bend_duct():
     return boundary([xs, ys, zs], solid)
 
 
+def swept_tube(centre, count, radius, around):
+    """The closed surface of a tube of the given radius around a curve: centre(u) for u in
+    [0, 1] at count + 1 rings of `around` vertices, capped at both ends by a fan round the end
+    centre; the rings turn with the curve (each ring's first direction is the previous one's,
+    less its part along the tangent), so the tube does not twist."""
+    def sub(a, b):
+        return tuple(x - y for x, y in zip(a, b))
+
+    def dot(a, b):
+        return sum(x * y for x, y in zip(a, b))
+
+    def cross(a, b):
+        return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+    def unit(a):
+        n = math.sqrt(dot(a, a))
+        return tuple(x / n for x in a)
+
+    points = [centre(i / count) for i in range(count + 1)]
+    verts, tris = [], []
+    first = None
+    for i, c in enumerate(points):
+        t = unit(sub(points[min(i + 1, count)], points[max(i - 1, 0)]))
+        if first is None:
+            first = unit(cross(t, (0.0, 0.0, 1.0) if abs(t[2]) < 0.9 else (1.0, 0.0, 0.0)))
+        first = unit(sub(first, tuple(dot(first, t) * x for x in t)))
+        second = cross(t, first)
+        for k in range(around):
+            a = 2 * math.pi * k / around
+            verts.append(tuple(c[m] + radius * (math.cos(a) * first[m] + math.sin(a) * second[m])
+                               for m in range(3)))
+    for i in range(count):
+        for k in range(around):
+            a, b = i * around + k, i * around + (k + 1) % around
+            tris += [(a, b, b + around), (a, b + around, a + around)]
+    for end, ring in ((0, 0), (1, count)):
+        verts.append(points[ring])
+        hub = len(verts) - 1
+        for k in range(around):
+            a, b = ring * around + k, ring * around + (k + 1) % around
+            tris.append((hub, b, a) if end == 0 else (hub, a, b))
+    return verts, tris
+
+
+def curved_coil():
+    """A coil spring wound round a circular arc: its axis the arc of radius 0.5 about the origin
+    in the x-y plane from 0 to 130 degrees (from +x towards +y), the wire's centre 0.07 from the
+    axis, turning once every 0.03 along it (37.8 turns), the wire 0.012 in radius, capped at both
+    ends. Between the turns the gap is 0.006 on the arc's outer side (less on its inner side), so
+    the coil's core (0.058 in radius about the axis) is a curved tube to anything thicker."""
+    R, span, r_h, pitch, r_w = 0.5, math.radians(130.0), 0.07, 0.03, 0.012
+    turns = R * span / pitch
+
+    def centre(u):
+        phi, psi = u * span, 2 * math.pi * turns * u
+        n = (math.cos(phi), math.sin(phi), 0.0)
+        return tuple(R * n[m] + r_h * (math.cos(psi) * n[m] + math.sin(psi) * (0.0, 0.0, 1.0)[m])
+                     for m in range(3))
+
+    return swept_tube(centre, int(round(24 * turns)), r_w, 10)
+
+
 def main():
     verts, tris = l_hole_block()
     write_obj(os.path.join(HERE, "l_hole_block.obj"), verts, tris,
@@ -339,7 +402,9 @@ def main():
             ("weave_rack.obj", weave_rack,
              "rack 1.2 x 0.04 x 0.56 of three posts between two rails, in the x-z plane"),
             ("u_bend_duct.obj", u_bend_duct,
-             "block 0.9 x 1.1 x 0.4 with a U-shaped duct of section 0.16, both mouths on -x")]:
+             "block 0.9 x 1.1 x 0.4 with a U-shaped duct of section 0.16, both mouths on -x"),
+            ("curved_coil.obj", curved_coil,
+             "coil spring round an arc of radius 0.5 and 130 degrees; core radius 0.058")]:
         verts, tris = make()
         write_obj(os.path.join(HERE, name), verts, tris,
                   ["defvol: %s (assets/make_assets.py)" % header.split(";")[0], header + "; metres"])

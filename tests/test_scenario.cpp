@@ -830,6 +830,51 @@ TEST(BendingScenarios, TheHoseUBendGoalIsInsideTheDuct) {
   }
 }
 
+// The goal is on the coil's curved axis, which no straight rod as long fits along: the bound of
+// the header from the coil's own measures.
+TEST(BendingScenarios, TheRodCoilGoalFollowsTheCoilsAxis) {
+  const Loaded l = loadShipped("bending/rod_coil.yaml");
+  const Scenario& sc = l.scenario;
+  const double R = 0.5, r = 0.07 - 0.012;
+  EXPECT_LT(std::hypot(4.0 * std::sqrt(R * r), 2.0 * r), l.lattice.length());
+  EXPECT_GT(130.0, 2.0 * std::acos((R - r) / (R + r)) * 180.0 / kPi);
+  const ConfigurationReport r_goal = checkAt(l, sc.problem.goal.constraint, sc.problem.goal.pose);
+  ASSERT_TRUE(r_goal.valid()) << problems(r_goal);
+  EXPECT_GT(r_goal.clearance, 0.02);
+  const auto& d = sc.problem.object.dims;
+  for (int i = 0; i < d[0]; ++i) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int j = 0; j < d[1]; ++j)
+      for (int k = 0; k < d[2]; ++k)
+        c += sc.problem.goal.pose *
+             Eigen::Vector3d(r_goal.solve.positions.row(l.lattice.index(i, j, k)).transpose());
+    c /= d[1] * d[2];
+    EXPECT_NEAR(std::hypot(c.x(), c.y()), R, 2e-3) << "slice " << i;
+    EXPECT_NEAR(c.z(), 0.3, 1e-6) << "slice " << i;
+    const double angle = std::atan2(c.y(), c.x()) * 180.0 / kPi;
+    EXPECT_GT(angle, 10.0) << "slice " << i;
+    EXPECT_LT(angle, 120.0) << "slice " << i;
+  }
+}
+
+// The curved coil is closed, and its core is free within 0.058 of its axis (less the polygonal
+// wire's chords), with no turn nearer: the rod's curved tube.
+TEST(Assets, TheCurvedCoilIsClosedAndItsCoreIsFree) {
+  const Result<ImportedMesh> m = loadMesh(std::string(ASSET_DIR) + "/curved_coil.obj");
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  EXPECT_TRUE(isClosed(m.value().mesh));
+  EXPECT_EQ(m.value().mesh.F.rows(), 18180);
+  CollisionWorld world;
+  world.addMesh(m.value().mesh, Eigen::Isometry3d::Identity());
+  for (double deg = 2.0; deg <= 128.0; deg += 2.0) {
+    const double a = deg * kPi / 180.0;
+    const Eigen::Vector3d axis(0.5 * std::cos(a), 0.5 * std::sin(a), 0.0);
+    const double c = world.pointClearance(axis, 0.2);
+    EXPECT_GT(c, 0.057) << deg << " degrees";
+    EXPECT_LT(c, 0.059) << deg << " degrees";
+  }
+}
+
 TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
   struct Expected {
     const char* file;
