@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Writes defvol's obstacle meshes (assets/*.obj, *.stl) from unions of axis-aligned boxes.
+"""Writes defvol's obstacle meshes (assets/*.obj, *.stl): unions of axis-aligned boxes, and one
+tube swept along a helix (the curved coil).
 
-Each solid is a set of cells of a rectilinear grid (cut coordinates per axis); the mesh is the
+Each box solid is a set of cells of a rectilinear grid (cut coordinates per axis); the mesh is the
 boundary between solid and empty cells, two triangles per cell face, wound counter-clockwise seen
 from outside. Every face lies on the same grid, so the surface is closed with no T-junctions:
 geometry/collision_world.h can tell inside from outside. Run from anywhere:
