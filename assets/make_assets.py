@@ -373,6 +373,20 @@ def curved_coil():
     return swept_tube(centre, int(round(24 * turns)), r_w, 10)
 
 
+def narrow_slot_wall():
+    """A wall standing in the x-z plane, 4.0 wide (x in [-2, 2]), 2.0 high (z in [0, 2]) and 0.05
+    thick (y in [-0.025, 0.025]), with a slot 0.476 x 0.125 through it: x in [-0.238, 0.238],
+    z in [0.3375, 0.4625]. Its diagonal, 0.492, is shorter than a 0.5 plate is wide."""
+    xs = [-2.0, -0.238, 0.238, 2.0]
+    ys = [-0.025, 0.025]
+    zs = [0.0, 0.3375, 0.4625, 2.0]
+
+    def solid(i, j, k):
+        return not (i == 1 and k == 1)
+
+    return boundary([xs, ys, zs], solid)
+
+
 def main():
     verts, tris = l_hole_block()
     write_obj(os.path.join(HERE, "l_hole_block.obj"), verts, tris,
@@ -405,7 +419,9 @@ def main():
             ("u_bend_duct.obj", u_bend_duct,
              "block 0.9 x 1.1 x 0.4 with a U-shaped duct of section 0.16, both mouths on -x"),
             ("curved_coil.obj", curved_coil,
-             "coil spring round an arc of radius 0.5 and 130 degrees; core radius 0.058")]:
+             "coil spring round an arc of radius 0.5 and 130 degrees; core radius 0.058"),
+            ("narrow_slot_wall.obj", narrow_slot_wall,
+             "wall 4.0 x 0.05 x 2.0 standing on z = 0, normal along y; slot 0.476 x 0.125")]:
         verts, tris = make()
         write_obj(os.path.join(HERE, name), verts, tris,
                   ["defvol: %s (assets/make_assets.py)" % header.split(";")[0], header + "; metres"])

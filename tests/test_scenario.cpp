@@ -859,6 +859,37 @@ TEST(BendingScenarios, TheRodCoilGoalFollowsTheCoilsAxis) {
 
 // The curved coil is closed, and its core is free within 0.058 of its axis (less the polygonal
 // wire's chords), with no turn nearer: the rod's curved tube.
+// A flat 0.5 plate's cut by the wall is at least 0.5 long, more than the slot's diagonal; bent a
+// quarter turn, its chord along the slot, it passes with room on every side.
+TEST(BendingScenarios, ThePlateSlotPassesThePlateOnlyBent) {
+  const Loaded l = loadShipped("bending/plate_slot.yaml");
+  const Scenario& sc = l.scenario;
+  EXPECT_LT(std::hypot(0.476, 0.125), 0.5);
+  const PipeConstraint bent{0.3183, 0.0, 0.3183, 0.0, kPi / 2};
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(kPi / 4, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  pose.translation() << -0.2251, 0.0, 0.4483;
+  const ConfigurationReport r = checkAt(l, bent, pose);
+  ASSERT_TRUE(r.valid()) << problems(r);
+  EXPECT_GT(r.clearance, sc.problem.clearance);
+  // Through the wall: masses on both sides of it, and those in its slab inside the slot.
+  int south = 0, north = 0, in_slab = 0;
+  for (Eigen::Index m = 0; m < r.solve.positions.rows(); ++m) {
+    const Eigen::Vector3d p = pose * Eigen::Vector3d(r.solve.positions.row(m).transpose());
+    south += p.y() < -0.025 ? 1 : 0;
+    north += p.y() > 0.025 ? 1 : 0;
+    if (std::abs(p.y()) > 0.025)
+      continue;
+    ++in_slab;
+    EXPECT_LT(std::abs(p.x()), 0.238);
+    EXPECT_GT(p.z(), 0.3375);
+    EXPECT_LT(p.z(), 0.4625);
+  }
+  EXPECT_GT(south, 50);
+  EXPECT_GT(north, 50);
+  EXPECT_GT(in_slab, 0);
+}
+
 TEST(Assets, TheCurvedCoilIsClosedAndItsCoreIsFree) {
   const Result<ImportedMesh> m = loadMesh(std::string(ASSET_DIR) + "/curved_coil.obj");
   ASSERT_TRUE(m.ok()) << m.error().message;
@@ -893,7 +924,8 @@ TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
                             Expected{"slot_wall.obj", {-0.05, -1.2, -1.2}, {0.05, 1.2, 1.2}},
                             Expected{"two_rooms.obj", {-1.25, -0.8, -0.05}, {1.25, 0.8, 0.85}},
                             Expected{"weave_rack.obj", {-0.6, -0.02, 0}, {0.6, 0.02, 0.56}},
-                            Expected{"u_bend_duct.obj", {0, -0.3, 0.1}, {0.9, 0.8, 0.5}}}) {
+                            Expected{"u_bend_duct.obj", {0, -0.3, 0.1}, {0.9, 0.8, 0.5}},
+                            Expected{"narrow_slot_wall.obj", {-2, -0.025, 0}, {2, 0.025, 2}}}) {
     SCOPED_TRACE(e.file);
     const Result<ImportedMesh> m = loadMesh(std::string(ASSET_DIR) + "/" + e.file);
     ASSERT_TRUE(m.ok()) << m.error().message;
