@@ -387,6 +387,12 @@ def narrow_slot_wall():
     return boundary([xs, ys, zs], solid)
 
 
+def low_wall():
+    """A wall standing on z = 0, 4.0 long (x in [-2, 2]), 0.3 thick (y in [-0.15, 0.15]) and
+    0.55 high."""
+    return boundary([[-2.0, 2.0], [-0.15, 0.15], [0.0, 0.55]], lambda i, j, k: True)
+
+
 def main():
     verts, tris = l_hole_block()
     write_obj(os.path.join(HERE, "l_hole_block.obj"), verts, tris,
@@ -421,7 +427,8 @@ def main():
             ("curved_coil.obj", curved_coil,
              "coil spring round an arc of radius 0.5 and 130 degrees; core radius 0.058"),
             ("narrow_slot_wall.obj", narrow_slot_wall,
-             "wall 4.0 x 0.05 x 2.0 standing on z = 0, normal along y; slot 0.476 x 0.125")]:
+             "wall 4.0 x 0.05 x 2.0 standing on z = 0, normal along y; slot 0.476 x 0.125"),
+            ("low_wall.obj", low_wall, "wall 4.0 x 0.3 x 0.55 standing on z = 0, normal along y")]:
         verts, tris = make()
         write_obj(os.path.join(HERE, name), verts, tris,
                   ["defvol: %s (assets/make_assets.py)" % header.split(";")[0], header + "; metres"])

@@ -890,6 +890,27 @@ TEST(BendingScenarios, ThePlateSlotPassesThePlateOnlyBent) {
   EXPECT_GT(in_slab, 0);
 }
 
+// The goal goes over the wall, not round it: every mass above the wall's width is above its
+// top, and the face B ends behind it.
+TEST(BendingScenarios, TheCableOverTheWallGoesOverIt) {
+  const Loaded l = loadShipped("bending/cable_over_wall.yaml");
+  const Scenario& sc = l.scenario;
+  ASSERT_TRUE(sc.problem.anchor.has_value());
+  EXPECT_LT(l.lattice.length(), 2.0);  // round an end of the wall is 2 m along it from A
+  const ConfigurationReport r = checkAt(l, sc.problem.goal.constraint, *sc.problem.anchor);
+  ASSERT_TRUE(r.valid()) << problems(r);
+  double lowest_over = 1e9, b_y = 0.0;
+  for (Eigen::Index m = 0; m < r.solve.positions.rows(); ++m) {
+    const Eigen::Vector3d p =
+        *sc.problem.anchor * Eigen::Vector3d(r.solve.positions.row(m).transpose());
+    if (std::abs(p.y()) <= 0.15)
+      lowest_over = std::min(lowest_over, p.z());
+    b_y = std::max(b_y, p.y());
+  }
+  EXPECT_GT(lowest_over, 0.55 + 0.05);
+  EXPECT_GT(b_y, 0.15 + 0.05);
+}
+
 TEST(Assets, TheCurvedCoilIsClosedAndItsCoreIsFree) {
   const Result<ImportedMesh> m = loadMesh(std::string(ASSET_DIR) + "/curved_coil.obj");
   ASSERT_TRUE(m.ok()) << m.error().message;
@@ -925,7 +946,8 @@ TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
                             Expected{"two_rooms.obj", {-1.25, -0.8, -0.05}, {1.25, 0.8, 0.85}},
                             Expected{"weave_rack.obj", {-0.6, -0.02, 0}, {0.6, 0.02, 0.56}},
                             Expected{"u_bend_duct.obj", {0, -0.3, 0.1}, {0.9, 0.8, 0.5}},
-                            Expected{"narrow_slot_wall.obj", {-2, -0.025, 0}, {2, 0.025, 2}}}) {
+                            Expected{"narrow_slot_wall.obj", {-2, -0.025, 0}, {2, 0.025, 2}},
+                            Expected{"low_wall.obj", {-2, -0.15, 0}, {2, 0.15, 0.55}}}) {
     SCOPED_TRACE(e.file);
     const Result<ImportedMesh> m = loadMesh(std::string(ASSET_DIR) + "/" + e.file);
     ASSERT_TRUE(m.ok()) << m.error().message;
