@@ -745,6 +745,31 @@ TEST(SuiteScenes, TheFlatSlotPassesTheStripOnlyRolledFlat) {
 
 // ---- scenes where only a bent shape passes (scenarios/bending/) --------------------------------
 
+/// The shape of r placed at pose: #N positions in the world.
+std::vector<Eigen::Vector3d> placedMasses(const ConfigurationReport& r,
+                                          const Eigen::Isometry3d& pose) {
+  std::vector<Eigen::Vector3d> out;
+  for (Eigen::Index m = 0; m < r.solve.positions.rows(); ++m)
+    out.push_back(pose * Eigen::Vector3d(r.solve.positions.row(m).transpose()));
+  return out;
+}
+
+/// How many masses lie in the slab |y| <= half_thickness of a wall in the x–z plane; each is
+/// expected inside its opening |x| < half_width, z_lo < z < z_hi.
+int expectThroughOpening(const std::vector<Eigen::Vector3d>& masses, double half_thickness,
+                         double half_width, double z_lo, double z_hi) {
+  int in_slab = 0;
+  for (const Eigen::Vector3d& p : masses) {
+    if (std::abs(p.y()) > half_thickness)
+      continue;
+    ++in_slab;
+    EXPECT_LT(std::abs(p.x()), half_width) << p.transpose();
+    EXPECT_GT(p.z(), z_lo) << p.transpose();
+    EXPECT_LT(p.z(), z_hi) << p.transpose();
+  }
+  return in_slab;
+}
+
 TEST(BendingScenarios, EachLoadsAndItsConfigurationsAreValid) {
   const std::vector<std::string> names = shippedIn("bending");
   EXPECT_GE(names.size(), 1u);
@@ -763,18 +788,8 @@ TEST(BendingScenarios, ThePoleBetweenTheRoomsPassesOnlyBent) {
   EXPECT_TRUE(r.valid()) << problems(r);
   EXPECT_GT(r.clearance, 0.05);
   // Its turn is in the window: masses inside the partition's slab, all within its opening.
-  const Eigen::Isometry3d pose = placed({-0.573, -0.25, 0.4}, 0.0);
-  int in_slab = 0;
-  for (Eigen::Index m = 0; m < r.solve.positions.rows(); ++m) {
-    const Eigen::Vector3d p = pose * Eigen::Vector3d(r.solve.positions.row(m).transpose());
-    if (std::abs(p.y()) > 0.15)
-      continue;
-    ++in_slab;
-    EXPECT_LT(std::abs(p.x()), 0.15);
-    EXPECT_GT(p.z(), 0.25);
-    EXPECT_LT(p.z(), 0.55);
-  }
-  EXPECT_GT(in_slab, 5);
+  const auto masses = placedMasses(r, placed({-0.573, -0.25, 0.4}, 0.0));
+  EXPECT_GT(expectThroughOpening(masses, 0.15, 0.15, 0.25, 0.55), 5);
 }
 
 // The goal weaves: its centre line is in front of the rack (y < 0) at the outer posts and
@@ -822,12 +837,8 @@ TEST(BendingScenarios, TheHoseUBendGoalIsInsideTheDuct) {
   const ConfigurationReport r = checkAt(l, sc.problem.goal.constraint, sc.problem.goal.pose);
   ASSERT_TRUE(r.valid()) << problems(r);
   EXPECT_GT(r.clearance, 0.02);
-  for (Eigen::Index m = 0; m < r.solve.positions.rows(); ++m) {
-    const Eigen::Vector3d p =
-        sc.problem.goal.pose * Eigen::Vector3d(r.solve.positions.row(m).transpose());
-    EXPECT_TRUE((p.array() > lo.array()).all() && (p.array() < hi.array()).all())
-        << "mass " << m << " at " << p.transpose();
-  }
+  for (const Eigen::Vector3d& p : placedMasses(r, sc.problem.goal.pose))
+    EXPECT_TRUE((p.array() > lo.array()).all() && (p.array() < hi.array()).all()) << p.transpose();
 }
 
 // The goal is on the coil's curved axis, which no straight rod as long fits along: the bound of
@@ -873,21 +884,14 @@ TEST(BendingScenarios, ThePlateSlotPassesThePlateOnlyBent) {
   ASSERT_TRUE(r.valid()) << problems(r);
   EXPECT_GT(r.clearance, sc.problem.clearance);
   // Through the wall: masses on both sides of it, and those in its slab inside the slot.
-  int south = 0, north = 0, in_slab = 0;
-  for (Eigen::Index m = 0; m < r.solve.positions.rows(); ++m) {
-    const Eigen::Vector3d p = pose * Eigen::Vector3d(r.solve.positions.row(m).transpose());
-    south += p.y() < -0.025 ? 1 : 0;
-    north += p.y() > 0.025 ? 1 : 0;
-    if (std::abs(p.y()) > 0.025)
-      continue;
-    ++in_slab;
-    EXPECT_LT(std::abs(p.x()), 0.238);
-    EXPECT_GT(p.z(), 0.3375);
-    EXPECT_LT(p.z(), 0.4625);
-  }
-  EXPECT_GT(south, 50);
-  EXPECT_GT(north, 50);
-  EXPECT_GT(in_slab, 0);
+  const auto masses = placedMasses(r, pose);
+  const auto beyond = [&](double side) {
+    return std::count_if(masses.begin(), masses.end(),
+                         [&](const Eigen::Vector3d& p) { return side * p.y() > 0.025; });
+  };
+  EXPECT_GT(beyond(-1.0), 50);
+  EXPECT_GT(beyond(1.0), 50);
+  EXPECT_GT(expectThroughOpening(masses, 0.025, 0.238, 0.3375, 0.4625), 0);
 }
 
 // The goal goes over the wall, not round it: every mass above the wall's width is above its
@@ -900,9 +904,7 @@ TEST(BendingScenarios, TheCableOverTheWallGoesOverIt) {
   const ConfigurationReport r = checkAt(l, sc.problem.goal.constraint, *sc.problem.anchor);
   ASSERT_TRUE(r.valid()) << problems(r);
   double lowest_over = 1e9, b_y = 0.0;
-  for (Eigen::Index m = 0; m < r.solve.positions.rows(); ++m) {
-    const Eigen::Vector3d p =
-        *sc.problem.anchor * Eigen::Vector3d(r.solve.positions.row(m).transpose());
+  for (const Eigen::Vector3d& p : placedMasses(r, *sc.problem.anchor)) {
     if (std::abs(p.y()) <= 0.15)
       lowest_over = std::min(lowest_over, p.z());
     b_y = std::max(b_y, p.y());
