@@ -7,6 +7,7 @@
 #include <random>
 
 #include "output/path_file.h"
+#include "planning/corridor/corridor_guide.h"
 #include "planning/corridor/grid_search.h"
 #include "planning/path_recheck.h"
 #include "planning/planner.h"
@@ -236,6 +237,20 @@ TEST(Planner, SealedGoalEndsWithNoPathWithinTheTimeLimit) {
   // Stops at the limit, give or take one local plan.
   EXPECT_LT(r.report.seconds, settings.time_limit + 2.0);
   EXPECT_GT(r.report.nodes, 2u);
+}
+
+// A bent goal's centroid can lie outside the shape, in the wall its legs straddle (the U in
+// hose_u_bend's duct has it in the septum): the corridor then runs to the mid-point of its
+// centre line instead, and is found.
+TEST(Planner, TheCorridorReachesABentGoalWhoseCentroidIsInAWall) {
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/bending/hose_u_bend.yaml");
+  const Lattice lattice = Lattice::create(sc.problem.object).value();
+  CollisionWorld world;
+  addObstacles(sc, world);
+  PlanningContext ctx(lattice, sc.problem, world, sc.planner);
+  const GuideSearch search = corridorGuide(ctx, {});
+  EXPECT_EQ(search.stats.outcome, "found");
+  EXPECT_GT(search.stats.length, 1.0);
 }
 
 // The corridor keeps to face A's bounds: where the only way round a wall is under it, below

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "core/stopwatch.h"
 #include "planning/corridor/grid_search.h"
@@ -17,6 +19,18 @@ const Eigen::Vector3d* CorridorGuide::Route::acrossAt(double s) const {
 }
 
 namespace {
+
+/// The mid-point of the centre line of shape X (#N by 3): the mean of the middle cross-section's
+/// masses (of the two middle ones' when the lattice has an even number along it).
+Eigen::Vector3d middleOfCentreLine(const Lattice& lattice, const Positions& X) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (int i : {(lattice.nx() - 1) / 2, lattice.nx() / 2})
+    for (int j = 0; j < lattice.ny(); ++j)
+      for (int k = 0; k < lattice.nz(); ++k, ++n)
+        sum += X.row(lattice.index(i, j, k)).transpose();
+  return sum / n;
+}
 
 /// Per point of the corridor: where its room is below `any_roll` (what the section needs at any
 /// roll), the long axis of the opening there; elsewhere zero.
@@ -70,6 +84,10 @@ GuideSearch corridorGuide(PlanningContext& ctx, const std::function<bool()>& sto
   const double any_roll = 0.5 * std::hypot(extent.y(), extent.z()) + problem.clearance;
   Eigen::AlignedBox3d box;
   Eigen::Vector3d from, to;
+  // A bent free shape's centroid may lie outside it, in an obstacle (a U's, between its legs, in
+  // the wall they straddle): the mid-point of its centre line is always in the shape, so a route
+  // is searched from there when none can start at the centroid.
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> on_the_shape;
   if (problem.anchor) {
     // Face B stays in the constraint bounds, in A's frame.
     const Bounds& b = problem.bounds;
@@ -89,11 +107,15 @@ GuideSearch corridorGuide(PlanningContext& ctx, const std::function<bool()>& sto
     const auto centroid = [&](const Configuration& c) -> Eigen::Vector3d {
       return c.pose * Eigen::Vector3d(ctx.deformation(c.constraint).shape.colwise().mean());
     };
+    const auto middle = [&](const Configuration& c) -> Eigen::Vector3d {
+      return c.pose * middleOfCentreLine(lattice, ctx.deformation(c.constraint).shape);
+    };
     from = centroid(problem.start);
     to = centroid(problem.goal);
+    on_the_shape.emplace(middle(problem.start), middle(problem.goal));
     box = Eigen::AlignedBox3d(problem.bounds.position_min, problem.bounds.position_max);
-    box.extend(from);
-    box.extend(to);
+    for (const Eigen::Vector3d& p : {from, to, on_the_shape->first, on_the_shape->second})
+      box.extend(p);
     const Eigen::Vector3d pad = Eigen::Vector3d::Constant(any_roll);
     box = Eigen::AlignedBox3d(box.min() - pad, box.max() + pad);
   }
@@ -107,6 +129,13 @@ GuideSearch corridorGuide(PlanningContext& ctx, const std::function<bool()>& sto
   CorridorSettings settings;
   bool edgewise = false;
   CorridorSet set = searchRoutes(ctx, from, to, box, {any_roll, edge_on}, stop, settings, edgewise);
+  if (set.outcome == CorridorOutcome::kBlockedEnd && on_the_shape &&
+      (on_the_shape->first != from || on_the_shape->second != to)) {
+    const long expanded = set.expanded;
+    set = searchRoutes(ctx, on_the_shape->first, on_the_shape->second, box, {any_roll, edge_on},
+                       stop, settings, edgewise);
+    set.expanded += expanded;
+  }
   out.stats.seconds = watch.seconds();
   out.stats.outcome = toString(set.outcome);
   out.stats.cells = set.expanded;

@@ -38,8 +38,10 @@ struct GuideSearch {
   CorridorStats stats;                 ///< what the search did (zero when none was made)
 };
 
-/// The corridors from start to goal: for a free object, of the shape's centroid, with the way
-/// the pipe lies along each; for an anchored one, of face B's centre, with the way B faces.
+/// The corridors from start to goal: for a free object, of the shape's centroid (or, when no
+/// route can start there — a bent shape's centroid may lie in the wall it straddles — of the
+/// mid-point of its centre line), with the way the pipe lies along each; for an anchored one, of
+/// face B's centre, with the way B faces.
 /// No guide with the corridor off or when the workspace holds none.
 GuideSearch corridorGuide(PlanningContext& ctx, const std::function<bool()>& stop);
 
