@@ -69,11 +69,11 @@ void printSummary(const Scenario& sc, const PlannerSettings& settings, const Pla
       st.sampling.deformations_sampled, st.sampling.placements_free, st.sampling.placements_tried);
   if (st.corridor.length > 0.0)
     fmt::print(
-        "  corridor {} route(s), the first {:.2f} m ({:.2f} s); {} deformations laid along them, "
-        "{} valid, {} free; {} end shapes re-placed\n",
-        st.corridor.routes, st.corridor.length, st.corridor.seconds, st.sampling.deformations_laid,
-        st.sampling.deformations_laid_valid, st.sampling.placements_laid_free,
-        st.sampling.end_shapes_placed);
+        "  corridor {} route(s), the first {:.2f} m ({:.2f} s, {} cells measured); {} deformations "
+        "laid along them, {} valid, {} free; {} end shapes re-placed\n",
+        st.corridor.routes, st.corridor.length, st.corridor.seconds, st.corridor.measured,
+        st.sampling.deformations_laid, st.sampling.deformations_laid_valid,
+        st.sampling.placements_laid_free, st.sampling.end_shapes_placed);
   else if (!st.corridor.outcome.empty())
     fmt::print("  corridor none: {} ({} cells searched, {:.2f} s)\n",
                corridorWhy(st.corridor.outcome), st.corridor.cells, st.corridor.seconds);

@@ -67,6 +67,7 @@ nlohmann::json roadmapJson(const PlanReport& r) {
           {"corridor_length", st.corridor.length},
           {"corridor_outcome", st.corridor.outcome},
           {"corridor_cells", st.corridor.cells},
+          {"corridor_cells_measured", st.corridor.measured},
           {"corridor_routes", st.corridor.routes},
           {"end_shapes_placed", st.sampling.end_shapes_placed},
           {"placements_tried", st.sampling.placements_tried},

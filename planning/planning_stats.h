@@ -67,6 +67,7 @@ struct CorridorStats {
   double length = 0.0;   ///< of the first [m]; 0 when there is none
   std::string outcome;   ///< toString(CorridorOutcome), "" when none was searched for
   long cells = 0;        ///< cells the search expanded
+  long measured = 0;     ///< cells whose clearance it measured, a point query of the world each
   long routes = 0;       ///< corridors found (the first, then next-best routes)
 };
 

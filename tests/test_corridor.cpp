@@ -134,6 +134,12 @@ TEST(CorridorSearch, FindsAnotherRouteOnlyThroughAnotherOpening) {
                                         Eigen::Vector3d(0.85, 0, 0), l_box, tunnel, 3);
   ASSERT_EQ(one.outcome, CorridorOutcome::kFound);
   EXPECT_EQ(one.corridors.size(), 1u);
+  // Each cell is measured once however often the searches reach it: at most the neighbours of
+  // the cells they expanded (26 each), and no more than the grid holds.
+  EXPECT_GT(one.measured, 0);
+  EXPECT_LE(one.measured, 26 * one.expanded);
+  const double cell = tunnel.cell;
+  EXPECT_LE(static_cast<double>(one.measured), (l_box.sizes() / cell).array().ceil().prod() * 2.0);
 
   // A wall at x = 0 with two 0.24 m square holes, at y = -0.35 and y = +0.35.
   CollisionWorld wall;

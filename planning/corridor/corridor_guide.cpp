@@ -61,9 +61,10 @@ CorridorSet searchRoutes(PlanningContext& ctx, const Eigen::Vector3d& from,
   if (!edgewise)
     return set;
   settings = CorridorSettings::forClearance(needs[1]);
-  const long expanded = set.expanded;
+  const long expanded = set.expanded, measured = set.measured;
   set = findCorridors(ctx.world(), from, to, box, settings, ctx.settings().corridors, stop);
   set.expanded += expanded;
+  set.measured += measured;
   return set;
 }
 
@@ -131,14 +132,16 @@ GuideSearch corridorGuide(PlanningContext& ctx, const std::function<bool()>& sto
   CorridorSet set = searchRoutes(ctx, from, to, box, {any_roll, edge_on}, stop, settings, edgewise);
   if (set.outcome == CorridorOutcome::kBlockedEnd && on_the_shape &&
       (on_the_shape->first != from || on_the_shape->second != to)) {
-    const long expanded = set.expanded;
+    const long expanded = set.expanded, measured = set.measured;
     set = searchRoutes(ctx, on_the_shape->first, on_the_shape->second, box, {any_roll, edge_on},
                        stop, settings, edgewise);
     set.expanded += expanded;
+    set.measured += measured;
   }
   out.stats.seconds = watch.seconds();
   out.stats.outcome = toString(set.outcome);
   out.stats.cells = set.expanded;
+  out.stats.measured = set.measured;
   out.stats.routes = static_cast<long>(set.corridors.size());
   if (set.corridors.empty())
     return out;

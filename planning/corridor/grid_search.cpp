@@ -51,11 +51,15 @@ class ClearanceGrid {
   }
   double clearance(long id) {
     float& c = clearance_[id];
-    if (std::isnan(c))
+    if (std::isnan(c)) {
       c = static_cast<float>(
           world_.pointClearance(centre(cellOf(id)), std::max(settings_.max_clearance, cell_)));
+      ++measured_;
+    }
     return c;
   }
+  /// Cells whose clearance was measured: the grid's queries of the world.
+  long measured() const { return measured_; }
   bool admitted(long id) { return clearance(id) >= settings_.min_clearance; }
 
  private:
@@ -73,6 +77,7 @@ class ClearanceGrid {
   double cell_;
   int n_[3];
   std::vector<float> clearance_;
+  long measured_ = 0;
 };
 
 // The admitted cell nearest to p with the most room, within two cells, or -1.
@@ -334,6 +339,7 @@ CorridorSet findCorridors(CollisionWorld& world, const Eigen::Vector3d& from,
       break;
     set.corridors.push_back(std::move(*search.corridor));
   }
+  set.measured = grid.measured();
   return set;
 }
 

@@ -73,6 +73,7 @@ struct CorridorSet {
   CorridorOutcome outcome = CorridorOutcome::kNoPassage;
   std::vector<Corridor> corridors;
   long expanded = 0;  ///< over all searches
+  long measured = 0;  ///< grid cells whose clearance was measured (a point query each)
 };
 CorridorSet findCorridors(CollisionWorld& world, const Eigen::Vector3d& from,
                           const Eigen::Vector3d& to, const Eigen::AlignedBox3d& box,
