@@ -56,14 +56,9 @@ struct ObstacleSet {
   std::vector<bool> anchor_base;
 };
 
-/// The smallest of the clearances, the anchor's base left out, at most the cap (and the cap
-/// with no other obstacle).
+/// The smallest of the clearances, the anchor's base left out, at most the cap.
 double clearanceBesidesTheBase(const std::vector<double>& by_obstacle, const ObstacleSet& set) {
-  double c = kClearanceCap;
-  for (size_t o = 0; o < by_obstacle.size(); ++o)
-    if (!set.anchor_base[o])
-      c = std::min(c, by_obstacle[o]);
-  return c;
+  return defvol::clearanceBesidesTheBase(by_obstacle, set.anchor_base, kClearanceCap);
 }
 
 std::string metres(double clearance) {

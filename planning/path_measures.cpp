@@ -154,11 +154,7 @@ class SparseClearances {
   /// The smallest of per-obstacle clearances (or bounds), the anchor's base left out, at most
   /// the cap.
   double leavingOutTheBase(const std::vector<double>& per_obstacle) const {
-    double h = cap_;
-    for (size_t o = 0; o < obstacles_; ++o)
-      if (o >= base_.size() || !base_[o])
-        h = std::min(h, per_obstacle[o]);
-    return h;
+    return clearanceBesidesTheBase(per_obstacle, base_, cap_);
   }
 
   double hereBound(size_t k) const { return leavingOutTheBase(bound_[k]); }
@@ -207,6 +203,15 @@ PathMeasures measurePath(PlanningContext& ctx, const std::vector<PathState>& pat
     m.min_clearance = std::min(m.min_clearance, clearances.here(k));
   }
   return m;
+}
+
+double clearanceBesidesTheBase(const std::vector<double>& per_obstacle,
+                               const std::vector<bool>& base, double cap) {
+  double h = cap;
+  for (size_t o = 0; o < per_obstacle.size(); ++o)
+    if (o >= base.size() || !base[o])
+      h = std::min(h, per_obstacle[o]);
+  return h;
 }
 
 std::vector<bool> anchorBase(const PlanningProblem& problem, const Lattice& lattice,

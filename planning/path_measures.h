@@ -15,6 +15,11 @@ class PlanningWorkers;
 std::vector<bool> anchorBase(const PlanningProblem& problem, const Lattice& lattice,
                              CollisionWorld& world);
 
+/// The smallest of per-obstacle clearances, leaving out those marked as the anchor's base
+/// (base may be shorter: obstacles beyond it are not a base), at most cap (cap when none is left).
+double clearanceBesidesTheBase(const std::vector<double>& per_obstacle,
+                               const std::vector<bool>& base, double cap);
+
 /// What the report says of a dense path.
 struct PathMeasures {
   double max_step = 0.0;  ///< largest mass motion between consecutive states [m]

@@ -42,9 +42,12 @@ void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
   // A motion rejected for good before the loop is not checked; one rejected earlier in the loop
   // is answered from that rejection when it commits, as checkMotion would have answered it.
   std::vector<MotionCheck> checks(edges.size());
-  std::vector<char> rejected_before(edges.size());
-  for (std::size_t i = 0; i < edges.size(); ++i)
-    rejected_before[i] = records_.rejection(key(edges[i].from, edges[i].to)) != nullptr;
+  std::vector<MotionKey> keys;
+  std::vector<char> rejected_before;
+  for (const Edge& e : edges) {
+    keys.push_back(key(e.from, e.to));
+    rejected_before.push_back(records_.rejection(keys.back()) != nullptr);
+  }
   OrderedSpeculation::Loop loop;
   loop.n = edges.size();
   loop.needed = needed;
@@ -61,7 +64,7 @@ void PlanningWorkers::checkInOrder(const std::vector<Edge>& edges,
   loop.commit = [&](std::size_t i, bool ok) {
     // Counted and kept by the planner's validator, as if it had checked the edge itself (a
     // dropped check's work still counts in its worker's minimizations and collision checks).
-    if (rejected_before[i] || records_.rejection(key(edges[i].from, edges[i].to))) {
+    if (rejected_before[i] || records_.rejection(keys[i])) {
       records_.keepCached();
       commit(i, false);
       return;

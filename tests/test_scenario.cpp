@@ -754,6 +754,20 @@ std::vector<Eigen::Vector3d> placedMasses(const ConfigurationReport& r,
   return out;
 }
 
+/// The centre line of r's shape placed at pose: per cross-section along the lattice, the mean of
+/// its masses (#nx points in the world).
+std::vector<Eigen::Vector3d> placedCentreLine(const Lattice& lattice, const ConfigurationReport& r,
+                                              const Eigen::Isometry3d& pose) {
+  std::vector<Eigen::Vector3d> centre(lattice.nx(), Eigen::Vector3d::Zero());
+  for (int i = 0; i < lattice.nx(); ++i) {
+    for (int j = 0; j < lattice.ny(); ++j)
+      for (int k = 0; k < lattice.nz(); ++k)
+        centre[i] += r.solve.positions.row(lattice.index(i, j, k)).transpose();
+    centre[i] = pose * Eigen::Vector3d(centre[i] / (lattice.ny() * lattice.nz()));
+  }
+  return centre;
+}
+
 /// How many masses lie in the slab |y| <= half_thickness of a wall in the x–z plane; each is
 /// expected inside its opening |x| < half_width, z_lo < z < z_hi.
 int expectThroughOpening(const std::vector<Eigen::Vector3d>& masses, double half_thickness,
@@ -802,18 +816,11 @@ TEST(BendingScenarios, TheCableWeaveGoalCrossesTheRackTwice) {
   const ConfigurationReport r = checkAt(l, sc.problem.goal.constraint, *sc.problem.anchor);
   ASSERT_TRUE(r.valid()) << problems(r);
   EXPECT_GT(r.clearance, 0.02);
-  const auto& d = sc.problem.object.dims;
-  std::vector<Eigen::Vector3d> centre(d[0], Eigen::Vector3d::Zero());
-  for (int i = 0; i < d[0]; ++i) {
-    for (int j = 0; j < d[1]; ++j)
-      for (int k = 0; k < d[2]; ++k)
-        centre[i] += *sc.problem.anchor *
-                     Eigen::Vector3d(r.solve.positions.row(l.lattice.index(i, j, k)).transpose());
-    centre[i] /= d[1] * d[2];
-  }
+  const std::vector<Eigen::Vector3d> centre = placedCentreLine(l.lattice, r, *sc.problem.anchor);
+  const int n = static_cast<int>(centre.size());
   // The centre line's y where it passes x (between the slices around it).
   const auto yAt = [&](double x) {
-    for (int i = 0; i + 1 < d[0]; ++i)
+    for (int i = 0; i + 1 < n; ++i)
       if ((centre[i].x() - x) * (centre[i + 1].x() - x) <= 0.0) {
         const double f = (x - centre[i].x()) / (centre[i + 1].x() - centre[i].x());
         return centre[i].y() + f * (centre[i + 1].y() - centre[i].y());
@@ -852,14 +859,10 @@ TEST(BendingScenarios, TheRodCoilGoalFollowsTheCoilsAxis) {
   const ConfigurationReport r_goal = checkAt(l, sc.problem.goal.constraint, sc.problem.goal.pose);
   ASSERT_TRUE(r_goal.valid()) << problems(r_goal);
   EXPECT_GT(r_goal.clearance, 0.02);
-  const auto& d = sc.problem.object.dims;
-  for (int i = 0; i < d[0]; ++i) {
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int j = 0; j < d[1]; ++j)
-      for (int k = 0; k < d[2]; ++k)
-        c += sc.problem.goal.pose *
-             Eigen::Vector3d(r_goal.solve.positions.row(l.lattice.index(i, j, k)).transpose());
-    c /= d[1] * d[2];
+  const std::vector<Eigen::Vector3d> centre =
+      placedCentreLine(l.lattice, r_goal, sc.problem.goal.pose);
+  for (size_t i = 0; i < centre.size(); ++i) {
+    const Eigen::Vector3d& c = centre[i];
     EXPECT_NEAR(std::hypot(c.x(), c.y()), R, 2e-3) << "slice " << i;
     EXPECT_NEAR(c.z(), 0.3, 1e-6) << "slice " << i;
     const double angle = std::atan2(c.y(), c.x()) * 180.0 / kPi;
