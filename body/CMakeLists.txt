@@ -3,6 +3,7 @@
 # and the initial guess of its shape. Depends on Eigen alone; knows no solver, no obstacle, no
 # planner.
 add_library(defvol_body
+  centre_line.cpp
   elastic_model.cpp
   energy.cpp
   fem_energy.cpp

@@ -31,6 +31,12 @@ add_library(defvol_planning
   samplers/end_shapes.cpp
   samplers/sampling_draws.cpp
   search.cpp
+  passages/arc_track.cpp
+  passages/end_track.cpp
+  passages/opening_track.cpp
+  passages/passage_sampler.cpp
+  passages/track.cpp
+  passages/track_fit.cpp
   corridor/corridor.cpp
   corridor/corridor_guide.cpp
   corridor/grid_search.cpp

@@ -9,6 +9,7 @@ PlannerSettings classicSettings(PlannerSettings s) {
   s.end_shape_fraction = 0.0;
   s.corridors = 1;
   s.face_b_corridor = false;
+  s.passages = 0;
   s.narrow_laying = false;
   s.extend_query_ends = false;
   s.blend_probe = false;

@@ -31,6 +31,7 @@ Status PlannerSettings::validate() const {
       outside("corridor_fraction", corridor_fraction, 0.0, 1.0),
       outside("end_shape_fraction", end_shape_fraction, 0.0, 1.0 - corridor_fraction + 1e-12),
       outside("corridors", corridors, 0, 20),
+      outside("passages", passages, 0, 1000),
       outside("threads", threads, 1, 65536),
   };
   for (const std::string& p : problems)

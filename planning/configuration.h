@@ -91,6 +91,10 @@ struct PlannerSettings {
   double end_shape_fraction = 0.2;
   /// Corridors searched: each the next-best route avoiding the ones before (at most).
   int corridors = 3;
+  /// Free objects with a corridor: passages per round of the roadmap — a bent equilibrium laid on
+  /// a circle through a narrow point of a route and moved through it rigidly, its free states
+  /// added as a chain of milestones (passages/passage_sampler.h). 0 turns them off.
+  int passages = 1;
   /// Anchored objects: lay deformations along a corridor for face B as well.
   bool face_b_corridor = true;
   /// Laying along a corridor: half the samples where it squeezes, noise scaled by the room

@@ -25,6 +25,7 @@
 #include "planning/phase_deadline.h"
 #include "planning/planning_workers.h"
 #include "planning/search.h"
+#include "planning/passages/passage_sampler.h"
 #include "solve/configuration_check.h"
 
 namespace defvol {
@@ -92,6 +93,8 @@ struct OmplProblem {
                                        guide_ptr](const ob::SpaceInformation* s) {
       return std::make_shared<DeformationSampler>(s, sp, ctx, sampling, sampler_seed, guide_ptr);
     });
+    if (guide && !ctx.problem().anchored() && settings.passages > 0)
+      passages.emplace(*guide, ctx, passage_counts, subSeed(settings.seed, 4));
     si->setup();
     ob::ScopedState<> start(si), goal(si);
     space.setState(ctx.problem().start, start.get());
@@ -107,8 +110,10 @@ struct OmplProblem {
   MotionRecords records;  ///< the accepted motions, which the path is recomputed from
   std::shared_ptr<ContinuationMotionValidator> validator;
   std::optional<CorridorGuide> guide;
-  CorridorStats corridor;   ///< what the search for the guide did
-  SamplingCounts sampling;  ///< the sampler's draws
+  CorridorStats corridor;               ///< what the search for the guide did
+  SamplingCounts sampling;              ///< the sampler's draws
+  PassageCounts passage_counts;            ///< the passages' draws
+  std::optional<PassageSampler> passages;  ///< free objects with a corridor, passages on
   ob::ProblemDefinitionPtr pdef;
 };
 
@@ -129,7 +134,7 @@ bool startAndGoalValid(PlanningContext& ctx, PlanReport& report) {
 
 /// The roadmap (our PRM) or one of OMPL's planners, until a path or the stop: its waypoints,
 /// start to goal (empty: none), owned by the caller.
-std::vector<ob::State*> search(const OmplProblem& ompl, const Lattice& lattice,
+std::vector<ob::State*> search(OmplProblem& ompl, const Lattice& lattice,
                                const PlannerSettings& settings, PlanningWorkers* workers,
                                const StopCondition& stopped, const PlanCallbacks& callbacks,
                                const Stopwatch& watch, PlanReport& report) {
@@ -138,9 +143,16 @@ std::vector<ob::State*> search(const OmplProblem& ompl, const Lattice& lattice,
       callbacks.progress({p.nodes, p.edges, p.components, watch.seconds(), p.closest});
   };
   const std::uint32_t seed = subSeed(settings.seed, 3);
+  PassageSource passages;
+  if (ompl.passages) {
+    passages.next = [&ompl] { return ompl.passages->next(); };
+    passages.between = [&ompl](const PassageRun& run, std::size_t k, double f) {
+      return ompl.passages->between(run, k, f);
+    };
+  }
   SearchResult found =
       settings.algorithm == PlannerAlgorithm::kPRM
-          ? searchRoadmap(ompl.si, ompl.pdef, settings, seed, ompl.space, workers, stopped,
+          ? searchRoadmap(ompl.si, ompl.pdef, settings, seed, ompl.space, workers, passages, stopped,
                           progress)
           : searchOmpl(ompl.si, ompl.pdef, settings, seed, lattice.length(), stopped, progress);
   report.nodes = found.nodes;
@@ -227,6 +239,7 @@ PlanningStats collectStats(const PlanningContext& ctx, const OmplProblem* ompl,
   stats.work = ctx.work();
   if (ompl) {
     stats.sampling = ompl->sampling;
+    stats.passages = ompl->passage_counts;
     stats.edges = ompl->records.edges();
     stats.corridor = ompl->corridor;
   }

@@ -36,6 +36,20 @@ struct SamplingCounts {
   long placements_laid_free = 0;
 };
 
+/// The passages proposed (passages/passage_sampler.h).
+struct PassageCounts {
+  long proposed = 0;     ///< rows of states proposed
+  long end_tracks = 0;   ///< of those, along an end shape's track (the rest rigid arc passes)
+  long arcs_valid = 0;   ///< rigid passes whose bent shape is a valid equilibrium in the bounds
+  long states = 0;       ///< placements along them
+  long states_free = 0;  ///< of those, clear of the obstacles (as laid or fitted)
+  long fitted = 0;       ///< states along an end's track fitted to it (not free as laid)
+  long fitted_free = 0;  ///< of those, free once fitted
+  long between = 0;      ///< states asked for between two of a run whose motion failed
+  long relaxed = 0;      ///< end shapes placed free at a run's end (each a run of two)
+  long runs = 0;         ///< chains of consecutive free states (two or more) given to the roadmap
+};
+
 /// The motion checks kept (MotionRecords::keep): a plan's edges, the same for any number of
 /// threads.
 struct EdgeCounts {
@@ -74,6 +88,7 @@ struct CorridorStats {
 struct PlanningStats {
   WorkCounts work;
   SamplingCounts sampling;
+  PassageCounts passages;
   EdgeCounts edges;
   ParallelCounts parallel;
   CorridorStats corridor;

@@ -149,6 +149,87 @@ void QuasiStaticPRM::grow(unsigned milestones, const std::function<bool()>& stop
   connectInOrder(edges, [&] { return stop() || enough(); });
 }
 
+void QuasiStaticPRM::addChains(std::vector<Chain>& chains, const std::function<bool()>& enough) {
+  // Three halvings: a step's motion followed through up to seven states between, at its eighths.
+  constexpr int kBridgeDepth = 3;
+  std::vector<std::pair<Vertex, Vertex>> edges;
+  std::vector<Vertex> chained;
+  for (Chain& chain : chains) {
+    const std::vector<ob::State*>& row = chain.states;
+    std::vector<PlanningWorkers::Edge> motions;
+    for (std::size_t i = 0; i + 1 < row.size(); ++i)
+      motions.push_back({row[i], row[i + 1]});
+    std::vector<char> valid(motions.size(), 0);
+    if (workers_) {
+      workers_->checkInOrder(
+          motions, [](std::size_t) { return true; }, [](std::size_t i) { return i; },
+          [&](std::size_t i, bool ok) { valid[i] = ok; });
+    } else {
+      for (std::size_t i = 0; i < motions.size(); ++i)
+        valid[i] = si_->checkMotion(motions[i].from, motions[i].to);
+    }
+    // The row with the states between, where they bridge a step, and which steps join.
+    std::vector<ob::State*> states;
+    std::vector<char> joined;
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      states.push_back(row[k]);
+      if (k + 1 == row.size())
+        break;
+      std::vector<ob::State*> between;
+      const bool ok = valid[k] || (chain.between && bridge(chain, k, row[k], row[k + 1], 0.0, 1.0,
+                                                           kBridgeDepth, between));
+      for (ob::State* s : between) {
+        states.push_back(s);
+        joined.push_back(1);
+      }
+      joined.push_back(ok);
+    }
+    Vertex previous = 0;
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      const Vertex v = newVertex(states[k]);
+      const bool starts = k == 0 || !joined[k - 1];
+      const bool ends = k + 1 == states.size() || !joined[k];
+      if (starts || ends)
+        for (Vertex n : connectionStrategy_(v))
+          edges.emplace_back(n, v);
+      if (!starts)
+        addEdge(previous, v);
+      chained.push_back(v);
+      previous = v;
+    }
+  }
+  for (Vertex v : chained)
+    nn_->add(v);
+  connectInOrder(edges, enough);
+}
+
+bool QuasiStaticPRM::bridge(const Chain& chain, std::size_t k, const ob::State* from,
+                            const ob::State* to, double f0, double f1, int depth,
+                            std::vector<ob::State*>& out) {
+  if (depth == 0)
+    return false;
+  const double fm = 0.5 * (f0 + f1);
+  ob::State* mid = chain.between(k, fm);
+  if (!mid)
+    return false;
+  std::vector<ob::State*> left, right;
+  const bool ok =
+      (si_->checkMotion(from, mid) || bridge(chain, k, from, mid, f0, fm, depth - 1, left)) &&
+      (si_->checkMotion(mid, to) || bridge(chain, k, mid, to, fm, f1, depth - 1, right));
+  if (!ok) {
+    si_->freeState(mid);
+    for (ob::State* s : left)
+      si_->freeState(s);
+    for (ob::State* s : right)
+      si_->freeState(s);
+    return false;
+  }
+  out.insert(out.end(), left.begin(), left.end());
+  out.push_back(mid);
+  out.insert(out.end(), right.begin(), right.end());
+  return true;
+}
+
 namespace {
 
 /// OMPL's random bounce motion (SpaceInformation::randomBounceMotion) from `from` through the

@@ -64,6 +64,20 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   /// the pocket's largest free region first (RRT's Voronoi bias).
   void extendComponent(Vertex a, unsigned nodes, const std::function<bool()>& stop,
                        const std::function<bool()>& enough);
+  /// A row of states a small motion apart (passages/passage_sampler.h), and the states between:
+  /// between(k, f) is a new valid state (or nullptr) a fraction f of the way from state k to
+  /// state k + 1 along the row's own curve, not along the straight interpolation.
+  struct Chain {
+    std::vector<ompl::base::State*> states;
+    std::function<ompl::base::State*(std::size_t k, double f)> between;
+  };
+  /// Adds chains of milestones, taking ownership of the states: each chain's states in order,
+  /// consecutive ones joined by their motion where it is valid, else through states between
+  /// them (halves, then quarters) whose motions are; a chain breaks where neither is. Each
+  /// chain's first and last milestone is then connected like a sampled one (its candidates
+  /// found before the chain's own milestones are neighbours, so they reach beyond the chain),
+  /// until enough() is true.
+  void addChains(std::vector<Chain>& chains, const std::function<bool()>& enough);
   bool connected(Vertex a, Vertex b) { return sameComponent(a, b); }
   /// How many milestones are in a's component.
   unsigned long componentSize(Vertex a);
@@ -105,6 +119,12 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
                       const std::function<bool()>& enough);
   /// The milestone of a's component nearest to `state`.
   Vertex nearestInComponent(Vertex a, const ompl::base::State* state);
+  /// States between `from` and `to` (fractions f0 and f1 of chain step k) through which every
+  /// motion is valid, appended to `out` in order; false (and nothing appended) when there are
+  /// none within `depth` more halvings.
+  bool bridge(const Chain& chain, std::size_t k, const ompl::base::State* from,
+              const ompl::base::State* to, double f0, double f1, int depth,
+              std::vector<ompl::base::State*>& out);
   void addBounceChain(Vertex v, Vertex last, const std::vector<ompl::base::State*>& states,
                       unsigned count);
 

@@ -34,7 +34,8 @@ bool leftBehind(QuasiStaticPRM& prm, QuasiStaticPRM::Vertex end) {
 SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
                            const PlannerSettings& settings, std::uint32_t seed,
                            const ConfigurationSpace& space, PlanningWorkers* workers,
-                           const StopCondition& stop, const SearchProgressCallback& progress) {
+                           const PassageSource& passages, const StopCondition& stop,
+                           const SearchProgressCallback& progress) {
   QuasiStaticPRM prm(si, seed);
   prm.setWorkers(workers);
   prm.setProblemDefinition(pdef);
@@ -70,11 +71,31 @@ SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemD
                 solved ? 0.0 : prm.closestInComponent(startV, goal)});
   };
 
+  const auto stateOf = [&](const Configuration& c) {
+    ob::State* s = si->allocState();
+    space.setState(c, s);
+    return s;
+  };
   constexpr int kRoundMilestones = 10;
   bool solved = prm.connected(startV, goalV);
   while (!solved && !stop()) {
     prm.grow(kRoundMilestones, stop, [&] { return prm.connected(startV, goalV); });
     solved = prm.connected(startV, goalV);
+    for (int k = 0; passages && k < settings.passages && !solved && !stop(); ++k) {
+      const std::vector<PassageRun> runs = passages.next();
+      std::vector<QuasiStaticPRM::Chain> chains;
+      for (const PassageRun& run : runs) {
+        QuasiStaticPRM::Chain& chain = chains.emplace_back();
+        for (const Configuration& c : run.states)
+          chain.states.push_back(stateOf(c));
+        chain.between = [&, &run = run](std::size_t i, double f) -> ob::State* {
+          const std::optional<Configuration> c = passages.between(run, i, f);
+          return c ? stateOf(*c) : nullptr;
+        };
+      }
+      prm.addChains(chains, [&] { return prm.connected(startV, goalV); });
+      solved = prm.connected(startV, goalV);
+    }
     if (!solved && settings.enhancement_nodes > 0) {
       prm.enhance(static_cast<unsigned>(settings.enhancement_nodes), stop,
                   [&] { return prm.connected(startV, goalV); });

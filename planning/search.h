@@ -7,9 +7,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "planning/configuration.h"
+#include "planning/passages/passage_run.h"
 
 namespace defvol {
 class ConfigurationSpace;
@@ -30,15 +32,25 @@ struct SearchResult {
 
 using StopCondition = std::function<bool()>;
 using SearchProgressCallback = std::function<void(const SearchProgress&)>;
+/// Passages' runs of free configurations in order, and the free configuration a fraction of the
+/// way between two consecutive ones of a run along its row (passages/passage_sampler.h).
+struct PassageSource {
+  std::function<std::vector<PassageRun>()> next;
+  std::function<std::optional<Configuration>(const PassageRun&, std::size_t, double)> between;
+  explicit operator bool() const { return static_cast<bool>(next); }
+};
 
-/// PRM in rounds: 10 sampled milestones, then settings.enhancement_nodes enhancement nodes,
-/// until start and goal are connected (asked after every accepted edge) or stop() is true.
+/// PRM in rounds: 10 sampled milestones, settings.passages passages added as chains, then
+/// settings.enhancement_nodes enhancement nodes, until start and goal are connected (asked
+/// after every accepted edge) or stop() is true.
 ///   workers  checks the edges on several threads (nullptr: on this one); same roadmap
+///   passages  the passages' source, or empty for none
 SearchResult searchRoadmap(const ompl::base::SpaceInformationPtr& si,
                            const ompl::base::ProblemDefinitionPtr& pdef,
                            const PlannerSettings& settings, std::uint32_t seed,
                            const ConfigurationSpace& space, PlanningWorkers* workers,
-                           const StopCondition& stop, const SearchProgressCallback& progress);
+                           const PassageSource& passages, const StopCondition& stop,
+                           const SearchProgressCallback& progress);
 
 /// One of OMPL's planners, run until it finds an exact solution or stop() is true.
 ///   length  the pipe's rest length [m] (the range is settings.range × length)

@@ -23,6 +23,7 @@ void readPlanner(const Field& field, PlannerSettings& p) {
                          "corridor_fraction",
                          "end_shape_fraction",
                          "corridors",
+                         "passages",
                          "face_b_corridor",
                          "narrow_laying",
                          "blend_probe",
@@ -76,6 +77,8 @@ void readPlanner(const Field& field, PlannerSettings& p) {
     p.blend_probe = f.get("blend_probe").boolean();
   if (f.has("conservative_advancement"))
     p.conservative_advancement = f.get("conservative_advancement").boolean();
+  if (f.has("passages"))
+    p.passages = static_cast<int>(f.get("passages").integer(0, 1000));
   if (f.has("corridors"))
     p.corridors = static_cast<int>(f.get("corridors").integer(0, 20));
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "output/path_file.h"
@@ -194,9 +195,12 @@ TEST_P(PlannerThreads, SameBytesForOneTwoAndFourThreads) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, PlannerThreads,
                          ::testing::Values(ThreadsCase{"small_post", 0},
-                                           ThreadsCase{"cable_frame", 3}),
+                                           ThreadsCase{"cable_frame", 3},
+                                           ThreadsCase{"bending/rod_coil", 0}),
                          [](const ::testing::TestParamInfo<ThreadsCase>& c) {
-                           return std::string(c.param.scenario);
+                           std::string name = c.param.scenario;
+                           std::replace(name.begin(), name.end(), '/', '_');
+                           return name;
                          });
 
 // Every OMPL planner plans through the same space, sampler, validity checker and continuation
@@ -237,6 +241,24 @@ TEST(Planner, SealedGoalEndsWithNoPathWithinTheTimeLimit) {
   // Stops at the limit, give or take one local plan.
   EXPECT_LT(r.report.seconds, settings.time_limit + 2.0);
   EXPECT_GT(r.report.nodes, 2u);
+}
+
+// A rod that must end on a coil's curved axis, where no straight rod fits (bending/rod_coil):
+// the goal's own track, its arc continued round the coil and out of the mouth, is a passage the
+// roadmap takes as one chain. Solved well within its limit, the path holding up when rechecked.
+TEST(Planner, FeedsARodIntoACoilAlongItsGoalsOwnArc) {
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/bending/rod_coil.yaml");
+  PlannerSettings settings = generous(sc.planner);
+  const PlanResult r = planScenario(sc, settings);
+  expectPathHoldsUp(sc, r);
+  const PassageCounts& p = r.report.stats.passages;
+  EXPECT_GT(p.end_tracks, 0);
+  EXPECT_GT(p.states_free, 0);
+  EXPECT_GT(p.runs, 0);
+  // Without passages the same roadmap does not get there in a few seconds.
+  settings.passages = 0;
+  settings.time_limit = 5.0;
+  EXPECT_EQ(planScenario(sc, settings).report.status, PlanStatus::kNoPath);
 }
 
 // A bent goal's centroid can lie outside the shape, in the wall its legs straddle (the U in

@@ -51,8 +51,8 @@ goal:                          # the same in the north room
 bounds:
   constraint:
     x: [-0.6, 1.51]
-    y: [-0.8, 0.8]
-    z: [-0.4, 0.4]
+    y: [-1.2, 1.2]              # wide enough for arcs up to a U: B is 2R = 0.95 across at a
+    z: [-1.2, 1.2]              # half turn, and bends of 140-220 degrees are the ones that pass
     theta: [-180, 180]
     phi: [-60, 60]
   position:

@@ -1,0 +1,501 @@
+#include "planning/passages/passage_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "body/centre_line.h"
+#include "core/units.h"
+#include "planning/passages/track_fit.h"
+
+namespace defvol {
+
+namespace {
+
+/// Face A's arc length runs from a quarter of the length before face B reaches the opening to a
+/// quarter after face A has left it: the pass's ends are clear of the opening on either side.
+/// An end track runs on as far past its end shape.
+constexpr double kOvershoot = 0.25;
+/// States per length of travel along a circle or a track: a sixteenth of the length apart.
+/// Rigid edges between them are checked by conservative advancement, so the spacing sets how
+/// closely the chain follows the circle (the chord of a step misses it by R δ²/8, under a
+/// millimetre for the suite's bends), not how finely it is checked.
+constexpr double kStatesPerLength = 16.0;
+/// States of a sideways pass through the opening.
+constexpr int kStatesAcross = 17;
+
+/// A unit vector square to the unit t, at a uniform angle about it.
+Eigen::Vector3d squareTo(const Eigen::Vector3d& t, ompl::RNG& rng) {
+  const Eigen::Vector3d u = t.unitOrthogonal();
+  const double angle = rng.uniformReal(-kPi, kPi);
+  return std::cos(angle) * u + std::sin(angle) * t.cross(u);
+}
+
+/// The middle of the stretch of the route around s that is about as narrow as s (within a
+/// quarter more room): a circle tangent to the route there passes a thick wall's tunnel
+/// symmetrically, where one tangent at the tunnel's mouth would barely reach the far side.
+double middleOfNarrowing(const Corridor& corridor, double s) {
+  const double limit = 1.25 * corridor.room(s);
+  const size_t last = corridor.points().size() - 1;
+  size_t lo = corridor.pointNear(s), hi = lo;
+  while (lo > 0 && corridor.room(corridor.arcAt(lo - 1)) <= limit)
+    --lo;
+  while (hi < last && corridor.room(corridor.arcAt(hi + 1)) <= limit)
+    ++hi;
+  return 0.5 * (corridor.arcAt(lo) + corridor.arcAt(hi));
+}
+
+/// The chord and the sagitta of an arc of length L and curvature κ.
+double chordOf(double kappa, double L) {
+  return kappa > 0.0 ? 2.0 * std::sin(0.5 * kappa * L) / kappa : L;
+}
+double sagittaOf(double kappa, double L) {
+  return kappa > 0.0 ? (1.0 - std::cos(0.5 * kappa * L)) / kappa : 0.0;
+}
+
+/// The curvatures in [0, kappa_max] (at most a half turn over L) whose arc's chord is at most
+/// `width` and whose sagitta is at most `height`, or nullopt when there are none: the chord
+/// shrinks and the sagitta grows with the curvature, so they are one interval.
+std::optional<std::pair<double, double>> fittingCurvatures(double L, double width, double height,
+                                                           double kappa_max) {
+  const double top = std::min(kappa_max, kPi / L);
+  // The least curvature whose chord fits, and the greatest whose sagitta does, by bisection.
+  const auto bisect = [&](auto fits_below) {
+    double lo = 0.0, hi = top;
+    for (int i = 0; i < 50; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (fits_below(mid) ? hi : lo) = mid;
+    }
+    return hi;
+  };
+  if (chordOf(top, L) > width || height < 0.0)
+    return std::nullopt;
+  const double lo =
+      chordOf(0.0, L) <= width ? 0.0 : bisect([&](double k) { return chordOf(k, L) <= width; });
+  const double hi = sagittaOf(top, L) <= height
+                        ? top
+                        : bisect([&](double k) { return sagittaOf(k, L) > height; });
+  if (lo > hi)
+    return std::nullopt;
+  return std::make_pair(lo, hi);
+}
+
+}  // namespace
+
+double curvatureLimit(const ShapeLimits& limits, double length, double half_depth) {
+  const double full_turn = 0.9 * 2.0 * kPi / length;
+  return std::min({limits.curvature, limits.strain / std::max(half_depth, 1e-9), full_turn});
+}
+
+PassageSampler::PassageSampler(const CorridorGuide& guide, PlanningContext& ctx,
+                               PassageCounts& counts, std::uint32_t seed)
+    : guide_(guide), ctx_(ctx), counts_(counts), length_(ctx.lattice().length()) {
+  rng_.setLocalSeed(seed);
+  const Positions& rest = ctx.lattice().rest();
+  extent_ = rest.colwise().maxCoeff().transpose() - rest.colwise().minCoeff().transpose();
+  queueEndTracks();
+}
+
+void PassageSampler::queueOpeningTracks(const Line& start, const Line& goal) {
+  // Through the narrowest point of the first route, the way the corridor search found best.
+  const Corridor& corridor = guide_.routes.front().corridor;
+  std::size_t narrowest = 0;
+  for (std::size_t i = 1; i < corridor.points().size(); ++i)
+    if (corridor.room(corridor.arcAt(i)) < corridor.room(corridor.arcAt(narrowest)))
+      narrowest = i;
+  const double s = middleOfNarrowing(corridor, corridor.arcAt(narrowest));
+  const Eigen::Vector3d p = corridor.at(s);
+  const Eigen::Vector3d t = corridor.tangent(s, 0.1 * length_);
+  // Fillets at half the sharpest bend the limits allow: the elastic shape laid on the track
+  // cuts its corners, and the fit to the track (track_fit.h) needs room to pull it back.
+  const double half_depth = 0.5 * std::max(extent_.y(), extent_.z());
+  const double radius = 2.0 / curvatureLimit(ctx_.problem().limits, length_, half_depth);
+  const double reach = (1.0 + kOvershoot) * length_;
+  for (const double a : {1.0, -1.0}) {
+    for (const double b : {1.0, -1.0}) {
+      const Line from{start.point, a * start.direction}, to{goal.point, b * goal.direction};
+      const std::optional<Track> track =
+          openingTrack(from, p, t, to, radius, reach, reach, length_);
+      if (!track)
+        continue;
+      const Track& kept = tracks_.emplace_back(*track);
+      const double last = kept.curve.length() - length_;
+      const int steps = static_cast<int>(std::ceil(last / length_ * kStatesPerLength));
+      rows_.push_back({&kept, {}, false, {}});
+      // From face A at the track's start: trackArcs gives a + (to − a) k / steps, k ≥ 1.
+      std::vector<double> arcs{0.0};
+      for (const double arc : trackArcs(kept, last, steps))
+        arcs.push_back(arc);
+      queued_.push_back({rows_.size() - 1, std::move(arcs), ctx_.problem().start.pose});
+    }
+  }
+}
+
+void PassageSampler::queueEndTracks() {
+  const Lattice& lattice = ctx_.lattice();
+  const double extension = (1.0 + kOvershoot) * length_;
+  const int steps = static_cast<int>(std::ceil((1.0 + kOvershoot) * kStatesPerLength));
+  std::vector<Line> lines;
+  for (const Configuration* end : {&ctx_.problem().goal, &ctx_.problem().start}) {
+    const Deformation& d = ctx_.deformation(end->constraint);
+    if (!d.valid())
+      return;
+    const Eigen::MatrixX3d local = centreLine(lattice, d.shape);
+    Eigen::MatrixX3d world(local.rows(), 3);
+    for (Eigen::Index i = 0; i < local.rows(); ++i)
+      world.row(i) = (end->pose * Eigen::Vector3d(local.row(i).transpose())).transpose();
+    const Eigen::Vector3d chord = world.row(world.rows() - 1) - world.row(0);
+    lines.push_back({world.colwise().mean().transpose(), chord.normalized()});
+    const Eigen::Vector3d axis_a = end->pose.linear().col(0);
+    const Eigen::Vector3d axis_b = end->pose.linear() * end->constraint.axis();
+    for (const Extension how : {Extension::kStraight, Extension::kCurved}) {
+      const Track& track = tracks_.emplace_back(endTrack(world, axis_a, axis_b, extension, how));
+      // Out through face A's side (the way it was fed in), then through face B's.
+      for (const double to : {track.a - extension, track.a + (1.0 + kOvershoot) * track.length}) {
+        rows_.push_back({&track, {}, false, {}});
+        queued_.push_back({rows_.size() - 1, trackArcs(track, to, steps), end->pose});
+      }
+    }
+  }
+  queueOpeningTracks(lines[1], lines[0]);
+}
+
+double PassageSampler::reachFrom(const Eigen::Vector3d& p, const Eigen::Vector3d& d) {
+  // Sphere tracing: each step as long as the point's clearance, so it never passes a wall;
+  // a tenth of a millimetre per metre of length counts as touching.
+  const double cap = length_;
+  const double touch = 1e-4 * length_;
+  double s = 0.0;
+  for (int i = 0; i < 64 && s < cap; ++i) {
+    const double room = ctx_.world().pointClearance(p + s * d, cap);
+    if (room < touch)
+      break;
+    s += room;
+  }
+  return std::min(s, cap);
+}
+
+PassageSampler::Opening PassageSampler::measureOpening(const Eigen::Vector3d& p,
+                                                       const Eigen::Vector3d& t) {
+  // The short axis is where the width through p is least: a sharp minimum for a slot (the
+  // width grows as 1/cos away from it), found on 36 directions over half a turn and refined by
+  // golden section to a hundredth of a degree; the long axis is square to it.
+  const Eigen::Vector3d u = t.unitOrthogonal(), w = t.cross(u);
+  const auto direction = [&](double a) {
+    return Eigen::Vector3d(std::cos(a) * u + std::sin(a) * w);
+  };
+  const auto width = [&](double a) {
+    const Eigen::Vector3d d = direction(a);
+    return reachFrom(p, d) + reachFrom(p, -d);
+  };
+  constexpr int kDirections = 36;
+  double best = 0.0, least = width(0.0);
+  for (int k = 1; k < kDirections; ++k) {
+    const double a = kPi * k / kDirections;
+    if (const double wa = width(a); wa < least) {
+      least = wa;
+      best = a;
+    }
+  }
+  constexpr double kGolden = 0.6180339887498949;
+  constexpr double kTolerance = 0.01 * kDegree;
+  double lo = best - kPi / kDirections, hi = best + kPi / kDirections;
+  while (hi - lo > kTolerance) {
+    const double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
+    if (width(a) < width(b))
+      hi = b;
+    else
+      lo = a;
+  }
+  const Eigen::Vector3d short_axis = direction(0.5 * (lo + hi));
+  Opening o;
+  o.long_axis = t.cross(short_axis).normalized();
+  const double up = reachFrom(p, short_axis), down = reachFrom(p, -short_axis);
+  const double right = reachFrom(p, o.long_axis), left = reachFrom(p, -o.long_axis);
+  o.width = right + left;
+  o.height = up + down;
+  o.centre = p + 0.5 * (right - left) * o.long_axis + 0.5 * (up - down) * short_axis;
+  return o;
+}
+
+PassageSampler::Pass PassageSampler::drawPass() {
+  // One number per statement, in a fixed order (sampling_draws.h): the same seed, the same
+  // passages under any compiler.
+  const auto n_routes = static_cast<int>(guide_.routes.size());
+  const int r = n_routes == 1 ? 0 : rng_.uniformInt(0, n_routes - 1);
+  const CorridorGuide::Route& route = guide_.routes[static_cast<size_t>(r)];
+  const double v = rng_.uniform01();
+  const double u = rng_.uniform01();
+  const double s = middleOfNarrowing(route.corridor, route.corridor.narrowArc(u, v));
+  const Eigen::Vector3d p = route.corridor.at(s);
+  const Eigen::Vector3d t = route.corridor.tangent(s, 0.1 * length_);
+  const Eigen::Vector3d* across = route.acrossAt(s);
+
+  const double wide = std::max(extent_.y(), extent_.z());
+  const double thin = std::min(extent_.y(), extent_.z());
+  const bool flat = wide >= 2.0 * thin;
+  Pass pass;
+  pass.round = rng_.uniform01() < (flat ? 0.5 : 0.8);
+  // A flat section bends about its width; a compact one either way.
+  const int wide_axis = extent_.y() >= extent_.z() ? 1 : 2;
+  const int other = rng_.uniform01() < 0.5 ? 1 : 2;
+  ArcTrack& track = pass.track;
+  track.normal_axis = flat ? wide_axis : other;
+  const double half_depth = 0.5 * (track.normal_axis == 2 ? extent_.y() : extent_.z());
+  const double kappa_max = curvatureLimit(ctx_.problem().limits, length_, half_depth);
+  const double kappa_draw = rng_.uniform01();
+  track.kappa = kappa_draw * kappa_max;
+  const double sign = rng_.uniform01() < 0.5 ? 1.0 : -1.0;
+  const Eigen::Vector3d random_square = squareTo(t, rng_);
+  if (pass.round) {
+    // Round the circle through p along the route; a flat section's width along the opening.
+    track.p = p;
+    track.t = t;
+    track.n = sign * (flat && across ? *across : random_square);
+    pass.from = -(1.0 + kOvershoot) * length_;
+    pass.to = kOvershoot * length_;
+    return pass;
+  }
+  // Sideways: the arc in the opening's plane, its chord along the opening's long axis and its
+  // sagitta centred on p, moved along the route through it.
+  // The opening measured from p: the arc's chord along its long axis, its sagitta along the
+  // short one, centred in it, and the curvature drawn among those whose arc fits both (a plate
+  // bent just enough for its chord to pass, not so much that its sagitta does not).
+  const Opening opening = measureOpening(p, t);
+  track.n = sign * t;
+  track.t = opening.long_axis;
+  const Eigen::Vector3d inward = track.n.cross(track.t);
+  const double depth = 2.0 * half_depth + 2.0 * ctx_.problem().clearance;
+  if (const auto fits =
+          fittingCurvatures(length_, opening.width - depth, opening.height - depth, kappa_max))
+    track.kappa = fits->first + kappa_draw * (fits->second - fits->first);
+  const double sagitta =
+      track.kappa > 0.0 ? (1.0 - std::cos(0.5 * track.kappa * length_)) / track.kappa : 0.0;
+  // The sagitta's middle at the opening's centre, whichever way the arc bulges.
+  track.p = opening.centre - 0.5 * sagitta * inward;
+  const double through =
+      0.75 * (track.normal_axis == 2 ? extent_.z() : extent_.y()) + 0.1 * length_;
+  pass.from = -through;
+  pass.to = through;
+  return pass;
+}
+
+Configuration PassageSampler::laid(const Row& row, double param,
+                                   const Eigen::Isometry3d& previous) const {
+  if (row.track)
+    return followTrack(*row.track, previous, {param}, 0.5 * ctx_.lattice().spacing()[0]).front();
+  if (row.unbend) {
+    ArcTrack middle = row.middle;
+    middle.kappa = param;
+    return onArc(middle, -0.5 * length_, length_);
+  }
+  // One constraint for every state of a pass, so that their edges are rigid motions (the
+  // poses' round-off differs from state to state; the constraint must not).
+  const Pass& pass = row.pass;
+  Configuration cfg;
+  if (pass.round) {
+    cfg = onArc(pass.track, param, length_);
+  } else {
+    cfg = onArc(pass.track, -0.5 * length_, length_);
+    cfg.pose.translation() += param * pass.track.n;
+  }
+  cfg.constraint = arcConstraint(pass.track.kappa, length_, pass.track.normal_axis);
+  return cfg;
+}
+
+bool PassageSampler::makeFree(Configuration& cfg, const Track* track, double arc,
+                              const Configuration* near, bool fit_anyway) {
+  const Bounds& bounds = ctx_.problem().bounds;
+  const auto placed = [&](const Configuration& c) {
+    return ctx_.problem().anchored() || bounds.contains(Eigen::Vector3d(c.pose.translation()));
+  };
+  if (!bounds.contains(cfg.constraint) || !placed(cfg))
+    return false;
+  const Deformation& d = ctx_.deformation(cfg.constraint);
+  const bool laid_free = d.valid() && ctx_.collisionFree(d.shape, cfg.pose);
+  const auto keepLaid = [&] {
+    if (laid_free)
+      ctx_.markNode(cfg.constraint);
+    return laid_free;
+  };
+  if ((laid_free && !fit_anyway) || !track || !d.valid())
+    return keepLaid();
+  ++counts_.fitted;
+  const auto free = [&](const TrackFit& fit) {
+    return placed(fit.configuration) &&
+           ctx_.collisionFree(fit.deformation.shape, fit.configuration.pose);
+  };
+  // From the laying, or where the laying's fit is not free from the state before (a small
+  // motion away).
+  std::optional<TrackFit> fit = fitToCurve(ctx_, track->curve, arc, cfg, d, free);
+  if (!fit && near) {
+    const Deformation& near_shape = ctx_.deformation(near->constraint);
+    fit = fitToCurve(ctx_, track->curve, arc, {near->constraint, cfg.pose}, near_shape, free);
+  }
+  if (!fit || !free(*fit))
+    return keepLaid();
+  ++counts_.fitted_free;
+  cfg = fit->configuration;
+  ctx_.remember(cfg.constraint, std::move(fit->deformation));
+  ctx_.markNode(cfg.constraint);
+  return true;
+}
+
+std::vector<PassageRun> PassageSampler::freeRuns(std::size_t row, const std::vector<double>& params,
+                                                 const Eigen::Isometry3d& first_previous) {
+  std::vector<PassageRun> runs;
+  PassageRun run;
+  run.row = row;
+  const auto close = [&] {
+    if (run.states.size() >= 2)
+      runs.push_back(std::move(run));
+    run = PassageRun{};
+    run.row = row;
+  };
+  const Track* track = rows_[row].track;
+  std::vector<Configuration> laying;
+  Eigen::Isometry3d previous = first_previous;
+  for (const double param : params)
+    previous = laying.emplace_back(laid(rows_[row], param, previous)).pose;
+  // Where a track's laying is not free, the states around are fitted too, free or not: a fitted
+  // state next to one merely laid is another family of shapes, and the motion between them
+  // leaves the track.
+  std::size_t fit_from = laying.size(), fit_to = 0;
+  for (std::size_t k = 0; track && k < laying.size(); ++k) {
+    const Configuration& c = laying[k];
+    if (!ctx_.problem().bounds.contains(c.constraint))
+      continue;
+    const Deformation& d = ctx_.deformation(c.constraint);
+    if (d.valid() && !ctx_.collisionFree(d.shape, c.pose)) {
+      fit_from = std::min(fit_from, k == 0 ? 0 : k - 1);
+      fit_to = std::max(fit_to, k + 1);
+    }
+  }
+  for (std::size_t k = 0; k < laying.size(); ++k) {
+    Configuration cfg = laying[k];
+    const double param = params[k];
+    ++counts_.states;
+    const Configuration* near = run.states.empty() ? nullptr : &run.states.back();
+    if (!makeFree(cfg, track, param, near, k >= fit_from && k <= fit_to)) {
+      close();
+      continue;
+    }
+    ++counts_.states_free;
+    run.states.push_back(cfg);
+    run.params.push_back(param);
+  }
+  close();
+  counts_.runs += static_cast<long>(runs.size());
+  return runs;
+}
+
+std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>& runs) {
+  std::vector<PassageRun> out;
+  const Bounds& bounds = ctx_.problem().bounds;
+  for (const PassageRun& run : runs) {
+    for (const Configuration* end : {&run.states.front(), &run.states.back()}) {
+      for (const Configuration* shape : {&ctx_.problem().start, &ctx_.problem().goal}) {
+        const Deformation& d = ctx_.deformation(shape->constraint);
+        const Eigen::Isometry3d b_frame = Eigen::Translation3d(end->constraint.centre()) *
+                                          Eigen::Isometry3d(end->constraint.rotation());
+        const Eigen::Isometry3d b_shape = Eigen::Translation3d(shape->constraint.centre()) *
+                                          Eigen::Isometry3d(shape->constraint.rotation());
+        for (const Eigen::Isometry3d& pose :
+             {end->pose, Eigen::Isometry3d(end->pose * b_frame * b_shape.inverse())}) {
+          ++counts_.states;
+          if (!d.valid() || !bounds.contains(Eigen::Vector3d(pose.translation())) ||
+              !ctx_.collisionFree(d.shape, pose))
+            continue;
+          ++counts_.states_free;
+          ++counts_.relaxed;
+          PassageRun pair;
+          pair.row = PassageRun::kNoRow;
+          pair.states = {*end, {shape->constraint, pose}};
+          pair.params = {0.0, 1.0};
+          out.push_back(std::move(pair));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::optional<Configuration> PassageSampler::between(const PassageRun& run, std::size_t k,
+                                                     double f) {
+  if (run.row == PassageRun::kNoRow)
+    return std::nullopt;
+  const double param = run.params[k] + f * (run.params[k + 1] - run.params[k]);
+  const Row& row = rows_[run.row];
+  Configuration cfg = laid(row, param, run.states[k].pose);
+  ++counts_.states;
+  ++counts_.between;
+  if (!makeFree(cfg, row.track, param, &run.states[k], false))
+    return std::nullopt;
+  ++counts_.states_free;
+  return cfg;
+}
+
+std::vector<PassageRun> PassageSampler::next() {
+  if (!queued_.empty()) {
+    // The end tracks all at once: there are few, and they are the likeliest passages.
+    std::vector<PassageRun> runs;
+    for (const Queued& q : queued_) {
+      ++counts_.proposed;
+      ++counts_.end_tracks;
+      for (PassageRun& run : freeRuns(q.row, q.arcs, q.pose))
+        runs.push_back(std::move(run));
+    }
+    queued_.clear();
+    for (PassageRun& relaxed : relaxEnds(runs))
+      runs.push_back(std::move(relaxed));
+    return runs;
+  }
+  ++counts_.proposed;
+  const Pass pass = drawPass();
+  const PipeConstraint c = arcConstraint(pass.track.kappa, length_, pass.track.normal_axis);
+  if (!ctx_.problem().bounds.contains(c) || !ctx_.deformation(c).valid())
+    return {};
+  ++counts_.arcs_valid;
+  rows_.push_back({nullptr, pass, false, {}});
+  const int steps =
+      pass.round ? static_cast<int>(std::ceil((pass.to - pass.from) / length_ * kStatesPerLength))
+                 : kStatesAcross - 1;
+  std::vector<double> params;
+  for (int k = 0; k <= steps; ++k)
+    params.push_back(pass.from + (pass.to - pass.from) * k / steps);
+  std::vector<PassageRun> runs = freeRuns(rows_.size() - 1, params, Eigen::Isometry3d::Identity());
+  const std::size_t passed = runs.size();
+  for (std::size_t i = 0; i < passed; ++i)
+    for (PassageRun& unbent : unbendEnds(pass, runs[i]))
+      runs.push_back(std::move(unbent));
+  for (PassageRun& relaxed : relaxEnds(runs))
+    runs.push_back(std::move(relaxed));
+  return runs;
+}
+
+std::vector<PassageRun> PassageSampler::unbendEnds(const Pass& pass, const PassageRun& run) {
+  constexpr int kUnbendSteps = 8;
+  std::vector<PassageRun> runs;
+  if (pass.track.kappa == 0.0)
+    return runs;
+  for (const double param : {run.params.front(), run.params.back()}) {
+    Row row{nullptr, {}, true, pass.track};
+    if (pass.round) {
+      row.middle.p = pass.track.at(param + 0.5 * length_);
+      row.middle.t = pass.track.tangent(param + 0.5 * length_);
+    } else {
+      row.middle.p = pass.track.p + param * pass.track.n;
+    }
+    rows_.push_back(row);
+    // From the run's own state (the same constraint, the same pose to round-off), so that the
+    // roadmap joins the two at once, down to straight.
+    std::vector<double> kappas;
+    for (int k = 0; k <= kUnbendSteps; ++k)
+      kappas.push_back(pass.track.kappa * (kUnbendSteps - k) / kUnbendSteps);
+    for (PassageRun& r : freeRuns(rows_.size() - 1, kappas, Eigen::Isometry3d::Identity())) {
+      runs.push_back(std::move(r));
+    }
+  }
+  return runs;
+}
+
+}  // namespace defvol
