@@ -81,7 +81,10 @@ SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemD
   while (!solved && !stop()) {
     prm.grow(kRoundMilestones, stop, [&] { return prm.connected(startV, goalV); });
     solved = prm.connected(startV, goalV);
-    for (int k = 0; passages && k < settings.passages && !solved && !stop(); ++k) {
+    // Passages where the query is stuck: once sampling has had its chance (kMinMilestones), so
+    // that the scenes a nearly rigid object passes pay nothing for them.
+    const bool stuck = prm.milestoneCount() >= kMinMilestones;
+    for (int k = 0; passages && stuck && k < settings.passages && !solved && !stop(); ++k) {
       const std::vector<PassageRun> runs = passages.next();
       std::vector<QuasiStaticPRM::Chain> chains;
       for (const PassageRun& run : runs) {

@@ -40,7 +40,8 @@ struct PassageSource {
   explicit operator bool() const { return static_cast<bool>(next); }
 };
 
-/// PRM in rounds: 10 sampled milestones, settings.passages passages added as chains, then
+/// PRM in rounds: 10 sampled milestones, settings.passages passages added as chains (once the
+/// roadmap holds 100 milestones without a path), then
 /// settings.enhancement_nodes enhancement nodes, until start and goal are connected (asked
 /// after every accepted edge) or stop() is true.
 ///   workers  checks the edges on several threads (nullptr: on this one); same roadmap
