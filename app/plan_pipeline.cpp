@@ -79,10 +79,11 @@ void printSummary(const Scenario& sc, const PlannerSettings& settings, const Pla
                corridorWhy(st.corridor.outcome), st.corridor.cells, st.corridor.seconds);
   if (st.passages.proposed > 0)
     fmt::print(
-        "  passages {} proposed ({} along the ends' tracks, {} rigid arcs valid); {} of {} states "
+        "  passages {} proposed ({} along tracks, {} rigid arcs valid); {} of {} states "
         "free ({} of {} fitted to their track), in {} chains\n",
-        st.passages.proposed, st.passages.end_tracks, st.passages.arcs_valid, st.passages.states_free,
-        st.passages.states, st.passages.fitted_free, st.passages.fitted, st.passages.runs);
+        st.passages.proposed, st.passages.end_tracks, st.passages.arcs_valid,
+        st.passages.states_free, st.passages.states, st.passages.fitted_free, st.passages.fitted,
+        st.passages.runs);
   fmt::print("  edges    {} tried, {} valid; rejected:", st.edges.tried, st.edges.valid);
   for (int k = 1; k < kFaultCount; ++k) {
     if (st.edges.rejected[k])

@@ -38,8 +38,9 @@ struct SamplingCounts {
 
 /// The passages proposed (passages/passage_sampler.h).
 struct PassageCounts {
-  long proposed = 0;     ///< rows of states proposed
-  long end_tracks = 0;   ///< of those, along an end shape's track (the rest rigid arc passes)
+  long proposed = 0;  ///< rows of states proposed
+  long end_tracks =
+      0;  ///< of those, along a track (an end shape's or the opening's; the rest rigid arcs)
   long arcs_valid = 0;   ///< rigid passes whose bent shape is a valid equilibrium in the bounds
   long states = 0;       ///< placements along them
   long states_free = 0;  ///< of those, clear of the obstacles (as laid or fitted)

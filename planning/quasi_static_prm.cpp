@@ -194,7 +194,12 @@ void QuasiStaticPRM::addChains(std::vector<Chain>& chains, const std::function<b
           edges.emplace_back(n, v);
       if (!starts)
         addEdge(previous, v);
-      chained.push_back(v);
+      // Only a chain's ends become neighbours of later milestones: its states lie a small
+      // motion apart, so a milestone near a chain would spend all its K attempts on one chain,
+      // and the ends reach it anyway (joggle_wall: 2 388 milestones and 10.6 s with every
+      // chain state a neighbour, against 1 465 and 7.5 s without passages).
+      if (starts || ends)
+        chained.push_back(v);
       previous = v;
     }
   }

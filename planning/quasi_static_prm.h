@@ -76,7 +76,7 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   /// them (halves, then quarters) whose motions are; a chain breaks where neither is. Each
   /// chain's first and last milestone is then connected like a sampled one (its candidates
   /// found before the chain's own milestones are neighbours, so they reach beyond the chain),
-  /// until enough() is true.
+  /// until enough() is true; only the chains' ends become neighbours of later milestones.
   void addChains(std::vector<Chain>& chains, const std::function<bool()>& enough);
   bool connected(Vertex a, Vertex b) { return sameComponent(a, b); }
   /// How many milestones are in a's component.

@@ -20,6 +20,8 @@ constexpr double kOvershoot = 0.25;
 /// closely the chain follows the circle (the chord of a step misses it by R δ²/8, under a
 /// millimetre for the suite's bends), not how finely it is checked.
 constexpr double kStatesPerLength = 16.0;
+/// Fits in a row that were not free after which a track's states are taken as laid.
+constexpr int kFitsInVain = 3;
 /// States of a sideways pass through the opening.
 constexpr int kStatesAcross = 17;
 
@@ -125,7 +127,7 @@ void PassageSampler::queueOpeningTracks(const Line& start, const Line& goal) {
       std::vector<double> arcs{0.0};
       for (const double arc : trackArcs(kept, last, steps))
         arcs.push_back(arc);
-      queued_.push_back({rows_.size() - 1, std::move(arcs), ctx_.problem().start.pose});
+      queued_.push_back({rows_.size() - 1, std::move(arcs), ctx_.problem().start.pose, 1});
     }
   }
 }
@@ -152,11 +154,16 @@ void PassageSampler::queueEndTracks() {
       // Out through face A's side (the way it was fed in), then through face B's.
       for (const double to : {track.a - extension, track.a + (1.0 + kOvershoot) * track.length}) {
         rows_.push_back({&track, {}, false, {}});
-        queued_.push_back({rows_.size() - 1, trackArcs(track, to, steps), end->pose});
+        // Into the goal the way it is fed (face A's side) first, then the way through the
+        // opening, then out of the start, and last out through face B's side.
+        const int rank = to < track.a ? (end == &ctx_.problem().goal ? 0 : 2) : 3;
+        queued_.push_back({rows_.size() - 1, trackArcs(track, to, steps), end->pose, rank});
       }
     }
   }
   queueOpeningTracks(lines[1], lines[0]);
+  std::stable_sort(queued_.begin(), queued_.end(),
+                   [](const Queued& a, const Queued& b) { return a.rank < b.rank; });
 }
 
 double PassageSampler::reachFrom(const Eigen::Vector3d& p, const Eigen::Vector3d& d) {
@@ -370,12 +377,23 @@ std::vector<PassageRun> PassageSampler::freeRuns(std::size_t row, const std::vec
       fit_to = std::max(fit_to, k + 1);
     }
   }
+  int fits_in_vain = 0;
   for (std::size_t k = 0; k < laying.size(); ++k) {
     Configuration cfg = laying[k];
     const double param = params[k];
     ++counts_.states;
     const Configuration* near = run.states.empty() ? nullptr : &run.states.back();
-    if (!makeFree(cfg, track, param, near, k >= fit_from && k <= fit_to)) {
+    // A fit costs tens of minimizations: after kFitsInVain fits in a row none of which was free,
+    // the track is taken as it is laid (on the suite's scenes a track through a wall fitted
+    // a hundred states for four free ones and slowed joggle_wall by a third).
+    const long fitted = counts_.fitted, fitted_free = counts_.fitted_free;
+    const Track* fit_to_track = fits_in_vain < kFitsInVain ? track : nullptr;
+    const bool free = makeFree(cfg, fit_to_track, param, near, k >= fit_from && k <= fit_to);
+    if (counts_.fitted_free > fitted_free)
+      fits_in_vain = 0;
+    else if (counts_.fitted > fitted)
+      ++fits_in_vain;
+    if (!free) {
       close();
       continue;
     }
@@ -436,15 +454,13 @@ std::optional<Configuration> PassageSampler::between(const PassageRun& run, std:
 
 std::vector<PassageRun> PassageSampler::next() {
   if (!queued_.empty()) {
-    // The end tracks all at once: there are few, and they are the likeliest passages.
-    std::vector<PassageRun> runs;
-    for (const Queued& q : queued_) {
-      ++counts_.proposed;
-      ++counts_.end_tracks;
-      for (PassageRun& run : freeRuns(q.row, q.arcs, q.pose))
-        runs.push_back(std::move(run));
-    }
-    queued_.clear();
+    // The tracks first, one a call, likeliest first (queueEndTracks' order): a roadmap that
+    // finds its path meanwhile has paid for no more of them.
+    const Queued q = std::move(queued_.front());
+    queued_.erase(queued_.begin());
+    ++counts_.proposed;
+    ++counts_.end_tracks;
+    std::vector<PassageRun> runs = freeRuns(q.row, q.arcs, q.pose);
     for (PassageRun& relaxed : relaxEnds(runs))
       runs.push_back(std::move(relaxed));
     return runs;

@@ -42,7 +42,7 @@ class PassageSampler {
   PassageSampler(const CorridorGuide& guide, PlanningContext& ctx, PassageCounts& counts,
                  std::uint32_t seed);
 
-  /// The next passages (the first call: every end track; then one rigid pass): their free
+  /// The next passage (a track while any is left, likeliest first; then a rigid pass): its free
   /// states in order, split where a state is not free; none when no state is free. Every
   /// state's constraint is marked as a node's.
   std::vector<PassageRun> next();
@@ -120,6 +120,7 @@ class PassageSampler {
     std::size_t row;
     std::vector<double> arcs;
     Eigen::Isometry3d pose;
+    int rank = 0;  ///< the order they are given in, lowest first
   };
   std::vector<Queued> queued_;
 };
