@@ -69,7 +69,10 @@ MotionCheck ContinuationMotionValidator::check(const ob::State* s1, const ob::St
     const Configuration reached = interpolate(a, b, plan.reached);
     if (last_valid->first && plan.reached > 0.0) {
       space_.setState(reached, last_valid->first);
-      ctx_.remember(reached.constraint, plan.last);
+      // A rigid motion reaches its own node's shape, which may be a remembered one another
+      // thread is reading (a passage's fitted state): it is not written again.
+      if (!ctx_.known(reached.constraint))
+        ctx_.remember(reached.constraint, plan.last);
       out.records.push_back(
           {{ka, space_.key(last_valid->first)},
            {b, plan.steps, si_->distance(s1, last_valid->first), plan.max_energy}});

@@ -62,7 +62,7 @@ class PassageSampler {
   };
   /// What a row of states follows: an end shape's track (param: face A's arc length), a rigid
   /// pass of one shape (param: the pass's), or an arc unbent about its middle, which stays put
-  /// with its tangent (param: the curvature; unbend.p and .t the middle and its tangent).
+  /// with its tangent (param: the curvature; middle.p and .t the middle and its tangent).
   struct Row {
     const Track* track = nullptr;
     Pass pass;
