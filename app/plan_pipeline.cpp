@@ -81,7 +81,7 @@ void printSummary(const Scenario& sc, const PlannerSettings& settings, const Pla
     fmt::print(
         "  passages {} proposed ({} along tracks, {} rigid arcs valid); {} of {} states "
         "free ({} of {} fitted to their track), in {} chains\n",
-        st.passages.proposed, st.passages.end_tracks, st.passages.arcs_valid,
+        st.passages.proposed, st.passages.tracks, st.passages.arcs_valid,
         st.passages.states_free, st.passages.states, st.passages.fitted_free, st.passages.fitted,
         st.passages.runs);
   fmt::print("  edges    {} tried, {} valid; rejected:", st.edges.tried, st.edges.valid);

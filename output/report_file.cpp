@@ -75,7 +75,7 @@ nlohmann::json roadmapJson(const PlanReport& r) {
           {"placements_free", st.sampling.placements_free},
           {"passages",
            {{"proposed", st.passages.proposed},
-            {"end_tracks", st.passages.end_tracks},
+            {"tracks", st.passages.tracks},
             {"arcs_valid", st.passages.arcs_valid},
             {"states", st.passages.states},
             {"states_free", st.passages.states_free},

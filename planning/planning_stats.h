@@ -39,7 +39,7 @@ struct SamplingCounts {
 /// The passages proposed (passages/passage_sampler.h).
 struct PassageCounts {
   long proposed = 0;  ///< rows of states proposed
-  long end_tracks =
+  long tracks =
       0;  ///< of those, along a track (an end shape's or the opening's; the rest rigid arcs)
   long arcs_valid = 0;   ///< rigid passes whose bent shape is a valid equilibrium in the bounds
   long states = 0;       ///< placements along them

@@ -252,7 +252,7 @@ TEST(Planner, FeedsARodIntoACoilAlongItsGoalsOwnArc) {
   const PlanResult r = planScenario(sc, settings);
   expectPathHoldsUp(sc, r);
   const PassageCounts& p = r.report.stats.passages;
-  EXPECT_GT(p.end_tracks, 0);
+  EXPECT_GT(p.tracks, 0);
   EXPECT_GT(p.states_free, 0);
   EXPECT_GT(p.runs, 0);
   // Without passages the same roadmap does not get there in a few seconds.

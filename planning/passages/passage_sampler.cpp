@@ -1,6 +1,7 @@
 #include "planning/passages/passage_sampler.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "body/centre_line.h"
@@ -407,18 +408,23 @@ std::vector<PassageRun> PassageSampler::freeRuns(std::size_t row, const std::vec
 }
 
 std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>& runs) {
+  // Face B's frame in face A's, from a constraint.
+  const auto faceB = [](const PipeConstraint& c) {
+    return Eigen::Isometry3d(Eigen::Translation3d(c.centre()) * Eigen::Isometry3d(c.rotation()));
+  };
   std::vector<PassageRun> out;
   const Bounds& bounds = ctx_.problem().bounds;
+  const std::array<const Configuration*, 2> shapes{&ctx_.problem().start, &ctx_.problem().goal};
+  std::array<Eigen::Isometry3d, 2> b_shape_inverse;
+  for (std::size_t i = 0; i < 2; ++i)
+    b_shape_inverse[i] = faceB(shapes[i]->constraint).inverse();
   for (const PassageRun& run : runs) {
     for (const Configuration* end : {&run.states.front(), &run.states.back()}) {
-      for (const Configuration* shape : {&ctx_.problem().start, &ctx_.problem().goal}) {
-        const Deformation& d = ctx_.deformation(shape->constraint);
-        const Eigen::Isometry3d b_frame = Eigen::Translation3d(end->constraint.centre()) *
-                                          Eigen::Isometry3d(end->constraint.rotation());
-        const Eigen::Isometry3d b_shape = Eigen::Translation3d(shape->constraint.centre()) *
-                                          Eigen::Isometry3d(shape->constraint.rotation());
+      const Eigen::Isometry3d b_end = end->pose * faceB(end->constraint);
+      for (std::size_t i = 0; i < 2; ++i) {
+        const Deformation& d = ctx_.deformation(shapes[i]->constraint);
         for (const Eigen::Isometry3d& pose :
-             {end->pose, Eigen::Isometry3d(end->pose * b_frame * b_shape.inverse())}) {
+             {end->pose, Eigen::Isometry3d(b_end * b_shape_inverse[i])}) {
           ++counts_.states;
           if (!d.valid() || !bounds.contains(Eigen::Vector3d(pose.translation())) ||
               !ctx_.collisionFree(d.shape, pose))
@@ -427,7 +433,7 @@ std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>&
           ++counts_.relaxed;
           PassageRun pair;
           pair.row = PassageRun::kNoRow;
-          pair.states = {*end, {shape->constraint, pose}};
+          pair.states = {*end, {shapes[i]->constraint, pose}};
           pair.params = {0.0, 1.0};
           out.push_back(std::move(pair));
         }
@@ -459,7 +465,7 @@ std::vector<PassageRun> PassageSampler::next() {
     const Queued q = std::move(queued_.front());
     queued_.erase(queued_.begin());
     ++counts_.proposed;
-    ++counts_.end_tracks;
+    ++counts_.tracks;
     std::vector<PassageRun> runs = freeRuns(q.row, q.arcs, q.pose);
     for (PassageRun& relaxed : relaxEnds(runs))
       runs.push_back(std::move(relaxed));
