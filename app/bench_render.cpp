@@ -47,8 +47,8 @@ std::vector<Positions> animatedShapes(const Scenario& sc, const Lattice& lattice
   ShapeSolver solver(lattice, SolverSettings{});
   Positions X = hermiteGuess(lattice, sc.problem.start.constraint);
   for (int i = 0; i < shapes; ++i) {
-    const Configuration c =
-        interpolate(sc.problem.start, sc.problem.goal, double(i) / (shapes - 1));
+    const Configuration c = interpolate(sc.problem.start, sc.problem.goal, double(i) / (shapes - 1),
+                                        sc.problem.bounds.circularTheta());
     const SolveResult r = solver.solve(c.constraint.fixedMasses(lattice), X);
     if (r.converged())
       X = r.positions;

@@ -55,7 +55,10 @@ std::vector<Positions> resamplePath(const Lattice& lattice, const DensePath& pat
       ++st.exact;
       continue;
     }
-    const Configuration c = interpolate(path.configurations[seg], path.configurations[seg + 1], t);
+    // Consecutive dense states are one small step apart: θ between them is the short way round
+    // (the way the planner's steps crossed ±180° on a circular θ, and the only way otherwise).
+    const Configuration c =
+        interpolate(path.configurations[seg], path.configurations[seg + 1], t, true);
     const size_t near = t < 0.5 ? seg : seg + 1;
     // The nearer state's shape in face A's frame (its own pose), as the warm start.
     const Eigen::Isometry3d inv = path.configurations[near].pose.inverse();

@@ -43,12 +43,24 @@ Status PlannerSettings::validate() const {
   return Ok{};
 }
 
+bool Bounds::circularTheta() const {
+  return constraint_max[3] - constraint_min[3] >= 2.0 * M_PI * (1.0 - 1e-12);
+}
+
 bool Bounds::contains(const PipeConstraint& c) const {
   const double v[5] = {c.x, c.y, c.z, c.theta, c.phi};
-  for (int d = 0; d < 5; ++d)
+  const bool circular = circularTheta();
+  for (int d = 0; d < 5; ++d) {
+    if (d == 3 && circular)
+      continue;
     if (!(v[d] >= constraint_min[d] - 1e-12 && v[d] <= constraint_max[d] + 1e-12))
       return false;
+  }
   return true;
+}
+
+double thetaChange(double from, double to, bool circular) {
+  return circular ? std::remainder(to - from, 2.0 * M_PI) : to - from;
 }
 
 bool Bounds::contains(const Eigen::Vector3d& p) const {
@@ -78,11 +90,16 @@ bool nearlySame(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
          (a.linear() - b.linear()).norm() <= 1e-9;
 }
 
-Configuration interpolate(const Configuration& a, const Configuration& b, double t) {
+Configuration interpolate(const Configuration& a, const Configuration& b, double t,
+                          bool circular_theta) {
   Configuration c;
   const PipeConstraint &p = a.constraint, &q = b.constraint;
   c.constraint = {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.z + t * (q.z - p.z),
-                  p.theta + t * (q.theta - p.theta), p.phi + t * (q.phi - p.phi)};
+                  p.theta + t * thetaChange(p.theta, q.theta, circular_theta),
+                  p.phi + t * (q.phi - p.phi)};
+  // At the end exactly the end's own θ (on a circle the sum differs from it by 2π).
+  if (t == 1.0 && circular_theta)
+    c.constraint.theta = q.theta;
   if (t == 0.0) {
     c.pose = a.pose;
   } else if (t == 1.0) {

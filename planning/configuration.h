@@ -23,9 +23,18 @@ struct Bounds {
   Eigen::Vector3d position_min = Eigen::Vector3d::Zero();  ///< of face A's origin (free objects)
   Eigen::Vector3d position_max = Eigen::Vector3d::Zero();
 
+  /// θ's range is a whole turn: θ is then an angle on a circle, not a coordinate. Motions turn
+  /// it the short way round, through ±180° where that is shorter, and any θ is inside (B's axis
+  /// at 184° is the one at −176°). Under a narrower range θ stays a coordinate, so that a motion
+  /// between two states inside it stays inside it.
+  bool circularTheta() const;
   bool contains(const PipeConstraint& c) const;
   bool contains(const Eigen::Vector3d& position) const;
 };
+
+/// The change of θ from `from` to `to` [rad]: to − from, or on a circle (Bounds::circularTheta)
+/// the remainder of it in [−π, π], the short way round.
+double thetaChange(double from, double to, bool circular);
 
 /// The search over configurations (planner_algorithms.h).
 enum class PlannerAlgorithm { kPRM, kLazyPRM, kRRTConnect, kKPIECE, kBiEST, kBITstar };
@@ -140,8 +149,11 @@ double stepBound(const std::array<double, 3>& spacing, double resolution);
 bool nearlySame(const PipeConstraint& a, const PipeConstraint& b);
 bool nearlySame(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
 
-/// The configuration a fraction t of the way from a to b: the constraint linearly, the pose's
-/// translation linearly and its rotation along the shortest arc (slerp).
-Configuration interpolate(const Configuration& a, const Configuration& b, double t);
+/// The configuration a fraction t of the way from a to b: the constraint linearly (θ by
+/// thetaChange: the short way round when circular_theta, as the planner's motions take it under
+/// a whole turn's bounds), the pose's translation linearly and its rotation along the shortest
+/// arc (slerp).
+Configuration interpolate(const Configuration& a, const Configuration& b, double t,
+                          bool circular_theta = false);
 
 }  // namespace defvol

@@ -73,6 +73,50 @@ class ConfigurationSampler : public ob::StateSampler {
   bool anchored_;
 };
 
+/// B's axis angles (θ, φ): a box, or, where θ's range is a whole turn (Bounds::circularTheta),
+/// a cylinder, θ measured and interpolated the short way round (thetaChange). An interpolated θ
+/// is kept inside the range (θ and θ ± 2π are one axis); the shapes along a motion take it
+/// from interpolate() the same way.
+class AxisAngleSpace : public ob::RealVectorStateSpace {
+ public:
+  explicit AxisAngleSpace(bool circular) : ob::RealVectorStateSpace(2), circular_(circular) {}
+
+  double distance(const ob::State* a, const ob::State* b) const override {
+    if (!circular_)
+      return ob::RealVectorStateSpace::distance(a, b);
+    const double* p = a->as<R>()->values;
+    const double* q = b->as<R>()->values;
+    return std::hypot(thetaChange(p[0], q[0], true), q[1] - p[1]);
+  }
+  void interpolate(const ob::State* from, const ob::State* to, double t,
+                   ob::State* state) const override {
+    if (!circular_) {
+      ob::RealVectorStateSpace::interpolate(from, to, t, state);
+      return;
+    }
+    const double* p = from->as<R>()->values;
+    const double* q = to->as<R>()->values;
+    double* out = state->as<R>()->values;
+    double theta = p[0] + t * thetaChange(p[0], q[0], true);
+    const double low = getBounds().low[0];
+    if (theta < low)
+      theta += 2.0 * M_PI;
+    else if (theta >= low + 2.0 * M_PI)
+      theta -= 2.0 * M_PI;
+    out[0] = theta;
+    out[1] = p[1] + t * (q[1] - p[1]);
+  }
+  bool satisfiesBounds(const ob::State* state) const override {
+    if (!circular_)
+      return ob::RealVectorStateSpace::satisfiesBounds(state);
+    const double phi = state->as<R>()->values[1];
+    return phi >= getBounds().low[1] && phi <= getBounds().high[1];
+  }
+
+ private:
+  bool circular_;
+};
+
 /// For planners that grid a projection of the space (KPIECE): where face A is for a free object,
 /// where face B is for an anchored one, in cells of a fifth of the pipe's length.
 class EndProjection : public ob::ProjectionEvaluator {
@@ -116,7 +160,7 @@ ConfigurationSpace::ConfigurationSpace(const Lattice& lattice, const Bounds& bou
     compound->addSubspace(se3, 1.0);
   }
   auto xyz = std::make_shared<ob::RealVectorStateSpace>(3);
-  auto angles = std::make_shared<ob::RealVectorStateSpace>(2);
+  auto angles = std::make_shared<AxisAngleSpace>(bounds.circularTheta());
   ob::RealVectorBounds bx(3), ba(2);
   for (int d = 0; d < 3; ++d) {
     bx.setLow(d, bounds.constraint_min[d]);

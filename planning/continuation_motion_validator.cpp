@@ -66,7 +66,8 @@ MotionCheck ContinuationMotionValidator::check(const ob::State* s1, const ob::St
   if (last_valid) {
     // OMPL wants the last valid state along the motion; it becomes a node (random bounce), so
     // its shape is remembered and its motion recorded like any accepted one.
-    const Configuration reached = interpolate(a, b, plan.reached);
+    const Configuration reached =
+        interpolate(a, b, plan.reached, ctx_.problem().bounds.circularTheta());
     if (last_valid->first && plan.reached > 0.0) {
       space_.setState(reached, last_valid->first);
       // A rigid motion reaches its own node's shape, which may be a remembered one another

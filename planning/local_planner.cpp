@@ -11,11 +11,12 @@ namespace {
 
 /// A rough bound of the mass motion from a to b [m], to size the first step: translation, plus
 /// rotation times the pipe's length, plus B's motion, plus B's turn times half the length.
-double motionEstimate(const Lattice& lattice, const Configuration& a, const Configuration& b) {
+double motionEstimate(const Lattice& lattice, const Configuration& a, const Configuration& b,
+                      bool circular_theta) {
   const double L = lattice.length();
   const double rotation = Eigen::AngleAxisd(a.pose.linear().transpose() * b.pose.linear()).angle();
   const PipeConstraint &p = a.constraint, &q = b.constraint;
-  const double turn = std::hypot(q.theta - p.theta, q.phi - p.phi);
+  const double turn = std::hypot(thetaChange(p.theta, q.theta, circular_theta), q.phi - p.phi);
   return (b.pose.translation() - a.pose.translation()).norm() + L * rotation +
          std::hypot(q.x - p.x, q.y - p.y, q.z - p.z) + 0.5 * L * turn;
 }
@@ -39,6 +40,7 @@ class Continuation {
         a_(a),
         b_(b),
         rigid_(sameConstraint(a.constraint, b.constraint)),
+        circular_(ctx.problem().bounds.circularTheta()),
         last_(shape_a) {}
 
   const Deformation& last() const { return last_; }
@@ -48,14 +50,14 @@ class Continuation {
   Deformation trial(double t_next) const {
     if (rigid_)
       return last_;  // a rigid motion keeps the shape
-    const PipeConstraint c = interpolate(a_, b_, t_next).constraint;
+    const PipeConstraint c = interpolate(a_, b_, t_next, circular_).constraint;
     if (!ctx_.settings().warm_start)
       return ctx_.solve(c, hermiteGuess(ctx_.lattice(), c));
     Positions predicted;
     if (has_previous_) {
       predicted = last_.shape + (last_.shape - previous_) * ((t_next - t_) / (t_ - t_previous_));
     } else {
-      const PipeConstraint now = interpolate(a_, b_, t_).constraint;
+      const PipeConstraint now = interpolate(a_, b_, t_, circular_).constraint;
       predicted = last_.shape + hermiteGuess(ctx_.lattice(), c) - hermiteGuess(ctx_.lattice(), now);
     }
     Deformation d = ctx_.solve(c, predicted);
@@ -76,6 +78,7 @@ class Continuation {
   PlanningContext& ctx_;
   Configuration a_, b_;
   bool rigid_;
+  bool circular_;
   Deformation last_;
   double t_ = 0.0;
   Positions previous_;
@@ -101,7 +104,8 @@ bool blendCollides(PlanningContext& ctx, const Configuration& a, const Positions
   // Coarse to fine, so that a collision near the middle, the likeliest place, is met first.
   for (const double t : {0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875}) {
     const Positions blend = (1.0 - t) * shape_a + t * shape_b;
-    if (!ctx.collisionFree(blend, interpolate(a, b, t).pose, 0.0))
+    if (!ctx.collisionFree(blend, interpolate(a, b, t, ctx.problem().bounds.circularTheta()).pose,
+                           0.0))
       return true;
   }
   return false;
@@ -139,7 +143,8 @@ LocalPlan planRigidly(PlanningContext& ctx, const Configuration& a, const Deform
   double reach = 1.0;
   const auto clearanceAt = [&](double t) {
     const double cap = margin + reach * bound;
-    const double d = ctx.clearance(shape.shape, interpolate(a, b, t).pose, cap);
+    const double d = ctx.clearance(
+        shape.shape, interpolate(a, b, t, ctx.problem().bounds.circularTheta()).pose, cap);
     reach = std::clamp(d >= cap ? 2.0 * reach : 2.0 * (d - margin) / bound, 1.0, kMaxReach);
     return d;
   };
@@ -185,7 +190,7 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
   if (sameConstraint(a.constraint, b.constraint) && ctx.settings().conservative_advancement)
     return planRigidly(ctx, a, shape_a, b, shape_b);
   const double bound = ctx.stepBound();
-  const double estimate = motionEstimate(ctx.lattice(), a, b);
+  const double estimate = motionEstimate(ctx.lattice(), a, b, ctx.problem().bounds.circularTheta());
   const double first = std::min(1.0, bound / std::max(estimate, 1e-12));
   const double smallest = first * 1e-3;
   Continuation path(ctx, a, b, shape_a);
@@ -201,7 +206,7 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
     if (ctx.stopRequested())
       return done(Fault::kStopped);
     const double t_next = std::min(1.0, path.t() + dt);
-    const Configuration next = interpolate(a, b, t_next);
+    const Configuration next = interpolate(a, b, t_next, ctx.problem().bounds.circularTheta());
     Deformation d = path.trial(t_next);
     const double moved = maxMassMotion(path.last().shape, at.pose, d.shape, next.pose);
     if (moved > bound) {
@@ -235,7 +240,8 @@ std::vector<PathState> replayLocally(PlanningContext& ctx, const Configuration& 
   Continuation path(ctx, a, b, shape_a);
   for (double t : steps) {
     path.accept(t, path.trial(t));
-    states.push_back({interpolate(a, b, t), path.last().energy, path.last().shape});
+    states.push_back({interpolate(a, b, t, ctx.problem().bounds.circularTheta()),
+                      path.last().energy, path.last().shape});
   }
   return states;
 }

@@ -18,6 +18,7 @@
 #include "planning/continuation_motion_validator.h"
 #include "planning/corridor/corridor_guide.h"
 #include "planning/deformation_sampler.h"
+#include "planning/passages/passage_sampler.h"
 #include "planning/path_check.h"
 #include "planning/path_measures.h"
 #include "planning/path_replay.h"
@@ -25,7 +26,6 @@
 #include "planning/phase_deadline.h"
 #include "planning/planning_workers.h"
 #include "planning/search.h"
-#include "planning/passages/passage_sampler.h"
 #include "solve/configuration_check.h"
 
 namespace defvol {
@@ -110,8 +110,8 @@ struct OmplProblem {
   MotionRecords records;  ///< the accepted motions, which the path is recomputed from
   std::shared_ptr<ContinuationMotionValidator> validator;
   std::optional<CorridorGuide> guide;
-  CorridorStats corridor;               ///< what the search for the guide did
-  SamplingCounts sampling;              ///< the sampler's draws
+  CorridorStats corridor;                  ///< what the search for the guide did
+  SamplingCounts sampling;                 ///< the sampler's draws
   PassageCounts passage_counts;            ///< the passages' draws
   std::optional<PassageSampler> passages;  ///< free objects with a corridor, passages on
   ob::ProblemDefinitionPtr pdef;
@@ -152,8 +152,8 @@ std::vector<ob::State*> search(OmplProblem& ompl, const Lattice& lattice,
   }
   SearchResult found =
       settings.algorithm == PlannerAlgorithm::kPRM
-          ? searchRoadmap(ompl.si, ompl.pdef, settings, seed, ompl.space, workers, passages, stopped,
-                          progress)
+          ? searchRoadmap(ompl.si, ompl.pdef, settings, seed, ompl.space, workers, passages,
+                          stopped, progress)
           : searchOmpl(ompl.si, ompl.pdef, settings, seed, lattice.length(), stopped, progress);
   report.nodes = found.nodes;
   report.edges = found.edges;

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests: fast, run under the sanitizers too (ctest -L unit).
 add_executable(defvol_unit_tests
   test_bad_input.cpp
+  test_circular_theta.cpp
   test_collision_world.cpp
   test_cylinder_distance.cpp
   test_energy.cpp

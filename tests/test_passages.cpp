@@ -173,9 +173,10 @@ TEST(EndTrack, ACurvedExtensionStaysOnTheEndShapesCircle) {
 }
 
 // Laid on an S-shaped track with its ends' tangents, the pipe's elastic shape cuts the track's
-// bends; the fitted constraint brings its centre line closer to the track, with face A where
-// it was laid. (An S of two 0.45 m fillets has no elastic shape on it with face A clamped on
-// the track: the fit gains a tenth, measured 0.0616 to 0.0558 m; 5 % is the bar.)
+// bends; the fitted constraint and face A's offset and tilt across the pipe bring its centre line
+// closer to the track, face A at the laying's arc length and roll. (An S of two 0.45 m fillets
+// has no elastic shape on it: with face A held the fit gained a tenth, 0.0616 to 0.0558 m; with
+// it moved across, 0.0553; 5 % is the bar.)
 TEST(TrackFit, BringsTheCentreLineCloserToTheTrackThanTheLaying) {
   Fixture f;
   PlanningContext ctx(f.lattice, f.problem, f.world, f.settings);
@@ -187,23 +188,28 @@ TEST(TrackFit, BringsTheCentreLineCloserToTheTrackThanTheLaying) {
   const Configuration laid = followTrack(*track, Eigen::Isometry3d::Identity(), {sigma}, 0.025)[0];
   const Deformation& d = ctx.deformation(laid.constraint);
   ASSERT_TRUE(d.valid());
-  const auto rms = [&](const Positions& X) {
+  const auto rms = [&](const Positions& X, const Eigen::Isometry3d& pose) {
     const Eigen::MatrixX3d c = centreLine(f.lattice, X);
     double sum = 0.0;
     for (Eigen::Index i = 0; i < c.rows(); ++i)
-      sum += (laid.pose * Vector3d(c.row(i).transpose()) -
+      sum += (pose * Vector3d(c.row(i).transpose()) -
               track->curve.at(sigma + i * f.lattice.spacing()[0]))
                  .squaredNorm();
     return std::sqrt(sum / static_cast<double>(c.rows()));
   };
-  const double before = rms(d.shape);
+  const double before = rms(d.shape, laid.pose);
   const std::optional<TrackFit> fit = fitToCurve(
       ctx, track->curve, sigma, laid, d, [](const TrackFit&) { return true; }, 8);
   ASSERT_TRUE(fit);
   EXPECT_TRUE(fit->deformation.valid());
-  EXPECT_NEAR(fit->rms, rms(fit->deformation.shape), 1e-12);
+  const Eigen::Isometry3d& pose = fit->configuration.pose;
+  EXPECT_NEAR(fit->rms, rms(fit->deformation.shape, pose), 1e-12);
   EXPECT_LT(fit->rms, 0.95 * before) << "laid " << before;
-  EXPECT_TRUE(fit->configuration.pose.isApprox(laid.pose));
+  // Not slid along the pipe, not rolled about it: face A's z axis keeps no component along the
+  // laying's y (the tilts are about y, then z).
+  const Vector3d moved = pose.translation() - laid.pose.translation();
+  EXPECT_NEAR(moved.dot(laid.pose.linear().col(0)), 0.0, 1e-12);
+  EXPECT_NEAR((laid.pose.linear().transpose() * pose.linear()).col(2).y(), 0.0, 1e-12);
 }
 
 }  // namespace

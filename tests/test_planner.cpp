@@ -261,6 +261,19 @@ TEST(Planner, FeedsARodIntoACoilAlongItsGoalsOwnArc) {
   EXPECT_EQ(planScenario(sc, settings).report.status, PlanStatus::kNoPath);
 }
 
+// A hose round a U-bend in a duct (bending/hose_u_bend): the goal's own track, drawn straight
+// out of the first mouth, is the passage. Its fits turn B's axis through ±180° as the U opens
+// (θ on a circle: −176° to 180° is 4°) and move face A across the duct to centre the hose in
+// it; with either missing the chain broke at one state and no path was found in 120 s.
+TEST(Planner, DrawsAHoseRoundAUBendAlongItsGoalsOwnTrack) {
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/bending/hose_u_bend.yaml");
+  const PlanResult r = planScenario(sc, generous(sc.planner));
+  expectPathHoldsUp(sc, r);
+  const PassageCounts& p = r.report.stats.passages;
+  EXPECT_GT(p.fitted_free, 0);
+  EXPECT_GT(p.runs, 0);
+}
+
 // A bent goal's centroid can lie outside the shape, in the wall its legs straddle (the U in
 // hose_u_bend's duct has it in the septum): the corridor then runs to the mid-point of its
 // centre line instead, and is found.
@@ -444,15 +457,15 @@ TEST(Planner, RigidMotionsByConservativeAdvancementAreClearAllTheWay) {
     const double bound = ctx.stepBound();
     double t_before = 0.0;
     for (const double t : plan.steps) {
-      EXPECT_LE(maxMassMotion(shape.shape, interpolate(a, b, t_before).pose, shape.shape,
-                              interpolate(a, b, t).pose),
+      EXPECT_LE(maxMassMotion(shape.shape, interpolate(a, b, t_before, false).pose, shape.shape,
+                              interpolate(a, b, t, false).pose),
                 bound * (1.0 + 1e-9));
       t_before = t;
     }
     const double dt =
         0.1 * bound / std::max(1e-12, maxMassMotion(shape.shape, a.pose, shape.shape, b.pose));
     for (double t = 0.0; t <= plan.reached; t += dt)
-      ASSERT_TRUE(ctx.collisionFree(shape.shape, interpolate(a, b, t).pose)) << "t = " << t;
+      ASSERT_TRUE(ctx.collisionFree(shape.shape, interpolate(a, b, t, false).pose)) << "t = " << t;
   }
   EXPECT_GT(valid, 5);
   EXPECT_GT(collided, 5);

@@ -19,7 +19,7 @@ std::optional<Eigen::Isometry3d> bridgePlacement(
   c1.constraint = c2.constraint = constraint;
   c1.pose = p1;
   c2.pose = p2;
-  const Eigen::Isometry3d mid = interpolate(c1, c2, 0.5).pose;
+  const Eigen::Isometry3d mid = interpolate(c1, c2, 0.5, false).pose;
   if (!ctx.problem().bounds.contains(Eigen::Vector3d(mid.translation())))
     return std::nullopt;
   return mid;
