@@ -82,6 +82,7 @@ nlohmann::json roadmapJson(const PlanReport& r) {
             {"fitted", st.passages.fitted},
             {"fitted_free", st.passages.fitted_free},
             {"between", st.passages.between},
+            {"crept", st.passages.crept},
             {"relaxed", st.passages.relaxed},
             {"chains", st.passages.runs}}},
           {"minimizations", st.work.minimizations},

@@ -59,6 +59,14 @@ bool Bounds::contains(const PipeConstraint& c) const {
   return true;
 }
 
+PipeConstraint Bounds::clamp(const PipeConstraint& c) const {
+  double v[5] = {c.x, c.y, c.z, c.theta, c.phi};
+  for (int d = 0; d < 5; ++d)
+    if (d != 3 || !circularTheta())
+      v[d] = std::clamp(v[d], constraint_min[d], constraint_max[d]);
+  return {v[0], v[1], v[2], v[3], v[4]};
+}
+
 double thetaChange(double from, double to, bool circular) {
   return circular ? std::remainder(to - from, 2.0 * M_PI) : to - from;
 }

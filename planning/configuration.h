@@ -30,6 +30,8 @@ struct Bounds {
   bool circularTheta() const;
   bool contains(const PipeConstraint& c) const;
   bool contains(const Eigen::Vector3d& position) const;
+  /// The nearest constraint inside (θ as it is on a circle).
+  PipeConstraint clamp(const PipeConstraint& c) const;
 };
 
 /// The change of θ from `from` to `to` [rad]: to − from, or on a circle (Bounds::circularTheta)

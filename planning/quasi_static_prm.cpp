@@ -186,20 +186,32 @@ void QuasiStaticPRM::addChains(std::vector<Chain>& chains, const std::function<b
     }
     Vertex previous = 0;
     for (std::size_t k = 0; k < states.size(); ++k) {
-      const Vertex v = newVertex(states[k]);
       const bool starts = k == 0 || !joined[k - 1];
       const bool ends = k + 1 == states.size() || !joined[k];
-      if (starts || ends)
-        for (Vertex n : connectionStrategy_(v))
-          edges.emplace_back(n, v);
+      // A chain that starts where an earlier one ends (a passage's end and the end shape
+      // relaxed from it) shares its milestone: the chains' ends are no neighbours of each
+      // other's within one call (they join the nearest-neighbour structure after it).
+      const auto same = std::find_if(chained.begin(), chained.end(), [&](Vertex u) {
+        return (starts || ends) && si_->equalStates(stateProperty_[u], states[k]);
+      });
+      Vertex v;
+      if (same != chained.end()) {
+        si_->freeState(states[k]);
+        v = *same;
+      } else {
+        v = newVertex(states[k]);
+        if (starts || ends)
+          for (Vertex n : connectionStrategy_(v))
+            edges.emplace_back(n, v);
+        // Only a chain's ends become neighbours of later milestones: its states lie a small
+        // motion apart, so a milestone near a chain would spend all its K attempts on one
+        // chain, and the ends reach it anyway (joggle_wall: 2 388 milestones and 10.6 s with
+        // every chain state a neighbour, against 1 465 and 7.5 s without passages).
+        if (starts || ends)
+          chained.push_back(v);
+      }
       if (!starts)
         addEdge(previous, v);
-      // Only a chain's ends become neighbours of later milestones: its states lie a small
-      // motion apart, so a milestone near a chain would spend all its K attempts on one chain,
-      // and the ends reach it anyway (joggle_wall: 2 388 milestones and 10.6 s with every
-      // chain state a neighbour, against 1 465 and 7.5 s without passages).
-      if (starts || ends)
-        chained.push_back(v);
       previous = v;
     }
   }

@@ -84,5 +84,16 @@ TEST(CircularTheta, TheStateSpaceMeasuresAndInterpolatesTheShortWay) {
   }
 }
 
+TEST(CircularTheta, ClampingIntoTheBoundsLeavesACircularThetaAsItIs) {
+  const PipeConstraint c{2.0, -1.3, 0.2, 190 * kDegree, 1.2};
+  const PipeConstraint on_circle = boundsWithTheta(-180, 180).clamp(c);
+  EXPECT_EQ(on_circle.x, 1.5);
+  EXPECT_EQ(on_circle.y, -1.0);
+  EXPECT_EQ(on_circle.z, 0.2);
+  EXPECT_EQ(on_circle.theta, c.theta);
+  EXPECT_EQ(on_circle.phi, 1.0);
+  EXPECT_NEAR(boundsWithTheta(-120, 120).clamp(c).theta, 120 * kDegree, 1e-12);
+}
+
 }  // namespace
 }  // namespace defvol

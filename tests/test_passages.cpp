@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "body/centre_line.h"
@@ -149,6 +150,28 @@ TEST(OpeningTrack, RunsAlongTheLinesAndThroughTheOpening) {
   EXPECT_NEAR(c.points().back().x(), 1.0, 1e-12);
   // Travelled the other way through the window, the corners would run backwards: none.
   EXPECT_FALSE(openingTrack(south, p, -t, north, 0.3, 1.0, 1.0, 1.5));
+}
+
+// A window's axis a millimetre off the start's line (a corridor's point is never exactly on
+// it) makes no corner a millimetre long: the track still turns on fillets of the radius asked
+// for, not square (pole_rooms' tracks did, and every pipe laid on them was folded).
+TEST(OpeningTrack, AnAxisNearlyMeetingALineSharesItsCorner) {
+  const Line south{{0, -0.45, 0.4}, {1, 0, 0}}, north{{0, 0.45, 0.4}, {1, 0, 0}};
+  const double radius = 0.3;
+  for (const double off : {0.0, 0.001, 0.01}) {
+    const std::optional<Track> track =
+        openingTrack(south, {off, 0, 0.4}, {0, 1, 0}, north, radius, 1.0, 1.0, 1.5);
+    ASSERT_TRUE(track);
+    const std::vector<Vector3d>& q = track->curve.points();
+    double sharpest = 0.0;  // the turn between neighbouring pieces over their mean length
+    for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+      const Vector3d a = q[i] - q[i - 1], b = q[i + 1] - q[i];
+      const double turn = std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+      sharpest = std::max(sharpest, turn / (0.5 * (a.norm() + b.norm())));
+    }
+    // A polyline on a circle turns by its chord's angle: 1/r to a percent at these pieces.
+    EXPECT_LT(sharpest, 1.01 / radius) << "axis " << off << " m off the line";
+  }
 }
 
 // An end shape bent on a circle (a rod on a coil's axis) has its track go on round the same

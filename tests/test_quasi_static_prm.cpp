@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "planning/quasi_static_prm.h"
 
@@ -129,6 +130,25 @@ TEST(QuasiStaticPRM, ExtendingTheStartsComponentLeadsItOutOfAPocket) {
     at_once += rounds == 1;
   }
   EXPECT_GE(at_once, 8);
+}
+
+// A chain that starts where one of the same call ends (a passage's end and the end shape
+// relaxed from it) shares that milestone: the chains' ends are no neighbours of each other
+// within the call, so two milestones of one state left the chains in two components.
+TEST(QuasiStaticPRM, AChainStartingWhereAnotherEndsSharesItsMilestone) {
+  const ob::SpaceInformationPtr si = pocketSpace(5);
+  QuasiStaticPRM prm(si, 5);
+  ob::State* start = point(si, 0.6, 0.2);
+  ob::State* goal = point(si, 0.6, 0.9);
+  setQuery(prm, si, start, goal);
+  std::vector<QuasiStaticPRM::Chain> chains(2);
+  chains[0].states = {point(si, 0.6, 0.2), point(si, 0.6, 0.3)};
+  chains[1].states = {point(si, 0.6, 0.3), point(si, 0.6, 0.4)};
+  prm.addChains(chains, [] { return false; });
+  EXPECT_EQ(prm.milestoneCount(), 3u);
+  EXPECT_EQ(prm.components(), 1u);
+  si->freeState(start);
+  si->freeState(goal);
 }
 
 }  // namespace

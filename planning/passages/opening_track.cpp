@@ -66,11 +66,19 @@ std::optional<Track> openingTrack(const Line& from, const Eigen::Vector3d& p,
   const Eigen::Vector3d q2 = to.point + u2 * to.direction;
   std::vector<Eigen::Vector3d> corners{q1 - before * from.direction, q1, p + v1 * t, p + v2 * t, q2,
                                        q2 + after * to.direction};
-  // Lines that meet the axis share their corner with it.
+  // Lines that meet the axis share their corner with it; so do lines that nearly meet it (a
+  // corridor's axis a millimetre off the start's line made a corner a millimetre long, and
+  // the fillets on either side of so short a piece have no room: the track turned square).
+  const double merge = 0.05 * pipe_length;
   std::vector<Eigen::Vector3d> distinct{corners.front()};
-  for (std::size_t i = 1; i < corners.size(); ++i)
-    if ((corners[i] - distinct.back()).norm() > 1e-6)
+  for (std::size_t i = 1; i < corners.size(); ++i) {
+    if ((corners[i] - distinct.back()).norm() > merge)
       distinct.push_back(corners[i]);
+    else if (i + 1 == corners.size())
+      distinct.back() = corners[i];
+    else if (distinct.size() > 1)
+      distinct.back() = 0.5 * (distinct.back() + corners[i]);
+  }
   if (distinct.size() < 2)
     return std::nullopt;
   return Track{Corridor(filleted(distinct, radius, 0.02 * pipe_length)), 0.0, pipe_length};

@@ -182,6 +182,47 @@ double PassageSampler::reachFrom(const Eigen::Vector3d& p, const Eigen::Vector3d
   return std::min(s, cap);
 }
 
+Eigen::Vector3d PassageSampler::roomiestNormal(const ArcTrack& arc) {
+  // Walked along the circle from p either way, each step as long as the clearance beyond the
+  // pipe's half-section (so no wall is stepped over): the plane whose shorter walk goes
+  // farthest, up to the length, and of those the one that kept farthest from the obstacles, of
+  // 36 normals over a turn (the sign sets the side the circle's centre is on). Clearance at
+  // points alone would not do: a circle that leaves a closed building through its roof has its
+  // points far from any wall.
+  constexpr int kNormals = 36;
+  const double touch =
+      0.5 * std::max(extent_.y(), extent_.z()) + ctx_.problem().clearance + 1e-3 * length_;
+  const auto walk = [&](const ArcTrack& c, double side, double& least) {
+    double s = 0.0;
+    for (int i = 0; i < 256 && s < length_; ++i) {
+      const double room = ctx_.world().pointClearance(c.at(side * s), length_);
+      least = std::min(least, room);
+      if (room < touch)
+        break;
+      s += std::max(room - touch, 5e-3 * length_);
+    }
+    return std::min(s, length_);
+  };
+  const Eigen::Vector3d u = arc.t.unitOrthogonal(), w = arc.t.cross(u);
+  Eigen::Vector3d best = arc.n;
+  double farthest = -1.0, clearest = -1.0;
+  for (int k = 0; k < kNormals; ++k) {
+    const double a = 2.0 * kPi * k / kNormals;
+    ArcTrack candidate = arc;
+    candidate.n = std::cos(a) * u + std::sin(a) * w;
+    double least = length_;
+    // To a hundredth of the length: a shorter walk by round-off is not a worse plane.
+    const double reach = std::round(
+        100.0 * std::min(walk(candidate, 1.0, least), walk(candidate, -1.0, least)) / length_);
+    if (reach > farthest || (reach == farthest && least > clearest)) {
+      farthest = reach;
+      clearest = least;
+      best = candidate.n;
+    }
+  }
+  return best;
+}
+
 PassageSampler::Opening PassageSampler::measureOpening(const Eigen::Vector3d& p,
                                                        const Eigen::Vector3d& t) {
   // The short axis is where the width through p is least: a sharp minimum for a slot (the
@@ -254,11 +295,15 @@ PassageSampler::Pass PassageSampler::drawPass() {
   track.kappa = kappa_draw * kappa_max;
   const double sign = rng_.uniform01() < 0.5 ? 1.0 : -1.0;
   const Eigen::Vector3d random_square = squareTo(t, rng_);
+  const bool in_roomiest_plane = rng_.uniform01() < 0.5;
   if (pass.round) {
-    // Round the circle through p along the route; a flat section's width along the opening.
+    // Round the circle through p along the route; a flat section's width along the opening; a
+    // compact one's, half the time, in the plane where its circle has most room either side.
     track.p = p;
     track.t = t;
     track.n = sign * (flat && across ? *across : random_square);
+    if (!flat && in_roomiest_plane && track.kappa > 0.0)
+      track.n = roomiestNormal(track);
     pass.from = -(1.0 + kOvershoot) * length_;
     pass.to = kOvershoot * length_;
     return pass;
@@ -316,10 +361,19 @@ bool PassageSampler::makeFree(Configuration& cfg, const Track* track, double arc
   const auto placed = [&](const Configuration& c) {
     return ctx_.problem().anchored() || bounds.contains(Eigen::Vector3d(c.pose.translation()));
   };
-  if (!bounds.contains(cfg.constraint) || !placed(cfg))
+  if (!placed(cfg))
     return false;
+  // A track laid past the constraint's bounds (a long S puts face B further aside than the
+  // bounds allow) is fitted from the nearest constraint inside them, and kept only as fitted.
+  const bool inside = bounds.contains(cfg.constraint);
+  if (!inside && !track)
+    return false;
+  if (!inside) {
+    cfg.constraint = bounds.clamp(cfg.constraint);
+    fit_anyway = true;
+  }
   const Deformation& d = ctx_.deformation(cfg.constraint);
-  const bool laid_free = d.valid() && ctx_.collisionFree(d.shape, cfg.pose);
+  const bool laid_free = inside && d.valid() && ctx_.collisionFree(d.shape, cfg.pose);
   const auto keepLaid = [&] {
     if (laid_free)
       ctx_.markNode(cfg.constraint);
@@ -332,9 +386,18 @@ bool PassageSampler::makeFree(Configuration& cfg, const Track* track, double arc
     return placed(fit.configuration) &&
            ctx_.collisionFree(fit.deformation.shape, fit.configuration.pose);
   };
-  // From the laying, or where the laying's fit is not free from the state before (a small
-  // motion away).
-  std::optional<TrackFit> fit = fitToCurve(ctx_, track->curve, arc, cfg, d, free);
+  // From the laying, its equilibrium continued from the state before where there is one (an S
+  // pressed between its faces has mirror equilibria, bowed up or down, and a shape solved
+  // afresh may take the other: the motion between neighbours then snaps); or where the
+  // laying's fit is not free, from the state before (a small motion away).
+  Deformation continued;
+  const Deformation* from = &d;
+  if (near) {
+    continued = ctx_.solve(cfg.constraint, ctx_.deformation(near->constraint).shape);
+    if (continued.valid())
+      from = &continued;
+  }
+  std::optional<TrackFit> fit = fitToCurve(ctx_, track->curve, arc, cfg, *from, free);
   if (!fit && near) {
     const Deformation& near_shape = ctx_.deformation(near->constraint);
     fit = fitToCurve(ctx_, track->curve, arc, {near->constraint, cfg.pose}, near_shape, free);
@@ -345,6 +408,24 @@ bool PassageSampler::makeFree(Configuration& cfg, const Track* track, double arc
   cfg = fit->configuration;
   ctx_.remember(cfg.constraint, std::move(fit->deformation));
   ctx_.markNode(cfg.constraint);
+  return true;
+}
+
+bool PassageSampler::creep(std::size_t row, PassageRun& run, double to) {
+  constexpr int kCreepSteps = 4;
+  const double from = run.params.back();
+  for (int j = 1; j <= kCreepSteps; ++j) {
+    const double param = from + (to - from) * j / kCreepSteps;
+    Configuration cfg = laid(rows_[row], param, run.states.back().pose);
+    ++counts_.states;
+    ++counts_.crept;
+    const Configuration near = run.states.back();
+    if (!makeFree(cfg, rows_[row].track, param, &near, true))
+      return false;
+    ++counts_.states_free;
+    run.states.push_back(cfg);
+    run.params.push_back(param);
+  }
   return true;
 }
 
@@ -395,7 +476,11 @@ std::vector<PassageRun> PassageSampler::freeRuns(std::size_t row, const std::vec
     else if (counts_.fitted > fitted)
       ++fits_in_vain;
     if (!free) {
-      close();
+      // A fit that lost its way between neighbours (another family of shapes, or none free)
+      // is followed again in quarter steps from the last free state, each fitted from the one
+      // before: the run goes on where the shape changes fast.
+      if (!(track && fits_in_vain < kFitsInVain && !run.states.empty() && creep(row, run, param)))
+        close();
       continue;
     }
     ++counts_.states_free;
@@ -405,6 +490,32 @@ std::vector<PassageRun> PassageSampler::freeRuns(std::size_t row, const std::vec
   close();
   counts_.runs += static_cast<long>(runs.size());
   return runs;
+}
+
+PassageSampler::Middle PassageSampler::middleOf(const Configuration& c) {
+  const Eigen::MatrixX3d line = centreLine(ctx_.lattice(), ctx_.deformation(c.constraint).shape);
+  const Eigen::Index m = line.rows() / 2;
+  Middle out;
+  out.point = c.pose * Eigen::Vector3d(line.row(m).transpose());
+  out.tangent = c.pose.linear() * Eigen::Vector3d(line.row(m + 1) - line.row(m - 1)).normalized();
+  return out;
+}
+
+Eigen::Isometry3d PassageSampler::centredOn(const Configuration& shape, const Middle& at,
+                                            const Eigen::Isometry3d& near) {
+  // The shape's middle on `at`'s point along its tangent, turned as little as it can be from
+  // `near`; then slid along the tangent to the middle of the free stretch there.
+  Configuration c{shape.constraint, Eigen::Isometry3d::Identity()};
+  const Middle own = middleOf(c);
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond::FromTwoVectors(near.linear() * own.tangent, at.tangent)
+          .toRotationMatrix() *
+      near.linear();
+  const double shift = 0.5 * (reachFrom(at.point, at.tangent) - reachFrom(at.point, -at.tangent));
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = R;
+  pose.translation() = at.point + shift * at.tangent - R * own.point;
+  return pose;
 }
 
 std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>& runs) {
@@ -421,10 +532,15 @@ std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>&
   for (const PassageRun& run : runs) {
     for (const Configuration* end : {&run.states.front(), &run.states.back()}) {
       const Eigen::Isometry3d b_end = end->pose * faceB(end->constraint);
+      const Middle middle = middleOf(*end);
       for (std::size_t i = 0; i < 2; ++i) {
         const Deformation& d = ctx_.deformation(shapes[i]->constraint);
+        // Face A where the run's end has it, face B, or the middle on its middle slid to where
+        // the way is free both sides (a bent pole whose tail is at a wall straightens away
+        // from it).
         for (const Eigen::Isometry3d& pose :
-             {end->pose, Eigen::Isometry3d(b_end * b_shape_inverse[i])}) {
+             {end->pose, Eigen::Isometry3d(b_end * b_shape_inverse[i]),
+              centredOn(*shapes[i], middle, end->pose)}) {
           ++counts_.states;
           if (!d.valid() || !bounds.contains(Eigen::Vector3d(pose.translation())) ||
               !ctx_.collisionFree(d.shape, pose))

@@ -74,9 +74,19 @@ class PassageSampler {
   std::vector<PassageRun> unbendEnds(const Pass& pass, const PassageRun& run);
 
   /// Runs of two from each end of each run to the start's and the goal's shape placed with face
-  /// A, or face B, where the run's end has it, when that placement is free: the passage's bent
-  /// end relaxes there, and the relaxed shape joins its end's rigid placements.
+  /// A, or face B, where the run's end has it, or centred on its middle (centredOn), when that
+  /// placement is free: the passage's bent end relaxes there, and the relaxed shape joins its
+  /// end's rigid placements.
   std::vector<PassageRun> relaxEnds(const std::vector<PassageRun>& runs);
+  /// A shape's centre-line middle and the unit tangent there, in the world.
+  struct Middle {
+    Eigen::Vector3d point, tangent;
+  };
+  Middle middleOf(const Configuration& c);
+  /// The pose that puts `shape`'s middle on `at` along its tangent, turned as little as it can
+  /// be from `near`, slid along the tangent to the middle of the free stretch through at.point.
+  Eigen::Isometry3d centredOn(const Configuration& shape, const Middle& at,
+                              const Eigen::Isometry3d& near);
   /// The end shapes' tracks, out through face A's side and face B's, for the goal and start;
   /// then the ways through the opening between their lines (queueOpeningTracks).
   void queueEndTracks();
@@ -86,6 +96,9 @@ class PassageSampler {
   Pass drawPass();
   /// How far from p along the unit d the workspace is free, up to the pipe's length [m].
   double reachFrom(const Eigen::Vector3d& p, const Eigen::Vector3d& d);
+  /// The normal of the plane round arc.t in which arc's circle (its p, t, κ) keeps farthest from
+  /// the obstacles within a length of p either way.
+  Eigen::Vector3d roomiestNormal(const ArcTrack& arc);
   /// An opening crossed at p along the unit t: its long axis (square to t and to the axis of
   /// least width through p), its width along that axis and height across it, and its centre.
   struct Opening {
@@ -96,6 +109,9 @@ class PassageSampler {
   /// The row's state at `param`, as laid (not yet checked); on a track, rolled as little as it
   /// can be from `previous` (a pose a small motion away).
   Configuration laid(const Row& row, double param, const Eigen::Isometry3d& previous) const;
+  /// From run's last state to the row's parameter `to` in quarter steps, each fitted from the
+  /// state before and appended while free: whether `to` was reached.
+  bool creep(std::size_t row, PassageRun& run, double to);
   /// The row's free states at `params` in order, in runs of two or more.
   std::vector<PassageRun> freeRuns(std::size_t row, const std::vector<double>& params,
                                    const Eigen::Isometry3d& first_previous);
