@@ -191,8 +191,11 @@ void QuasiStaticPRM::addChains(std::vector<Chain>& chains, const std::function<b
       // A chain that starts where an earlier one ends (a passage's end and the end shape
       // relaxed from it) shares its milestone: the chains' ends are no neighbours of each
       // other's within one call (they join the nearest-neighbour structure after it).
+      // Exactly the same coordinates, not equal to OMPL's tolerance: the motion records are
+      // keyed by the exact coordinates (an edge kept between states a round-off apart would
+      // have no record to replay).
       const auto same = std::find_if(chained.begin(), chained.end(), [&](Vertex u) {
-        return (starts || ends) && si_->equalStates(stateProperty_[u], states[k]);
+        return (starts || ends) && sameCoordinates(stateProperty_[u], states[k]);
       });
       Vertex v;
       if (same != chained.end()) {
@@ -218,6 +221,13 @@ void QuasiStaticPRM::addChains(std::vector<Chain>& chains, const std::function<b
   for (Vertex v : chained)
     nn_->add(v);
   connectInOrder(edges, enough);
+}
+
+bool QuasiStaticPRM::sameCoordinates(const ob::State* a, const ob::State* b) const {
+  std::vector<double> x, y;
+  si_->getStateSpace()->copyToReals(x, a);
+  si_->getStateSpace()->copyToReals(y, b);
+  return x == y;
 }
 
 bool QuasiStaticPRM::bridge(const Chain& chain, std::size_t k, const ob::State* from,

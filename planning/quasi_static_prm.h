@@ -109,6 +109,8 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   };
   /// A vertex owning state, in a component of its own, not yet a neighbour candidate.
   Vertex newVertex(ompl::base::State* state);
+  /// Are a and b the same coordinates, bit for bit?
+  bool sameCoordinates(const ompl::base::State* a, const ompl::base::State* b) const;
   /// An edge a–b weighted by its motion cost, uniting their components.
   void addEdge(Vertex a, Vertex b);
   /// The batch's bounce motions, on the workers when there are some.

@@ -147,6 +147,14 @@ TEST(QuasiStaticPRM, AChainStartingWhereAnotherEndsSharesItsMilestone) {
   prm.addChains(chains, [] { return false; });
   EXPECT_EQ(prm.milestoneCount(), 3u);
   EXPECT_EQ(prm.components(), 1u);
+  // A round-off apart is not the same: OMPL's equalStates would say so, but the motion checked
+  // from the other state is recorded under its own exact coordinates, and an edge kept from the
+  // shared one had no record to replay (pole_rooms seed 2 crashed on its dense path).
+  std::vector<QuasiStaticPRM::Chain> near(2);
+  near[0].states = {point(si, 0.7, 0.2), point(si, 0.7, 0.3)};
+  near[1].states = {point(si, 0.7, std::nextafter(0.3, 1.0)), point(si, 0.7, 0.4)};
+  prm.addChains(near, [] { return false; });
+  EXPECT_EQ(prm.milestoneCount(), 7u);
   si->freeState(start);
   si->freeState(goal);
 }

@@ -615,7 +615,9 @@ std::vector<PassageRun> PassageSampler::unbendEnds(const Pass& pass, const Passa
   std::vector<PassageRun> runs;
   if (pass.track.kappa == 0.0)
     return runs;
-  for (const double param : {run.params.front(), run.params.back()}) {
+  for (const bool front : {true, false}) {
+    const double param = front ? run.params.front() : run.params.back();
+    const Configuration& end = front ? run.states.front() : run.states.back();
     Row row{nullptr, {}, true, pass.track};
     if (pass.round) {
       row.middle.p = pass.track.at(param + 0.5 * length_);
@@ -624,12 +626,16 @@ std::vector<PassageRun> PassageSampler::unbendEnds(const Pass& pass, const Passa
       row.middle.p = pass.track.p + param * pass.track.n;
     }
     rows_.push_back(row);
-    // From the run's own state (the same constraint, the same pose to round-off), so that the
-    // roadmap joins the two at once, down to straight.
+    // From the run's own state (the same constraint, the same pose to round-off: then that
+    // state exactly, so that the roadmap's chains share it), down to straight.
     std::vector<double> kappas;
     for (int k = 0; k <= kUnbendSteps; ++k)
       kappas.push_back(pass.track.kappa * (kUnbendSteps - k) / kUnbendSteps);
     for (PassageRun& r : freeRuns(rows_.size() - 1, kappas, Eigen::Isometry3d::Identity())) {
+      Configuration& first = r.states.front();
+      if (r.params.front() == kappas.front() && nearlySame(first.constraint, end.constraint) &&
+          nearlySame(first.pose, end.pose))
+        first = end;
       runs.push_back(std::move(r));
     }
   }
