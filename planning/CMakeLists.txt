@@ -33,6 +33,7 @@ add_library(defvol_planning
   search.cpp
   passages/arc_track.cpp
   passages/end_track.cpp
+  passages/free_space_probe.cpp
   passages/opening_track.cpp
   passages/passage_sampler.cpp
   passages/track.cpp

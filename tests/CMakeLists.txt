@@ -9,6 +9,7 @@ add_executable(defvol_unit_tests
   test_cylinder_distance.cpp
   test_energy.cpp
   test_fem.cpp
+  test_free_space_probe.cpp
   test_fuzz_regressions.cpp
   test_gltf_export.cpp
   test_layering.cpp

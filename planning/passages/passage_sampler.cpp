@@ -6,6 +6,7 @@
 
 #include "body/centre_line.h"
 #include "core/units.h"
+#include "planning/passages/free_space_probe.h"
 #include "planning/passages/track_fit.h"
 
 namespace defvol {
@@ -45,41 +46,6 @@ double middleOfNarrowing(const Corridor& corridor, double s) {
   while (hi < last && corridor.room(corridor.arcAt(hi + 1)) <= limit)
     ++hi;
   return 0.5 * (corridor.arcAt(lo) + corridor.arcAt(hi));
-}
-
-/// The chord and the sagitta of an arc of length L and curvature κ.
-double chordOf(double kappa, double L) {
-  return kappa > 0.0 ? 2.0 * std::sin(0.5 * kappa * L) / kappa : L;
-}
-double sagittaOf(double kappa, double L) {
-  return kappa > 0.0 ? (1.0 - std::cos(0.5 * kappa * L)) / kappa : 0.0;
-}
-
-/// The curvatures in [0, kappa_max] (at most a half turn over L) whose arc's chord is at most
-/// `width` and whose sagitta is at most `height`, or nullopt when there are none: the chord
-/// shrinks and the sagitta grows with the curvature, so they are one interval.
-std::optional<std::pair<double, double>> fittingCurvatures(double L, double width, double height,
-                                                           double kappa_max) {
-  const double top = std::min(kappa_max, kPi / L);
-  // The least curvature whose chord fits, and the greatest whose sagitta does, by bisection.
-  const auto bisect = [&](auto fits_below) {
-    double lo = 0.0, hi = top;
-    for (int i = 0; i < 50; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (fits_below(mid) ? hi : lo) = mid;
-    }
-    return hi;
-  };
-  if (chordOf(top, L) > width || height < 0.0)
-    return std::nullopt;
-  const double lo =
-      chordOf(0.0, L) <= width ? 0.0 : bisect([&](double k) { return chordOf(k, L) <= width; });
-  const double hi = sagittaOf(top, L) <= height
-                        ? top
-                        : bisect([&](double k) { return sagittaOf(k, L) > height; });
-  if (lo > hi)
-    return std::nullopt;
-  return std::make_pair(lo, hi);
 }
 
 }  // namespace
@@ -167,105 +133,6 @@ void PassageSampler::queueEndTracks() {
                    [](const Queued& a, const Queued& b) { return a.rank < b.rank; });
 }
 
-double PassageSampler::reachFrom(const Eigen::Vector3d& p, const Eigen::Vector3d& d) {
-  // Sphere tracing: each step as long as the point's clearance, so it never passes a wall;
-  // a tenth of a millimetre per metre of length counts as touching.
-  const double cap = length_;
-  const double touch = 1e-4 * length_;
-  double s = 0.0;
-  for (int i = 0; i < 64 && s < cap; ++i) {
-    const double room = ctx_.world().pointClearance(p + s * d, cap);
-    if (room < touch)
-      break;
-    s += room;
-  }
-  return std::min(s, cap);
-}
-
-Eigen::Vector3d PassageSampler::roomiestNormal(const ArcTrack& arc) {
-  // Walked along the circle from p either way, each step as long as the clearance beyond the
-  // pipe's half-section (so no wall is stepped over): the plane whose shorter walk goes
-  // farthest, up to the length, and of those the one that kept farthest from the obstacles, of
-  // 36 normals over a turn (the sign sets the side the circle's centre is on). Clearance at
-  // points alone would not do: a circle that leaves a closed building through its roof has its
-  // points far from any wall.
-  constexpr int kNormals = 36;
-  const double touch =
-      0.5 * std::max(extent_.y(), extent_.z()) + ctx_.problem().clearance + 1e-3 * length_;
-  const auto walk = [&](const ArcTrack& c, double side, double& least) {
-    double s = 0.0;
-    for (int i = 0; i < 256 && s < length_; ++i) {
-      const double room = ctx_.world().pointClearance(c.at(side * s), length_);
-      least = std::min(least, room);
-      if (room < touch)
-        break;
-      s += std::max(room - touch, 5e-3 * length_);
-    }
-    return std::min(s, length_);
-  };
-  const Eigen::Vector3d u = arc.t.unitOrthogonal(), w = arc.t.cross(u);
-  Eigen::Vector3d best = arc.n;
-  double farthest = -1.0, clearest = -1.0;
-  for (int k = 0; k < kNormals; ++k) {
-    const double a = 2.0 * kPi * k / kNormals;
-    ArcTrack candidate = arc;
-    candidate.n = std::cos(a) * u + std::sin(a) * w;
-    double least = length_;
-    // To a hundredth of the length: a shorter walk by round-off is not a worse plane.
-    const double reach = std::round(
-        100.0 * std::min(walk(candidate, 1.0, least), walk(candidate, -1.0, least)) / length_);
-    if (reach > farthest || (reach == farthest && least > clearest)) {
-      farthest = reach;
-      clearest = least;
-      best = candidate.n;
-    }
-  }
-  return best;
-}
-
-PassageSampler::Opening PassageSampler::measureOpening(const Eigen::Vector3d& p,
-                                                       const Eigen::Vector3d& t) {
-  // The short axis is where the width through p is least: a sharp minimum for a slot (the
-  // width grows as 1/cos away from it), found on 36 directions over half a turn and refined by
-  // golden section to a hundredth of a degree; the long axis is square to it.
-  const Eigen::Vector3d u = t.unitOrthogonal(), w = t.cross(u);
-  const auto direction = [&](double a) {
-    return Eigen::Vector3d(std::cos(a) * u + std::sin(a) * w);
-  };
-  const auto width = [&](double a) {
-    const Eigen::Vector3d d = direction(a);
-    return reachFrom(p, d) + reachFrom(p, -d);
-  };
-  constexpr int kDirections = 36;
-  double best = 0.0, least = width(0.0);
-  for (int k = 1; k < kDirections; ++k) {
-    const double a = kPi * k / kDirections;
-    if (const double wa = width(a); wa < least) {
-      least = wa;
-      best = a;
-    }
-  }
-  constexpr double kGolden = 0.6180339887498949;
-  constexpr double kTolerance = 0.01 * kDegree;
-  double lo = best - kPi / kDirections, hi = best + kPi / kDirections;
-  while (hi - lo > kTolerance) {
-    const double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
-    if (width(a) < width(b))
-      hi = b;
-    else
-      lo = a;
-  }
-  const Eigen::Vector3d short_axis = direction(0.5 * (lo + hi));
-  Opening o;
-  o.long_axis = t.cross(short_axis).normalized();
-  const double up = reachFrom(p, short_axis), down = reachFrom(p, -short_axis);
-  const double right = reachFrom(p, o.long_axis), left = reachFrom(p, -o.long_axis);
-  o.width = right + left;
-  o.height = up + down;
-  o.centre = p + 0.5 * (right - left) * o.long_axis + 0.5 * (up - down) * short_axis;
-  return o;
-}
-
 PassageSampler::Pass PassageSampler::drawPass() {
   // One number per statement, in a fixed order (sampling_draws.h): the same seed, the same
   // passages under any compiler.
@@ -303,7 +170,8 @@ PassageSampler::Pass PassageSampler::drawPass() {
     track.t = t;
     track.n = sign * (flat && across ? *across : random_square);
     if (!flat && in_roomiest_plane && track.kappa > 0.0)
-      track.n = roomiestNormal(track);
+      track.n = roomiestNormal(ctx_.world(), track, length_,
+                               0.5 * wide + ctx_.problem().clearance + 1e-3 * length_);
     pass.from = -(1.0 + kOvershoot) * length_;
     pass.to = kOvershoot * length_;
     return pass;
@@ -313,7 +181,7 @@ PassageSampler::Pass PassageSampler::drawPass() {
   // The opening measured from p: the arc's chord along its long axis, its sagitta along the
   // short one, centred in it, and the curvature drawn among those whose arc fits both (a plate
   // bent just enough for its chord to pass, not so much that its sagitta does not).
-  const Opening opening = measureOpening(p, t);
+  const Opening opening = measureOpening(ctx_.world(), p, t, length_);
   track.n = sign * t;
   track.t = opening.long_axis;
   const Eigen::Vector3d inward = track.n.cross(track.t);
@@ -511,7 +379,8 @@ Eigen::Isometry3d PassageSampler::centredOn(const Configuration& shape, const Mi
       Eigen::Quaterniond::FromTwoVectors(near.linear() * own.tangent, at.tangent)
           .toRotationMatrix() *
       near.linear();
-  const double shift = 0.5 * (reachFrom(at.point, at.tangent) - reachFrom(at.point, -at.tangent));
+  const double shift = 0.5 * (reachFrom(ctx_.world(), at.point, at.tangent, length_) -
+                              reachFrom(ctx_.world(), at.point, -at.tangent, length_));
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = R;
   pose.translation() = at.point + shift * at.tangent - R * own.point;

@@ -94,18 +94,6 @@ class PassageSampler {
   /// goal's, each line either way (opening_track.h).
   void queueOpeningTracks(const Line& start, const Line& goal);
   Pass drawPass();
-  /// How far from p along the unit d the workspace is free, up to the pipe's length [m].
-  double reachFrom(const Eigen::Vector3d& p, const Eigen::Vector3d& d);
-  /// The normal of the plane round arc.t in which arc's circle (its p, t, κ) keeps farthest from
-  /// the obstacles within a length of p either way.
-  Eigen::Vector3d roomiestNormal(const ArcTrack& arc);
-  /// An opening crossed at p along the unit t: its long axis (square to t and to the axis of
-  /// least width through p), its width along that axis and height across it, and its centre.
-  struct Opening {
-    Eigen::Vector3d long_axis, centre;
-    double width = 0.0, height = 0.0;
-  };
-  Opening measureOpening(const Eigen::Vector3d& p, const Eigen::Vector3d& t);
   /// The row's state at `param`, as laid (not yet checked); on a track, rolled as little as it
   /// can be from `previous` (a pose a small motion away).
   Configuration laid(const Row& row, double param, const Eigen::Isometry3d& previous) const;
