@@ -48,6 +48,17 @@ double middleOfNarrowing(const Corridor& corridor, double s) {
   return 0.5 * (corridor.arcAt(lo) + corridor.arcAt(hi));
 }
 
+/// Within 5 % of each range's span beyond it.
+bool nearlyInside(const Bounds& bounds, const PipeConstraint& c) {
+  const PipeConstraint in = bounds.clamp(c);
+  const double v[5] = {c.x, c.y, c.z, c.theta, c.phi};
+  const double w[5] = {in.x, in.y, in.z, in.theta, in.phi};
+  for (std::size_t d = 0; d < 5; ++d)
+    if (std::abs(v[d] - w[d]) > 0.05 * (bounds.constraint_max[d] - bounds.constraint_min[d]))
+      return false;
+  return true;
+}
+
 }  // namespace
 
 double curvatureLimit(const ShapeLimits& limits, double length, double half_depth) {
@@ -231,10 +242,12 @@ bool PassageSampler::makeFree(Configuration& cfg, const Track* track, double arc
   };
   if (!placed(cfg))
     return false;
-  // A track laid past the constraint's bounds (a long S puts face B further aside than the
-  // bounds allow) is fitted from the nearest constraint inside them, and kept only as fitted.
+  // A track laid just past the constraint's bounds (a long S puts face B a little further
+  // aside than the bounds allow) is fitted from the nearest constraint inside them, and kept
+  // only as fitted; one laid far past them is not (end_on_hole's end tracks fitted a hundred
+  // such states, and doubled its time, for none that helped).
   const bool inside = bounds.contains(cfg.constraint);
-  if (!inside && !track)
+  if (!inside && (!track || !nearlyInside(bounds, cfg.constraint)))
     return false;
   if (!inside) {
     cfg.constraint = bounds.clamp(cfg.constraint);
