@@ -59,6 +59,20 @@ bool nearlyInside(const Bounds& bounds, const PipeConstraint& c) {
   return true;
 }
 
+/// The pose that puts a shape's middle `own` (in its face A's frame) on `at` along its tangent,
+/// turned as little as it can be from `near`.
+Eigen::Isometry3d centredOn(const PassageSampler::Middle& own, const PassageSampler::Middle& at,
+                            const Eigen::Isometry3d& near) {
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond::FromTwoVectors(near.linear() * own.tangent, at.tangent)
+          .toRotationMatrix() *
+      near.linear();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = R;
+  pose.translation() = at.point - R * own.point;
+  return pose;
+}
+
 }  // namespace
 
 double curvatureLimit(const ShapeLimits& limits, double length, double half_depth) {
@@ -382,24 +396,6 @@ PassageSampler::Middle PassageSampler::middleOf(const Configuration& c) {
   return out;
 }
 
-Eigen::Isometry3d PassageSampler::centredOn(const Configuration& shape, const Middle& at,
-                                            const Eigen::Isometry3d& near) {
-  // The shape's middle on `at`'s point along its tangent, turned as little as it can be from
-  // `near`; then slid along the tangent to the middle of the free stretch there.
-  Configuration c{shape.constraint, Eigen::Isometry3d::Identity()};
-  const Middle own = middleOf(c);
-  const Eigen::Matrix3d R =
-      Eigen::Quaterniond::FromTwoVectors(near.linear() * own.tangent, at.tangent)
-          .toRotationMatrix() *
-      near.linear();
-  const double shift = 0.5 * (reachFrom(ctx_.world(), at.point, at.tangent, length_) -
-                              reachFrom(ctx_.world(), at.point, -at.tangent, length_));
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = R;
-  pose.translation() = at.point + shift * at.tangent - R * own.point;
-  return pose;
-}
-
 std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>& runs) {
   // Face B's frame in face A's, from a constraint.
   const auto faceB = [](const PipeConstraint& c) {
@@ -409,12 +405,20 @@ std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>&
   const Bounds& bounds = ctx_.problem().bounds;
   const std::array<const Configuration*, 2> shapes{&ctx_.problem().start, &ctx_.problem().goal};
   std::array<Eigen::Isometry3d, 2> b_shape_inverse;
-  for (std::size_t i = 0; i < 2; ++i)
+  std::array<Middle, 2> own;  // each end shape's middle in its face A's frame
+  for (std::size_t i = 0; i < 2; ++i) {
     b_shape_inverse[i] = faceB(shapes[i]->constraint).inverse();
+    own[i] = middleOf({shapes[i]->constraint, Eigen::Isometry3d::Identity()});
+  }
   for (const PassageRun& run : runs) {
     for (const Configuration* end : {&run.states.front(), &run.states.back()}) {
       const Eigen::Isometry3d b_end = end->pose * faceB(end->constraint);
-      const Middle middle = middleOf(*end);
+      // The run end's middle slid along its tangent to the middle of the free stretch there.
+      Middle middle = middleOf(*end);
+      middle.point += 0.5 *
+                      (reachFrom(ctx_.world(), middle.point, middle.tangent, length_) -
+                       reachFrom(ctx_.world(), middle.point, -middle.tangent, length_)) *
+                      middle.tangent;
       for (std::size_t i = 0; i < 2; ++i) {
         const Deformation& d = ctx_.deformation(shapes[i]->constraint);
         // Face A where the run's end has it, face B, or the middle on its middle slid to where
@@ -422,7 +426,7 @@ std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>&
         // from it).
         for (const Eigen::Isometry3d& pose :
              {end->pose, Eigen::Isometry3d(b_end * b_shape_inverse[i]),
-              centredOn(*shapes[i], middle, end->pose)}) {
+              centredOn(own[i], middle, end->pose)}) {
           ++counts_.states;
           if (!d.valid() || !bounds.contains(Eigen::Vector3d(pose.translation())) ||
               !ctx_.collisionFree(d.shape, pose))

@@ -52,7 +52,14 @@ class PassageSampler {
   /// nullopt; its constraint is marked as a node's.
   std::optional<Configuration> between(const PassageRun& run, std::size_t k, double f);
 
+  /// A centre line's middle and the unit tangent there.
+  struct Middle {
+    Eigen::Vector3d point, tangent;
+  };
+
  private:
+  /// c's centre-line middle and tangent, in the world (c.pose's frame).
+  Middle middleOf(const Configuration& c);
   struct Pass {
     ArcTrack track;
     /// Round the circle: face A's arc length runs over [from, to]; along the axis: the pipe
@@ -78,15 +85,6 @@ class PassageSampler {
   /// placement is free: the passage's bent end relaxes there, and the relaxed shape joins its
   /// end's rigid placements.
   std::vector<PassageRun> relaxEnds(const std::vector<PassageRun>& runs);
-  /// A shape's centre-line middle and the unit tangent there, in the world.
-  struct Middle {
-    Eigen::Vector3d point, tangent;
-  };
-  Middle middleOf(const Configuration& c);
-  /// The pose that puts `shape`'s middle on `at` along its tangent, turned as little as it can
-  /// be from `near`, slid along the tangent to the middle of the free stretch through at.point.
-  Eigen::Isometry3d centredOn(const Configuration& shape, const Middle& at,
-                              const Eigen::Isometry3d& near);
   /// The end shapes' tracks, out through face A's side and face B's, for the goal and start;
   /// then the ways through the opening between their lines (queueOpeningTracks).
   void queueEndTracks();
