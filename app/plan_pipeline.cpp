@@ -77,13 +77,18 @@ void printSummary(const Scenario& sc, const PlannerSettings& settings, const Pla
   else if (!st.corridor.outcome.empty())
     fmt::print("  corridor none: {} ({} cells searched, {:.2f} s)\n",
                corridorWhy(st.corridor.outcome), st.corridor.cells, st.corridor.seconds);
-  if (st.passages.proposed > 0)
+  if (st.passages.threaded > 0)
+    fmt::print(
+        "  passages {} rows along face B's threading route; {} of {} states free ({} of {} "
+        "steered round an obstacle), in {} chains\n",
+        st.passages.threaded, st.passages.states_free, st.passages.states, st.passages.steered_free,
+        st.passages.steered, st.passages.runs);
+  else if (st.passages.proposed > 0)
     fmt::print(
         "  passages {} proposed ({} along tracks, {} rigid arcs valid); {} of {} states "
         "free ({} of {} fitted to their track), in {} chains\n",
-        st.passages.proposed, st.passages.tracks, st.passages.arcs_valid,
-        st.passages.states_free, st.passages.states, st.passages.fitted_free, st.passages.fitted,
-        st.passages.runs);
+        st.passages.proposed, st.passages.tracks, st.passages.arcs_valid, st.passages.states_free,
+        st.passages.states, st.passages.fitted_free, st.passages.fitted, st.passages.runs);
   fmt::print("  edges    {} tried, {} valid; rejected:", st.edges.tried, st.edges.valid);
   for (int k = 1; k < kFaultCount; ++k) {
     if (st.edges.rejected[k])

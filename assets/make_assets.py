@@ -282,12 +282,14 @@ def two_rooms():
 
 def weave_rack():
     """A rack of three posts between two rails, in the x-z plane, 0.04 thick (y in [-0.02, 0.02]):
-    rails along x in [-0.6, 0.6] at z in [0, 0.04] and [0.52, 0.56], posts 0.04 square centred at
-    x = -0.33, 0 and 0.37. Its two windows between the posts (z in [0.04, 0.52]) are the way a
-    cable weaves behind the middle post."""
+    rails along x in [-0.6, 0.6] at z in [0, 0.04] and [0.8, 0.84], posts 0.04 square centred at
+    x = -0.33, 0 and 0.37. Its two windows between the posts (z in [0.04, 0.8]) are the way a
+    cable weaves behind the middle post. They are tall because the loop a cable held at z = 0.3
+    makes in front while its end threads the first window rises to z = 0.57: windows 0.48 tall
+    (rails at 0.52) left it no way through."""
     xs = [-0.6, -0.35, -0.31, -0.02, 0.02, 0.35, 0.39, 0.6]
     ys = [-0.02, 0.02]
-    zs = [0.0, 0.04, 0.52, 0.56]
+    zs = [0.0, 0.04, 0.8, 0.84]
 
     def solid(i, j, k):
         return k != 1 or i in (1, 3, 5)
@@ -421,7 +423,7 @@ def main():
             ("two_rooms.obj", two_rooms,
              "two rooms 2.4 x 0.6 x 0.8 inside a shell; a partition 0.3 thick, window 0.3 x 0.3"),
             ("weave_rack.obj", weave_rack,
-             "rack 1.2 x 0.04 x 0.56 of three posts between two rails, in the x-z plane"),
+             "rack 1.2 x 0.04 x 0.84 of three posts between two rails, in the x-z plane"),
             ("u_bend_duct.obj", u_bend_duct,
              "block 0.9 x 1.1 x 0.4 with a U-shaped duct of section 0.16, both mouths on -x"),
             ("curved_coil.obj", curved_coil,

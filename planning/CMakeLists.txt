@@ -36,6 +36,9 @@ add_library(defvol_planning
   passages/free_space_probe.cpp
   passages/opening_track.cpp
   passages/passage_sampler.cpp
+  passages/taut_way.cpp
+  passages/threading_route.cpp
+  passages/threading_sampler.cpp
   passages/track.cpp
   passages/track_fit.cpp
   corridor/corridor.cpp

@@ -102,9 +102,10 @@ struct PlannerSettings {
   double end_shape_fraction = 0.2;
   /// Corridors searched: each the next-best route avoiding the ones before (at most).
   int corridors = 3;
-  /// Free objects with a corridor: passages per round of the roadmap — a bent equilibrium laid on
-  /// a circle through a narrow point of a route and moved through it rigidly, its free states
-  /// added as a chain of milestones (passages/passage_sampler.h). 0 turns them off.
+  /// Passages per round of the roadmap, added as chains of milestones: for free objects with a
+  /// corridor, tracks and bent equilibria moved rigidly through a narrow point of a route
+  /// (passages/passage_sampler.h); for anchored ones, rows along face B's threading route
+  /// (passages/threading_sampler.h). 0 turns them off.
   int passages = 1;
   /// Anchored objects: lay deformations along a corridor for face B as well.
   bool face_b_corridor = true;

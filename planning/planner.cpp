@@ -19,6 +19,7 @@
 #include "planning/corridor/corridor_guide.h"
 #include "planning/deformation_sampler.h"
 #include "planning/passages/passage_sampler.h"
+#include "planning/passages/threading_sampler.h"
 #include "planning/path_check.h"
 #include "planning/path_measures.h"
 #include "planning/path_replay.h"
@@ -95,6 +96,14 @@ struct OmplProblem {
     });
     if (guide && !ctx.problem().anchored() && settings.passages > 0)
       passages.emplace(*guide, ctx, passage_counts, subSeed(settings.seed, 4));
+    if (ctx.problem().anchored() && settings.passages > 0)
+      threading.emplace(ctx, passage_counts, subSeed(settings.seed, 4),
+                        [this](const Configuration& a, const Configuration& b) {
+                          ob::ScopedState<> from(si), to(si);
+                          space.setState(a, from.get());
+                          space.setState(b, to.get());
+                          return validator->keep(validator->check(from.get(), to.get(), nullptr));
+                        });
     si->setup();
     ob::ScopedState<> start(si), goal(si);
     space.setState(ctx.problem().start, start.get());
@@ -110,10 +119,11 @@ struct OmplProblem {
   MotionRecords records;  ///< the accepted motions, which the path is recomputed from
   std::shared_ptr<ContinuationMotionValidator> validator;
   std::optional<CorridorGuide> guide;
-  CorridorStats corridor;                  ///< what the search for the guide did
-  SamplingCounts sampling;                 ///< the sampler's draws
-  PassageCounts passage_counts;            ///< the passages' draws
-  std::optional<PassageSampler> passages;  ///< free objects with a corridor, passages on
+  CorridorStats corridor;                     ///< what the search for the guide did
+  SamplingCounts sampling;                    ///< the sampler's draws
+  PassageCounts passage_counts;               ///< the passages' draws
+  std::optional<PassageSampler> passages;     ///< free objects with a corridor, passages on
+  std::optional<ThreadingSampler> threading;  ///< anchored objects, passages on
   ob::ProblemDefinitionPtr pdef;
 };
 
@@ -148,6 +158,15 @@ std::vector<ob::State*> search(OmplProblem& ompl, const Lattice& lattice,
     passages.next = [&ompl] { return ompl.passages->next(); };
     passages.between = [&ompl](const PassageRun& run, std::size_t k, double f) {
       return ompl.passages->between(run, k, f);
+    };
+  }
+  if (ompl.threading) {
+    // A threading row costs about what a round of the roadmap does, and an anchored cable's
+    // rounds are slow (each bounce a long continuation): it is asked for from the first round.
+    passages.after = 0;
+    passages.next = [&ompl] { return ompl.threading->next(); };
+    passages.between = [&ompl](const PassageRun& run, std::size_t k, double f) {
+      return ompl.threading->between(run, k, f);
     };
   }
   SearchResult found =

@@ -47,9 +47,13 @@ struct PassageCounts {
   long fitted = 0;       ///< states along an end's track fitted to it (not free as laid)
   long fitted_free = 0;  ///< of those, free once fitted
   long between = 0;      ///< states asked for between two of a run whose motion failed
-  long crept = 0;        ///< states asked for in quarter steps towards one not free (creep)
-  long relaxed = 0;      ///< end shapes placed free at a run's end (each a run of two)
-  long runs = 0;         ///< chains of consecutive free states (two or more) given to the roadmap
+  long crept = 0;  ///< states asked for in quarter steps towards one not free (creep), or between
+                   ///< two of a threading row whose masses move far apart
+  long threaded = 0;      ///< rows along an anchored object's threading route (of `proposed`)
+  long steered = 0;       ///< of their states not free as led, leant otherwise to try again
+  long steered_free = 0;  ///< of those, free so
+  long relaxed = 0;       ///< end shapes placed free at a run's end (each a run of two)
+  long runs = 0;          ///< chains of consecutive free states (two or more) given to the roadmap
 };
 
 /// The motion checks kept (MotionRecords::keep): a plan's edges, the same for any number of

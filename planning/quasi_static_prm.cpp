@@ -159,12 +159,12 @@ void QuasiStaticPRM::addChains(std::vector<Chain>& chains, const std::function<b
     std::vector<PlanningWorkers::Edge> motions;
     for (std::size_t i = 0; i + 1 < row.size(); ++i)
       motions.push_back({row[i], row[i + 1]});
-    std::vector<char> valid(motions.size(), 0);
-    if (workers_) {
+    std::vector<char> valid(motions.size(), chain.checked ? 1 : 0);
+    if (!chain.checked && workers_) {
       workers_->checkInOrder(
           motions, [](std::size_t) { return true; }, [](std::size_t i) { return i; },
           [&](std::size_t i, bool ok) { valid[i] = ok; });
-    } else {
+    } else if (!chain.checked) {
       for (std::size_t i = 0; i < motions.size(); ++i)
         valid[i] = si_->checkMotion(motions[i].from, motions[i].to);
     }

@@ -70,6 +70,9 @@ class QuasiStaticPRM : public ompl::geometric::PRM {
   struct Chain {
     std::vector<ompl::base::State*> states;
     std::function<ompl::base::State*(std::size_t k, double f)> between;
+    /// Its consecutive states' motions were checked and kept in the plan's records already (a
+    /// threading row's, each state reached by the roadmap's own check): joined unchecked.
+    bool checked = false;
   };
   /// Adds chains of milestones, taking ownership of the states: each chain's states in order,
   /// consecutive ones joined by their motion where it is valid, else through states between

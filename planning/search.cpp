@@ -81,14 +81,14 @@ SearchResult searchRoadmap(const ob::SpaceInformationPtr& si, const ob::ProblemD
   while (!solved && !stop()) {
     prm.grow(kRoundMilestones, stop, [&] { return prm.connected(startV, goalV); });
     solved = prm.connected(startV, goalV);
-    // Passages where the query is stuck: once sampling has had its chance (kMinMilestones), so
-    // that the scenes a nearly rigid object passes pay nothing for them.
-    const bool stuck = prm.milestoneCount() >= kMinMilestones;
+    // Passages where the query is stuck: once sampling has had its chance.
+    const bool stuck = prm.milestoneCount() >= passages.after;
     for (int k = 0; passages && stuck && k < settings.passages && !solved && !stop(); ++k) {
       const std::vector<PassageRun> runs = passages.next();
       std::vector<QuasiStaticPRM::Chain> chains;
       for (const PassageRun& run : runs) {
         QuasiStaticPRM::Chain& chain = chains.emplace_back();
+        chain.checked = run.edges_checked;
         for (const Configuration& c : run.states)
           chain.states.push_back(stateOf(c));
         chain.between = [&, &run = run](std::size_t i, double f) -> ob::State* {

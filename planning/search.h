@@ -37,6 +37,9 @@ using SearchProgressCallback = std::function<void(const SearchProgress&)>;
 struct PassageSource {
   std::function<std::vector<PassageRun>()> next;
   std::function<std::optional<Configuration>(const PassageRun&, std::size_t, double)> between;
+  /// The milestones the roadmap holds before passages are asked for: sampling has its chance
+  /// first, so that the scenes a nearly rigid object passes pay nothing for them.
+  unsigned long after = 100;
   explicit operator bool() const { return static_cast<bool>(next); }
 };
 

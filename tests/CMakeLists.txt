@@ -21,6 +21,7 @@ add_executable(defvol_unit_tests
   test_solvers.cpp
   test_sweep_manifest.cpp
   test_passages.cpp
+  test_threading.cpp
   test_triangle_bvh.cpp
 )
 target_link_libraries(defvol_unit_tests PRIVATE defvol_experiments defvol_output defvol_solve defvol_options

@@ -274,6 +274,24 @@ TEST(Planner, DrawsAHoseRoundAUBendAlongItsGoalsOwnTrack) {
   EXPECT_GT(p.runs, 0);
 }
 
+// A cable woven through a rack (bending/cable_weave): face B led along its threading route,
+// through the first window, behind the middle post and back through the second, the cable's
+// equilibrium following it on one branch. B's corridor runs 0.32 m straight in front of the
+// rack; the threading route, 1.83 m, is the way the goal's shape goes.
+TEST(Planner, WeavesAnAnchoredCableThroughARackAlongFaceBsThreadingRoute) {
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/bending/cable_weave.yaml");
+  const PlanResult r = planScenario(sc, generous(sc.planner));
+  expectPathHoldsUp(sc, r);
+  const PassageCounts& p = r.report.stats.passages;
+  EXPECT_GT(p.threaded, 0);
+  EXPECT_GT(p.runs, 0);
+  // The path goes behind the middle post: some state has B behind the rack's plane.
+  bool behind = false;
+  for (const PathState& s : r.path)
+    behind = behind || (*sc.problem.anchor * s.configuration.constraint.centre()).y() > 0.05;
+  EXPECT_TRUE(behind);
+}
+
 // A bent goal's centroid can lie outside the shape, in the wall its legs straddle (the U in
 // hose_u_bend's duct has it in the septum): the corridor then runs to the mid-point of its
 // centre line instead, and is found.

@@ -949,7 +949,7 @@ TEST(Assets, MeshesAreClosedAndHaveTheirDocumentedSize) {
                             Expected{"grommet_plate.obj", {-0.02, -0.8, -0.8}, {0.02, 0.8, 0.8}},
                             Expected{"slot_wall.obj", {-0.05, -1.2, -1.2}, {0.05, 1.2, 1.2}},
                             Expected{"two_rooms.obj", {-1.25, -0.8, -0.05}, {1.25, 0.8, 0.85}},
-                            Expected{"weave_rack.obj", {-0.6, -0.02, 0}, {0.6, 0.02, 0.56}},
+                            Expected{"weave_rack.obj", {-0.6, -0.02, 0}, {0.6, 0.02, 0.84}},
                             Expected{"u_bend_duct.obj", {0, -0.3, 0.1}, {0.9, 0.8, 0.5}},
                             Expected{"narrow_slot_wall.obj", {-2, -0.025, 0}, {2, 0.025, 2}},
                             Expected{"low_wall.obj", {-2, -0.15, 0}, {2, 0.15, 0.55}}}) {

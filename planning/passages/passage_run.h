@@ -13,6 +13,9 @@ struct PassageRun {
   /// Per state: face A's arc length on the row's track, or the rigid pass's parameter.
   std::vector<double> params;
   std::size_t row = 0;  ///< the row it came from (PassageSampler::between), or kNoRow
+  /// Each state's motion from the one before was checked and kept in the plan's records when
+  /// the run was made (threading_sampler.h), so the roadmap joins them as they are.
+  bool edges_checked = false;
   /// A run of two: a run's end and an end shape relaxed at one of its faces (not on a row).
   static constexpr std::size_t kNoRow = static_cast<std::size_t>(-1);
 };

@@ -3,7 +3,7 @@
 #
 # The rack (assets/weave_rack.obj): three posts 0.04 square, centred at x = -0.33, 0 and 0.37 in
 # the plane y = 0, between a bottom rail on the ground (z in [0, 0.04]) and a top rail
-# (z in [0.52, 0.56]), both 1.2 long (x in [-0.6, 0.6]). Face A is held 0.2 in front of the rack
+# (z in [0.8, 0.84]), both 1.2 long (x in [-0.6, 0.6]). Face A is held 0.2 in front of the rack
 # (y = -0.2) at x = -0.45, z = 0.3, pointing +x; the cable starts straight along +x, in front of
 # every post.
 #
@@ -16,7 +16,10 @@
 # (yaw), a buckled arc that bows 0.35 behind A's line at the middle post: checked valid by
 # tests/test_scenario.cpp (BendingScenarios), with the crossings where the header says. To get
 # there face B has to thread behind the middle post through the rack's first window and come
-# back through the second.
+# back through the second: with A only 0.4 from that window and 1.2 of cable, the cable makes a
+# loop in front as B goes through, which rises to z = 0.57 (the windows are 0.76 tall for it;
+# 0.48, with the top rail at 0.52, left no way). The planner follows B's threading route
+# (planning/passages/threading_route.h).
 name: cable_weave
 kind: plan
 
