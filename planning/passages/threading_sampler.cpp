@@ -88,6 +88,11 @@ ThreadingSampler::Lean ThreadingSampler::drawLean(double tilt, double offset) {
   return lean;
 }
 
+ThreadingSampler::Lean ThreadingSampler::nudged(const Lean& lean) {
+  const Lean step = drawLean(kSteerShare * kTiltSigma, kSteerShare * kOffsetSigma * route_->open);
+  return {lean.tilt + step.tilt, lean.offset + step.offset};
+}
+
 bool ThreadingSampler::advance(PassageRun& run, const Configuration& to) {
   ++counts_.states;
   if (!ctx_.problem().bounds.contains(to.constraint) || !check_(run.states.back(), to))
@@ -103,10 +108,7 @@ bool ThreadingSampler::reach(Lean& lean, double s, PassageRun& run) {
   };
   bool free = attempt(lean);
   for (int k = 0; k < kSteers && !free; ++k) {
-    const Lean step = drawLean(kSteerShare * kTiltSigma, kSteerShare * kOffsetSigma * route_->open);
-    Lean steered = lean;
-    steered.tilt += step.tilt;
-    steered.offset += step.offset;
+    const Lean steered = nudged(lean);
     ++counts_.steered;
     free = attempt(steered);
     if (free) {
@@ -171,10 +173,7 @@ std::vector<PassageRun> ThreadingSampler::next() {
   Lean lean;
   double s0 = dir == 0 ? 0.0 : span;
   if (!fresh && frontier.set && rng_.uniform01() < 0.5) {
-    const Lean step = drawLean(kSteerShare * kTiltSigma, kSteerShare * kOffsetSigma * route_->open);
-    lean = frontier.lean;
-    lean.tilt += step.tilt;
-    lean.offset += step.offset;
+    lean = nudged(frontier.lean);
     s0 = frontier.s;
     run.states.push_back(frontier.state);
   } else {

@@ -61,6 +61,8 @@ class ThreadingSampler {
   Eigen::Vector3d axisAt(double s) const;
   /// A random lean: tilts of spread `tilt` [rad], offsets of `offset` [m] about each axis.
   Lean drawLean(double tilt, double offset);
+  /// `lean` changed by a random step of half a row's spread (a steer).
+  Lean nudged(const Lean& lean);
   /// The row's state at s, leaning so or steered round what is in the way, appended to the run
   /// when free (then `lean` is the lean it was reached with).
   bool reach(Lean& lean, double s, PassageRun& run);
