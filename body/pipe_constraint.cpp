@@ -1,5 +1,6 @@
 #include "body/pipe_constraint.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -9,6 +10,22 @@ Eigen::Matrix3d PipeConstraint::rotation() const {
   return (Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(-phi, Eigen::Vector3d::UnitY()))
       .toRotationMatrix();
+}
+
+Eigen::Isometry3d PipeConstraint::faceB() const {
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  frame.linear() = rotation();
+  frame.translation() = centre();
+  return frame;
+}
+
+PipeConstraint PipeConstraint::between(const Eigen::Isometry3d& face_a,
+                                       const Eigen::Isometry3d& face_b) {
+  const Eigen::Isometry3d local = face_a.inverse() * face_b;
+  const Eigen::Vector3d centre = local.translation();
+  const Eigen::Vector3d axis = local.linear().col(0);
+  return {centre.x(), centre.y(), centre.z(), std::atan2(axis.y(), axis.x()),
+          std::asin(std::clamp(axis.z(), -1.0, 1.0))};
 }
 
 Status PipeConstraint::validate(const Lattice& lattice) const {

@@ -22,6 +22,11 @@ struct PipeConstraint {
   Eigen::Matrix3d rotation() const;
   /// B's outward axis, R_B e_x.
   Eigen::Vector3d axis() const { return rotation().col(0); }
+  /// Face B's frame in face A's: centred on (x, y, z), turned by R_B.
+  Eigen::Isometry3d faceB() const;
+  /// The constraint that puts face B's centre and axis where `face_b` has them, with face A at
+  /// `face_a` (both in one frame; B's roll about its axis is the constraint's own, none).
+  static PipeConstraint between(const Eigen::Isometry3d& face_a, const Eigen::Isometry3d& face_b);
 
   /// Finite values, and face B's centre not on face A's.
   Status validate(const Lattice& lattice) const;

@@ -87,6 +87,7 @@ nlohmann::json roadmapJson(const PlanReport& r) {
             {"steered", st.passages.steered},
             {"steered_free", st.passages.steered_free},
             {"relaxed", st.passages.relaxed},
+            {"held", st.passages.held},
             {"chains", st.passages.runs}}},
           {"minimizations", st.work.minimizations},
           {"collision_checks", st.work.collision_checks},

@@ -98,6 +98,20 @@ bool nearlySame(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
          (a.linear() - b.linear()).norm() <= 1e-9;
 }
 
+namespace {
+
+/// The pose a fraction t of the way from a to b: its translation linearly, its rotation along the
+/// shortest arc (slerp).
+Eigen::Isometry3d slerped(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double t) {
+  const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+  Eigen::Isometry3d c = Eigen::Isometry3d::Identity();
+  c.linear() = qa.slerp(t, qb).toRotationMatrix();
+  c.translation() = (1.0 - t) * a.translation() + t * b.translation();
+  return c;
+}
+
+}  // namespace
+
 Configuration interpolate(const Configuration& a, const Configuration& b, double t,
                           bool circular_theta) {
   Configuration c;
@@ -113,10 +127,19 @@ Configuration interpolate(const Configuration& a, const Configuration& b, double
   } else if (t == 1.0) {
     c.pose = b.pose;
   } else {
-    const Eigen::Quaterniond qa(a.pose.linear()), qb(b.pose.linear());
-    c.pose.setIdentity();
-    c.pose.linear() = qa.slerp(t, qb).toRotationMatrix();
-    c.pose.translation() = (1.0 - t) * a.pose.translation() + t * b.pose.translation();
+    // While the shape changes, the face that moves less is moved from its pose to its pose and
+    // the other follows the constraint: a pole whose tail swings out of a window while its
+    // front stays put at the far wall is held by the front. (Face A's pose alone, as the paper
+    // interpolates, swings the front through the wall.) The pipe's faces are alike, and so is
+    // the motion. A rigid motion moves face A's pose (conservative advancement bounds its
+    // speed about face A's origin, local_planner.cpp).
+    const Eigen::Isometry3d ba = a.pose * p.faceB(), bb = b.pose * q.faceB();
+    const bool rigid =
+        p.x == q.x && p.y == q.y && p.z == q.z && p.theta == q.theta && p.phi == q.phi;
+    const bool hold_b = !rigid && (bb.translation() - ba.translation()).norm() <
+                                      (b.pose.translation() - a.pose.translation()).norm();
+    c.pose =
+        hold_b ? slerped(ba, bb, t) * c.constraint.faceB().inverse() : slerped(a.pose, b.pose, t);
   }
   return c;
 }

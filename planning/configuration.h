@@ -154,8 +154,10 @@ bool nearlySame(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
 
 /// The configuration a fraction t of the way from a to b: the constraint linearly (θ by
 /// thetaChange: the short way round when circular_theta, as the planner's motions take it under
-/// a whole turn's bounds), the pose's translation linearly and its rotation along the shortest
-/// arc (slerp).
+/// a whole turn's bounds); and the pose of the face that moves less — face A, or face B where it
+/// moves less while the constraint changes — its translation linearly and its rotation along the
+/// shortest arc (slerp), the other face placed by the constraint. At t = 0 and 1 exactly a's and
+/// b's pose.
 Configuration interpolate(const Configuration& a, const Configuration& b, double t,
                           bool circular_theta = false);
 

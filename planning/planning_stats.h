@@ -53,6 +53,7 @@ struct PassageCounts {
   long steered = 0;       ///< of their states not free as led, leant otherwise to try again
   long steered_free = 0;  ///< of those, free so
   long relaxed = 0;       ///< end shapes placed free at a run's end (each a run of two)
+  long held = 0;          ///< states free past a track's cut-short run, its leading face held
   long runs = 0;          ///< chains of consecutive free states (two or more) given to the roadmap
 };
 

@@ -12,6 +12,7 @@ add_executable(defvol_unit_tests
   test_free_space_probe.cpp
   test_fuzz_regressions.cpp
   test_gltf_export.cpp
+  test_interpolation.cpp
   test_layering.cpp
   test_mesh_frames.cpp
   test_ompl_log.cpp

@@ -16,7 +16,8 @@ struct PassageRun {
   /// Each state's motion from the one before was checked and kept in the plan's records when
   /// the run was made (threading_sampler.h), so the roadmap joins them as they are.
   bool edges_checked = false;
-  /// A run of two: a run's end and an end shape relaxed at one of its faces (not on a row).
+  /// Not on a row: a run of two (a run's end and an end shape relaxed at one of its faces), or a
+  /// run's end gone on with a face held (PassageSampler::heldEnds).
   static constexpr std::size_t kNoRow = static_cast<std::size_t>(-1);
 };
 

@@ -119,7 +119,7 @@ void PassageSampler::queueOpeningTracks(const Line& start, const Line& goal) {
       std::vector<double> arcs{0.0};
       for (const double arc : trackArcs(kept, last, steps))
         arcs.push_back(arc);
-      queued_.push_back({rows_.size() - 1, std::move(arcs), ctx_.problem().start.pose, 1});
+      queued_.push_back({rows_.size() - 1, std::move(arcs), ctx_.problem().start.pose, 1, true});
     }
   }
 }
@@ -396,23 +396,22 @@ PassageSampler::Middle PassageSampler::middleOf(const Configuration& c) {
   return out;
 }
 
-std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>& runs) {
-  // Face B's frame in face A's, from a constraint.
-  const auto faceB = [](const PipeConstraint& c) {
-    return Eigen::Isometry3d(Eigen::Translation3d(c.centre()) * Eigen::Isometry3d(c.rotation()));
-  };
+std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>& runs,
+                                                  bool fronts) {
   std::vector<PassageRun> out;
   const Bounds& bounds = ctx_.problem().bounds;
   const std::array<const Configuration*, 2> shapes{&ctx_.problem().start, &ctx_.problem().goal};
   std::array<Eigen::Isometry3d, 2> b_shape_inverse;
   std::array<Middle, 2> own;  // each end shape's middle in its face A's frame
   for (std::size_t i = 0; i < 2; ++i) {
-    b_shape_inverse[i] = faceB(shapes[i]->constraint).inverse();
+    b_shape_inverse[i] = shapes[i]->constraint.faceB().inverse();
     own[i] = middleOf({shapes[i]->constraint, Eigen::Isometry3d::Identity()});
   }
   for (const PassageRun& run : runs) {
     for (const Configuration* end : {&run.states.front(), &run.states.back()}) {
-      const Eigen::Isometry3d b_end = end->pose * faceB(end->constraint);
+      if (!fronts && end == &run.states.front())
+        continue;
+      const Eigen::Isometry3d b_end = end->pose * end->constraint.faceB();
       // The run end's middle slid along its tangent to the middle of the free stretch there.
       Middle middle = middleOf(*end);
       middle.point += 0.5 *
@@ -423,10 +422,20 @@ std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>&
         const Deformation& d = ctx_.deformation(shapes[i]->constraint);
         // Face A where the run's end has it, face B, or the middle on its middle slid to where
         // the way is free both sides (a bent pole whose tail is at a wall straightens away
-        // from it).
-        for (const Eigen::Isometry3d& pose :
-             {end->pose, Eigen::Isometry3d(b_end * b_shape_inverse[i]),
-              centredOn(own[i], middle, end->pose)}) {
+        // from it); or the end shape as it lies, moved so that face A, or face B, is where the
+        // run's end has it (a pole through a window with its front at the far wall, turned off
+        // the goal's line, straightens onto the goal's line from the front: placed with B's own
+        // frame, its tail is in the wall).
+        Eigen::Isometry3d at_a = shapes[i]->pose, at_b = shapes[i]->pose;
+        at_a.translation() = end->pose.translation();
+        at_b.translation() = b_end.translation() - at_b.linear() * shapes[i]->constraint.centre();
+        std::vector<Eigen::Isometry3d> poses{end->pose, b_end * b_shape_inverse[i],
+                                             centredOn(own[i], middle, end->pose)};
+        for (const Eigen::Isometry3d& moved : {at_a, at_b})
+          if (std::none_of(poses.begin(), poses.end(),
+                           [&](const Eigen::Isometry3d& q) { return nearlySame(q, moved); }))
+            poses.push_back(moved);
+        for (const Eigen::Isometry3d& pose : poses) {
           ++counts_.states;
           if (!d.valid() || !bounds.contains(Eigen::Vector3d(pose.translation())) ||
               !ctx_.collisionFree(d.shape, pose))
@@ -443,6 +452,69 @@ std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>&
     }
   }
   return out;
+}
+
+std::vector<PassageRun> PassageSampler::heldEnds(std::size_t row, const std::vector<double>& params,
+                                                 const std::vector<PassageRun>& runs) {
+  constexpr int kHeldSteps = 4;
+  std::vector<PassageRun> out;
+  if (params.size() < 2)
+    return out;
+  const double step = params[1] - params[0];
+  for (const PassageRun& run : runs) {
+    for (const bool front : {true, false}) {
+      const double param = front ? run.params.front() : run.params.back();
+      if (param == params.front() || param == params.back())
+        continue;
+      // On past the run's end the leading face is the one that met the wall: it stays, and
+      // the other goes on along the track.
+      const double towards = front ? -step : step;
+      const bool hold_a = towards < 0.0;
+      PassageRun ext;
+      ext.row = PassageRun::kNoRow;
+      ext.states.push_back(front ? run.states.front() : run.states.back());
+      ext.params.push_back(0.0);
+      const Configuration held = ext.states.front();
+      const Eigen::Isometry3d held_b = held.pose * held.constraint.faceB();
+      Eigen::Isometry3d previous = held.pose;
+      for (int j = 1; j <= kHeldSteps; ++j) {
+        const Configuration on = laid(rows_[row], param + j * towards, previous);
+        previous = on.pose;
+        Configuration cfg;
+        cfg.pose = hold_a ? held.pose : on.pose;
+        cfg.constraint = hold_a
+                             ? PipeConstraint::between(held.pose, on.pose * on.constraint.faceB())
+                             : PipeConstraint::between(on.pose, held_b);
+        ++counts_.states;
+        if (!followsFrom(cfg, ext.states.back()))
+          break;
+        ++counts_.states_free;
+        ++counts_.held;
+        ext.states.push_back(cfg);
+        ext.params.push_back(j);
+      }
+      if (ext.states.size() >= 2)
+        out.push_back(std::move(ext));
+    }
+  }
+  return out;
+}
+
+bool PassageSampler::followsFrom(const Configuration& cfg, const Configuration& before) {
+  const Bounds& bounds = ctx_.problem().bounds;
+  if (!bounds.contains(cfg.constraint) || !bounds.contains(Eigen::Vector3d(cfg.pose.translation())))
+    return false;
+  // Continued from the state before where that converges (the row stays on one branch of
+  // equilibria), else minimized afresh (a step of a tenth of the length and 16 degrees for
+  // face B inverts cells near it when Newton starts from the state before).
+  Deformation d = ctx_.solve(cfg.constraint, ctx_.deformation(before.constraint).shape);
+  if (!d.valid())
+    d = ctx_.deformation(cfg.constraint);
+  if (!d.valid() || !ctx_.collisionFree(d.shape, cfg.pose))
+    return false;
+  ctx_.remember(cfg.constraint, std::move(d));
+  ctx_.markNode(cfg.constraint);
+  return true;
 }
 
 std::optional<Configuration> PassageSampler::between(const PassageRun& run, std::size_t k,
@@ -469,8 +541,15 @@ std::vector<PassageRun> PassageSampler::next() {
     ++counts_.proposed;
     ++counts_.tracks;
     std::vector<PassageRun> runs = freeRuns(q.row, q.arcs, q.pose);
-    for (PassageRun& relaxed : relaxEnds(runs))
+    std::vector<PassageRun> held;
+    if (q.through)
+      held = heldEnds(q.row, q.arcs, runs);
+    for (PassageRun& relaxed : relaxEnds(runs, true))
       runs.push_back(std::move(relaxed));
+    for (PassageRun& relaxed : relaxEnds(held, false))
+      runs.push_back(std::move(relaxed));
+    for (PassageRun& h : held)
+      runs.push_back(std::move(h));
     return runs;
   }
   ++counts_.proposed;
@@ -491,7 +570,7 @@ std::vector<PassageRun> PassageSampler::next() {
   for (std::size_t i = 0; i < passed; ++i)
     for (PassageRun& unbent : unbendEnds(pass, runs[i]))
       runs.push_back(std::move(unbent));
-  for (PassageRun& relaxed : relaxEnds(runs))
+  for (PassageRun& relaxed : relaxEnds(runs, true))
     runs.push_back(std::move(relaxed));
   return runs;
 }

@@ -80,11 +80,23 @@ class PassageSampler {
   /// to a straight pipe: a bent shape that passed an opening is straightened where it came out.
   std::vector<PassageRun> unbendEnds(const Pass& pass, const PassageRun& run);
 
-  /// Runs of two from each end of each run to the start's and the goal's shape placed with face
-  /// A, or face B, where the run's end has it, or centred on its middle (centredOn), when that
-  /// placement is free: the passage's bent end relaxes there, and the relaxed shape joins its
-  /// end's rigid placements.
-  std::vector<PassageRun> relaxEnds(const std::vector<PassageRun>& runs);
+  /// Runs of two from each end of each run (with `fronts`; else from its last state only) to the
+  /// start's and the goal's shape placed with face A, or face B, where the run's end has it —
+  /// turned as that face is, or as the end shape lies — or centred on its middle (centredOn),
+  /// when that placement is free: the passage's bent end relaxes there, and the relaxed shape
+  /// joins its end's rigid placements.
+  std::vector<PassageRun> relaxEnds(const std::vector<PassageRun>& runs, bool fronts);
+  /// Where a track's run stops short of its row's ends (the pole's tail at the near wall, or its
+  /// front at the far one), runs from that end on along the row, up to four steps of it, with the
+  /// face that leads that way held where the run left it and the other face going on along the
+  /// track: a pole whose tail is at the wall draws its front back out of the window, one whose
+  /// front is at the far wall draws its tail out. (From there, relaxEnds straightens it.)
+  ///   params  the row's parameters in order
+  std::vector<PassageRun> heldEnds(std::size_t row, const std::vector<double>& params,
+                                   const std::vector<PassageRun>& runs);
+  /// Is cfg within the bounds, and is its equilibrium continued from `before`'s shape valid and
+  /// free? Then that shape is the node's.
+  bool followsFrom(const Configuration& cfg, const Configuration& before);
   /// The end shapes' tracks, out through face A's side and face B's, for the goal and start;
   /// then the ways through the opening between their lines (queueOpeningTracks).
   void queueEndTracks();
@@ -123,6 +135,9 @@ class PassageSampler {
     std::vector<double> arcs;
     Eigen::Isometry3d pose;
     int rank = 0;  ///< the order they are given in, lowest first
+    /// Through an opening: where the row is cut short, its ends go on held (heldEnds). (An end
+    /// track is straight or round its own bend: held, it would only press the pipe together.)
+    bool through = false;
   };
   std::vector<Queued> queued_;
 };
