@@ -127,17 +127,19 @@ Configuration interpolate(const Configuration& a, const Configuration& b, double
   } else if (t == 1.0) {
     c.pose = b.pose;
   } else {
-    // While the shape changes, the face that moves less is moved from its pose to its pose and
-    // the other follows the constraint: a pole whose tail swings out of a window while its
-    // front stays put at the far wall is held by the front. (Face A's pose alone, as the paper
-    // interpolates, swings the front through the wall.) The pipe's faces are alike, and so is
-    // the motion. A rigid motion moves face A's pose (conservative advancement bounds its
-    // speed about face A's origin, local_planner.cpp).
+    // While the shape changes, a face that nearly stays (moves under a quarter of what the
+    // other does) is moved from its pose to its pose and the other follows the constraint: a
+    // pole whose front stays at the far wall while its tail swings out of a window is held by
+    // its front (face A's pose interpolated swings the front through the wall). Otherwise,
+    // and in a rigid motion (conservative advancement bounds its speed about face A's origin,
+    // local_planner.cpp), face A's pose is interpolated, as the paper does.
+    constexpr double kNearlyStays = 0.25;
     const Eigen::Isometry3d ba = a.pose * p.faceB(), bb = b.pose * q.faceB();
     const bool rigid =
         p.x == q.x && p.y == q.y && p.z == q.z && p.theta == q.theta && p.phi == q.phi;
-    const bool hold_b = !rigid && (bb.translation() - ba.translation()).norm() <
-                                      (b.pose.translation() - a.pose.translation()).norm();
+    const bool hold_b =
+        !rigid && (bb.translation() - ba.translation()).norm() <
+                      kNearlyStays * (b.pose.translation() - a.pose.translation()).norm();
     c.pose =
         hold_b ? slerped(ba, bb, t) * c.constraint.faceB().inverse() : slerped(a.pose, b.pose, t);
   }

@@ -154,10 +154,10 @@ bool nearlySame(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
 
 /// The configuration a fraction t of the way from a to b: the constraint linearly (θ by
 /// thetaChange: the short way round when circular_theta, as the planner's motions take it under
-/// a whole turn's bounds); and the pose of the face that moves less — face A, or face B where it
-/// moves less while the constraint changes — its translation linearly and its rotation along the
-/// shortest arc (slerp), the other face placed by the constraint. At t = 0 and 1 exactly a's and
-/// b's pose.
+/// a whole turn's bounds); and a face's pose, its translation linearly and its rotation along the
+/// shortest arc (slerp), the other face placed by the constraint: face B's where the constraint
+/// changes and face B moves under a quarter of what face A does, else face A's. At t = 0 and 1
+/// exactly a's and b's pose.
 Configuration interpolate(const Configuration& a, const Configuration& b, double t,
                           bool circular_theta = false);
 

@@ -217,6 +217,11 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
     }
     if (!d.valid())
       return done(d.verdict);
+    // Face A's position is inside the bounds at both ends, but where face B is held
+    // (interpolate) it swings and can leave them between.
+    if (!ctx.problem().anchored() &&
+        !ctx.problem().bounds.contains(Eigen::Vector3d(next.pose.translation())))
+      return done(Fault::kOutOfBounds);
     if (!ctx.collisionFree(d.shape, next.pose))
       return done(Fault::kCollision);
     plan.max_energy = std::max(plan.max_energy, d.energy);

@@ -39,6 +39,8 @@ const char* toString(Fault fault) {
       return "stopped";
     case Fault::kBlendCollides:
       return "blend_collides";
+    case Fault::kOutOfBounds:
+      return "out_of_bounds";
   }
   return "?";
 }

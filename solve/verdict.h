@@ -29,8 +29,9 @@ enum class Fault {
   kOtherEndShape,  ///< continuation arrives at another equilibrium than the end node's
   kStopped,        ///< the planner's time ran out (or Ctrl-C) during the motion
   kBlendCollides,  ///< predicted: the blend of the end shapes overlaps an obstacle
+  kOutOfBounds,    ///< face A's position leaves the bounds on the way (face B held, A swings)
 };
-constexpr int kFaultCount = 11;
+constexpr int kFaultCount = 12;
 /// The fault's name in reports ("not_converged", "collision", ...).
 const char* toString(Fault fault);
 

@@ -1,6 +1,7 @@
-// A motion between two states moves the face that moves less from its pose to its pose and
-// lets the other follow the constraint (configuration.h, interpolate): the pipe's faces are
-// alike, so the motion does not depend on which one is called A.
+// A motion between two states that changes the shape moves a face that nearly stays from its
+// pose to its pose and lets the other follow the constraint (configuration.h, interpolate): a
+// pole held by its front at a wall while its tail swings out of a window; otherwise, face A's
+// pose is interpolated, as the paper does.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,21 +47,26 @@ TEST(Interpolation, AFaceHeldAtBothEndsIsHeldAllTheWay) {
     EXPECT_LT(apart(interpolate(bent, straight, t).pose, a), 1e-12) << "t = " << t;
 }
 
-TEST(Interpolation, TheFaceThatMovesLessLeadsAndTheMotionIsTheSameFromEitherFace) {
-  // A moves 0.3, B 0.1: B's frame goes straight from its pose to its pose.
+TEST(Interpolation, AFaceThatNearlyStaysLeadsFromEitherEndOtherwiseFaceA) {
+  // B moves 0.05, A several times that: B's frame goes straight from its pose to its pose.
   Configuration from, to;
   from.constraint = {1.2, 0.3, 0.0, 40 * kDegree, 0.0};
   to.constraint = {1.4, 0.1, 0.05, 10 * kDegree, 5 * kDegree};
   from.pose = pose({0.0, 0.0, 0.0}, 0.0);
-  const Eigen::Isometry3d b_to = faceBOf(from) * pose({0.1, 0.0, 0.0}, 20.0);
+  const Eigen::Isometry3d b_to = faceBOf(from) * pose({0.05, 0.0, 0.0}, 20.0);
   to.pose = b_to * to.constraint.faceB().inverse();
-  ASSERT_GT((to.pose.translation() - from.pose.translation()).norm(), 0.15);
+  ASSERT_GT((to.pose.translation() - from.pose.translation()).norm(), 4 * 0.05);
   const Configuration mid = interpolate(from, to, 0.5);
   const Eigen::Vector3d b_mid = faceBOf(mid).translation();
   EXPECT_LT((b_mid - 0.5 * (faceBOf(from).translation() + b_to.translation())).norm(), 1e-12);
   // Reversed, the motion passes through the same state.
   EXPECT_LT(apart(interpolate(to, from, 0.5).pose, mid.pose), 1e-12);
-  // A rigid slide moves both faces alike: A's pose is interpolated, as it always was.
+  // Where B moves about as far as A, A's pose is interpolated.
+  Configuration near = to;
+  near.pose.translation() += Eigen::Vector3d(0.0, 0.0, 0.3);
+  const Configuration a_mid = interpolate(from, near, 0.5);
+  EXPECT_LT((a_mid.pose.translation() - 0.5 * near.pose.translation()).norm(), 1e-12);
+  // So does a rigid slide.
   Configuration slid = from;
   slid.pose.translation() += Eigen::Vector3d(0.4, -0.2, 0.1);
   EXPECT_LT((interpolate(from, slid, 0.25).pose.translation() - Eigen::Vector3d(0.1, -0.05, 0.025))

@@ -396,8 +396,8 @@ PassageSampler::Middle PassageSampler::middleOf(const Configuration& c) {
   return out;
 }
 
-std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>& runs,
-                                                  bool fronts) {
+std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>& runs, bool fronts,
+                                                  bool as_lies) {
   std::vector<PassageRun> out;
   const Bounds& bounds = ctx_.problem().bounds;
   const std::array<const Configuration*, 2> shapes{&ctx_.problem().start, &ctx_.problem().goal};
@@ -422,19 +422,23 @@ std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>&
         const Deformation& d = ctx_.deformation(shapes[i]->constraint);
         // Face A where the run's end has it, face B, or the middle on its middle slid to where
         // the way is free both sides (a bent pole whose tail is at a wall straightens away
-        // from it); or the end shape as it lies, moved so that face A, or face B, is where the
-        // run's end has it (a pole through a window with its front at the far wall, turned off
-        // the goal's line, straightens onto the goal's line from the front: placed with B's own
-        // frame, its tail is in the wall).
-        Eigen::Isometry3d at_a = shapes[i]->pose, at_b = shapes[i]->pose;
-        at_a.translation() = end->pose.translation();
-        at_b.translation() = b_end.translation() - at_b.linear() * shapes[i]->constraint.centre();
+        // from it); or the end shape as it lies, moved so that the face that leads at that end
+        // (face A at a run's first state, face B at its last) is where the run's end has it (a
+        // pole through a window with its front at the far wall, turned off the goal's line,
+        // straightens onto the goal's line from the front: placed with B's own frame, its tail
+        // is in the wall).
         std::vector<Eigen::Isometry3d> poses{end->pose, b_end * b_shape_inverse[i],
                                              centredOn(own[i], middle, end->pose)};
-        for (const Eigen::Isometry3d& moved : {at_a, at_b})
-          if (std::none_of(poses.begin(), poses.end(),
-                           [&](const Eigen::Isometry3d& q) { return nearlySame(q, moved); }))
-            poses.push_back(moved);
+        Eigen::Isometry3d lying = shapes[i]->pose;
+        const bool leads_a = end == &run.states.front();
+        lying.translation() =
+            leads_a ? end->pose.translation()
+                    : Eigen::Vector3d(b_end.translation() -
+                                      lying.linear() * shapes[i]->constraint.centre());
+        if (as_lies && std::none_of(poses.begin(), poses.end(), [&](const Eigen::Isometry3d& q) {
+              return nearlySame(q, lying);
+            }))
+          poses.push_back(lying);
         for (const Eigen::Isometry3d& pose : poses) {
           ++counts_.states;
           if (!d.valid() || !bounds.contains(Eigen::Vector3d(pose.translation())) ||
@@ -457,6 +461,7 @@ std::vector<PassageRun> PassageSampler::relaxEnds(const std::vector<PassageRun>&
 std::vector<PassageRun> PassageSampler::heldEnds(std::size_t row, const std::vector<double>& params,
                                                  const std::vector<PassageRun>& runs) {
   constexpr int kHeldSteps = 4;
+  constexpr double kStraightTurn = 10.0 * kDegree;  // between the faces' axes
   std::vector<PassageRun> out;
   if (params.size() < 2)
     return out;
@@ -465,6 +470,10 @@ std::vector<PassageRun> PassageSampler::heldEnds(std::size_t row, const std::vec
     for (const bool front : {true, false}) {
       const double param = front ? run.params.front() : run.params.back();
       if (param == params.front() || param == params.back())
+        continue;
+      // A pipe that lies (nearly) straight there would only be pressed together.
+      const Configuration& end = front ? run.states.front() : run.states.back();
+      if (end.constraint.axis().x() > std::cos(kStraightTurn))
         continue;
       // On past the run's end the leading face is the one that met the wall: it stays, and
       // the other goes on along the track.
@@ -544,9 +553,9 @@ std::vector<PassageRun> PassageSampler::next() {
     std::vector<PassageRun> held;
     if (q.through)
       held = heldEnds(q.row, q.arcs, runs);
-    for (PassageRun& relaxed : relaxEnds(runs, true))
+    for (PassageRun& relaxed : relaxEnds(runs, true, q.through))
       runs.push_back(std::move(relaxed));
-    for (PassageRun& relaxed : relaxEnds(held, false))
+    for (PassageRun& relaxed : relaxEnds(held, false, true))
       runs.push_back(std::move(relaxed));
     for (PassageRun& h : held)
       runs.push_back(std::move(h));
@@ -570,7 +579,7 @@ std::vector<PassageRun> PassageSampler::next() {
   for (std::size_t i = 0; i < passed; ++i)
     for (PassageRun& unbent : unbendEnds(pass, runs[i]))
       runs.push_back(std::move(unbent));
-  for (PassageRun& relaxed : relaxEnds(runs, true))
+  for (PassageRun& relaxed : relaxEnds(runs, true, false))
     runs.push_back(std::move(relaxed));
   return runs;
 }

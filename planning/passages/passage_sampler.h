@@ -82,10 +82,11 @@ class PassageSampler {
 
   /// Runs of two from each end of each run (with `fronts`; else from its last state only) to the
   /// start's and the goal's shape placed with face A, or face B, where the run's end has it —
-  /// turned as that face is, or as the end shape lies — or centred on its middle (centredOn),
-  /// when that placement is free: the passage's bent end relaxes there, and the relaxed shape
-  /// joins its end's rigid placements.
-  std::vector<PassageRun> relaxEnds(const std::vector<PassageRun>& runs, bool fronts);
+  /// turned as that face is, or (with `as_lies`: the ways through an opening, and their held
+  /// ends) as the end shape lies — or centred on its middle (centredOn), when that placement is
+  /// free: the passage's bent end relaxes there, and the relaxed shape joins its end's rigid
+  /// placements.
+  std::vector<PassageRun> relaxEnds(const std::vector<PassageRun>& runs, bool fronts, bool as_lies);
   /// Where a track's run stops short of its row's ends (the pole's tail at the near wall, or its
   /// front at the far one), runs from that end on along the row, up to four steps of it, with the
   /// face that leads that way held where the run left it and the other face going on along the
