@@ -196,6 +196,7 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
   Continuation path(ctx, a, b, shape_a);
   Configuration at = a;
   double dt = first;
+  const bool deforms = !sameConstraint(a.constraint, b.constraint);
   const auto done = [&](Fault why) {
     plan.rejection = why;
     plan.reached = path.t();
@@ -217,9 +218,10 @@ LocalPlan planLocally(PlanningContext& ctx, const Configuration& a, const Deform
     }
     if (!d.valid())
       return done(d.verdict);
-    // Face A's position is inside the bounds at both ends, but where face B is held
-    // (interpolate) it swings and can leave them between.
-    if (!ctx.problem().anchored() &&
+    // Face A's position is inside the bounds at both ends, but where face B is held while the
+    // shape changes (interpolate) it swings and can leave them between. (A rigid motion moves
+    // it straight.)
+    if (deforms && !ctx.problem().anchored() &&
         !ctx.problem().bounds.contains(Eigen::Vector3d(next.pose.translation())))
       return done(Fault::kOutOfBounds);
     if (!ctx.collisionFree(d.shape, next.pose))

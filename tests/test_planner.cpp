@@ -396,6 +396,54 @@ TEST(Planner, TheLHoleIsPassableWithBending) {
   }
 }
 
+// A pipe held by face B while it bends (interpolate holds a face that nearly stays) swings face
+// A round it: A can leave the position bounds between two states that are both inside them. The
+// continuation turns such a motion down (out_of_bounds), and takes it once the bounds hold it.
+TEST(Planner, AMotionWhoseFaceASwingsOutOfTheBoundsIsTurnedDown) {
+  const Scenario sc = load(std::string(SCENARIO_DIR) + "/l_hole.yaml");
+  const Lattice lattice = Lattice::create(sc.problem.object).value();
+  const double L = lattice.length();
+  PlanningProblem problem = sc.problem;
+  // Straight, then bent a third of a turn, face B staying: A's way bulges off its chord. The
+  // world is turned so that the chord lies along x, and the bulge is across it.
+  Configuration straight, bent;
+  straight.constraint = PipeConstraint::rest(lattice);
+  bent.constraint = {0.55 * L, 0.55 * L, 0.0, 120 * kDegree, 0.0};
+  const Eigen::Isometry3d b = Eigen::Isometry3d(Eigen::Translation3d(L, 0.0, 0.0));
+  straight.pose = b * straight.constraint.faceB().inverse();
+  bent.pose = b * bent.constraint.faceB().inverse();
+  const Eigen::Vector3d chord = bent.pose.translation() - straight.pose.translation();
+  const Eigen::Isometry3d turn(
+      Eigen::AngleAxisd(-std::atan2(chord.y(), chord.x()), Eigen::Vector3d::UnitZ()));
+  straight.pose = turn * straight.pose;
+  bent.pose = turn * bent.pose;
+  // The box the two A positions span, a millimetre more: A's arc round B leaves it.
+  const Eigen::Vector3d low = straight.pose.translation().cwiseMin(bent.pose.translation());
+  const Eigen::Vector3d high = straight.pose.translation().cwiseMax(bent.pose.translation());
+  problem.bounds.position_min = low - Eigen::Vector3d(1e-3, 1e-3, 1.0);
+  problem.bounds.position_max = high + Eigen::Vector3d(1e-3, 1e-3, 1.0);
+  bool leaves = false;
+  for (int k = 1; k < 20; ++k)
+    leaves |= !problem.bounds.contains(
+        Eigen::Vector3d(interpolate(straight, bent, k / 20.0).pose.translation()));
+  ASSERT_TRUE(leaves);
+  CollisionWorld world;  // nothing to hit
+  for (const bool wide : {false, true}) {
+    SCOPED_TRACE(wide ? "bounds round the swing" : "bounds of the ends");
+    if (wide) {
+      problem.bounds.position_min -= Eigen::Vector3d::Constant(L);
+      problem.bounds.position_max += Eigen::Vector3d::Constant(L);
+    }
+    PlanningContext ctx(lattice, problem, world, sc.planner);
+    const Deformation from = ctx.deformation(straight.constraint);
+    const Deformation to = ctx.deformation(bent.constraint);
+    ASSERT_TRUE(from.valid() && to.valid());
+    const LocalPlan plan = planLocally(ctx, straight, from, bent, &to.shape);
+    EXPECT_EQ(plan.rejection, wide ? Fault::kNone : Fault::kOutOfBounds)
+        << toString(plan.rejection);
+  }
+}
+
 // The straight motion from the L-hole's start to its goal (there a little compressed, so that
 // the motion deforms) runs through the solid cube: the blend probe turns it down before any
 // minimization, and without the probe the continuation finds the same collision after
