@@ -134,14 +134,15 @@ Configuration interpolate(const Configuration& a, const Configuration& b, double
     // and in a rigid motion (conservative advancement bounds its speed about face A's origin,
     // local_planner.cpp), face A's pose is interpolated, as the paper does.
     constexpr double kNearlyStays = 0.25;
-    const Eigen::Isometry3d ba = a.pose * p.faceB(), bb = b.pose * q.faceB();
     const bool rigid =
         p.x == q.x && p.y == q.y && p.z == q.z && p.theta == q.theta && p.phi == q.phi;
-    const bool hold_b =
-        !rigid && (bb.translation() - ba.translation()).norm() <
-                      kNearlyStays * (b.pose.translation() - a.pose.translation()).norm();
-    c.pose =
-        hold_b ? slerped(ba, bb, t) * c.constraint.faceB().inverse() : slerped(a.pose, b.pose, t);
+    c.pose = slerped(a.pose, b.pose, t);
+    if (!rigid) {
+      const Eigen::Isometry3d ba = a.pose * p.faceB(), bb = b.pose * q.faceB();
+      if ((bb.translation() - ba.translation()).norm() <
+          kNearlyStays * (b.pose.translation() - a.pose.translation()).norm())
+        c.pose = slerped(ba, bb, t) * c.constraint.faceB().inverse();
+    }
   }
   return c;
 }
