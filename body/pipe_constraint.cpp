@@ -22,8 +22,12 @@ Eigen::Isometry3d PipeConstraint::faceB() const {
 PipeConstraint PipeConstraint::between(const Eigen::Isometry3d& face_a,
                                        const Eigen::Isometry3d& face_b) {
   const Eigen::Isometry3d local = face_a.inverse() * face_b;
-  const Eigen::Vector3d centre = local.translation();
-  const Eigen::Vector3d axis = local.linear().col(0);
+  return pointing(local.translation(), local.linear().col(0));
+}
+
+PipeConstraint PipeConstraint::pointing(const Eigen::Vector3d& centre,
+                                        const Eigen::Vector3d& axis) {
+  // B's axis is (cos φ cos θ, cos φ sin θ, sin φ).
   return {centre.x(), centre.y(), centre.z(), std::atan2(axis.y(), axis.x()),
           std::asin(std::clamp(axis.z(), -1.0, 1.0))};
 }

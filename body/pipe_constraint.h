@@ -24,6 +24,9 @@ struct PipeConstraint {
   Eigen::Vector3d axis() const { return rotation().col(0); }
   /// Face B's frame in face A's: centred on (x, y, z), turned by R_B.
   Eigen::Isometry3d faceB() const;
+  /// The constraint that puts face B's centre at `centre` with its outward axis along the unit
+  /// `axis`, both in face A's frame.
+  static PipeConstraint pointing(const Eigen::Vector3d& centre, const Eigen::Vector3d& axis);
   /// The constraint that puts face B's centre and axis where `face_b` has them, with face A at
   /// `face_a` (both in one frame; B's roll about its axis is the constraint's own, none).
   static PipeConstraint between(const Eigen::Isometry3d& face_a, const Eigen::Isometry3d& face_b);

@@ -98,6 +98,10 @@ bool nearlySame(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
          (a.linear() - b.linear()).norm() <= 1e-9;
 }
 
+bool sameConstraint(const PipeConstraint& p, const PipeConstraint& q) {
+  return p.x == q.x && p.y == q.y && p.z == q.z && p.theta == q.theta && p.phi == q.phi;
+}
+
 namespace {
 
 /// The pose a fraction t of the way from a to b: its translation linearly, its rotation along the
@@ -134,15 +138,15 @@ Configuration interpolate(const Configuration& a, const Configuration& b, double
     // and in a rigid motion (conservative advancement bounds its speed about face A's origin,
     // local_planner.cpp), face A's pose is interpolated, as the paper does.
     constexpr double kNearlyStays = 0.25;
-    const bool rigid =
-        p.x == q.x && p.y == q.y && p.z == q.z && p.theta == q.theta && p.phi == q.phi;
-    c.pose = slerped(a.pose, b.pose, t);
-    if (!rigid) {
+    if (!sameConstraint(p, q)) {
       const Eigen::Isometry3d ba = a.pose * p.faceB(), bb = b.pose * q.faceB();
       if ((bb.translation() - ba.translation()).norm() <
-          kNearlyStays * (b.pose.translation() - a.pose.translation()).norm())
+          kNearlyStays * (b.pose.translation() - a.pose.translation()).norm()) {
         c.pose = slerped(ba, bb, t) * c.constraint.faceB().inverse();
+        return c;
+      }
     }
+    c.pose = slerped(a.pose, b.pose, t);
   }
   return c;
 }

@@ -151,6 +151,8 @@ double stepBound(const std::array<double, 3>& spacing, double resolution);
 /// (1e-9 per coordinate, radian or metre): a path's last state and the goal it reaches.
 bool nearlySame(const PipeConstraint& a, const PipeConstraint& b);
 bool nearlySame(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+/// Exactly equal: a motion between them is rigid.
+bool sameConstraint(const PipeConstraint& p, const PipeConstraint& q);
 
 /// The configuration a fraction t of the way from a to b: the constraint linearly (θ by
 /// thetaChange: the short way round when circular_theta, as the planner's motions take it under

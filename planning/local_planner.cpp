@@ -21,10 +21,6 @@ double motionEstimate(const Lattice& lattice, const Configuration& a, const Conf
          std::hypot(q.x - p.x, q.y - p.y, q.z - p.z) + 0.5 * L * turn;
 }
 
-bool sameConstraint(const PipeConstraint& p, const PipeConstraint& q) {
-  return p.x == q.x && p.y == q.y && p.z == q.z && p.theta == q.theta && p.phi == q.phi;
-}
-
 /// The shapes along a motion from a to b, one solve per step. Shared by planLocally and
 /// replayLocally so that a replay repeats the planning's arithmetic exactly.
 /// Each solve starts from a predictor: the secant through the last two accepted shapes, or, for

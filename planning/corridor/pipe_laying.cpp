@@ -27,9 +27,7 @@ Configuration configurationOf(const PipeEnds& ends, double roll) {
   cfg.pose.translation() = ends.a;
   const Eigen::Vector3d centre = cfg.pose.linear().transpose() * (ends.b - ends.a);
   const Eigen::Vector3d axis = cfg.pose.linear().transpose() * ends.axis_b.normalized();
-  // B's axis is (cos φ cos θ, cos φ sin θ, sin φ) (pipe_constraint.h).
-  cfg.constraint = {centre.x(), centre.y(), centre.z(), std::atan2(axis.y(), axis.x()),
-                    std::asin(std::clamp(axis.z(), -1.0, 1.0))};
+  cfg.constraint = PipeConstraint::pointing(centre, axis);
   return cfg;
 }
 

@@ -72,9 +72,7 @@ PipeConstraint ThreadingSampler::at(const Lean& lean, double s) const {
                   : axisAt(s);
   const Eigen::Isometry3d& anchor = *ctx_.problem().anchor;
   const Eigen::Vector3d centre = anchor.inverse() * b;
-  const Eigen::Vector3d local = anchor.linear().transpose() * axis;
-  return {centre.x(), centre.y(), centre.z(), std::atan2(local.y(), local.x()),
-          std::asin(std::clamp(local.z(), -1.0, 1.0))};
+  return PipeConstraint::pointing(centre, anchor.linear().transpose() * axis);
 }
 
 ThreadingSampler::Lean ThreadingSampler::drawLean(double tilt, double offset) {

@@ -93,12 +93,10 @@ std::optional<LaidDeformation> CorridorLaying::alongFaceBCorridor() {
       draws_.turned((along ? 1.0 : -1.0) * corridor.tangent(s, h), sigma_angle).normalized();
   const Eigen::Isometry3d& anchor = *ctx_.problem().anchor;
   const Eigen::Vector3d centre = anchor.inverse() * b;
-  const Eigen::Vector3d local = anchor.linear().transpose() * axis;
   LaidDeformation laid;
   laid.configuration.pose = anchor;
-  laid.configuration.constraint = {centre.x(), centre.y(), centre.z(),
-                                   std::atan2(local.y(), local.x()),
-                                   std::asin(std::clamp(local.z(), -1.0, 1.0))};
+  laid.configuration.constraint =
+      PipeConstraint::pointing(centre, anchor.linear().transpose() * axis);
   if (!ctx_.problem().bounds.contains(laid.configuration.constraint))
     return std::nullopt;
   return laid;
